@@ -1,0 +1,1 @@
+"""The robot side: brain, behaviour FSAs, vision, localization, motion and team comm."""

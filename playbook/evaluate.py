@@ -1,0 +1,106 @@
+"""What a robot asks the playbook: for a situation, the strategy, the formation and, for each
+role slot in priority order, the role, the sub-role and the target pose."""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, replace
+
+from playbook import runtime
+from playbook.model import Formation, Playbook, Role, Slot, Strategy, SubRole
+from playbook.positions import GOAL_BOX_CLEARANCE, PositionContext
+from playbook.situation import Situation
+
+
+@dataclass(frozen=True)
+class Target:
+    role: str
+    sub_role: str
+    x: float
+    y: float
+    heading: float
+
+
+@dataclass(frozen=True)
+class Plan:
+    strategy: str
+    formation: str
+    targets: tuple[Target, ...]  # field slots in priority order, then the goalie if active
+
+    def as_dicts(self) -> list[dict]:
+        return [asdict(t) for t in self.targets]
+
+
+def choose_strategy(pb: Playbook, situation: Situation) -> Strategy:
+    return pb.strategy_for(situation.field_players)
+
+
+def choose_formation(pb: Playbook, strategy: Strategy, situation: Situation) -> Formation:
+    for choice in strategy.formations:
+        if choice.when.holds(situation, pb.field):
+            return pb.formations[choice.formation]
+    return pb.formations[strategy.formations[-1].formation]
+
+
+def choose_sub_role(pb: Playbook, role: Role, situation: Situation) -> SubRole:
+    for choice in role.sub_roles:
+        if choice.when.holds(situation, pb.field):
+            return pb.sub_roles[choice.sub_role]
+    return pb.sub_roles[role.sub_roles[-1].sub_role]
+
+
+def resolve_situation(pb: Playbook, situation: Situation) -> Situation:
+    """``field_players == 0`` asks for the full team."""
+    if situation.field_players == 0:
+        return replace(situation, field_players=pb.max_field_players)
+    return situation
+
+
+def target_for(
+    pb: Playbook, slot: Slot, situation: Situation, *, on_ball: bool = False
+) -> Target:
+    """The target of one slot. ``on_ball``: the slot chases, so its target is the ball."""
+    sub = (
+        pb.sub_roles[slot.sub_role]
+        if slot.sub_role is not None
+        else choose_sub_role(pb, pb.roles[slot.role], situation)
+    )
+    ball = situation.ball
+    if on_ball:
+        x, y = ball
+    else:
+        ctx = PositionContext(pb.field, situation.game_time, lambda n: pb.sub_roles[n].position)
+        x, y = sub.position.position(ball, ctx)
+    if "avoid_own_goal_box" in sub.flags:
+        box = pb.field.region("own_goal_box")
+        x, y = runtime.push_out_of_rect(
+            x, y, box.x_min, box.y_min, box.x_max, box.y_max, GOAL_BOX_CLEARANCE
+        )
+    heading = sub.heading.heading((x, y), ball, pb.field)
+    return Target(slot.role, sub.name, float(x), float(y), float(heading))
+
+
+def evaluate(
+    pb: Playbook,
+    situation: Situation,
+    *,
+    strategy: str | None = None,
+    formation: str | None = None,
+) -> Plan:
+    """Answer one situation. ``strategy`` / ``formation`` force a choice by name (KeyError for
+    an unknown one); otherwise the playbook's conditions choose."""
+    situation = resolve_situation(pb, situation)
+    strat = pb.strategies[strategy] if strategy is not None else choose_strategy(pb, situation)
+    form = (
+        pb.formations[formation]
+        if formation is not None
+        else choose_formation(pb, strat, situation)
+    )
+    slots = form.slots_for(situation.field_players)
+    targets = [
+        target_for(pb, s, situation, on_ball=(i == 0 and form.assign == "chase_time"))
+        for i, s in enumerate(slots)
+    ]
+    goalie = form.goalie or pb.goalie
+    if goalie is not None and situation.goalie_active:
+        targets.append(target_for(pb, goalie, situation))
+    return Plan(strat.name, form.name, tuple(targets))

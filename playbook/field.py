@@ -1,0 +1,171 @@
+"""Field geometry in the field frame (DESIGN.md): origin at the centre spot, +x toward the
+opponent goal, +y to the left, metres. Own goal at x = -length / 2.
+
+Two fields are named: ``spl`` (today's SPL field) and ``nao2008`` (the 6 x 4 m field of the
+seed's era, which had a single box in front of each goal; there the goal box and the penalty
+area are the same rectangle).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from types import MappingProxyType
+
+
+@dataclass(frozen=True)
+class Rect:
+    """Axis-aligned rectangle in the field frame, ``x_min <= x <= x_max`` and likewise y."""
+
+    x_min: float
+    y_min: float
+    x_max: float
+    y_max: float
+
+    def contains(self, x: float, y: float, margin: float = 0.0) -> bool:
+        """True when (x, y) lies inside the rectangle grown by ``margin`` on every side
+        (a negative margin shrinks it)."""
+        return (
+            self.x_min - margin <= x <= self.x_max + margin
+            and self.y_min - margin <= y <= self.y_max + margin
+        )
+
+    def grown(self, margin: float) -> Rect:
+        return Rect(self.x_min - margin, self.y_min - margin, self.x_max + margin, self.y_max + margin)
+
+
+@dataclass(frozen=True)
+class FieldGeometry:
+    """Dimensions of one SPL field, metres. ``length`` runs along x, ``width`` along y."""
+
+    name: str
+    length: float
+    width: float
+    goal_width: float  # inner width between the posts
+    goal_depth: float
+    goal_post_diameter: float
+    goal_area_depth: float  # the "goal box" of the seed
+    goal_area_width: float
+    penalty_area_depth: float
+    penalty_area_width: float
+    penalty_mark_distance: float  # from the goal line
+    centre_circle_diameter: float
+    border_strip: float
+    line_width: float
+    ball_diameter: float
+
+    @property
+    def half_length(self) -> float:
+        return self.length / 2.0
+
+    @property
+    def half_width(self) -> float:
+        return self.width / 2.0
+
+    @property
+    def own_goal(self) -> tuple[float, float]:
+        return (-self.half_length, 0.0)
+
+    @property
+    def opponent_goal(self) -> tuple[float, float]:
+        return (self.half_length, 0.0)
+
+    @property
+    def bounds(self) -> Rect:
+        """The playing field inside the outer lines."""
+        return Rect(-self.half_length, -self.half_width, self.half_length, self.half_width)
+
+    @property
+    def carpet(self) -> Rect:
+        """The playing field plus the border strip: where robots and the ball can be."""
+        return self.bounds.grown(self.border_strip)
+
+    def goal_post_centres(self, side: int) -> tuple[tuple[float, float], tuple[float, float]]:
+        """Centres of the two posts of the goal at ``side`` (-1 own, +1 opponent). The posts
+        stand on the goal line, their inner edges ``goal_width`` apart."""
+        x = side * self.half_length
+        y = self.goal_width / 2.0 + self.goal_post_diameter / 2.0
+        return ((x, y), (x, -y))
+
+    def region(self, name: str) -> Rect:
+        """A named region (see ``REGION_NAMES``); raises KeyError for an unknown name."""
+        return _regions(self)[name]
+
+
+def _box(field: FieldGeometry, side: int, depth: float, width: float) -> Rect:
+    edge = side * field.half_length
+    inner = edge - side * depth
+    return Rect(min(edge, inner), -width / 2.0, max(edge, inner), width / 2.0)
+
+
+def _regions(field: FieldGeometry) -> dict[str, Rect]:
+    hl, hw = field.half_length, field.half_width
+    third = field.length / 3.0
+    return {
+        "field": field.bounds,
+        "own_half": Rect(-hl, -hw, 0.0, hw),
+        "opponent_half": Rect(0.0, -hw, hl, hw),
+        "left_half": Rect(-hl, 0.0, hl, hw),
+        "right_half": Rect(-hl, -hw, hl, 0.0),
+        "back_third": Rect(-hl, -hw, -hl + third, hw),
+        "middle_third": Rect(-hl + third, -hw, hl - third, hw),
+        "front_third": Rect(hl - third, -hw, hl, hw),
+        "own_goal_box": _box(field, -1, field.goal_area_depth, field.goal_area_width),
+        "own_penalty_area": _box(field, -1, field.penalty_area_depth, field.penalty_area_width),
+        "opponent_goal_box": _box(field, 1, field.goal_area_depth, field.goal_area_width),
+        "opponent_penalty_area": _box(field, 1, field.penalty_area_depth, field.penalty_area_width),
+    }
+
+
+REGION_NAMES: tuple[str, ...] = (
+    "field",
+    "own_half",
+    "opponent_half",
+    "left_half",
+    "right_half",
+    "back_third",
+    "middle_third",
+    "front_third",
+    "own_goal_box",
+    "own_penalty_area",
+    "opponent_goal_box",
+    "opponent_penalty_area",
+)
+
+SPL = FieldGeometry(
+    name="spl",
+    length=9.0,
+    width=6.0,
+    goal_width=1.5,
+    goal_depth=0.5,
+    goal_post_diameter=0.1,
+    goal_area_depth=0.6,
+    goal_area_width=2.2,
+    penalty_area_depth=1.65,
+    penalty_area_width=4.0,
+    penalty_mark_distance=1.3,
+    centre_circle_diameter=1.5,
+    border_strip=0.7,
+    line_width=0.05,
+    ball_diameter=0.1,
+)
+
+# The 2008 Nao field: 6 x 4 m, one box in front of each goal (the seed's "goal box").
+NAO2008 = FieldGeometry(
+    name="nao2008",
+    length=6.0,
+    width=4.0,
+    goal_width=1.4,
+    goal_depth=0.4,
+    goal_post_diameter=0.1,
+    goal_area_depth=0.6,
+    goal_area_width=3.0,
+    penalty_area_depth=0.6,
+    penalty_area_width=3.0,
+    penalty_mark_distance=1.8,
+    centre_circle_diameter=1.2,
+    border_strip=0.675,
+    line_width=0.05,
+    ball_diameter=0.08,
+)
+
+FIELDS: MappingProxyType[str, FieldGeometry] = MappingProxyType({SPL.name: SPL, NAO2008.name: NAO2008})

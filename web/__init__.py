@@ -1,0 +1,1 @@
+"""The viser app: field editor, formation preview and live simulator view."""
