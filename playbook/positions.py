@@ -143,6 +143,9 @@ def triangulate(points: tuple[Point, ...]) -> Triangulation:
     sv = np.linalg.svd(centred, compute_uv=False)
     if len(points) < 3 or sv[1] <= 1e-9 * max(sv[0], 1.0):
         direction = np.linalg.svd(centred)[2][0]
+        # SVD leaves the sign open; fix it so the same points always give the same order.
+        if direction[0] < -1e-12 or (abs(direction[0]) <= 1e-12 and direction[1] < 0):
+            direction = -direction
         order = sorted(range(len(points)), key=lambda i: (float(centred[i] @ direction), i))
         return Triangulation((), tuple((order[i], order[i + 1]) for i in range(len(order) - 1)))
     from scipy.spatial import Delaunay

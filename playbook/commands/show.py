@@ -1,0 +1,114 @@
+"""`playbook show FILE --ball X,Y`: what the playbook answers for one situation."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+
+from playbook.situation import GAME_STATES
+
+SUMMARY = "print the roles and target poses a playbook gives for a ball position"
+
+
+def _pair(text: str) -> tuple[float, float]:
+    parts = text.split(",")
+    if len(parts) != 2:
+        raise argparse.ArgumentTypeError(f"expected X,Y in metres, got {text!r}")
+    try:
+        x, y = float(parts[0]), float(parts[1])
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected X,Y in metres, got {text!r}") from None
+    if not (math.isfinite(x) and math.isfinite(y)):
+        raise argparse.ArgumentTypeError(f"expected finite X,Y, got {text!r}")
+    return (x, y)
+
+
+def _seconds(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected seconds, got {text!r}") from None
+    if math.isnan(v) or v < 0:
+        raise argparse.ArgumentTypeError(f"expected seconds >= 0, got {text!r}")
+    return v
+
+
+def _players(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"expected at least 1 field player, got {n}")
+    return n
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="playbook show", description=SUMMARY)
+    p.add_argument("file", help="playbook YAML file")
+    p.add_argument("--ball", type=_pair, required=True, metavar="X,Y", help="ball position (m)")
+    p.add_argument("--strategy", help="force this strategy")
+    p.add_argument("--formation", help="force this formation")
+    p.add_argument("--players", type=_players, help="active field players (default: all)")
+    p.add_argument("--state", choices=GAME_STATES, default="PLAYING", help="game state")
+    p.add_argument("--no-goalie", action="store_true", help="the goalie is not on the field")
+    p.add_argument("--since-kickoff", type=_seconds, default=math.inf, metavar="S")
+    p.add_argument("--ball-lost-for", type=_seconds, default=0.0, metavar="S")
+    p.add_argument("--game-time", type=_seconds, default=0.0, metavar="S")
+    p.add_argument("--json", action="store_true", help="print the targets as a JSON list")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    from playbook.evaluate import evaluate
+    from playbook.io import PlaybookError, load
+    from playbook.situation import Situation
+
+    try:
+        pb = load(args.file)
+    except PlaybookError as err:
+        for problem in err.problems:
+            print(problem, file=sys.stderr)
+        return 1
+    except OSError as err:
+        print(f"{args.file}: cannot read: {err.strerror or err}", file=sys.stderr)
+        return 1
+    for kind, name, table in (
+        ("strategy", args.strategy, pb.strategies),
+        ("formation", args.formation, pb.formations),
+    ):
+        if name is not None and name not in table:
+            print(
+                f"{args.file}: unknown {kind} {name!r}; known: {', '.join(table)}",
+                file=sys.stderr,
+            )
+            return 1
+    if args.players is not None and args.players > pb.max_field_players:
+        print(
+            f"{args.file}: --players {args.players}: the team has "
+            f"{pb.max_field_players} field players",
+            file=sys.stderr,
+        )
+        return 1
+    situation = Situation(
+        args.ball[0],
+        args.ball[1],
+        game_state=args.state,
+        field_players=args.players or 0,
+        goalie_active=not args.no_goalie,
+        since_kickoff=args.since_kickoff,
+        ball_lost_for=args.ball_lost_for,
+        game_time=args.game_time,
+    )
+    plan = evaluate(pb, situation, strategy=args.strategy, formation=args.formation)
+    if args.json:
+        print(json.dumps(plan.as_dicts(), indent=2))
+        return 0
+    print(f"strategy {plan.strategy}, formation {plan.formation}")
+    print(f"{'role':<12} {'sub-role':<22} {'x (m)':>8} {'y (m)':>8} {'heading':>8}")
+    for t in plan.targets:
+        print(f"{t.role:<12} {t.sub_role:<22} {t.x:8.3f} {t.y:8.3f} {t.heading:8.3f}")
+    return 0

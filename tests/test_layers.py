@@ -1,0 +1,63 @@
+"""The house rule of DESIGN.md: imports point down only (web -> agent -> coordination ->
+playbook), and the pure decision modules of coordination stay free of the physics engine."""
+
+import ast
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGES = ("playbook", "coordination", "agent", "web")
+ALLOWED = {
+    "playbook": set(),
+    "coordination": {"playbook"},
+    "agent": {"playbook", "coordination"},
+    "web": {"playbook", "coordination", "agent"},
+}
+
+
+def imported_top_levels(path: Path) -> set[str]:
+    names = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            names |= {a.name.split(".")[0] for a in node.names}
+        elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+            names.add(node.module.split(".")[0])
+    return names
+
+
+def modules_of(package: str) -> list[Path]:
+    return sorted((ROOT / package).rglob("*.py"))
+
+
+@pytest.mark.parametrize("package", PACKAGES)
+def test_imports_point_down(package):
+    bad = []
+    for path in modules_of(package):
+        upper = (imported_top_levels(path) & set(PACKAGES)) - ALLOWED[package] - {package}
+        if upper:
+            bad.append(f"{path.relative_to(ROOT)} imports {sorted(upper)}")
+    assert bad == []
+
+
+def test_pure_coordination_does_not_import_pymunk():
+    bad = [
+        str(p.relative_to(ROOT))
+        for p in modules_of("coordination")
+        if "sim" not in p.relative_to(ROOT / "coordination").parts
+        and "commands" not in p.relative_to(ROOT / "coordination").parts
+        and "pymunk" in imported_top_levels(p)
+    ]
+    assert bad == []
+
+
+def test_importing_playbook_and_its_cli_loads_no_upper_layer():
+    code = (
+        "import sys, playbook, playbook.cli, playbook.evaluate;"
+        "print(sorted(m for m in sys.modules if m.split('.')[0] in "
+        "('coordination', 'agent', 'web', 'viser', 'pymunk')))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
