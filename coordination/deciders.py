@@ -1,0 +1,95 @@
+"""CHASER deciders behind one interface, so the seed's rule can be measured against baselines.
+
+Every decider has the call shape of ``roles.decide_chaser``:
+``decider(me, mates, *, was_chasing, thresholds) -> bool``. Baselines ignore what they do not
+need (the thresholds, and for 'nearest' the previous decision too).
+
+- ``seed``: the seed's epsilon / delta / lambda rule with call-off by player number.
+- ``nearest``: the robot nearest the ball chases; no hysteresis. Reads ``ball_distance`` (m).
+- ``stay_bonus``: B-Human style; every robot currently chasing (``was_chasing`` for me,
+  ``calling`` for a mate) has its chase time lowered by a bonus (1 s), then the least time
+  chases.
+
+Ties in the baselines go to the higher player number, as the seed's call-off does.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Mapping, Sequence
+from types import MappingProxyType
+from typing import Protocol
+
+from coordination.roles import DEFAULT_CHASER_THRESHOLDS, Candidate, Thresholds, decide_chaser
+
+
+class ChaserDecider(Protocol):
+    def __call__(
+        self,
+        me: Candidate,
+        mates: Sequence[Candidate],
+        *,
+        was_chasing: bool,
+        thresholds: Thresholds = ...,
+    ) -> bool: ...
+
+
+def _least(me: tuple[int, float], others: Iterable[tuple[int, float]]) -> bool:
+    """True when ``me`` (player number, value) has the least value, ties going to the higher
+    player number. An infinite value never wins: nobody knows where the ball is."""
+    number, value = me
+    if not value < math.inf:
+        return False
+    return all((value, -number) < (v, -n) for n, v in others)
+
+
+def nearest_chases(
+    me: Candidate,
+    mates: Sequence[Candidate],
+    *,
+    was_chasing: bool,
+    thresholds: Thresholds = DEFAULT_CHASER_THRESHOLDS,
+) -> bool:
+    """The robot nearest the ball chases, decided afresh every frame."""
+    del was_chasing, thresholds  # the point of this baseline is to have no memory
+    return _least(
+        (me.player_number, me.ball_distance), ((m.player_number, m.ball_distance) for m in mates)
+    )
+
+
+def make_stay_bonus(bonus_s: float = 1.0) -> ChaserDecider:
+    """A B-Human style decider: the current chaser's time counts ``bonus_s`` seconds less."""
+    if not (0.0 <= bonus_s < math.inf):
+        raise ValueError(f"bonus_s must be finite and >= 0, got {bonus_s}")
+
+    def stay_bonus(
+        me: Candidate,
+        mates: Sequence[Candidate],
+        *,
+        was_chasing: bool,
+        thresholds: Thresholds = DEFAULT_CHASER_THRESHOLDS,
+    ) -> bool:
+        del thresholds  # the bonus is this decider's only hysteresis
+
+        def bonused(chase_time: float, chasing: bool) -> float:
+            return chase_time - bonus_s if chasing else chase_time
+
+        return _least(
+            (me.player_number, bonused(me.chase_time, was_chasing)),
+            ((m.player_number, bonused(m.chase_time, m.calling)) for m in mates),
+        )
+
+    return stay_bonus
+
+
+DECIDERS: Mapping[str, ChaserDecider] = MappingProxyType(
+    {"seed": decide_chaser, "nearest": nearest_chases, "stay_bonus": make_stay_bonus()}
+)
+
+
+def get_decider(name: str) -> ChaserDecider:
+    """The decider registered as ``name``; KeyError naming the known ones otherwise."""
+    try:
+        return DECIDERS[name]
+    except KeyError:
+        raise KeyError(f"unknown decider {name!r}; known: {', '.join(DECIDERS)}") from None
