@@ -9,6 +9,7 @@ area are the same rectangle).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from types import MappingProxyType
 
 
@@ -97,10 +98,13 @@ def _box(field: FieldGeometry, side: int, depth: float, width: float) -> Rect:
     return Rect(min(edge, inner), -width / 2.0, max(edge, inner), width / 2.0)
 
 
-def _regions(field: FieldGeometry) -> dict[str, Rect]:
+# Conditions ask for regions on every evaluation; a simulated match asks hundreds of thousands
+# of times, so the table is built once per field (fields are frozen, so hashable and fixed).
+@lru_cache(maxsize=64)
+def _regions(field: FieldGeometry) -> MappingProxyType[str, Rect]:
     hl, hw = field.half_length, field.half_width
     third = field.length / 3.0
-    return {
+    return MappingProxyType({
         "field": field.bounds,
         "own_half": Rect(-hl, -hw, 0.0, hw),
         "opponent_half": Rect(0.0, -hw, hl, hw),
@@ -113,7 +117,7 @@ def _regions(field: FieldGeometry) -> dict[str, Rect]:
         "own_penalty_area": _box(field, -1, field.penalty_area_depth, field.penalty_area_width),
         "opponent_goal_box": _box(field, 1, field.goal_area_depth, field.goal_area_width),
         "opponent_penalty_area": _box(field, 1, field.penalty_area_depth, field.penalty_area_width),
-    }
+    })
 
 
 REGION_NAMES: tuple[str, ...] = (

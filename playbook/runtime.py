@@ -31,9 +31,10 @@ def in_rect(x, y, x_min, y_min, x_max, y_max, margin):
 
 
 def push_out_of_rect(x, y, x_min, y_min, x_max, y_max, margin):
-    """(x, y) moved to the nearest point outside the rectangle grown by margin; points
-    already outside stay. Ties between sides go to the side toward +x (away from the own
-    goal line when the box is the own goal box), then +y, then -y."""
+    """(x, y) moved to the nearest point outside the rectangle grown by margin, through its
+    +x, +y or -y side; points already outside stay. The -x side is never used: for the own
+    goal box it is the goal line, and beyond it is off the field. Ties between sides go to
+    the side toward +x (away from the own goal line), then +y, then -y."""
     gx0, gy0, gx1, gy1 = x_min - margin, y_min - margin, x_max + margin, y_max + margin
     if not (gx0 < x < gx1 and gy0 < y < gy1):
         return (x, y)
@@ -41,7 +42,6 @@ def push_out_of_rect(x, y, x_min, y_min, x_max, y_max, margin):
         (gx1 - x, (gx1, y)),
         (gy1 - y, (x, gy1)),
         (y - gy0, (x, gy0)),
-        (x - gx0, (gx0, y)),
     )
     best = moves[0]
     for m in moves[1:]:

@@ -1,0 +1,188 @@
+"""`playbook import-helios FILE.conf`: HELIOS / fedit2 formation players as `samples` sub-roles.
+
+The formation file is read by ``playbook.helios`` (which documents the formats and frames); the
+chosen players become one sub-role each, scaled from the 105 x 68 m 2D pitch to the chosen SPL
+field. The output is YAML in the playbook format:
+
+- by default a fragment, a ``sub_roles:`` mapping to paste into a playbook;
+- with ``--into PLAYBOOK.yaml`` that playbook with the sub-roles added to its ``sub_roles``
+  (comments and layout of the rest kept; a name it already has is an error);
+- with ``--full`` a small playbook of its own (one formation whose slots are the imported
+  sub-roles, no goalie) that ``playbook show`` can answer at once.
+
+It is written to ``-o OUT.yaml`` or standard output. Exit status: 0 done, 1 the input cannot be
+used (the problems are printed as ``file:line:col: message``), 2 bad options.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+SUMMARY = "turn a HELIOS/fedit2 formation (.conf) into sub-roles with samples positions"
+
+
+def _players(text: str) -> list[int]:
+    try:
+        out = [int(p) for p in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"expected player numbers like 2,3,4, got {text!r}"
+        ) from None
+    return out
+
+
+def _names(text: str) -> list[str]:
+    return [n.strip() for n in text.split(",")]
+
+
+def parser() -> argparse.ArgumentParser:
+    from playbook.field import FIELDS
+
+    p = argparse.ArgumentParser(
+        prog="playbook import-helios",
+        description=SUMMARY + ". HELIOS y points down (to a player's right); it is negated "
+        "into the field frame (+y left), then scaled by length/105 and width/68 and clipped.",
+    )
+    p.add_argument("file", help="HELIOS formation file (CSV form with SampleData, or v2/v3)")
+    p.add_argument("--field", choices=sorted(FIELDS), default="spl", help="field to scale to")
+    p.add_argument(
+        "--players", type=_players, required=True, metavar="N,N,...",
+        help="player numbers of the formation to import (1 is HELIOS's goalie)",
+    )  # fmt: skip
+    p.add_argument(
+        "--names", type=_names, metavar="NAME,...",
+        help="sub-role names, one per player (default HELIOS_P<n>)",
+    )  # fmt: skip
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--into", metavar="PLAYBOOK.yaml", help="add the sub-roles to this playbook")
+    where.add_argument("--full", action="store_true", help="write a whole playbook")
+    p.add_argument("-o", "--output", metavar="OUT.yaml", help="write here (default: stdout)")
+    return p
+
+
+def sub_role_data(sub):
+    """A sub-role as playbook YAML data (round-trip nodes in the documented layout)."""
+    from ruamel.yaml.comments import CommentedMap
+
+    from playbook.io.dump import position_data
+
+    return CommentedMap(position=position_data(sub.position))
+
+
+def full_playbook(subs: dict, field, source: str):
+    """A small playbook of the imported sub-roles: one formation whose slots are those
+    sub-roles in the order chosen (filled by least distance), each its own role, no goalie."""
+    from playbook.model import (
+        Formation,
+        FormationChoice,
+        Playbook,
+        Role,
+        Slot,
+        Strategy,
+        SubRoleChoice,
+    )
+
+    names = list(subs)
+    return Playbook(
+        name=f"HELIOS formation {Path(source).name}",
+        field=field,
+        team_size=len(names),
+        strategies={"sHelios": Strategy("sHelios", (FormationChoice("Helios"),))},
+        formations={"Helios": Formation("Helios", tuple(Slot(n) for n in names), "min_distance")},
+        roles={n: Role(n, (SubRoleChoice(n),)) for n in names},
+        sub_roles=subs,
+        default_strategy="sHelios",
+        description=f"Imported by playbook import-helios from {source}.",
+    )
+
+
+def _err(msg: str) -> int:
+    print(msg, file=sys.stderr)
+    return 1
+
+
+def _problems(err) -> int:
+    for problem in err.problems:
+        print(problem, file=sys.stderr)
+    return 1
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    from ruamel.yaml.comments import CommentedMap
+
+    from playbook.field import FIELDS
+    from playbook.helios import check_selection, parse, to_sub_roles
+    from playbook.io import (
+        PlaybookError,
+        dumps_document,
+        dumps_playbook,
+        load_document,
+        loads,
+        write_atomic,
+    )
+
+    try:
+        formation = parse(Path(args.file))
+    except PlaybookError as err:
+        return _problems(err)
+    except OSError as err:
+        return _err(f"{args.file}: cannot read: {err.strerror or err}")
+    problems = check_selection(formation, args.players, args.names)
+    if problems:
+        for p in problems:
+            print(f"{args.file}: {p}", file=sys.stderr)
+        return 1
+    field = FIELDS[args.field]
+    subs = to_sub_roles(formation, field, args.players, args.names)
+    distinct = len(next(iter(subs.values())).position.samples)
+    header = (
+        f"# Imported by `playbook import-helios` from {args.file}: players "
+        f"{','.join(map(str, args.players))} of a {formation.method} formation, "
+        f"{len(formation.samples)} samples ({distinct} distinct after scaling),\n"
+        f"# scaled from the 105 x 68 m 2D pitch to the {args.field} field "
+        f"(HELIOS y points down, so y is negated).\n"
+    )
+
+    if args.into:
+        try:
+            doc, pb = load_document(args.into)
+        except PlaybookError as err:
+            return _problems(err)
+        except OSError as err:
+            return _err(f"{args.into}: cannot read: {err.strerror or err}")
+        if pb.field.name != args.field:
+            return _err(
+                f"{args.into}: the playbook is for field {pb.field.name!r}, "
+                f"not --field {args.field}"
+            )
+        clash = [n for n in subs if n in pb.sub_roles]
+        if clash:
+            return _err(
+                f"{args.into}: sub_roles already has {', '.join(clash)}; choose other --names"
+            )
+        for n, sub in subs.items():
+            doc["sub_roles"][n] = sub_role_data(sub)
+        out = dumps_document(doc)
+    elif args.full:
+        out = header + dumps_playbook(full_playbook(subs, field, args.file))
+    else:
+        doc = CommentedMap(sub_roles=CommentedMap((n, sub_role_data(s)) for n, s in subs.items()))
+        out = header + dumps_document(doc)
+    if args.into or args.full:
+        # What is written must load; a failure here is a bug, reported rather than written.
+        try:
+            loads(out, args.output or "<output>")
+        except PlaybookError as err:
+            return _problems(err)
+
+    if args.output:
+        try:
+            write_atomic(args.output, out, backup=False)
+        except OSError as err:
+            return _err(f"{args.output}: cannot write: {err.strerror or err}")
+    else:
+        sys.stdout.write(out)
+    return 0
