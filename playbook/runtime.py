@@ -125,7 +125,9 @@ def path_point(waypoints, closed, speed, time):
     s = (max(time, 0.0) * speed) % (total if closed else 2.0 * total)
     if s > total:
         s = 2.0 * total - s
-    for (a, b), length in zip(legs, lengths):
+    for i in range(len(legs)):
+        a, b = legs[i]
+        length = lengths[i]
         if s <= length:
             t = 0.0 if length <= _EPS else s / length
             return (a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]))

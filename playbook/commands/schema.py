@@ -1,0 +1,35 @@
+"""``playbook schema [-o FILE]``: the JSON Schema of the playbook format, for editors (name it
+in a ``# yaml-language-server: $schema=...`` line at the top of a playbook)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+SUMMARY = "print the JSON Schema of the playbook format (for editor completion and checks)"
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="playbook schema", description=SUMMARY)
+    p.add_argument("-o", "--output", metavar="FILE", help="write the schema to FILE")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    try:
+        args = parser().parse_args(argv)
+    except SystemExit as exc:
+        return exc.code if isinstance(exc.code, int) else 2
+    from playbook.schema import schema_text
+
+    text = schema_text()
+    if args.output is None:
+        sys.stdout.write(text)
+        return 0
+    try:
+        with open(args.output, "w", encoding="utf-8") as f:
+            f.write(text)
+    except OSError as exc:
+        print(f"{args.output}: cannot write: {exc.strerror or exc}", file=sys.stderr)
+        return 1
+    return 0

@@ -1,0 +1,35 @@
+# expect: 35:39: position.waypoints: the list must not be empty
+# schema: reject
+format: 1
+name: Corpus base
+field: nao2008
+team_size: 3
+goalie: {role: GOALIE}
+default_strategy: sWin
+strategies:
+  sWin:
+    formations:
+      - formation: Normal
+formations:
+  Normal:
+    assign: chase_time
+    roles:
+      - CHASER
+      - DEFENDER
+roles:
+  GOALIE:
+    sub_roles:
+      - sub_role: KEEPER
+  CHASER:
+    sub_roles:
+      - sub_role: CHASE
+  DEFENDER:
+    sub_roles:
+      - sub_role: DEFENDER_NORMAL
+sub_roles:
+  KEEPER:
+    position: {type: ball_offset, offset: [0, 0], min: [-2.8, -0.7], max: [-2.8, 0.7]}
+  CHASE:
+    position: {type: ball_offset, offset: [0, 0]}
+  DEFENDER_NORMAL:
+    position: {type: path, waypoints: []}

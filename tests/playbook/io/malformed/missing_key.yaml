@@ -1,0 +1,25 @@
+# expect: 3:1: missing key 'roles'
+# schema: reject
+format: 1
+name: Corpus base
+field: nao2008
+team_size: 3
+goalie: {role: GOALIE}
+default_strategy: sWin
+strategies:
+  sWin:
+    formations:
+      - formation: Normal
+formations:
+  Normal:
+    assign: chase_time
+    roles:
+      - CHASER
+      - DEFENDER
+sub_roles:
+  KEEPER:
+    position: {type: ball_offset, offset: [0, 0], min: [-2.8, -0.7], max: [-2.8, 0.7]}
+  CHASE:
+    position: {type: ball_offset, offset: [0, 0]}
+  DEFENDER_NORMAL:
+    position: {type: point, at: [-1.5, 0]}
