@@ -61,8 +61,23 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
+def _join_negative_ball(argv: list[str]) -> list[str]:
+    """argparse reads `--ball -2.8,0.1` as two options; a ball in the own half is common."""
+    out: list[str] = []
+    i = 0
+    while i < len(argv):
+        if argv[i] == "--ball" and i + 1 < len(argv) and argv[i + 1].startswith("-"):
+            out.append(f"--ball={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(argv[i])
+        i += 1
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
-    args = parser().parse_args(argv)
+    argv = list(sys.argv[1:] if argv is None else argv)
+    args = parser().parse_args(_join_negative_ball(argv))
     from playbook.evaluate import evaluate
     from playbook.io import PlaybookError, load
     from playbook.situation import Situation
