@@ -1,0 +1,144 @@
+"""``playbook simulate SCENARIO [--minutes M] [--seed S] [--json OUT] [--replay OUT]``: play
+a scenario's match headless, with a progress bar, and print a summary table.
+
+Exit status: 0 when the match was played, 1 when the scenario (or a playbook it names) is
+not valid or cannot be read, 2 for a usage error.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from contextlib import ExitStack
+from pathlib import Path
+
+SUMMARY = "play a scenario's simulated match and report its team-play measures"
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="playbook simulate", description=SUMMARY)
+    p.add_argument("scenario", metavar="SCENARIO", help="scenario YAML file (see scenarios/)")
+    p.add_argument("--minutes", type=_positive, help="match length, overriding the scenario's")
+    p.add_argument("--seed", type=_seed, help="random seed, overriding the scenario's")
+    p.add_argument("--json", metavar="OUT", help="write the report as JSON to OUT ('-': stdout)")
+    p.add_argument("--replay", metavar="OUT", help="write a replay log (JSON Lines) to OUT")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress bar and no table")
+    return p
+
+
+def _positive(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of minutes, got {text!r}") from None
+    if not (0 < v <= 120 and math.isfinite(v)):
+        raise argparse.ArgumentTypeError(f"minutes must be > 0 and <= 120, got {text}")
+    return v
+
+
+def _seed(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if not 0 <= v < 2**63:
+        raise argparse.ArgumentTypeError(f"seed must be >= 0, got {text}")
+    return v
+
+
+def main(argv: list[str] | None = None) -> int:
+    try:
+        args = parser().parse_args(argv)
+    except SystemExit as exc:  # argparse exits on --help and on usage errors
+        return exc.code if isinstance(exc.code, int) else 2
+    from coordination import scenario as scenarios
+    from coordination.sim.match import Match, report_json
+    from playbook.io import PlaybookError
+
+    try:
+        sc = scenarios.load(args.scenario)
+    except PlaybookError as exc:
+        for problem in exc.problems:
+            print(problem, file=sys.stderr)
+        return 1
+    if args.minutes is not None:
+        sc = sc.with_minutes(args.minutes)
+    if args.seed is not None:
+        sc = sc.with_seed(args.seed)
+    with ExitStack() as stack:
+        replay = None
+        if args.replay:
+            try:
+                replay = stack.enter_context(open(args.replay, "w", encoding="utf-8"))
+            except OSError as exc:
+                print(f"{args.replay}: cannot write: {exc.strerror or exc}", file=sys.stderr)
+                return 1
+        match = Match(sc, replay_to=replay)
+        match.reset()
+        if args.quiet:
+            report = match.run()
+        else:
+            report = _run_with_progress(match, sc.name)
+    if args.json == "-":
+        sys.stdout.write(report_json(report))
+    elif args.json:
+        Path(args.json).write_text(report_json(report), encoding="utf-8")
+    if not args.quiet:
+        print_summary(report)
+    return 0
+
+
+def _run_with_progress(match, name: str) -> dict:
+    from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+
+    columns = (
+        TextColumn("[bold]{task.description}"),
+        BarColumn(),
+        TextColumn("{task.completed:.0f}/{task.total:.0f} s"),
+        TimeRemainingColumn(),
+    )
+    with Progress(*columns, transient=True) as progress:
+        task = progress.add_task(name, total=match.scenario.match.seconds)
+        return match.run(lambda done, total: progress.update(task, completed=done))
+
+
+def print_summary(report: dict) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    table = Table(title=f"{report['scenario']} (seed {report['seed']})")
+    table.add_column("measure")
+    table.add_column("home", justify="right")
+    table.add_column("away", justify="right")
+    ch = report["chasers"]
+
+    def pct(team: str, key: str) -> str:
+        return f"{100 * ch[team][key]:.2f} %"
+
+    rows = [
+        ("goals", *(str(report["goals"][t]) for t in ("home", "away"))),
+        ("time with 0 chasers (ball known)", pct("home", "0"), pct("away", "0")),
+        ("time with 1 chaser", pct("home", "1"), pct("away", "1")),
+        ("time with 2+ chasers", pct("home", "2+"), pct("away", "2+")),
+        ("time with the ball unknown", pct("home", "ball_unknown"), pct("away", "ball_unknown")),
+        ("role switches per minute",
+         *(f"{report['role_switches_per_minute'][t]:.1f}" for t in ("home", "away"))),
+        ("illegal defender (s)",
+         *(f"{report['illegal_defender_seconds'][t]:.1f}" for t in ("home", "away"))),
+        ("messages sent / delivered / dropped",
+         *(f"{report['messages'][t]['sent']} / {report['messages'][t]['delivered']} / "
+           f"{report['messages'][t]['dropped']}" for t in ("home", "away"))),
+        ("in the fail-safe (robot-s)",
+         *(f"{report['backup_position_seconds'][t]:.1f}" for t in ("home", "away"))),
+        ("reached their backup position",
+         *(", ".join(map(str, report["backup_reached"][t])) or "-" for t in ("home", "away"))),
+    ]  # fmt: skip
+    for row in rows:
+        table.add_row(*row)
+    console = Console()
+    console.print(table)
+    console.print(
+        f"{report['sim_seconds']:.0f} s simulated ({report['playing_seconds']:.0f} s of play) in "
+        f"{report['wall_seconds']:.2f} s: {report['realtime_factor']:.1f} x real time"
+    )

@@ -1,0 +1,502 @@
+"""A simulated match: two teams of robots, each deciding from its own world model and the
+messages the team network delivered to it, in a pymunk world judged by a referee.
+
+The contract is Gymnasium's, without actions (the robots act for themselves):
+
+    match = Match(scenario)
+    snap = match.reset(seed)      # one numpy Generator from which every random thing flows
+    while not match.step():       # one decision frame; True once the match is FINISHED
+        draw(match.snapshot())
+    report = match.report()
+
+``run()`` does the loop as fast as it can (headless); a live view calls ``step()`` at its own
+pace, reads ``snapshot()`` and may turn the network knobs (``set_loss``, ``set_breakdown``,
+``set_deaf``, ``set_mute``) in between.
+
+One frame: the referee looks and acts; every robot perceives (its own noisy sighting and pose
+estimate); the networks deliver what has arrived; every robot on the field decides and, when
+its network allows, sends its report; the walk turns targets into commands; physics runs a
+fixed number of steps. Same scenario, same seed: the same match, frame for frame.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from collections.abc import Callable
+from dataclasses import replace
+from typing import IO
+
+import numpy as np
+
+from coordination.messages import Decoder, encode
+from coordination.network import Network
+from coordination.scenario import Scenario, TeamSpec
+from coordination.sim.brain import (
+    BrainConfig,
+    Decision,
+    GameInfo,
+    Perceived,
+    PlaybookBrain,
+    SimpleBrain,
+)
+from coordination.sim.metrics import TEAM_NAMES, Metrics
+from coordination.sim.perception import BallTracker, Perception, PerceptionConfig
+from coordination.sim.referee import (
+    FINISHED,
+    PLAYING,
+    PlaceBall,
+    PlaceRobot,
+    Referee,
+    RefereeConfig,
+    RemoveRobot,
+    ScheduledPenalty,
+)
+from coordination.sim.replay import ReplayLog, RobotView, Snapshot
+from coordination.sim.walk import NAO_WALK, walk_command
+from coordination.sim.world import RobotSpec, World, WorldConfig
+from coordination.situational import backup_position
+
+_TALKING_STATES = frozenset(("READY", "SET", "PLAYING"))  # SPL counts messages only then
+_MISSING = object()
+
+
+def _brain_config(team: TeamSpec) -> BrainConfig:
+    b = team.brain
+    return BrainConfig(
+        decider=b.decider,
+        chaser_thresholds=b.chaser,
+        defender_thresholds=b.defender,
+        mate_timeout_s=b.mate_timeout_s,
+        comm_timeout_s=b.comm_timeout_s,
+        own_ball_trust_s=b.own_ball_trust_s,
+    )
+
+
+class Match:
+    """One match of a scenario. ``record``: keep a replay log of every decision frame, in
+    memory (``replay.frames``), or streamed to ``replay_to`` (a text stream) when given."""
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        *,
+        record: bool = False,
+        replay_to: IO[str] | None = None,
+        world_config: WorldConfig | None = None,
+    ) -> None:
+        self.scenario = scenario
+        self.record = record or replay_to is not None
+        self._replay_to = replay_to
+        self.world_config = world_config or WorldConfig()
+        m = scenario.match
+        self.decision_dt = 1.0 / m.decision_hz
+        self.physics_substeps = m.physics_hz // m.decision_hz
+        self.physics_dt = 1.0 / m.physics_hz
+        self.replay: ReplayLog | None = None
+        self._reset_done = False
+
+    # -- set-up -----------------------------------------------------------------------------
+
+    def reset(self, seed: int | None = None) -> Snapshot:
+        """Start the match afresh; ``seed`` defaults to the scenario's."""
+        sc = self.scenario
+        self.seed = sc.seed if seed is None else int(seed)
+        children = np.random.SeedSequence(self.seed).spawn(5)
+        rngs = [np.random.default_rng(c) for c in children]
+        field = sc.field
+        specs = [RobotSpec(t, n) for t, team in enumerate(sc.teams) for n in team.players]
+        self.robots = tuple(specs)
+        n = len(specs)
+        self.n = n
+        self._index = {(s.team, s.number): i for i, s in enumerate(specs)}
+        self.world = World(field, specs, rngs[0], self.world_config, NAO_WALK)
+        pconf = replace(PerceptionConfig(), **dict(sc.perception))
+        self.perception = Perception(n, pconf, rngs[1])
+        self.tracker = BallTracker(n, (field.carpet.x_max, field.carpet.y_max))
+        m = sc.match
+        goalies = tuple(
+            (t.playbook.goalie_number if t.playbook is not None and t.playbook.goalie else 1)
+            for t in sc.teams
+        )
+        self.referee = Referee(
+            field, specs, goalies, rngs[2], m.seconds,
+            RefereeConfig(
+                initial_seconds=m.initial_seconds, ready_seconds=m.ready_seconds,
+                set_seconds=m.set_seconds, penalty_seconds=m.penalty_seconds,
+                goal_box_limit=m.goal_box_limit,
+                penalize_illegal_defender=m.penalize_illegal_defender,
+            ),
+            penalties=[
+                ScheduledPenalty(self._index[(p.team, p.player)], p.at_s, p.seconds)
+                for p in sc.penalties
+            ],
+            robot_radius_m=self.world_config.robot_radius_m,
+        )  # fmt: skip
+        self.networks: list[Network | None] = []
+        for t, team in enumerate(sc.teams):
+            if team.policy == "playbook":
+                self.networks.append(Network(team.network, rngs[3 + t], team.players, m.seconds))
+            else:
+                self.networks.append(None)
+        self._decoders = [Decoder(), Decoder()]
+        self._base_loss = [t.network.loss for t in sc.teams]
+        self._loss_now = list(self._base_loss)
+        self.brains: list[PlaybookBrain | SimpleBrain] = []
+        for s in specs:
+            team = sc.teams[s.team]
+            if team.policy == "playbook":
+                assert team.playbook is not None
+                self.brains.append(
+                    PlaybookBrain(s.team, s.number, team.playbook, _brain_config(team))
+                )
+            else:
+                self.brains.append(SimpleBrain(s.team, s.number, field, len(team.players)))
+        self._backup_xy: list[tuple[float, float] | None] = []
+        for s, brain in zip(specs, self.brains, strict=True):
+            if isinstance(brain, PlaybookBrain) and not brain.is_goalie:
+                bx, by = backup_position(s.number, field)
+                self._backup_xy.append((bx * self._sign_of(s.team), by * self._sign_of(s.team)))
+            else:
+                self._backup_xy.append(None)
+        self.metrics = Metrics([s.team for s in specs], [s.number for s in specs])
+        self._placements = sorted(sc.ball_placements, key=lambda b: b.at_s)
+        self.frame = 0
+        self.time = 0.0
+        self.done = False
+        self.decisions: list[Decision | None] = [None] * n
+        self._sent: list[tuple[int, int]] = []
+        self._delivered: list[tuple[int, int, int]] = []
+        self._events_seen = 0
+        self.kicks = 0
+        self._apply(self.referee.start())
+        self._state = self.world.state()
+        self._estimate = [tuple(p) for p in self._state.poses.tolist()]
+        self.replay = None
+        if self.record:
+            self.replay = ReplayLog(out=self._replay_to, header={
+                "scenario": sc.name, "seed": self.seed, "field": field.name,
+                "decision_hz": sc.match.decision_hz,
+                "robots": [[s.team, s.number] for s in specs],
+            })  # fmt: skip
+        self._wall = 0.0
+        self._reset_done = True
+        return self.snapshot()
+
+    @staticmethod
+    def _sign_of(team: int) -> float:
+        return 1.0 if team == 0 else -1.0
+
+    def close(self) -> None:
+        """Nothing to release; here for the Gymnasium shape (and ``with``)."""
+
+    def __enter__(self) -> Match:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    # -- knobs for a live view ----------------------------------------------------------------
+
+    def _net(self, team: int) -> Network:
+        net = self.networks[team]
+        if net is None:
+            raise ValueError(f"the {TEAM_NAMES[team]} team plays without a network")
+        return net
+
+    def set_loss(self, p: float, team: int = 0) -> None:
+        self._net(team).set_loss(p)
+        self._base_loss[team] = self._loss_now[team] = p
+
+    def set_breakdown(self, on: bool, team: int = 0) -> None:
+        self._net(team).set_breakdown(on)
+
+    def set_deaf(self, player: int, on: bool, team: int = 0) -> None:
+        self._net(team).set_deaf(player, on)
+
+    def set_mute(self, player: int, on: bool, team: int = 0) -> None:
+        self._net(team).set_mute(player, on)
+
+    # -- one decision frame -------------------------------------------------------------------
+
+    def step(self) -> bool:
+        """Advance one decision frame; True when the match is over."""
+        if not self._reset_done:
+            raise RuntimeError("call reset() before step()")
+        if self.done:
+            return True
+        t0 = time.perf_counter()
+        now = self.frame * self.decision_dt
+        self.time = now
+        world, ref = self.world, self.referee
+        ws = world.state()
+        last = world.last_touch
+        acts = ref.update(now, self.decision_dt, ws, world.on_field,
+                          None if last is None else self.robots[last].team)  # fmt: skip
+        while self._placements and self._placements[0].at_s <= now:
+            b = self._placements.pop(0)
+            acts.append(PlaceBall(b.x, b.y))
+        if acts:
+            self._apply(acts)
+            ws = world.state()
+        if ref.state == FINISHED:
+            # The final whistle ends the match at this instant: no frame is played.
+            self._state = ws
+            self.done = True
+            self._wall += time.perf_counter() - t0
+            return True
+        unexpected = False
+        for e in ref.events[self._events_seen :]:
+            unexpected |= e.kind in ("ball_out", "penalty")
+        self._events_seen = len(ref.events)
+        state = ref.state
+        on_field = world.on_field
+        fallen = world.fallen()
+        dt = self.decision_dt
+        poses = [tuple(p) for p in ws.poses.tolist()]
+        ball = (float(ws.ball[0]), float(ws.ball[1]))
+        can_see = [o and not f for o, f in zip(on_field, fallen, strict=True)]
+        obs = self.perception.observe(poses, can_see, on_field, ball, dt)
+        tracker = self.tracker
+        tracker.update(now, dt, obs)
+        self._estimate = est = obs.pose_estimate
+        ages = tracker.age(now)
+        inbox: dict[int, list] = {}
+        self._delivered = []
+        self._sent = []
+        for t, net in enumerate(self.networks):
+            if net is None:
+                continue
+            self._timeline(t, net, now)
+            # A broadcast reaches several teammates as the same bytes; the decoder is a pure
+            # function of them, so each packet is decoded once per frame (by the team's decoder)
+            # and every receiver gets what its own decoder would have given it.
+            decoded: dict[bytes, object] = {}
+            decoder = self._decoders[t]
+            for d in net.deliver(now):
+                msg = decoded.get(d.payload, _MISSING)
+                if msg is _MISSING:
+                    msg = decoded[d.payload] = decoder.decode(d.payload, team=t)
+                inbox.setdefault(self._index[(t, d.receiver)], []).append(msg)
+                self._delivered.append((t, d.sender, d.receiver))
+        since = ref.since_kickoff(now)
+        active = [
+            frozenset(s.number for i, s in enumerate(self.robots) if s.team == t and on_field[i])
+            for t in (0, 1)
+        ]
+        games = [
+            GameInfo(now, state, since, ref.kickoff_team == t, active[t], unexpected)
+            for t in (0, 1)
+        ]
+        talking = state in _TALKING_STATES
+        decisions = self.decisions
+        commands = []
+        for i, brain in enumerate(self.brains):
+            if not on_field[i]:
+                decisions[i] = None
+                commands.append((0.0, 0.0, 0.0))
+                continue
+            if i in inbox:
+                brain.hear(inbox[i], now)
+            # The away team sees the field turned round: its own frame is the world's rotated
+            # by half a turn.
+            x, y, h = est[i]
+            bx, by = tracker.ball[i]
+            if brain.team == 1:
+                x, y, h, bx, by = -x, -y, _wrap(h + math.pi), -bx, -by
+            p = Perceived((x, y, h), (bx, by), ages[i], tracker.frames_seen[i], fallen[i])
+            d = brain.decide(p, games[brain.team])
+            decisions[i] = d
+            tx, ty, th = d.target
+            if brain.team == 1:
+                tx, ty, th = -tx, -ty, th + math.pi
+            # The robot walks by where it believes it is.
+            commands.append(walk_command(est[i], (tx, ty, th), NAO_WALK))
+            if d.kick and world.kick(i):
+                self.kicks += 1
+            net = self.networks[brain.team]
+            if talking and net is not None and net.should_send(brain.number, now):
+                msg = brain.message(p, now)
+                if msg is not None:
+                    net.send(brain.number, now, encode(msg))
+                    self._sent.append((brain.team, brain.number))
+        world.drive(commands, dt, [p[2] for p in poses])
+        for _ in range(self.physics_substeps):
+            world.step(self.physics_dt)
+        if state == PLAYING:
+            self.metrics.frame(dt, decisions, ages, poses, self._backup_xy)
+        else:
+            self.metrics.not_playing()
+        self._state = ws
+        if self.replay is not None:
+            self.replay.add(self.snapshot())
+        self.frame += 1
+        self._wall += time.perf_counter() - t0
+        return False
+
+    def _timeline(self, team: int, net: Network, now: float) -> None:
+        """Loss changes the scenario schedules for this team."""
+        loss = self._base_loss[team]
+        for c in self.scenario.teams[team].loss_changes:
+            if c.start_s <= now < c.end_s:
+                loss = c.loss
+        if loss != self._loss_now[team]:
+            net.set_loss(loss)
+            self._loss_now[team] = loss
+
+    def _apply(self, acts) -> None:
+        world = self.world
+        for a in acts:
+            if isinstance(a, PlaceBall):
+                world.place_ball(a.x, a.y)
+                world.last_touch = None
+            elif isinstance(a, PlaceRobot):
+                world.place_robot(a.robot, a.x, a.y, a.heading)
+            elif isinstance(a, RemoveRobot):
+                world.remove_robot(a.robot)
+                self.tracker.forget(a.robot)
+
+    # -- running and reporting -------------------------------------------------------------------
+
+    def run(self, progress: Callable[[float, float], None] | None = None) -> dict:
+        """Play the whole match headless (reset first if needed); ``progress(done_s,
+        total_s)`` is called about once per simulated second. Returns the report."""
+        if not self._reset_done:
+            self.reset()
+        total = self.scenario.match.seconds
+        every = max(1, int(round(1.0 / self.decision_dt)))
+        while not self.step():
+            if progress is not None and self.frame % every == 0:
+                progress(self.time, total)
+        if progress is not None:
+            progress(total, total)
+        return self.report()
+
+    def play(
+        self,
+        on_frame: Callable[[Snapshot], None],
+        *,
+        speed: float = 1.0,
+        should_stop: Callable[[], bool] | None = None,
+        clock: Callable[[], float] = time.monotonic,
+        sleep: Callable[[float], None] = time.sleep,
+    ) -> dict:
+        """Real-time mode: step at ``speed`` times real time (reset first if needed), handing
+        every frame's snapshot to ``on_frame``; stops at the end of the match or when
+        ``should_stop()`` says so. A frame that takes too long is not made up for: the match
+        falls behind rather than skipping frames. Returns the report so far."""
+        if not speed > 0:
+            raise ValueError(f"speed must be positive, got {speed}")
+        if not self._reset_done:
+            self.reset()
+        start, first = clock(), self.frame
+        while not (should_stop is not None and should_stop()):
+            if self.step():
+                break
+            on_frame(self.snapshot())
+            due = start + (self.frame - first) * self.decision_dt / speed
+            wait = due - clock()
+            if wait > 0:
+                sleep(wait)
+            elif wait < -0.5:
+                start, first = clock(), self.frame  # fell behind: carry on from here
+        return self.report()
+
+    def snapshot(self) -> Snapshot:
+        ws = self._state
+        ref = self.referee
+        penalized = ref.penalized(self.time)
+        fallen = self.world.fallen()
+        seen = [math.isfinite(t) for t in self.tracker.last_seen]
+        robots = []
+        for i, s in enumerate(self.robots):
+            d = self.decisions[i]
+            target = None
+            if d is not None:
+                x, y, h = d.target
+                if s.team == 1:
+                    x, y, h = -x, -y, h + math.pi
+                target = (x, y, (h + math.pi) % (2 * math.pi) - math.pi)
+            robots.append(RobotView(
+                team=s.team, number=s.number,
+                pose=tuple(float(v) for v in ws.poses[i]),
+                pose_estimate=tuple(float(v) for v in self._estimate[i]),
+                ball_estimate=tuple(float(v) for v in self.tracker.ball[i]) if seen[i] else None,
+                role=d.role if d else "", sub_role=d.sub_role if d else "",
+                formation=d.formation if d else "", chasing=bool(d and d.chasing),
+                backup=bool(d and d.backup), fallen=bool(fallen[i]),
+                penalized=bool(penalized[i]), target=target,
+                chase_time=d.chase_time if d else math.inf,
+            ))  # fmt: skip
+        return Snapshot(
+            frame=self.frame, time=self.time, state=ref.state,
+            score=(ref.score[0], ref.score[1]),
+            ball=(float(ws.ball[0]), float(ws.ball[1])),
+            robots=tuple(robots), sent=tuple(self._sent), delivered=tuple(self._delivered),
+        )  # fmt: skip
+
+    def report(self) -> dict:
+        """The scenario's measures (see ``coordination.sim.metrics``), JSON-ready. Every value
+        but ``wall_seconds`` and ``realtime_factor`` depends only on scenario and seed."""
+        ref = self.referee
+        sim_seconds = self.frame * self.decision_dt
+        wall = self._wall
+        messages: dict = {"sent": 0, "delivered": 0, "dropped": 0}
+        for t, net in enumerate(self.networks):
+            st = net.stats if net is not None else None
+            row = {
+                "sent": st.sent if st else 0,
+                "delivered": st.delivered if st else 0,
+                "dropped": st.dropped if st else 0,
+                "refused": st.refused if st else 0,
+                "in_flight": st.in_flight if st else 0,
+            }
+            messages[TEAM_NAMES[t]] = row
+            for k in ("sent", "delivered", "dropped"):
+                messages[k] += row[k]
+        summary = self.metrics.summary()
+        events = ref.events
+        report = {
+            "scenario": self.scenario.name,
+            "seed": self.seed,
+            "sim_seconds": sim_seconds,
+            "playing_seconds": self.metrics.playing_seconds,
+            "wall_seconds": wall,
+            "realtime_factor": sim_seconds / wall if wall > 0 else math.inf,
+            "goals": {TEAM_NAMES[t]: ref.score[t] for t in (0, 1)},
+            "chasers": summary["chasers"],
+            "role_switches_per_minute": summary["role_switches_per_minute"],
+            "illegal_defender_seconds": {
+                TEAM_NAMES[t]: ref.illegal_defender_seconds[t] for t in (0, 1)
+            },
+            "messages": messages,
+            "backup_position_seconds": summary["backup_position_seconds"],
+            "backup_reached": summary["backup_reached"],
+            "formation_seconds": summary["formation_seconds"],
+            "penalties": sum(1 for e in events if e.kind == "penalty"),
+            "ball_out": sum(1 for e in events if e.kind == "ball_out"),
+            "falls": self.world.falls,
+            "kicks": self.kicks,
+        }
+        return _rounded(report)
+
+
+def _wrap(a: float) -> float:
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def _rounded(value):
+    """Floats to 6 decimals, so that reports compare as text."""
+    if isinstance(value, float):
+        return round(value, 6) if math.isfinite(value) else value
+    if isinstance(value, dict):
+        return {k: _rounded(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_rounded(v) for v in value]
+    return value
+
+
+def report_json(report: dict) -> str:
+    """The report as the text ``playbook simulate --json`` writes."""
+    return json.dumps(report, indent=2, sort_keys=False) + "\n"

@@ -1,0 +1,121 @@
+"""The walk: from a target pose to an omnidirectional command (vx, vy, omega) in the robot
+frame, within Nao-like speed and acceleration limits.
+
+Commands and poses are (x, y, theta) tuples, one robot per call: with a team or two of
+robots, plain float arithmetic is several times faster than numpy's per-call overhead.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+Command = tuple[float, float, float]
+Pose = tuple[float, float, float]
+_TWO_PI = 2.0 * math.pi
+
+
+@dataclass(frozen=True)
+class WalkLimits:
+    """What a Nao walk can do (DESIGN.md: modern walks 0.25-0.35 m/s forward, 0.2 m/s
+    sideways, about 1 rad/s turning). Speeds in m/s and rad/s, accelerations in m/s^2 and
+    rad/s^2. The translational limit is an ellipse per half: forward (or backward) against
+    sideways, so walking diagonally is slower than either pure direction."""
+
+    forward_mps: float = 0.30
+    backward_mps: float = 0.15
+    sideways_mps: float = 0.20
+    turn_radps: float = 1.0
+    accel_mps2: float = 0.6
+    turn_accel_radps2: float = 4.0
+
+    def __post_init__(self) -> None:
+        for name, value in vars(self).items():
+            if not (value > 0 and math.isfinite(value)):
+                raise ValueError(f"{name} must be positive and finite, got {value}")
+
+
+NAO_WALK = WalkLimits()
+
+
+@dataclass(frozen=True)
+class WalkGains:
+    """How the controller approaches a target. far_m: beyond this distance the robot turns to
+    face where it walks (forward is its fastest direction); near_m: within it the robot turns to
+    the target heading; between the two the headings blend. The gains (1/s) set how early it
+    slows down; the deadbands stop it dithering on the spot."""
+
+    position_gain: float = 2.0
+    turn_gain: float = 3.0
+    far_m: float = 0.6
+    near_m: float = 0.25
+    arrive_m: float = 0.02
+    arrive_rad: float = 0.05
+
+
+DEFAULT_GAINS = WalkGains()
+
+
+def wrap(a: float) -> float:
+    """An angle in [-pi, pi)."""
+    return (a + math.pi) % _TWO_PI - math.pi
+
+
+def to_robot_frame(pose: Pose, x: float, y: float) -> tuple[float, float]:
+    """A field-frame point seen from a field-frame pose, robot frame."""
+    dx, dy = x - pose[0], y - pose[1]
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    return (c * dx + s * dy, -s * dx + c * dy)
+
+
+def clip_speed(cmd: Command, limits: WalkLimits) -> Command:
+    """``cmd`` scaled into the speed limits; the direction of travel is kept."""
+    vx, vy, w = cmd
+    ax = limits.forward_mps if vx >= 0.0 else limits.backward_mps
+    r = math.hypot(vx / ax, vy / limits.sideways_mps)
+    if r > 1.0:
+        vx, vy = vx / r, vy / r
+    return (vx, vy, min(max(w, -limits.turn_radps), limits.turn_radps))
+
+
+def limit_command(previous: Command, wanted: Command, limits: WalkLimits, dt: float) -> Command:
+    """The command a walk can reach within ``dt`` seconds from ``previous`` toward ``wanted``.
+
+    ``wanted`` is first clipped to the speed limits, then the change is limited by the
+    accelerations. The speed region is convex and ``previous`` lies in it, so moving part of
+    the way toward a point inside it never leaves it: the result respects both limits.
+
+    >>> limit_command((0.0, 0.0, 0.0), (1.0, 0.0, 0.0), WalkLimits(), 0.1)
+    (0.06, 0.0, 0.0)
+    """
+    tx, ty, tw = clip_speed(wanted, limits)
+    px, py, pw = previous
+    dx, dy = tx - px, ty - py
+    step = math.hypot(dx, dy)
+    max_step = limits.accel_mps2 * dt
+    if step > max_step:
+        dx, dy = dx * max_step / step, dy * max_step / step
+    max_turn = limits.turn_accel_radps2 * dt
+    dw = min(max(tw - pw, -max_turn), max_turn)
+    return (px + dx, py + dy, pw + dw)
+
+
+def walk_command(
+    pose: Pose, target: Pose, limits: WalkLimits, gains: WalkGains = DEFAULT_GAINS
+) -> Command:
+    """The wanted omni command, robot frame, that brings field-frame ``pose`` to ``target``.
+    Far away the robot faces its path; close by it turns to the target heading. Speeds are
+    clipped to the limits; accelerations are left to ``limit_command``."""
+    rx, ry = to_robot_frame(pose, target[0], target[1])
+    dist = math.hypot(rx, ry)
+    final_error = wrap(target[2] - pose[2])
+    if dist < gains.arrive_m and abs(final_error) < gains.arrive_rad:
+        return (0.0, 0.0, 0.0)
+    travel = math.atan2(target[1] - pose[1], target[0] - pose[0])
+    blend = min(max((dist - gains.near_m) / (gains.far_m - gains.near_m), 0.0), 1.0)
+    heading = target[2] + blend * wrap(travel - target[2])
+    turn_error = wrap(heading - pose[2])
+    # Sideways is slow: while the path is far off the nose, mostly turn first.
+    facing = min(max(math.cos(turn_error), 0.2), 1.0) if blend > 0.0 else 1.0
+    k = gains.position_gain * facing
+    return clip_speed((k * rx, k * ry, gains.turn_gain * turn_error), limits)
