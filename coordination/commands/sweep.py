@@ -1,0 +1,209 @@
+"""`playbook sweep SWEEP.yaml`: run a parameter sweep of simulated matches, rank the settings,
+draw the figures and recommend thresholds.
+
+Exit status: 0 when every point has a result, 1 for a bad sweep file or output folder,
+3 when some points failed after their retries (they are listed, never dropped), 130 when
+interrupted (run the same command again to resume).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+SUMMARY = "run a parameter sweep of simulated matches; rank, plot and recommend thresholds"
+EXIT_FAILED_POINTS = 3
+
+
+def _positive(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"expected at least 1, got {n}")
+    return n
+
+
+def _count(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if n < 0:
+        raise argparse.ArgumentTypeError(f"expected 0 or more, got {n}")
+    return n
+
+
+def _fraction(text: str) -> float:
+    try:
+        x = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a loss rate in [0, 1], got {text!r}") from None
+    if not 0.0 <= x <= 1.0:
+        raise argparse.ArgumentTypeError(f"expected a loss rate in [0, 1], got {text!r}")
+    return x
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="playbook sweep", description=SUMMARY)
+    p.add_argument("file", help="sweep YAML file (examples in sweeps/)")
+    p.add_argument("--out", type=Path, metavar="DIR",
+                   help="output folder (default: sweep-results/NAME/); a run there resumes")  # fmt: skip
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=_positive, metavar="N",
+                       help="local process pool size (default: all cores)")  # fmt: skip
+    where.add_argument("--scheduler", metavar="tcp://HOST:PORT",
+                       help="run on the Dask cluster of this scheduler")  # fmt: skip
+    where.add_argument("--local-cluster", type=_positive, metavar="N",
+                       help="start a Dask cluster of N local workers for this sweep")  # fmt: skip
+    p.add_argument("--retries", type=_count, default=None, metavar="N",
+                   help="runs again of a point whose worker raised or died (default: 2)")  # fmt: skip
+    p.add_argument("--fresh", action="store_true", help="discard earlier results in --out")
+    p.add_argument(
+        "--top", type=_positive, default=15, metavar="N", help="rows of the ranked table"
+    )
+    p.add_argument("--target-loss", type=_fraction, metavar="P",
+                   help="recommend thresholds for this loss rate (default: the sweep file's)")  # fmt: skip
+    p.add_argument("--no-plots", action="store_true", help="write no figures")
+    p.add_argument(
+        "--dry-run", action="store_true", help="check the file, count the points, run nothing"
+    )
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    return p
+
+
+def _backend(args: argparse.Namespace, retries: int):
+    from coordination.sweep.backends import DaskBackend, LocalPool
+
+    if args.scheduler:
+        return DaskBackend(args.scheduler, retries=retries)
+    if args.local_cluster:
+        return DaskBackend(local_workers=args.local_cluster, retries=retries)
+    return LocalPool(args.workers)
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    from rich.console import Console
+
+    from coordination.sweep import plots
+    from coordination.sweep.backends import DEFAULT_RETRIES
+    from coordination.sweep.points import expand
+    from coordination.sweep.recommend import recommend
+    from coordination.sweep.runner import check_points, run_sweep
+    from coordination.sweep.spec import load
+    from coordination.sweep.store import StoreError
+    from coordination.sweep.summary import SUMMARY as SUMMARY_FILE
+    from coordination.sweep.summary import markdown, print_console
+    from playbook.io.errors import PlaybookError
+
+    err = Console(stderr=True, highlight=False)
+    out_console = Console(highlight=False)
+    if not out_console.is_terminal:  # a log file: do not squeeze the table into 80 columns
+        out_console = Console(highlight=False, width=160)
+    try:
+        spec = load(args.file)
+        if args.dry_run:
+            points, skipped = expand(spec)
+            good, invalid = check_points(points)
+    except PlaybookError as exc:
+        for problem in exc.problems:
+            print(problem, file=sys.stderr)
+        return 1
+    out = args.out or Path("sweep-results") / spec.name
+    if args.dry_run:
+        print(f"{args.file}: {len(good)} points ({len(spec.scenarios)} scenarios x "
+              f"{spec.seeds} seeds), {len(skipped) + len(invalid)} combinations skipped; "
+              f"results would go to {out}/")  # fmt: skip
+        return 0
+    retries = DEFAULT_RETRIES if args.retries is None else args.retries
+    started = time.perf_counter()
+    try:
+        backend = _backend(args, retries)
+    except (OSError, TimeoutError, ValueError) as exc:
+        print(f"playbook sweep: cannot start the backend: {exc}", file=sys.stderr)
+        return 1
+    try:
+        with _Progress(err, args.quiet) as bar:
+            run = run_sweep(spec, backend, out, retries=retries, fresh=args.fresh, progress=bar)
+    except StoreError as exc:
+        print(f"playbook sweep: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print(f"playbook sweep: interrupted; finished points are in {out}/results.csv, "
+              "run the same command again to resume", file=sys.stderr)  # fmt: skip
+        return 130
+    finally:
+        backend.close()
+    wall = time.perf_counter() - started
+    figures: list[Path] = []
+    title = spec.name
+    if not args.no_plots and run.rows:
+        if "heatmaps" in spec.plots:
+            figures += plots.heatmaps(run.rows, out, title)
+        if "headline" in spec.plots:
+            h = plots.headline(run.rows, out, title)
+            figures += [h] if h is not None else []
+    target = args.target_loss if args.target_loss is not None else spec.recommend.target_loss
+    rec = recommend(run.rows, target, spec.recommend.decider) if target is not None else None
+    (out / SUMMARY_FILE).write_text(markdown(run, rec, figures, args.top), encoding="utf-8")
+    print_console(run, rec, args.top, out_console)
+    rate = run.match_minutes / wall if wall > 0 else 0.0
+    out_console.print(
+        f"{_n(run.computed, 'point')} computed, {run.reused} reused, {len(run.failures)} failed, "
+        f"in {wall:.1f} s on {run.backend} ({rate:.2f} match-minutes per second); "
+        f"results in {out}/ ({', '.join(p.name for p in figures) or 'no figures'})"
+    )
+    if run.failures:
+        for f in run.failures:
+            print(f"playbook sweep: point {f.point.point_id} ({f.point.scenario}) failed after "
+                  f"{f.attempts} attempts: {f.error}", file=sys.stderr)  # fmt: skip
+        return EXIT_FAILED_POINTS
+    return 0
+
+
+def _n(count: int, noun: str) -> str:
+    return f"{count} {noun}{'s' * (count != 1)}"
+
+
+class _Progress:
+    """A rich progress bar fed by the runner's (finished, total) callback; silent when
+    ``quiet`` or when there is nothing to run."""
+
+    def __init__(self, console, quiet: bool) -> None:
+        self._console = console
+        self._quiet = quiet
+        self._bar = None
+        self._task = None
+
+    def __enter__(self) -> _Progress:
+        if not self._quiet:
+            from rich.progress import (
+                BarColumn,
+                MofNCompleteColumn,
+                Progress,
+                TextColumn,
+                TimeElapsedColumn,
+                TimeRemainingColumn,
+            )
+
+            self._bar = Progress(
+                TextColumn("sweep"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                TextColumn("eta"), TimeRemainingColumn(), console=self._console, transient=False,
+            )  # fmt: skip
+            self._bar.start()
+        return self
+
+    def __call__(self, finished: int, total: int) -> None:
+        if self._bar is None:
+            return
+        if self._task is None:
+            self._task = self._bar.add_task("points", total=total)
+        self._bar.update(self._task, completed=finished, total=total)
+
+    def __exit__(self, *exc: object) -> None:
+        if self._bar is not None:
+            self._bar.stop()

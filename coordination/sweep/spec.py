@@ -1,0 +1,540 @@
+"""Sweep files: which parameters to vary, over which scenarios and how many seeds, validated
+with located errors like playbooks and scenarios.
+
+```yaml
+format: 1
+name: thresholds-small          # names the output folder; default: the file's stem
+seed: 2008                      # the sweep seed: every match seed derives from it
+seeds: 2                        # matches per point (replicates)
+minutes: 0.3                    # simulated minutes per match; default: the scenario's
+scenarios: [perfect-comm]       # shipped scenario names, or paths relative to this file
+grid:                           # every combination of these values
+  decider: [seed]
+  epsilon: [0.25, 0.5]
+  delta: [0.5, 1.0]
+  lambda: [delta]               # 'delta' (or 'epsilon'): the same value as this point's delta
+  loss: [0.0, 0.3]
+random:                         # optional: draws crossed with the grid
+  samples: 8
+  send_rate_hz: {uniform: [2, 8]}
+  budget: {choice: [600, 1200, null]}
+plots: [heatmaps, headline]
+recommend: {target_loss: 0.3, decider: seed}
+```
+
+The parameters (``PARAMETERS``) override the home team of every scenario: the team under test.
+A parameter a point does not set keeps the scenario's value.
+"""
+
+from __future__ import annotations
+
+import difflib
+import importlib.util
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from coordination.deciders import DECIDERS
+from playbook.io.errors import PlaybookError, Problem
+from playbook.io.yamlsafe import Map, Node, Scalar, Seq, parse
+
+SWEEP_FORMAT = 1
+PLOTS = ("heatmaps", "headline")
+# One value of a parameter: a decider name, a number, or None (no message budget).
+Value = str | float | int | None
+# Thresholds that another threshold may name as its value ("lambda: [delta]").
+THRESHOLD_NAMES = ("epsilon", "delta", "lambda")
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """One sweepable parameter: what it means and how a value is checked. ``check`` returns
+    the canonical value (floats as float, so 1 and 1.0 name the same point) or raises
+    ValueError saying what was expected."""
+
+    name: str
+    meaning: str
+    check: Callable[[object], Value]
+
+
+def _number(
+    lo: float, hi: float, *, lo_open: bool = False, unit: str = ""
+) -> Callable[[object], Value]:
+    def check(v: object) -> Value:
+        if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
+            raise ValueError(f"expected a number{unit and ' (' + unit + ')'}, got {v!r}")
+        if v < lo or v > hi or (lo_open and v == lo):
+            low = f"> {lo}" if lo_open else f">= {lo}"
+            raise ValueError(f"must be {low} and <= {hi}{unit and ' ' + unit}, got {v}")
+        return float(v)
+
+    return check
+
+
+def _decider(v: object) -> Value:
+    if not isinstance(v, str) or v not in DECIDERS:
+        close = difflib.get_close_matches(str(v), list(DECIDERS), n=1)
+        hint = f" (did you mean '{close[0]}'?)" if close else ""
+        raise ValueError(f"unknown decider {v!r}{hint}; expected one of {', '.join(DECIDERS)}")
+    return v
+
+
+def _budget(v: object) -> Value:
+    if v is None:
+        return None  # no budget at all
+    if isinstance(v, bool) or not isinstance(v, int) or not 0 <= v <= 10**9:
+        raise ValueError(
+            f"expected a whole number of messages >= 0, or null for no limit, got {v!r}"
+        )
+    return int(v)
+
+
+def _threshold(v: object) -> Value:
+    # A threshold may instead name another one, resolved per point when the grid is expanded.
+    if isinstance(v, str):
+        if v not in THRESHOLD_NAMES:
+            raise ValueError(
+                f"expected a number (s) or one of {', '.join(THRESHOLD_NAMES)}, got {v!r}"
+            )
+        return v
+    return _number(0.0, 1e6, unit="s")(v)
+
+
+PARAMETERS: dict[str, Parameter] = {
+    p.name: p
+    for p in (
+        Parameter("decider", "CHASER decider: seed, nearest or stay_bonus", _decider),
+        Parameter("epsilon", "chase-time threshold to start claiming, s", _threshold),
+        Parameter("delta", "chase-time threshold to let go (> epsilon), s", _threshold),
+        Parameter("lambda", "chase-time margin to ignore a higher caller, s", _threshold),
+        Parameter("loss", "Bernoulli packet loss per link", _number(0.0, 1.0)),
+        Parameter(
+            "send_rate_hz",
+            "messages per robot per second",
+            _number(0.0, 1000.0, lo_open=True, unit="Hz"),
+        ),
+        Parameter("budget", "team message budget per game (null: none)", _budget),
+        Parameter("latency_s", "network latency, s", _number(0.0, 60.0, unit="s")),
+        Parameter(
+            "dead_teammate_timeout_s",
+            "a teammate silent this long counts as gone, s",
+            _number(0.0, 3600.0, lo_open=True, unit="s"),
+        ),  # fmt: skip
+        Parameter(
+            "comm_timeout_s",
+            "nothing heard this long starts the fail-safe, s",
+            _number(0.0, 3600.0, lo_open=True, unit="s"),
+        ),  # fmt: skip
+    )
+}
+
+
+@dataclass(frozen=True)
+class ScenarioRef:
+    """A scenario as the sweep names it (``name`` keys the points) and the file it is."""
+
+    name: str
+    path: str
+
+
+@dataclass(frozen=True)
+class Uniform:
+    """Draw a float uniformly from [low, high] (``log``: uniformly in log space)."""
+
+    low: float
+    high: float
+    log: bool = False
+
+
+@dataclass(frozen=True)
+class Choice:
+    """Draw one of ``options`` with equal chance."""
+
+    options: tuple[Value, ...]
+
+
+Distribution = Uniform | Choice
+
+
+@dataclass(frozen=True)
+class RandomSpec:
+    samples: int
+    draws: tuple[tuple[str, Distribution], ...]
+
+
+@dataclass(frozen=True)
+class RecommendSpec:
+    """For which loss rate to recommend thresholds, among the points of which decider."""
+
+    target_loss: float | None = None
+    decider: str = "seed"
+
+
+@dataclass(frozen=True)
+class SweepSpec:
+    name: str
+    file: str
+    scenarios: tuple[ScenarioRef, ...]
+    grid: tuple[tuple[str, tuple[Value, ...]], ...] = ()
+    random: RandomSpec | None = None
+    seed: int = 0
+    seeds: int = 1
+    minutes: float | None = None
+    plots: tuple[str, ...] = PLOTS
+    recommend: RecommendSpec = RecommendSpec()
+    description: str = ""
+
+
+# -- loading -------------------------------------------------------------------------------------
+
+
+def load(path: str | Path) -> SweepSpec:
+    """Read and check a sweep file; PlaybookError lists every problem, located."""
+    path = Path(path)
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise PlaybookError(
+            [Problem(str(path), 1, 1, "", f"cannot read: {exc.strerror}")]
+        ) from None
+    return loads(data, str(path), base=path.parent, default_name=path.stem)
+
+
+def loads(
+    data: bytes | str,
+    file: str = "<sweep>",
+    *,
+    base: Path | None = None,
+    default_name: str = "sweep",
+) -> SweepSpec:
+    """Check sweep text. Scenario paths are relative to ``base`` (default: the current
+    directory)."""
+    parsed = parse(data, file)
+    checker = _Checker(file, base or Path("."))
+    checker.problems.extend(parsed.problems)
+    spec = checker.sweep(parsed.tree, default_name)
+    if checker.problems or spec is None:
+        raise PlaybookError(checker.problems or [Problem(file, 1, 1, "", "not a sweep file")])
+    return spec
+
+
+def shipped_scenario(name: str) -> Path | None:
+    """The shipped scenario ``scenarios/NAME.yaml``, if there is one.
+
+    The folder is a namespace package (data, no ``__init__``); its search locations are read
+    directly because ``importlib.resources`` refuses the non-folder entry an editable install
+    adds to a namespace package's path."""
+    try:
+        found = importlib.util.find_spec("scenarios")
+    except (ImportError, ValueError):
+        return None
+    for folder in (found.submodule_search_locations or []) if found is not None else []:
+        candidate = Path(folder) / f"{name}.yaml"
+        if candidate.is_file():
+            return candidate
+    return None
+
+
+def _describe(node: Node | None) -> str:
+    if isinstance(node, Map):
+        return "a mapping"
+    if isinstance(node, Seq):
+        return "a list"
+    if node is None or node.value is None:
+        return "nothing"
+    return repr(node.value)
+
+
+class _Checker:
+    """Walks the located tree, collecting every problem; each method returns the value or
+    None after recording why."""
+
+    def __init__(self, file: str, base: Path) -> None:
+        self.file = file
+        self.base = base
+        self.problems: list[Problem] = []
+
+    def bad(self, node: Node | None, path: str, message: str) -> None:
+        line, col = (node.line, node.column) if node is not None else (1, 1)
+        self.problems.append(Problem(self.file, line, col, path, message))
+
+    def mapping(
+        self, node: Node | None, path: str, keys: dict[str, bool]
+    ) -> dict[str, tuple[Scalar, Node]] | None:
+        if not isinstance(node, Map):
+            self.bad(
+                node, path, f"expected a mapping with keys {', '.join(keys)}, got {_describe(node)}"
+            )
+            return None
+        out: dict[str, tuple[Scalar, Node]] = {}
+        for k, v in node.entries:
+            where = f"{path}.{k.value}" if path else str(k.value)
+            if not isinstance(k.value, str) or k.value not in keys:
+                close = difflib.get_close_matches(str(k.value), list(keys), n=1)
+                hint = f" (did you mean '{close[0]}'?)" if close else ""
+                self.bad(
+                    k, where, f"unknown key {k.value!r}{hint}; expected one of {', '.join(keys)}"
+                )
+                continue
+            out[k.value] = (k, v)
+        for name, required in keys.items():
+            if required and name not in out:
+                self.bad(node, path, f"missing required key '{name}'")
+        return out
+
+    def integer(self, node: Node, path: str, lo: int, hi: int) -> int | None:
+        v = node.value if isinstance(node, Scalar) else None
+        if isinstance(v, bool) or not isinstance(v, int):
+            self.bad(node, path, f"expected a whole number, got {_describe(node)}")
+            return None
+        if not lo <= v <= hi:
+            self.bad(node, path, f"must be >= {lo} and <= {hi}, got {v}")
+            return None
+        return v
+
+    def text(self, node: Node, path: str) -> str | None:
+        if isinstance(node, Scalar) and isinstance(node.value, str) and node.value:
+            return node.value
+        self.bad(node, path, f"expected text, got {_describe(node)}")
+        return None
+
+    def seq(self, node: Node, path: str, *, nonempty: bool = True) -> tuple[Node, ...] | None:
+        if not isinstance(node, Seq):
+            self.bad(node, path, f"expected a list, got {_describe(node)}")
+            return None
+        if nonempty and not node.items:
+            self.bad(node, path, "expected at least one value")
+            return None
+        return node.items
+
+    def value(self, name: str, node: Node, path: str) -> tuple[bool, Value]:
+        """(ok, canonical value) of one parameter value."""
+        if not isinstance(node, Scalar):
+            self.bad(node, path, f"expected a single value, got {_describe(node)}")
+            return False, None
+        try:
+            return True, PARAMETERS[name].check(node.value)
+        except ValueError as exc:
+            self.bad(node, path, str(exc))
+            return False, None
+
+    # - the document -
+
+    def sweep(self, tree: Node | None, default_name: str) -> SweepSpec | None:
+        top = self.mapping(
+            tree, "",
+            {"format": True, "name": False, "description": False, "seed": False, "seeds": False,
+             "minutes": False, "scenarios": True, "grid": False, "random": False, "plots": False,
+             "recommend": False},
+        )  # fmt: skip
+        if top is None:
+            return None
+        if "format" in top:
+            n = self.integer(top["format"][1], "format", 0, 10**6)
+            if n is not None and n != SWEEP_FORMAT:
+                self.bad(
+                    top["format"][1],
+                    "format",
+                    f"unsupported sweep format {n}; this version reads {SWEEP_FORMAT}",
+                )
+        name = self.name(top["name"][1]) if "name" in top else default_name
+        description = ""
+        if "description" in top:
+            description = self.text(top["description"][1], "description") or ""
+        seed = self.integer(top["seed"][1], "seed", 0, 2**63 - 1) if "seed" in top else 0
+        seeds = self.integer(top["seeds"][1], "seeds", 1, 10_000) if "seeds" in top else 1
+        minutes = self.minutes(top["minutes"][1]) if "minutes" in top else None
+        scenarios = self.scenarios(top["scenarios"][1]) if "scenarios" in top else None
+        grid = self.grid(top["grid"][1]) if "grid" in top else ()
+        in_grid = {n for n, _ in grid or ()}
+        random = self.random(top["random"][1], in_grid) if "random" in top else None
+        plots = self.plots(top["plots"][1]) if "plots" in top else PLOTS
+        recommend = self.recommend(top["recommend"][1]) if "recommend" in top else RecommendSpec()
+        if None in (name, seed, seeds, scenarios, grid, plots, recommend):
+            return None
+        if "minutes" in top and minutes is None:
+            return None
+        if "random" in top and random is None:
+            return None
+        assert name is not None and scenarios is not None and grid is not None
+        assert (
+            seed is not None and seeds is not None and plots is not None and recommend is not None
+        )
+        return SweepSpec(
+            name=name, file=self.file, scenarios=scenarios, grid=grid, random=random, seed=seed,
+            seeds=seeds, minutes=minutes, plots=plots, recommend=recommend, description=description,
+        )  # fmt: skip
+
+    def name(self, node: Node) -> str | None:
+        text = self.text(node, "name")
+        # The name becomes a folder: keep it to one plain path component.
+        if text is not None and (text in (".", "..") or any(c in text for c in "/\\\0")):
+            self.bad(node, "name", f"a sweep name must not contain path separators, got {text!r}")
+            return None
+        return text
+
+    def minutes(self, node: Node) -> float | None:
+        v = node.value if isinstance(node, Scalar) else None
+        if isinstance(v, bool) or not isinstance(v, int | float) or not 0 < v <= 120:
+            self.bad(
+                node, "minutes", f"expected simulated minutes > 0 and <= 120, got {_describe(node)}"
+            )
+            return None
+        return float(v)
+
+    def scenarios(self, node: Node) -> tuple[ScenarioRef, ...] | None:
+        items = self.seq(node, "scenarios")
+        if items is None:
+            return None
+        out: list[ScenarioRef] = []
+        for i, item in enumerate(items):
+            where = f"scenarios[{i}]"
+            ref = self.text(item, where)
+            if ref is None:
+                continue
+            if ref in (s.name for s in out):
+                self.bad(item, where, f"scenario {ref!r} is listed twice")
+                continue
+            candidate = self.base / ref
+            if not candidate.is_file():
+                shipped = shipped_scenario(ref) if "/" not in ref and "\\" not in ref else None
+                if shipped is None:
+                    self.bad(item, where, f"no scenario {ref!r}: neither a shipped scenario name "
+                             f"nor a file relative to {self.base}")  # fmt: skip
+                    continue
+                candidate = shipped
+            out.append(ScenarioRef(ref, str(candidate.resolve())))
+        return tuple(out) if len(out) == len(items) else None
+
+    def grid(self, node: Node) -> tuple[tuple[str, tuple[Value, ...]], ...] | None:
+        m = self.mapping(node, "grid", dict.fromkeys(PARAMETERS, False))
+        if m is None:
+            return None
+        ok = True
+        axes: list[tuple[str, tuple[Value, ...]]] = []
+        for pname in PARAMETERS:  # a fixed axis order, whatever order the file uses
+            if pname not in m:
+                continue
+            items = self.seq(m[pname][1], f"grid.{pname}")
+            if items is None:
+                ok = False
+                continue
+            values: list[Value] = []
+            for i, item in enumerate(items):
+                good, v = self.value(pname, item, f"grid.{pname}[{i}]")
+                ok &= good
+                if good and v == pname:
+                    self.bad(item, f"grid.{pname}[{i}]", f"{pname} cannot be set to itself")
+                    ok = False
+                elif good and v in values:
+                    self.bad(item, f"grid.{pname}[{i}]", f"value {v!r} is listed twice")
+                    ok = False
+                elif good:
+                    values.append(v)
+            axes.append((pname, tuple(values)))
+        return tuple(axes) if ok else None
+
+    def random(self, node: Node, in_grid: set[str]) -> RandomSpec | None:
+        keys = {"samples": True, **dict.fromkeys(PARAMETERS, False)}
+        m = self.mapping(node, "random", keys)
+        if m is None:
+            return None
+        for pname in in_grid & m.keys():
+            self.bad(m[pname][0], f"random.{pname}", f"{pname} is already a grid axis; vary it "
+                     "in one place only")  # fmt: skip
+            return None
+        samples = (
+            self.integer(m["samples"][1], "random.samples", 1, 1_000_000)
+            if "samples" in m
+            else None
+        )
+        draws: list[tuple[str, Distribution]] = []
+        ok = samples is not None
+        for pname in PARAMETERS:
+            if pname in m:
+                d = self.distribution(pname, m[pname][1], f"random.{pname}")
+                ok &= d is not None
+                if d is not None:
+                    draws.append((pname, d))
+        if ok and not draws:
+            self.bad(node, "random", "name at least one parameter to draw")
+            return None
+        return RandomSpec(int(samples), tuple(draws)) if ok and samples is not None else None
+
+    def distribution(self, pname: str, node: Node, path: str) -> Distribution | None:
+        m = self.mapping(node, path, {"uniform": False, "log_uniform": False, "choice": False})
+        if m is None:
+            return None
+        if len(m) != 1:
+            if m or not (isinstance(node, Map) and node.entries):  # unknown keys said enough
+                self.bad(node, path, "give exactly one of uniform, log_uniform, choice")
+            return None
+        ((kind, (_, v)),) = m.items()
+        where = f"{path}.{kind}"
+        items = self.seq(v, where)
+        if items is None:
+            return None
+        if kind == "choice":
+            values = [self.value(pname, item, f"{where}[{i}]") for i, item in enumerate(items)]
+            if not all(ok for ok, _ in values):
+                return None
+            if any(isinstance(x, str) and x in THRESHOLD_NAMES for _, x in values):
+                self.bad(v, where, "a drawn threshold cannot name another threshold")
+                return None
+            return Choice(tuple(x for _, x in values))
+        if len(items) != 2:
+            self.bad(v, where, "expected [low, high]")
+            return None
+        lo_ok, lo = self.value(pname, items[0], f"{where}[0]")
+        hi_ok, hi = self.value(pname, items[1], f"{where}[1]")
+        if not (lo_ok and hi_ok):
+            return None
+        if not (isinstance(lo, float) and isinstance(hi, float)):
+            self.bad(v, where, f"{pname} takes no continuous range; use choice")
+            return None
+        if not lo < hi:
+            self.bad(v, where, f"low must be below high, got [{lo}, {hi}]")
+            return None
+        if kind == "log_uniform" and lo <= 0.0:
+            self.bad(items[0], f"{where}[0]", f"log_uniform needs low > 0, got {lo}")
+            return None
+        return Uniform(lo, hi, log=kind == "log_uniform")
+
+    def plots(self, node: Node) -> tuple[str, ...] | None:
+        items = self.seq(node, "plots", nonempty=False)
+        if items is None:
+            return None
+        out: list[str] = []
+        for i, item in enumerate(items):
+            v = self.text(item, f"plots[{i}]")
+            if v is None:
+                continue
+            if v not in PLOTS:
+                close = difflib.get_close_matches(v, PLOTS, n=1)
+                hint = f" (did you mean '{close[0]}'?)" if close else ""
+                self.bad(
+                    item,
+                    f"plots[{i}]",
+                    f"unknown plot {v!r}{hint}; expected one of {', '.join(PLOTS)}",
+                )
+                continue
+            out.append(v)
+        return tuple(out) if len(out) == len(items) else None
+
+    def recommend(self, node: Node) -> RecommendSpec | None:
+        m = self.mapping(node, "recommend", {"target_loss": False, "decider": False})
+        if m is None:
+            return None
+        spec = RecommendSpec()
+        if "target_loss" in m:
+            ok, v = self.value("loss", m["target_loss"][1], "recommend.target_loss")
+            if not ok:
+                return None
+            spec = RecommendSpec(float(v), spec.decider)  # type: ignore[arg-type]
+        if "decider" in m:
+            ok, d = self.value("decider", m["decider"][1], "recommend.decider")
+            if not ok:
+                return None
+            spec = RecommendSpec(spec.target_loss, str(d))
+        return spec
