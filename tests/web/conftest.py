@@ -1,0 +1,106 @@
+"""Fixtures for the browser tests: the editor served on a free loopback port, and Debian's
+headless Chromium driven by Playwright. Screenshots go to test-artifacts/web/.
+
+Every wait is bounded, so a test that cannot get what it waits for fails instead of hanging.
+Set PLAYBOOK_CHROMIUM to use another Chromium binary; without one the browser tests skip.
+"""
+
+from __future__ import annotations
+
+import shutil
+from collections.abc import Callable, Iterator
+from pathlib import Path
+
+import pytest
+from browser_kit import CHROMIUM, CHROMIUM_ARGS, VIEWPORT, WAIT_MS, dismiss_notifications, wait_for
+
+from web.commands.edit import default_playbook
+
+
+@pytest.fixture(scope="session")
+def browser(tmp_path_factory) -> Iterator[object]:
+    if not Path(CHROMIUM).exists():
+        pytest.skip(
+            f"no Chromium at {CHROMIUM} (apt-get install chromium, or set PLAYBOOK_CHROMIUM)"
+        )
+    sync_api = pytest.importorskip("playwright.sync_api")
+    profile = tmp_path_factory.mktemp("chromium-profile")
+    with sync_api.sync_playwright() as pw:
+        # A persistent context on a new empty folder: no state from any earlier run.
+        context = pw.chromium.launch_persistent_context(
+            str(profile), executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True,
+            viewport=VIEWPORT, accept_downloads=True, timeout=WAIT_MS,
+        )  # fmt: skip
+        context.set_default_timeout(WAIT_MS)
+        yield context
+        context.close()
+
+
+def _copy_shipped(folder: Path) -> Path:
+    path = folder / "nbites2008.yaml"
+    shutil.copy(default_playbook(), path)
+    return path
+
+
+def _serve(path: Path):
+    from web.app import EditorApp
+
+    a = EditorApp(str(path), host="127.0.0.1", port=0)
+    assert a.server.get_host() == "127.0.0.1"
+    return a
+
+
+def open_tab(browser, app, before_load: Callable[[object], None] | None = None):
+    """Opens the editor in a new tab and waits until it is drawn and its camera fitted."""
+    before = set(app.server.get_clients())
+    page = browser.new_page()
+    if before_load is not None:
+        before_load(page)
+    page.goto(app.url, timeout=WAIT_MS)
+    page.get_by_text("Field shows").wait_for(timeout=WAIT_MS)
+    new = wait_for(lambda: set(app.server.get_clients()) - before, what="the tab to connect")
+    client_id = min(new)
+    wait_for(lambda: client_id in app.field._fitted, what="the camera to be fitted")
+    # The software-WebGL notice comes once the renderer has started; close it.
+    try:
+        page.locator("#webgl-software-rendering").wait_for(timeout=3000)
+    except Exception:
+        pass
+    dismiss_notifications(page)
+    page.client_id = client_id  # type: ignore[attr-defined]
+    return page
+
+
+# Loading the page in software WebGL takes seconds, so the single-tab tests share one editor
+# and one tab, in file order; each sets up the view it needs.
+
+
+@pytest.fixture(scope="module")
+def playbook_file(tmp_path_factory) -> Path:
+    return _copy_shipped(tmp_path_factory.mktemp("playbook"))
+
+
+@pytest.fixture(scope="module")
+def app(playbook_file) -> Iterator[object]:
+    a = _serve(playbook_file)
+    yield a
+    a.stop()
+
+
+@pytest.fixture(scope="module")
+def page(browser, app) -> Iterator[object]:
+    p = open_tab(browser, app)
+    yield p
+    p.close()
+
+
+@pytest.fixture
+def fresh_app(tmp_path) -> Iterator[object]:
+    """An editor of its own, for tests that open several tabs."""
+    a = _serve(_copy_shipped(tmp_path))
+    yield a
+    a.stop()
+
+
+def pytest_configure(config) -> None:
+    config.addinivalue_line("markers", "browser: drives the page in headless Chromium")

@@ -1,0 +1,274 @@
+"""The editor in headless Chromium: the page draws the field, a drag and Save change the YAML
+file, the preview agrees with `playbook show`, the export download is `playbook export`'s
+output, two tabs share edits, and the live view plays a scenario and shows roles.
+
+Drags are real mouse drags on the canvas: the camera is held straight above the field, so a
+field point's place on the screen follows from the camera the tab reports.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import math
+import re
+import time
+from contextlib import redirect_stdout
+
+import pytest
+from browser_kit import WAIT_MS, screenshot, wait_for
+from conftest import open_tab
+from PIL import Image
+
+from playbook.cli import main as playbook
+from playbook.io import load
+from web.editor import Selection
+from web.field_view import CARPET, LINE
+from web.preview import AUTO
+
+pytestmark = pytest.mark.browser
+
+
+def cli(*args: str) -> str:
+    out = io.StringIO()
+    with redirect_stdout(out):
+        assert playbook(list(args)) == 0
+    return out.getvalue()
+
+
+def canvas_box(page) -> dict:
+    return page.locator("canvas").first.bounding_box()
+
+
+def to_screen(app, page, xy: tuple[float, float], z: float = 0.07) -> tuple[float, float]:
+    """Where the field point (x, y) at height z appears in the page."""
+    cam = app.server.get_clients()[page.client_id].camera
+    box = canvas_box(page)
+    px, py, pz = (float(v) for v in cam.position)
+    metres_high = 2.0 * (pz - z) * math.tan(cam.fov / 2.0)
+    ppm = box["height"] / metres_high
+    return (
+        box["x"] + box["width"] / 2.0 + (xy[0] - px) * ppm,
+        box["y"] + box["height"] / 2.0 - (xy[1] - py) * ppm,
+    )
+
+
+def mouse_drag(page, start: tuple[float, float], end: tuple[float, float]) -> None:
+    page.mouse.move(*start)
+    page.mouse.down()
+    # Few steps: each pointer move waits for the software renderer. The first passes the
+    # drag threshold, the last lands on the goal.
+    page.mouse.move(
+        start[0] + (end[0] - start[0]) * 0.25, start[1] + (end[1] - start[1]) * 0.25, steps=2
+    )
+    page.mouse.move(*end, steps=2)
+    time.sleep(0.2)  # let the last throttled update go out before the release
+    page.mouse.up()
+
+
+def tap(page, locator) -> None:
+    """Clicks the middle of an element without Playwright's wait for it to hold still: in
+    software WebGL a frame takes long enough to make that wait cost a second a click."""
+    locator.wait_for(timeout=WAIT_MS)
+    locator.scroll_into_view_if_needed(timeout=WAIT_MS)
+    box = locator.bounding_box()
+    page.mouse.click(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+
+
+def show_tab(page, name: str) -> None:
+    tap(page, page.get_by_role("tab", name=name))
+
+
+def show_editor(app, page) -> None:
+    tap(page, page.get_by_role("button", name="Editor", exact=True))
+    wait_for(lambda: app.mode == "Editor", what="the editor view")
+
+
+def row(page, label: str):
+    """A labelled row of viser's panel."""
+    return page.locator(".mantine-Flex-root").filter(has=page.locator("label", has_text=label)).last
+
+
+def test_page_loads_and_draws_the_field_from_above(app, page):
+    show_editor(app, page)
+    show_tab(page, "Edit")
+    shot = screenshot(page, "01_field")
+    text = page.locator("body").inner_text()
+    for name in ("sWin", "Normal", "Kickoff", "Goalbox", "CHASER", "nbites2008.yaml"):
+        assert name in text
+    # Held top-down: looking straight down, +y up the screen.
+    cam = app.server.get_clients()[page.client_id].camera
+    view = [float(a - b) for a, b in zip(cam.look_at, cam.position, strict=True)]
+    assert view[2] < 0 and math.hypot(view[0], view[1]) < 1e-3 * abs(view[2])
+    assert [round(float(v), 6) for v in cam.up_direction] == [0.0, 1.0, 0.0]
+    # A left drag on empty field must not tilt it.
+    box = canvas_box(page)
+    mouse_drag(
+        page,
+        (box["x"] + 60, box["y"] + box["height"] - 60),
+        (box["x"] + 260, box["y"] + box["height"] - 160),
+    )
+    time.sleep(0.5)
+    view = [float(a - b) for a, b in zip(cam.look_at, cam.position, strict=True)]
+    assert math.hypot(view[0], view[1]) < 1e-3 * abs(view[2])
+    # The picture: mostly carpet, with line work and the red robots on it.
+    img = Image.open(shot).convert("RGB")
+    crop = img.crop(
+        (int(box["x"]), int(box["y"]), int(box["x"] + box["width"]), int(box["y"] + box["height"]))
+    )
+    pixels = list(crop.resize((200, 170)).get_flattened_data())
+
+    def near(c, ref, tol=40):
+        return all(abs(a - b) <= tol for a, b in zip(c, ref, strict=True))
+
+    green = sum(near(p, CARPET) for p in pixels) / len(pixels)
+    white = sum(near(p, LINE, 25) for p in pixels) / len(pixels)
+    red = sum(p[0] > 180 and p[1] < 80 and p[2] < 80 for p in pixels) / len(pixels)
+    assert green > 0.5 and white > 0.01 and red > 0.002, (green, white, red)
+
+
+def test_dragging_a_point_and_saving_changes_the_yaml(app, page, playbook_file):
+    show_editor(app, page)
+    show_tab(page, "Edit")
+    app.state.select(Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
+    handle = wait_for(lambda: app.model_view.handles.node("point"), what="the point handle")
+    start_xy = (float(handle.position[0]), float(handle.position[1]))
+    assert start_xy == (-0.2, 0.0)
+    goal = (-0.9, 0.7)
+    time.sleep(0.3)
+    mouse_drag(page, to_screen(app, page, start_xy), to_screen(app, page, goal))
+
+    def moved():
+        at = app.state.playbook.sub_roles["MIDFIELD_WAIT"].position.at
+        return at if math.dist(at, goal) < 0.03 else None
+
+    at = wait_for(moved, what="the drag to reach the model")
+    assert app.dragger.idle()
+    tap(page, page.get_by_role("button", name="Save", exact=True))
+    wait_for(
+        lambda: "saved" in page.locator("body").inner_text() and not app.state.dirty,
+        what="the save",
+    )
+    saved = load(playbook_file).sub_roles["MIDFIELD_WAIT"].position.at
+    assert saved == at
+    text = playbook_file.read_text()
+    assert f"MIDFIELD_WAIT:\n    position: {{type: point, at: [{at[0]:g}, {at[1]:g}]}}" in text
+    assert "# Quoted phrases are from the report" in text  # the file's comments survive
+    time.sleep(0.3)
+    screenshot(page, "02_drag_point_saved")
+
+
+_READ_TABLE = """t => [...t.querySelectorAll('tbody tr')].map(r => [...r.cells].map(c => c.innerText.trim()))"""
+
+
+def _rendered_plan(page) -> tuple[tuple[float, float], list[dict]]:
+    """The ball and the table the page shows, as text read from the page."""
+    text = page.locator("body").inner_text()
+    m = re.search(r"ball \((-?[\d.]+), (-?[\d.]+)\): strategy", text)
+    assert m, text
+    table = page.locator("table").filter(has_text="sub-role").first
+    rows = [
+        {"role": c[1], "sub_role": c[2], "x": float(c[3]), "y": float(c[4]), "heading": float(c[5])}
+        for c in table.evaluate(_READ_TABLE)
+    ]
+    return (float(m.group(1)), float(m.group(2))), rows
+
+
+def test_moving_the_ball_in_preview_agrees_with_playbook_show(app, page, playbook_file):
+    show_editor(app, page)
+    show_tab(page, "Preview")
+    page.get_by_text("ball (0.000, 0.000)").wait_for(timeout=WAIT_MS)
+    # Walking the tree forced a formation on the preview; let the playbook choose again.
+    tap(page, row(page, "Formation").locator("input").first)
+    tap(page, page.get_by_role("option", name=AUTO))
+    wait_for(lambda: app.preview.settings.formation is None, what="the formation to be automatic")
+    for k, goal in enumerate([(-2.2, 0.4), (1.3, -1.1)]):
+        ball = app.preview.ball.handle
+        start = (float(ball.position[0]), float(ball.position[1]))
+        mouse_drag(page, to_screen(app, page, start, 0.13), to_screen(app, page, goal, 0.13))
+        wait_for(
+            lambda g=goal: math.dist(app.preview.settings.ball, g) < 0.05, what="the ball to move"
+        )
+        assert app.dragger.idle()
+        want = f"ball ({app.preview.settings.ball[0]:.3f}, {app.preview.settings.ball[1]:.3f})"
+        page.get_by_text(want).wait_for(timeout=WAIT_MS)
+        ball_xy, rows = _rendered_plan(page)
+        shown = json.loads(
+            cli("show", str(playbook_file), f"--ball={ball_xy[0]},{ball_xy[1]}", "--json")
+        )
+        assert [(r["role"], r["sub_role"]) for r in rows] == [
+            (s["role"], s["sub_role"]) for s in shown
+        ]
+        for r, s in zip(rows, shown, strict=True):
+            for key in ("x", "y", "heading"):
+                assert r[key] == pytest.approx(s[key], abs=5e-4)
+        # The robots on the field stand where the table says.
+        xy = sorted(
+            (round(m._look.x, 3), round(m._look.y, 3))
+            for m in app.preview.robots.markers
+            if m._look.visible
+        )
+        assert xy == sorted((round(s["x"], 3), round(s["y"], 3)) for s in shown)
+        time.sleep(0.3)
+        screenshot(page, f"03_preview_ball_{k}")
+
+
+def test_export_download_equals_playbook_export(app, page, playbook_file):
+    show_tab(page, "Edit")
+    if app.state.dirty:
+        app.state.save()
+    with page.expect_download(timeout=WAIT_MS) as info:
+        tap(page, page.get_by_role("button", name="Export Python module"))
+    download = info.value
+    path = download.path()
+    assert download.suggested_filename == "nbites2008.py"
+    assert path is not None
+    got = open(path, "rb").read()
+    assert got == cli("export", str(playbook_file)).encode("utf-8")
+    # The generated code can be read in the page too.
+    tap(page, page.get_by_text("Generated code"))
+    tap(page, page.get_by_role("button", name="Show", exact=True))
+    page.get_by_text("def plan(").first.wait_for(timeout=WAIT_MS)
+    screenshot(page, "04_export_code")
+    tap(page, page.get_by_role("button", name="Hide", exact=True))
+    page.get_by_text("def plan(").first.wait_for(state="detached", timeout=WAIT_MS)
+
+
+def test_two_tabs_see_each_others_edits(browser, fresh_app):
+    a, b = open_tab(browser, fresh_app), open_tab(browser, fresh_app)
+    try:
+        tap(a, a.get_by_text("Create, rename, delete"))
+        row(a, "New name").locator("input").fill("FROM_TAB_A")
+        tap(a, a.get_by_role("button", name="Create", exact=True))
+        b.get_by_text("FROM_TAB_A").first.wait_for(timeout=WAIT_MS)
+        assert "unsaved changes" in b.locator("body").inner_text()
+        assert fresh_app.state.selection.sub_role == "FROM_TAB_A"
+        screenshot(b, "06_second_tab_sees_edit")
+    finally:
+        a.close()
+        b.close()
+
+
+def _shown_time(page) -> float:
+    m = re.search(r"PLAYING\*{0,2} t = ([\d.]+) s", page.locator("body").inner_text())
+    return float(m.group(1)) if m else -1.0
+
+
+def test_live_view_runs_a_scenario_and_shows_roles(app, page):
+    show_tab(page, "Live")
+    app.live.speed.value = 4.0  # past READY and SET sooner (the slider, set from the server)
+    tap(page, page.get_by_role("button", name="Play", exact=True))
+    page.get_by_text(re.compile(r"PLAYING t = \d")).wait_for(timeout=WAIT_MS)
+    table = page.locator("table").filter(has_text="chasing").first
+    wait_for(lambda: "yes" in table.inner_text(), timeout=15, what="a chaser in the roles table")
+    text = table.inner_text()
+    for role in ("GOALIE", "CHASER", "DEFENDER"):
+        assert role in text
+    snap = app.live.runner.frame().snapshot
+    assert snap.state == "PLAYING" and any(r.chasing for r in snap.robots)
+    # The page keeps up with the match: the clock it shows moves on.
+    first = wait_for(lambda: _shown_time(page) > 0 and _shown_time(page), what="the match clock")
+    wait_for(lambda: _shown_time(page) >= first + 2.0, timeout=5, what="the clock to advance")
+    screenshot(page, "05_live_view")
+    tap(page, page.get_by_role("button", name="Pause", exact=True))
+    wait_for(lambda: not app.live.runner.playing, what="the pause")

@@ -1,0 +1,62 @@
+"""`playbook edit`: serves on loopback, prints its URL, stops on Ctrl-C; bad files exit 1."""
+
+import re
+import signal
+import subprocess
+import sys
+import time
+import urllib.request
+
+from web.commands import edit
+
+RUN = [sys.executable, "-c", "from playbook.cli import run; run()", "edit"]
+
+
+def test_serves_on_loopback_prints_the_url_and_stops_on_ctrl_c(tmp_path):
+    proc = subprocess.Popen(
+        [*RUN, "--port", "0", "--no-live"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
+    try:
+        url = None
+        deadline = time.monotonic() + 30
+        lines = []
+        while url is None and time.monotonic() < deadline:
+            line = proc.stdout.readline()
+            if not line:
+                break
+            lines.append(line)
+            m = re.search(r"open (http://[\d.]+:\d+) in a browser", line)
+            url = m.group(1) if m else None
+        assert url is not None, "".join(lines)
+        assert url.startswith("http://127.0.0.1:")
+        assert any("nbites2008.yaml" in line for line in lines)  # the shipped playbook
+        with urllib.request.urlopen(url, timeout=10) as page:
+            assert page.status == 200 and b"<html" in page.read().lower()
+        proc.send_signal(signal.SIGINT)
+        assert proc.wait(timeout=15) == 0
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait(timeout=5)
+
+
+def test_an_invalid_file_exits_1_with_located_problems(tmp_path, capsys):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("format: 1\nname: x\nfield: nowhere\n")
+    assert edit.main([str(bad), "--port", "0"]) == 1
+    err = capsys.readouterr().err
+    assert re.search(rf"{re.escape(str(bad))}:\d+:\d+:", err)
+
+
+def test_a_missing_file_exits_1(tmp_path, capsys):
+    assert edit.main([str(tmp_path / "none.yaml"), "--port", "0"]) == 1
+    assert "cannot open" in capsys.readouterr().err
+
+
+def test_default_is_the_shipped_playbook_and_loopback():
+    args = edit.parser().parse_args([])
+    assert args.host == "127.0.0.1" and args.file is None
+    assert edit.default_playbook().name == "nbites2008.yaml"

@@ -1,0 +1,145 @@
+"""The ``playbook edit`` page: a viser server with the field, the editor and the live view.
+
+One ``EditorState`` and one scene serve every tab: viser's server-level scene and panel are
+broadcast to all clients, so two tabs on one file see the same document and each other's
+edits as they happen. Only the camera is per tab.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import viser
+
+from web.drag import Dragger
+from web.editor import Change, EditorState, Selection
+from web.field_view import FieldView
+from web.files import FilesPanel
+from web.model_view import ModelView
+from web.preview import PreviewSettings, PreviewView
+from web.tree import TreePanel
+
+VIEWS = ("Editor", "Live simulator")
+
+
+@dataclass
+class _Seen:
+    selection: Selection = field(default_factory=Selection)
+    field_name: str = ""
+
+
+class EditorApp:
+    def __init__(
+        self,
+        path: str | Path,
+        *,
+        host: str = "127.0.0.1",
+        port: int = 8080,
+        live: bool = True,
+        state: EditorState | None = None,
+    ) -> None:
+        self.state = state or EditorState.open(path)
+        self.server = viser.ViserServer(host=host, port=port, label="playbook edit", verbose=False)
+        self.dragger = Dragger()
+        pb = self.state.playbook
+        self._seen = _Seen(field_name=pb.field.name)
+        server, gui = self.server, self.server.gui
+        gui.configure_theme(control_width="large", show_logo=False, show_share_button=False)
+        # Docked beside the field rather than floating over it, so no robot hides under it.
+        gui.main_panel.dock_right()
+        gui.main_panel.set_width(430)
+        gui.set_panel_label(f"playbook edit: {Path(path).name}")
+        self.field = FieldView(server, pb.field)
+
+        self.view = gui.add_button_group("Field shows", VIEWS)
+        self.view.on_click(lambda e: self.show(e.target.value))
+        tabs = gui.add_tab_group()
+        with tabs.add_tab("Edit", viser.Icon.PENCIL):
+            self.files = FilesPanel(gui, self.state)
+            with gui.add_folder("Tree"):
+                self.tree = TreePanel(gui, self.state)
+            with gui.add_folder("Sub-role"):
+                # The model view needs the preview's ball, the preview sits in its own tab.
+                model_box = gui.add_folder("Position", expand_by_default=True)
+        with tabs.add_tab("Preview", viser.Icon.PLAYER_PLAY):
+            self.preview = PreviewView(server, gui, self.dragger, lambda: self.state.playbook)
+        with model_box:
+            self.model_view = ModelView(server, gui, self.state, self.preview, self.dragger)
+        self.live: Any = None
+        if live:
+            with tabs.add_tab("Live", viser.Icon.BALL_FOOTBALL):
+                self.live = _make_live(
+                    server, gui, self.state, self.field, lambda: self.show(VIEWS[1])
+                )
+        self.mode = "Editor"
+        self.preview.listeners.append(lambda _s: self.model_view.refresh())
+        self.state.subscribe(self._on_change)
+        self._on_change(Change(self.state.version, model=True, selection=True))
+
+    @property
+    def url(self) -> str:
+        return f"http://{self.server.get_host()}:{self.server.get_port()}"
+
+    def _on_change(self, change: Change) -> None:
+        pb = self.state.playbook
+        if change.model and pb.field.name != self._seen.field_name:
+            self._seen.field_name = pb.field.name
+            self.field.draw(pb.field)
+        sel = self.state.selection
+        if change.selection or change.model:
+            self.tree.refresh()
+            seen = self._seen.selection
+            self._seen.selection = sel
+            self.preview.highlight = sel.sub_role
+            if (sel.strategy, sel.formation) != (
+                seen.strategy,
+                seen.formation,
+            ) and change.selection:
+                # Walking the tree to a formation shows that formation in the preview.
+                self.preview.update(strategy=sel.strategy, formation=sel.formation)
+            elif self.mode == "Editor":
+                self.preview.refresh()
+            if self.mode == "Editor":
+                self.model_view.refresh()
+        self.files.refresh()
+
+    def show(self, view: str) -> None:
+        """Switches the field between the editor (preview and handles) and the live match."""
+        if view not in VIEWS or view == self.mode:
+            return
+        self.mode = view
+        if view == "Editor":
+            if self.live is not None:
+                self.live.hide()
+            self.preview.refresh()
+            self.model_view.refresh()
+        else:
+            self.preview.hide()
+            self.model_view.clear()
+            if self.live is not None:
+                self.live.show()
+
+    def preview_settings(self) -> PreviewSettings:
+        return self.preview.settings
+
+    def stop(self) -> None:
+        if self.live is not None:
+            self.live.stop()
+        self.dragger.stop()
+        self.server.stop()
+
+
+def _make_live(
+    server: viser.ViserServer,
+    gui: viser.GuiApi,
+    state: EditorState,
+    field_view: FieldView,
+    on_play: Callable[[], None],
+) -> Any:
+    # Imported here: the simulator (pymunk) loads only when the live view is wanted.
+    from web.live import LiveView
+
+    return LiveView(server, gui, state, field_view, on_play=on_play)

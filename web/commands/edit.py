@@ -1,0 +1,77 @@
+"""`playbook edit [FILE]`: the playbook editor and live simulator in the browser.
+
+Serves the page on 127.0.0.1 (other machines cannot reach it unless ``--host`` says so) and
+prints its URL; runs until Ctrl-C. Without FILE it opens the shipped playbook. Exit status:
+0 stopped by Ctrl-C, 1 the file cannot be opened (problems as ``file:line:col: path:
+message``), 2 bad options.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+SUMMARY = "edit a playbook in the browser: field, tree, preview and live simulator"
+
+
+DEFAULT = "nbites2008"
+
+
+def default_playbook() -> Path:
+    """The shipped playbook the README starts from."""
+    from coordination.scenario import shipped_strategy
+
+    path = shipped_strategy(DEFAULT)
+    if path is None:
+        raise OSError(f"the shipped playbook {DEFAULT}.yaml is not installed")
+    return path
+
+
+def _port(text: str) -> int:
+    try:
+        port = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a port number, got {text!r}") from None
+    if not 0 <= port <= 65535:
+        raise argparse.ArgumentTypeError(f"a port is 0..65535, got {port}")
+    return port
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="playbook edit", description=SUMMARY)
+    p.add_argument("file", nargs="?", help="playbook YAML file (default: the shipped playbook)")
+    p.add_argument(
+        "--host", default="127.0.0.1",
+        help="address to serve on (default 127.0.0.1: this machine only; 0.0.0.0: every interface)",
+    )  # fmt: skip
+    p.add_argument("--port", type=_port, default=8080, help="port (default 8080; 0: any free one)")
+    p.add_argument("--no-live", action="store_true", help="leave out the live simulator view")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    from playbook.io import PlaybookError
+    from web.app import EditorApp
+
+    try:
+        path = args.file if args.file is not None else str(default_playbook())
+        app = EditorApp(path, host=args.host, port=args.port, live=not args.no_live)
+    except PlaybookError as err:
+        for problem in err.problems:
+            print(problem, file=sys.stderr)
+        return 1
+    except OSError as err:
+        print(f"{args.file or DEFAULT}: cannot open: {err.strerror or err}", file=sys.stderr)
+        return 1
+    print(f"playbook edit: {path}")
+    print(f"open {app.url} in a browser; Ctrl-C stops", flush=True)
+    try:
+        while True:
+            time.sleep(3600)
+    except KeyboardInterrupt:
+        return 0
+    finally:
+        app.stop()

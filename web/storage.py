@@ -1,0 +1,61 @@
+"""The editor's only contact with ``playbook.io`` and ``playbook.export``.
+
+An edited document is checked by writing it out and reading it back with the same loader
+``playbook validate`` uses: the problems then carry the lines and columns the saved file will
+have, and nothing the loader would refuse can reach the preview or the disk.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from playbook.io import PlaybookError, dumps_document, loads
+from playbook.io import load_document as _load_document
+from playbook.io import save_document as _save_document
+from playbook.model import Playbook
+
+__all__ = [
+    "PlaybookError",
+    "dump",
+    "export",
+    "load_document",
+    "loads_document",
+    "parse",
+    "save_document",
+]
+
+
+def load_document(path: Path) -> tuple[Any, Playbook]:
+    loaded = _load_document(path)
+    return loaded.document, loaded.playbook
+
+
+def loads_document(text: str | bytes, filename: str) -> tuple[Any, Playbook]:
+    """A round-trip document and its playbook from text (an upload), checked as
+    ``load_document`` checks a file."""
+    from playbook.io.build import build
+    from playbook.io.yamlsafe import parse as parse_text
+    from playbook.io.yamlsafe import round_trip_document
+
+    parsed = parse_text(text, filename)
+    return round_trip_document(parsed), build(parsed)
+
+
+def dump(doc: Any) -> str:
+    return dumps_document(doc)
+
+
+def parse(doc: Any, filename: str) -> Playbook:
+    """The playbook of an edited document; raises PlaybookError with located problems."""
+    return loads(dumps_document(doc), filename)
+
+
+def save_document(path: Path, doc: Any) -> None:
+    _save_document(path, doc)
+
+
+def export(pb: Playbook, source_name: str) -> str:
+    from playbook.export import export_source
+
+    return export_source(pb, source_name)
