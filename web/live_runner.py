@@ -90,12 +90,9 @@ class LiveRunner:
     def load(self, scenario: Scenario, seed: int | None = None) -> None:
         with self._lock:
             self.scenario = scenario
-            # record=True is what makes a Match list the messages it delivers each frame;
-            # the replay log it also keeps is not wanted here, so it is dropped.
-            self.match = Match(scenario, record=True)
+            self.match = Match(scenario)
             self._prev: Snapshot | None = None
             self._cur = self.match.reset(seed)
-            self.match.replay = None
             self._owed = 0.0
             self._messages = []
             self.loss = scenario.home.network.loss

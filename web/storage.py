@@ -12,6 +12,7 @@ from typing import Any
 
 from playbook.io import PlaybookError, dumps_document, loads
 from playbook.io import load_document as _load_document
+from playbook.io import loads_document as _loads_document
 from playbook.io import save_document as _save_document
 from playbook.model import Playbook
 
@@ -34,12 +35,8 @@ def load_document(path: Path) -> tuple[Any, Playbook]:
 def loads_document(text: str | bytes, filename: str) -> tuple[Any, Playbook]:
     """A round-trip document and its playbook from text (an upload), checked as
     ``load_document`` checks a file."""
-    from playbook.io.build import build
-    from playbook.io.yamlsafe import parse as parse_text
-    from playbook.io.yamlsafe import round_trip_document
-
-    parsed = parse_text(text, filename)
-    return round_trip_document(parsed), build(parsed)
+    loaded = _loads_document(text, filename)
+    return loaded.document, loaded.playbook
 
 
 def dump(doc: Any) -> str:
