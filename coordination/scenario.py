@@ -33,7 +33,6 @@ column.
 
 from __future__ import annotations
 
-import difflib
 import importlib.util
 import math
 from collections.abc import Callable
@@ -46,8 +45,9 @@ from coordination.network import PACING_POLICIES, GilbertElliott, NetworkConfig,
 from coordination.roles import DEFAULT_CHASER_THRESHOLDS, DEFAULT_DEFENDER_THRESHOLDS, Thresholds
 from coordination.situational import BACKUP_PLAYER_NUMBERS
 from playbook.field import FIELDS, FieldGeometry
+from playbook.io.checker import Checker
 from playbook.io.errors import PlaybookError, Problem
-from playbook.io.yamlsafe import Map, Node, Scalar, Seq, parse, read_limited
+from playbook.io.yamlsafe import Node, Scalar, parse, read_limited
 from playbook.model import Playbook
 
 SCENARIO_FORMAT = 1
@@ -221,90 +221,16 @@ def shipped_strategy(name: str) -> Path | None:
 # -- the located checker -------------------------------------------------------------------------
 
 
-class _Checker:
+class _Checker(Checker):
     """Walks the located tree, collecting problems; each method returns the value or None
     (after recording why)."""
 
+    MISSING_KEY = "missing required key {!r}"
+
     def __init__(self, file: str, base: Path, load_playbook: Callable[[Path], Playbook]) -> None:
-        self.file = file
+        super().__init__(file)
         self.base = base
         self.load_playbook = load_playbook
-        self.problems: list[Problem] = []
-
-    # - primitives -
-
-    def bad(self, node: Node | Scalar | None, path: str, message: str) -> None:
-        line, col = (node.line, node.column) if node is not None else (1, 1)
-        self.problems.append(Problem(self.file, line, col, path, message))
-
-    def mapping(
-        self, node: Node | None, path: str, keys: dict[str, bool]
-    ) -> dict[str, tuple[Scalar, Node]] | None:
-        """The entries of a mapping whose keys are among ``keys`` (name -> required)."""
-        if not isinstance(node, Map):
-            self.bad(node, path, f"expected a mapping with keys {', '.join(keys)}")
-            return None
-        out: dict[str, tuple[Scalar, Node]] = {}
-        for k, v in node.entries:
-            name = k.value
-            where = f"{path}.{name}" if path else str(name)
-            if not isinstance(name, str) or name not in keys:
-                close = difflib.get_close_matches(str(name), list(keys), n=1)
-                hint = f" (did you mean '{close[0]}'?)" if close else ""
-                self.bad(k, where, f"unknown key {name!r}{hint}; expected one of {', '.join(keys)}")
-                continue
-            out[name] = (k, v)
-        for name, required in keys.items():
-            if required and name not in out:
-                self.bad(node, path, f"missing required key '{name}'")
-        return out
-
-    def number(
-        self, node: Node, path: str, lo: float = -math.inf, hi: float = math.inf, *,
-        integer: bool = False, lo_open: bool = False, unit: str = "",
-    ) -> float | None:  # fmt: skip
-        kind = "a whole number" if integer else "a number"
-        v = node.value if isinstance(node, Scalar) else None
-        ok_type = isinstance(v, int) if integer else isinstance(v, int | float)
-        if isinstance(v, bool) or not ok_type or not math.isfinite(v):
-            got = _describe(node)
-            self.bad(node, path, f"expected {kind}{unit and ' (' + unit + ')'}, got {got}")
-            return None
-        if v < lo or v > hi or (lo_open and v == lo):
-            low = f"> {lo}" if lo_open else f">= {lo}"
-            rng = f"{low} and <= {hi}" if math.isfinite(hi) else low
-            self.bad(node, path, f"must be {rng}{unit and ' ' + unit}, got {v}")
-            return None
-        return v
-
-    def text(self, node: Node, path: str) -> str | None:
-        if isinstance(node, Scalar) and isinstance(node.value, str):
-            return node.value
-        self.bad(node, path, f"expected text, got {_describe(node)}")
-        return None
-
-    def boolean(self, node: Node, path: str) -> bool | None:
-        if isinstance(node, Scalar) and isinstance(node.value, bool):
-            return node.value
-        self.bad(node, path, f"expected true or false, got {_describe(node)}")
-        return None
-
-    def choice(self, node: Node, path: str, options: tuple[str, ...] | list[str]) -> str | None:
-        v = self.text(node, path)
-        if v is None:
-            return None
-        if v not in options:
-            close = difflib.get_close_matches(v, list(options), n=1)
-            hint = f" (did you mean '{close[0]}'?)" if close else ""
-            self.bad(node, path, f"unknown {v!r}{hint}; expected one of {', '.join(options)}")
-            return None
-        return v
-
-    def seq(self, node: Node, path: str) -> tuple[Node, ...] | None:
-        if isinstance(node, Seq):
-            return node.items
-        self.bad(node, path, f"expected a list, got {_describe(node)}")
-        return None
 
     # - the document -
 
@@ -318,7 +244,7 @@ class _Checker:
         if top is None:
             return None
         if "format" in top:
-            k, v = top["format"]
+            v = top["format"]
             n = self.number(v, "format", integer=True)
             if n is not None and n != SCENARIO_FORMAT:
                 self.bad(
@@ -326,20 +252,18 @@ class _Checker:
                     "format",
                     f"unsupported scenario format {n}; this version reads {SCENARIO_FORMAT}",
                 )
-        name = self.text(top["name"][1], "name") if "name" in top else None
-        description = (
-            self.text(top["description"][1], "description") if "description" in top else ""
-        )
+        name = self.text(top["name"], "name") if "name" in top else None
+        description = self.text(top["description"], "description") if "description" in top else ""
         seed = 0
         if "seed" in top:
-            s = self.number(top["seed"][1], "seed", 0, 2**63 - 1, integer=True)
+            s = self.number(top["seed"], "seed", 0, 2**63 - 1, integer=True)
             seed = int(s) if s is not None else 0
-        match = self.match(top["match"][1]) if "match" in top else MatchSpec()
-        teams = self.teams(top["teams"][1]) if "teams" in top else None
+        match = self.match(top["match"]) if "match" in top else MatchSpec()
+        teams = self.teams(top["teams"]) if "teams" in top else None
         pf = self.field(top.get("field"), teams)
-        penalties = self.penalties(top["penalties"][1], teams) if "penalties" in top else ()
-        placements = self.ball(top["ball"][1], pf) if "ball" in top else ()
-        perception = self.perception(top["perception"][1]) if "perception" in top else ()
+        penalties = self.penalties(top["penalties"], teams) if "penalties" in top else ()
+        placements = self.ball(top["ball"], pf) if "ball" in top else ()
+        perception = self.perception(top["perception"]) if "perception" in top else ()
         if name is None or teams is None or match is None or pf is None:
             return None
         home, away = teams
@@ -367,7 +291,7 @@ class _Checker:
             "penalty_seconds": (0.0, 3600.0, False, False),
             "goal_box_limit": (0, MAX_PLAYERS, True, False),
         }
-        for key, (_, v) in m.items():
+        for key, v in m.items():
             path = f"match.{key}"
             if key == "penalize_illegal_defender":
                 b = self.boolean(v, path)
@@ -380,7 +304,7 @@ class _Checker:
                 values[key] = x
         spec = MatchSpec(**values)
         if spec.physics_hz % spec.decision_hz != 0:
-            where = m.get("physics_hz", m.get("decision_hz", (node, node)))[1]
+            where = m.get("physics_hz", m.get("decision_hz", node))
             self.bad(
                 where, "match.physics_hz",
                 f"physics_hz ({spec.physics_hz}) must be a whole multiple of decision_hz "
@@ -393,8 +317,8 @@ class _Checker:
         m = self.mapping(node, "teams", {"home": True, "away": True})
         if m is None:
             return None
-        home = self.team(m["home"][1], "teams.home") if "home" in m else None
-        away = self.team(m["away"][1], "teams.away") if "away" in m else None
+        home = self.team(m["home"], "teams.home") if "home" in m else None
+        away = self.team(m["away"], "teams.away") if "away" in m else None
         return home, away
 
     def team(self, node: Node, path: str) -> TeamSpec | None:
@@ -407,26 +331,26 @@ class _Checker:
             return None
         policy = "playbook"
         if "policy" in m:
-            chosen = self.choice(m["policy"][1], f"{path}.policy", POLICIES)
+            chosen = self.choice(m["policy"], f"{path}.policy", POLICIES)
             if chosen is None:
                 return None
             policy = chosen
         pb: Playbook | None = None
         source = ""
         if "playbook" in m:
-            pb, source = self.playbook(m["playbook"][1], f"{path}.playbook")
+            pb, source = self.playbook(m["playbook"], f"{path}.playbook")
             if pb is None:
                 return None
         elif policy == "playbook":
             self.bad(node, path, "missing required key 'playbook' (or set policy: simple)")
             return None
         team_size = pb.team_size if pb is not None else MAX_PLAYERS
-        players = self.players(m["players"][1] if "players" in m else None, f"{path}.players",
+        players = self.players(m["players"] if "players" in m else None, f"{path}.players",
                                team_size, pb)  # fmt: skip
         brain = self.brain(m, path) if policy == "playbook" else BrainSpec()
         net, changes = (NetworkConfig(), ())
         if "network" in m:
-            result = self.network(m["network"][1], f"{path}.network", players or ())
+            result = self.network(m["network"], f"{path}.network", players or ())
             if result is None:
                 return None
             net, changes = result
@@ -466,7 +390,7 @@ class _Checker:
         if isinstance(node, Scalar):
             n = self.number(node, path, 1, limit, integer=True)
             return None if n is None else tuple(range(1, int(n) + 1))
-        items = self.seq(node, path)
+        items = self.seq(node, path, non_empty=False)
         if items is None:
             return None
         if not items:
@@ -483,33 +407,33 @@ class _Checker:
             out.append(int(n))
         return tuple(out) if len(out) == len(items) else None
 
-    def brain(self, m: dict[str, tuple[Scalar, Node]], path: str) -> BrainSpec | None:
+    def brain(self, m: dict[str, Node], path: str) -> BrainSpec | None:
         spec = BrainSpec()
         if "decider" in m:
-            d = self.choice(m["decider"][1], f"{path}.decider", list(DECIDERS))
+            d = self.choice(m["decider"], f"{path}.decider", list(DECIDERS))
             if d is None:
                 return None
             spec = replace(spec, decider=d)
         if "thresholds" in m:
             t = self.mapping(
-                m["thresholds"][1], f"{path}.thresholds", {"chaser": False, "defender": False}
+                m["thresholds"], f"{path}.thresholds", {"chaser": False, "defender": False}
             )
             if t is None:
                 return None
             for key, default in (("chaser", spec.chaser), ("defender", spec.defender)):
                 if key in t:
-                    th = self.thresholds(t[key][1], f"{path}.thresholds.{key}", default)
+                    th = self.thresholds(t[key], f"{path}.thresholds.{key}", default)
                     if th is None:
                         return None
                     spec = replace(spec, **{key: th})
         if "brain" in m:
             b = self.mapping(
-                m["brain"][1], f"{path}.brain",
+                m["brain"], f"{path}.brain",
                 {"mate_timeout_s": False, "comm_timeout_s": False, "own_ball_trust_s": False},
             )  # fmt: skip
             if b is None:
                 return None
-            for key, (_, v) in b.items():
+            for key, v in b.items():
                 x = self.number(v, f"{path}.brain.{key}", 0.0, 3600.0, unit="s")
                 if x is None:
                     return None
@@ -521,7 +445,7 @@ class _Checker:
         if t is None:
             return None
         vals = {"epsilon": default.epsilon, "delta": default.delta, "lambda_": default.lambda_}
-        for key, (_, v) in t.items():
+        for key, v in t.items():
             x = self.number(v, f"{path}.{key}", 0.0, 1e6)
             if x is None:
                 return None
@@ -551,24 +475,24 @@ class _Checker:
             ("jitter_s", 0.0, 60.0, False, "s"),
         ):
             if key in m:
-                x = self.number(m[key][1], f"{path}.{key}", lo, hi, lo_open=lo_open, unit=unit)
+                x = self.number(m[key], f"{path}.{key}", lo, hi, lo_open=lo_open, unit=unit)
                 ok &= x is not None
                 kw[key] = x
         if "budget" in m:
-            v = m["budget"][1]
+            v = m["budget"]
             if not (isinstance(v, Scalar) and v.value is None):
                 x = self.number(v, f"{path}.budget", 0, 10**9, integer=True, unit="messages")
                 ok &= x is not None
                 kw["budget"] = x
         if "pacing" in m:
-            kw["pacing"] = self.choice(m["pacing"][1], f"{path}.pacing", PACING_POLICIES)
+            kw["pacing"] = self.choice(m["pacing"], f"{path}.pacing", PACING_POLICIES)
             ok &= kw["pacing"] is not None
         if "burst" in m:
-            kw["burst"] = self.burst(m["burst"][1], f"{path}.burst")
+            kw["burst"] = self.burst(m["burst"], f"{path}.burst")
             ok &= kw["burst"] is not None
         changes: list[LossChange] = []
         if "timeline" in m:
-            tl = self.timeline(m["timeline"][1], f"{path}.timeline", players)
+            tl = self.timeline(m["timeline"], f"{path}.timeline", players)
             if tl is None:
                 return None
             breakdowns, deaf, mute, changes = tl
@@ -586,7 +510,7 @@ class _Checker:
         kw = {}
         for key in keys:
             if key in m:
-                x = self.number(m[key][1], f"{path}.{key}", 0.0, 1.0, unit="(a probability)")
+                x = self.number(m[key], f"{path}.{key}", 0.0, 1.0, unit="(a probability)")
                 if x is None:
                     return None
                 kw[key] = float(x)
@@ -595,7 +519,7 @@ class _Checker:
         return GilbertElliott(**kw)
 
     def timeline(self, node: Node, path: str, players: tuple[int, ...]):
-        items = self.seq(node, path)
+        items = self.seq(node, path, non_empty=False)
         if items is None:
             return None
         breakdowns: list[Window] = []
@@ -615,12 +539,10 @@ class _Checker:
                 self.bad(item, where, "give exactly one of breakdown, deaf, mute, loss")
                 ok = False
                 continue
-            start = (
-                self.number(m["from"][1], f"{where}.from", 0.0, unit="s") if "from" in m else None
-            )
+            start = self.number(m["from"], f"{where}.from", 0.0, unit="s") if "from" in m else None
             end = math.inf
             if "to" in m:
-                e = self.number(m["to"][1], f"{where}.to", 0.0, unit="s")
+                e = self.number(m["to"], f"{where}.to", 0.0, unit="s")
                 if e is None:
                     ok = False
                     continue
@@ -629,11 +551,11 @@ class _Checker:
                 ok = False
                 continue
             if end <= start:
-                self.bad(m["to"][1], f"{where}.to", f"must be after 'from' ({start} s), got {end}")
+                self.bad(m["to"], f"{where}.to", f"must be after 'from' ({start} s), got {end}")
                 ok = False
                 continue
             kind = kinds[0]
-            k, v = m[kind]
+            v = m[kind]
             w = Window(float(start), float(end))
             if kind == "breakdown":
                 b = self.boolean(v, f"{where}.breakdown")
@@ -662,21 +584,21 @@ class _Checker:
             return None
         return tuple(breakdowns), tuple(deaf), tuple(mute), changes
 
-    def field(self, entry: tuple[Scalar, Node] | None, teams) -> FieldGeometry | None:
+    def field(self, node: Node | None, teams) -> FieldGeometry | None:
         fields_of = []
         if teams is not None:
             fields_of = [
                 t.playbook.field for t in teams if t is not None and t.playbook is not None
             ]
-        if entry is not None:
-            name = self.choice(entry[1], "field", list(FIELDS))
+        if node is not None:
+            name = self.choice(node, "field", list(FIELDS))
             if name is None:
                 return None
             f = FIELDS[name]
             for other in fields_of:
                 if other.name != f.name:
                     self.bad(
-                        entry[1],
+                        node,
                         "field",
                         f"field {f.name} differs from a playbook's ({other.name})",
                     )
@@ -693,7 +615,7 @@ class _Checker:
         return fields_of[0]
 
     def penalties(self, node: Node, teams) -> tuple[PenaltySpec, ...]:
-        items = self.seq(node, "penalties") or ()
+        items = self.seq(node, "penalties", non_empty=False) or ()
         out = []
         for i, item in enumerate(items):
             where = f"penalties[{i}]"
@@ -702,38 +624,38 @@ class _Checker:
             )
             if m is None or len(m) < 3:
                 continue
-            team = self.choice(m["team"][1], f"{where}.team", TEAM_NAMES)
-            player = self.number(m["player"][1], f"{where}.player", 1, MAX_PLAYERS, integer=True,
+            team = self.choice(m["team"], f"{where}.team", TEAM_NAMES)
+            player = self.number(m["player"], f"{where}.player", 1, MAX_PLAYERS, integer=True,
                                  unit="(a player number)")  # fmt: skip
-            at = self.number(m["at"][1], f"{where}.at", 0.0, unit="s")
+            at = self.number(m["at"], f"{where}.at", 0.0, unit="s")
             seconds = 45.0
             if "seconds" in m:
-                seconds = self.number(m["seconds"][1], f"{where}.seconds", 0.0, 3600.0, unit="s")
+                seconds = self.number(m["seconds"], f"{where}.seconds", 0.0, 3600.0, unit="s")
             if None in (team, player, at, seconds):
                 continue
             t = TEAM_NAMES.index(team)
             spec = teams[t] if teams is not None else None
             if spec is not None and player not in spec.players:
-                self.bad(m["player"][1], f"{where}.player", f"player {player} is not in the {team} "
+                self.bad(m["player"], f"{where}.player", f"player {player} is not in the {team} "
                          f"team (players: {', '.join(map(str, spec.players))})")  # fmt: skip
                 continue
             out.append(PenaltySpec(t, int(player), float(at), float(seconds)))
         return tuple(out)
 
     def ball(self, node: Node, pf: FieldGeometry | None) -> tuple[BallPlacement, ...]:
-        items = self.seq(node, "ball") or ()
+        items = self.seq(node, "ball", non_empty=False) or ()
         out = []
         for i, item in enumerate(items):
             where = f"ball[{i}]"
             m = self.mapping(item, where, {"at": True, "place": True})
             if m is None or len(m) < 2:
                 continue
-            at = self.number(m["at"][1], f"{where}.at", 0.0, unit="s")
-            pts = self.seq(m["place"][1], f"{where}.place")
+            at = self.number(m["at"], f"{where}.at", 0.0, unit="s")
+            pts = self.seq(m["place"], f"{where}.place", non_empty=False)
             if pts is None or at is None:
                 continue
             if len(pts) != 2:
-                self.bad(m["place"][1], f"{where}.place", "expected [x, y]")
+                self.bad(m["place"], f"{where}.place", "expected [x, y]")
                 continue
             hl = pf.half_length if pf is not None else math.inf
             hw = pf.half_width if pf is not None else math.inf
@@ -748,19 +670,9 @@ class _Checker:
         if m is None:
             return ()
         out = []
-        for key, (_, v) in m.items():
+        for key, v in m.items():
             lo, hi = PERCEPTION_KEYS[key]
             x = self.number(v, f"perception.{key}", lo, hi)
             if x is not None:
                 out.append((key, float(x)))
         return tuple(out)
-
-
-def _describe(node: Node | None) -> str:
-    if isinstance(node, Map):
-        return "a mapping"
-    if isinstance(node, Seq):
-        return "a list"
-    if node is None or node.value is None:
-        return "nothing"
-    return repr(node.value)

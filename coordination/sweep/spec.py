@@ -28,7 +28,6 @@ A parameter a point does not set keeps the scenario's value.
 
 from __future__ import annotations
 
-import difflib
 import importlib.util
 import math
 from collections.abc import Callable
@@ -36,8 +35,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from coordination.deciders import DECIDERS
+from playbook.io.checker import Checker, describe, span, unknown
 from playbook.io.errors import PlaybookError, Problem
-from playbook.io.yamlsafe import Map, Node, Scalar, Seq, parse
+from playbook.io.yamlsafe import Map, Node, Scalar, parse
 
 SWEEP_FORMAT = 1
 PLOTS = ("heatmaps", "headline")
@@ -65,8 +65,7 @@ def _number(
         if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
             raise ValueError(f"expected a number{unit and ' (' + unit + ')'}, got {v!r}")
         if v < lo or v > hi or (lo_open and v == lo):
-            low = f"> {lo}" if lo_open else f">= {lo}"
-            raise ValueError(f"must be {low} and <= {hi}{unit and ' ' + unit}, got {v}")
+            raise ValueError(f"must be {span(lo, hi, lo_open)}{unit and ' ' + unit}, got {v}")
         return float(v)
 
     return check
@@ -74,9 +73,7 @@ def _number(
 
 def _decider(v: object) -> Value:
     if not isinstance(v, str) or v not in DECIDERS:
-        close = difflib.get_close_matches(str(v), list(DECIDERS), n=1)
-        hint = f" (did you mean '{close[0]}'?)" if close else ""
-        raise ValueError(f"unknown decider {v!r}{hint}; expected one of {', '.join(DECIDERS)}")
+        raise ValueError(unknown("decider", v, DECIDERS))
     return v
 
 
@@ -236,82 +233,21 @@ def shipped_scenario(name: str) -> Path | None:
     return None
 
 
-def _describe(node: Node | None) -> str:
-    if isinstance(node, Map):
-        return "a mapping"
-    if isinstance(node, Seq):
-        return "a list"
-    if node is None or node.value is None:
-        return "nothing"
-    return repr(node.value)
-
-
-class _Checker:
+class _Checker(Checker):
     """Walks the located tree, collecting every problem; each method returns the value or
     None after recording why."""
 
+    MISSING_KEY = "missing required key {!r}"
+    EMPTY_LIST = "expected at least one value"
+
     def __init__(self, file: str, base: Path) -> None:
-        self.file = file
+        super().__init__(file)
         self.base = base
-        self.problems: list[Problem] = []
-
-    def bad(self, node: Node | None, path: str, message: str) -> None:
-        line, col = (node.line, node.column) if node is not None else (1, 1)
-        self.problems.append(Problem(self.file, line, col, path, message))
-
-    def mapping(
-        self, node: Node | None, path: str, keys: dict[str, bool]
-    ) -> dict[str, tuple[Scalar, Node]] | None:
-        if not isinstance(node, Map):
-            self.bad(
-                node, path, f"expected a mapping with keys {', '.join(keys)}, got {_describe(node)}"
-            )
-            return None
-        out: dict[str, tuple[Scalar, Node]] = {}
-        for k, v in node.entries:
-            where = f"{path}.{k.value}" if path else str(k.value)
-            if not isinstance(k.value, str) or k.value not in keys:
-                close = difflib.get_close_matches(str(k.value), list(keys), n=1)
-                hint = f" (did you mean '{close[0]}'?)" if close else ""
-                self.bad(
-                    k, where, f"unknown key {k.value!r}{hint}; expected one of {', '.join(keys)}"
-                )
-                continue
-            out[k.value] = (k, v)
-        for name, required in keys.items():
-            if required and name not in out:
-                self.bad(node, path, f"missing required key '{name}'")
-        return out
-
-    def integer(self, node: Node, path: str, lo: int, hi: int) -> int | None:
-        v = node.value if isinstance(node, Scalar) else None
-        if isinstance(v, bool) or not isinstance(v, int):
-            self.bad(node, path, f"expected a whole number, got {_describe(node)}")
-            return None
-        if not lo <= v <= hi:
-            self.bad(node, path, f"must be >= {lo} and <= {hi}, got {v}")
-            return None
-        return v
-
-    def text(self, node: Node, path: str) -> str | None:
-        if isinstance(node, Scalar) and isinstance(node.value, str) and node.value:
-            return node.value
-        self.bad(node, path, f"expected text, got {_describe(node)}")
-        return None
-
-    def seq(self, node: Node, path: str, *, nonempty: bool = True) -> tuple[Node, ...] | None:
-        if not isinstance(node, Seq):
-            self.bad(node, path, f"expected a list, got {_describe(node)}")
-            return None
-        if nonempty and not node.items:
-            self.bad(node, path, "expected at least one value")
-            return None
-        return node.items
 
     def value(self, name: str, node: Node, path: str) -> tuple[bool, Value]:
         """(ok, canonical value) of one parameter value."""
         if not isinstance(node, Scalar):
-            self.bad(node, path, f"expected a single value, got {_describe(node)}")
+            self.bad(node, path, f"expected a single value, got {describe(node)}")
             return False, None
         try:
             return True, PARAMETERS[name].check(node.value)
@@ -331,26 +267,26 @@ class _Checker:
         if top is None:
             return None
         if "format" in top:
-            n = self.integer(top["format"][1], "format", 0, 10**6)
+            n = self.integer(top["format"], "format", 0, 10**6)
             if n is not None and n != SWEEP_FORMAT:
                 self.bad(
-                    top["format"][1],
+                    top["format"],
                     "format",
                     f"unsupported sweep format {n}; this version reads {SWEEP_FORMAT}",
                 )
-        name = self.name(top["name"][1]) if "name" in top else default_name
+        name = self.name(top["name"]) if "name" in top else default_name
         description = ""
         if "description" in top:
-            description = self.text(top["description"][1], "description") or ""
-        seed = self.integer(top["seed"][1], "seed", 0, 2**63 - 1) if "seed" in top else 0
-        seeds = self.integer(top["seeds"][1], "seeds", 1, 10_000) if "seeds" in top else 1
-        minutes = self.minutes(top["minutes"][1]) if "minutes" in top else None
-        scenarios = self.scenarios(top["scenarios"][1]) if "scenarios" in top else None
-        grid = self.grid(top["grid"][1]) if "grid" in top else ()
+            description = self.text(top["description"], "description") or ""
+        seed = self.integer(top["seed"], "seed", 0, 2**63 - 1) if "seed" in top else 0
+        seeds = self.integer(top["seeds"], "seeds", 1, 10_000) if "seeds" in top else 1
+        minutes = self.minutes(top["minutes"]) if "minutes" in top else None
+        scenarios = self.scenarios(top["scenarios"]) if "scenarios" in top else None
+        grid = self.grid(top["grid"]) if "grid" in top else ()
         in_grid = {n for n, _ in grid or ()}
-        random = self.random(top["random"][1], in_grid) if "random" in top else None
-        plots = self.plots(top["plots"][1]) if "plots" in top else PLOTS
-        recommend = self.recommend(top["recommend"][1]) if "recommend" in top else RecommendSpec()
+        random = self.random(top["random"], in_grid) if "random" in top else None
+        plots = self.plots(top["plots"]) if "plots" in top else PLOTS
+        recommend = self.recommend(top["recommend"]) if "recommend" in top else RecommendSpec()
         if None in (name, seed, seeds, scenarios, grid, plots, recommend):
             return None
         if "minutes" in top and minutes is None:
@@ -367,7 +303,7 @@ class _Checker:
         )  # fmt: skip
 
     def name(self, node: Node) -> str | None:
-        text = self.text(node, "name")
+        text = self.text(node, "name", non_empty=True)
         # The name becomes a folder: keep it to one plain path component.
         if text is not None and (text in (".", "..") or any(c in text for c in "/\\\0")):
             self.bad(node, "name", f"a sweep name must not contain path separators, got {text!r}")
@@ -378,7 +314,7 @@ class _Checker:
         v = node.value if isinstance(node, Scalar) else None
         if isinstance(v, bool) or not isinstance(v, int | float) or not 0 < v <= 120:
             self.bad(
-                node, "minutes", f"expected simulated minutes > 0 and <= 120, got {_describe(node)}"
+                node, "minutes", f"expected simulated minutes > 0 and <= 120, got {describe(node)}"
             )
             return None
         return float(v)
@@ -390,7 +326,7 @@ class _Checker:
         out: list[ScenarioRef] = []
         for i, item in enumerate(items):
             where = f"scenarios[{i}]"
-            ref = self.text(item, where)
+            ref = self.text(item, where, non_empty=True)
             if ref is None:
                 continue
             if ref in (s.name for s in out):
@@ -416,7 +352,7 @@ class _Checker:
         for pname in PARAMETERS:  # a fixed axis order, whatever order the file uses
             if pname not in m:
                 continue
-            items = self.seq(m[pname][1], f"grid.{pname}")
+            items = self.seq(m[pname], f"grid.{pname}")
             if items is None:
                 ok = False
                 continue
@@ -437,7 +373,7 @@ class _Checker:
 
     def random(self, node: Node, in_grid: set[str]) -> RandomSpec | None:
         keys = {"samples": True, **dict.fromkeys(PARAMETERS, False)}
-        m = self.mapping(node, "random", keys)
+        m = self.entries(node, "random", keys)
         if m is None:
             return None
         for pname in in_grid & m.keys():
@@ -470,7 +406,7 @@ class _Checker:
             if m or not (isinstance(node, Map) and node.entries):  # unknown keys said enough
                 self.bad(node, path, "give exactly one of uniform, log_uniform, choice")
             return None
-        ((kind, (_, v)),) = m.items()
+        ((kind, v),) = m.items()
         where = f"{path}.{kind}"
         items = self.seq(v, where)
         if items is None:
@@ -502,24 +438,14 @@ class _Checker:
         return Uniform(lo, hi, log=kind == "log_uniform")
 
     def plots(self, node: Node) -> tuple[str, ...] | None:
-        items = self.seq(node, "plots", nonempty=False)
+        items = self.seq(node, "plots", non_empty=False)
         if items is None:
             return None
         out: list[str] = []
         for i, item in enumerate(items):
-            v = self.text(item, f"plots[{i}]")
-            if v is None:
-                continue
-            if v not in PLOTS:
-                close = difflib.get_close_matches(v, PLOTS, n=1)
-                hint = f" (did you mean '{close[0]}'?)" if close else ""
-                self.bad(
-                    item,
-                    f"plots[{i}]",
-                    f"unknown plot {v!r}{hint}; expected one of {', '.join(PLOTS)}",
-                )
-                continue
-            out.append(v)
+            v = self.choice(item, f"plots[{i}]", PLOTS, "plot")
+            if v is not None:
+                out.append(v)
         return tuple(out) if len(out) == len(items) else None
 
     def recommend(self, node: Node) -> RecommendSpec | None:
@@ -528,12 +454,12 @@ class _Checker:
             return None
         spec = RecommendSpec()
         if "target_loss" in m:
-            ok, v = self.value("loss", m["target_loss"][1], "recommend.target_loss")
+            ok, v = self.value("loss", m["target_loss"], "recommend.target_loss")
             if not ok:
                 return None
             spec = RecommendSpec(float(v), spec.decider)  # type: ignore[arg-type]
         if "decider" in m:
-            ok, d = self.value("decider", m["decider"][1], "recommend.decider")
+            ok, d = self.value("decider", m["decider"], "recommend.decider")
             if not ok:
                 return None
             spec = RecommendSpec(spec.target_loss, str(d))

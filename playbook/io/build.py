@@ -9,10 +9,9 @@ The key tables below are the one statement of which keys each mapping of the for
 
 from __future__ import annotations
 
-import difflib
 import math
 import re
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Mapping
 from typing import TypeVar
 
 from playbook.conditions import (
@@ -33,7 +32,8 @@ from playbook.conditions import (
 )
 from playbook.conditions import Any as AnyOf
 from playbook.field import FIELDS, REGION_NAMES, FieldGeometry
-from playbook.io.errors import PlaybookError, Problem
+from playbook.io.checker import Checker, describe, join, unknown
+from playbook.io.errors import PlaybookError
 from playbook.io.yamlsafe import Map, Node, Parsed, Scalar, Seq
 from playbook.model import (
     ASSIGNMENTS,
@@ -143,52 +143,16 @@ def build(parsed: Parsed) -> Playbook:
     return pb
 
 
-def describe(node: Node) -> str:
-    """A node as a message names it: 'a list', 'the text 'x'', 'the number 3'."""
-    if isinstance(node, Map):
-        return "a mapping"
-    if isinstance(node, Seq):
-        return "a list"
-    v = node.value
-    if v is None:
-        return "nothing"
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, int | float):
-        return f"the number {v}"
-    shown = v if len(v) <= 40 else v[:37] + "..."
-    return f"the text {shown!r}"
-
-
-def unknown(kind: str, word: object, options: Iterable[str]) -> str:
-    """'unknown role 'DEFENDR' (did you mean 'DEFENDER'?)', else the known names."""
-    options = list(options)
-    msg = f"unknown {kind} {word!r}"
-    if isinstance(word, str):
-        close = difflib.get_close_matches(word, options, n=1)
-        if close:
-            return f"{msg} (did you mean {close[0]!r}?)"
-    if not options:
-        return f"{msg}; none are defined"
-    shown = ", ".join(options[:12]) + (", ..." if len(options) > 12 else "")
-    return f"{msg}; known: {shown}"
-
-
-def _join(path: str, key: object) -> str:
-    return f"{path}.{key}" if path else str(key)
-
-
 def _count(n: int, noun: str) -> str:
     return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
 
 
-class _Builder:
+class _Builder(Checker):
     """One file's worth of checking. Methods return None for what they could not build, after
     recording why; nothing is built from a file with problems, so None never escapes."""
 
     def __init__(self, file: str) -> None:
-        self.file = file
-        self.problems: list[Problem] = []
+        super().__init__(file)
         self.field: FieldGeometry | None = None
         self.max_field_players: int | None = None
         self.has_goalie = False
@@ -198,17 +162,11 @@ class _Builder:
         self.role_sub_roles: dict[str, tuple[str, ...]] = {}
         self.mirrors: dict[str, tuple[str | None, Node, str]] = {}
 
-    def error(self, node: Node | tuple[int, int], path: str, message: str) -> None:
-        line, col = node if isinstance(node, tuple) else (node.line, node.column)
-        self.problems.append(Problem(self.file, line, col, path, message))
-
     # -- the playbook -------------------------------------------------------------------
 
     def playbook(self, root: Node | None) -> Playbook | None:
         if root is None:
-            self.error(
-                (1, 1), "", "the file is empty; a playbook is a mapping of format, name, ..."
-            )
+            self.bad((1, 1), "", "the file is empty; a playbook is a mapping of format, name, ...")
             return None
         top = self.mapping(root, "", PLAYBOOK_KEYS)
         if top is None:
@@ -216,7 +174,7 @@ class _Builder:
         if "format" in top:
             fmt = self.integer(top["format"], "format", 1, None)
             if fmt is not None and fmt != FORMAT_VERSION:
-                self.error(
+                self.bad(
                     top["format"], "format",
                     f"unsupported format {fmt}; this version reads format {FORMAT_VERSION}",
                 )  # fmt: skip
@@ -278,7 +236,7 @@ class _Builder:
         )
         # The checks above cover every reference; this is a net for a gap between the two.
         for message in pb.check_references():
-            self.error(root, "", message)
+            self.bad(root, "", message)
         return None if self.problems else pb
 
     def collect_names(self, node: Node | None, key: str) -> dict[str, Scalar] | None:
@@ -298,16 +256,16 @@ class _Builder:
         if node is None:
             return out
         if not isinstance(node, Map):
-            self.error(
+            self.bad(
                 node, path, f"expected a mapping of names to definitions, got {describe(node)}"
             )
             return out
         if not node.entries:
-            self.error(node, path, f"define at least one {TABLES[path]}")
+            self.bad(node, path, f"define at least one {TABLES[path]}")
         for key, value in node.entries:
-            name = self.name(key, _join(path, key.value))
+            name = self.name(key, join(path, key.value))
             if name is not None:
-                out[name] = entry(name, value, _join(path, name))
+                out[name] = entry(name, value, join(path, name))
         return out
 
     def by_players(
@@ -316,18 +274,18 @@ class _Builder:
         """A mapping from a number of active field players to something."""
         out: dict[int, T | None] = {}
         if not isinstance(node, Map):
-            self.error(
+            self.bad(
                 node, path, f"expected a mapping of field player numbers, got {describe(node)}"
             )
             return out
         top = self.max_field_players
         for key, value in node.entries:
             n = key.value
-            kpath = _join(path, n)
+            kpath = join(path, n)
             if not isinstance(n, int) or isinstance(n, bool):
-                self.error(key, kpath, f"expected a number of field players, got {describe(key)}")
+                self.bad(key, kpath, f"expected a number of field players, got {describe(key)}")
             elif top is not None and not 1 <= n <= top:
-                self.error(key, kpath, f"{n} field players: this team fields 1 to {top}")
+                self.bad(key, kpath, f"{n} field players: this team fields 1 to {top}")
             else:
                 out[n] = entry(value, kpath, n)
         return out
@@ -338,7 +296,7 @@ class _Builder:
         m = self.mapping(node, path, STRATEGY_KEYS)
         if m is None or "formations" not in m:
             return None
-        items = self.seq(m["formations"], _join(path, "formations"))
+        items = self.seq(m["formations"], join(path, "formations"))
         choices = [
             self.formation_choice(item, f"{path}.formations[{i}]") for i, item in enumerate(items)
         ]
@@ -349,11 +307,11 @@ class _Builder:
         if m is None:
             return None
         formation = (
-            self.ref(m["formation"], _join(path, "formation"), "formations")
+            self.ref(m["formation"], join(path, "formation"), "formations")
             if "formation" in m
             else None
         )
-        when = self.condition(m["when"], _join(path, "when")) if "when" in m else ALWAYS
+        when = self.condition(m["when"], join(path, "when")) if "when" in m else ALWAYS
         return FormationChoice(formation or "", when or ALWAYS)
 
     def formation(self, name: str, node: Node, path: str) -> Formation | None:
@@ -361,34 +319,34 @@ class _Builder:
         if m is None:
             return None
         assign = (
-            self.choice(m["assign"], _join(path, "assign"), ASSIGNMENTS, "assignment")
+            self.choice(m["assign"], join(path, "assign"), ASSIGNMENTS, "assignment")
             if "assign" in m
             else DEFAULT_ASSIGN
         )
-        hold = self.number(m["hold"], _join(path, "hold"), minimum=0.0) if "hold" in m else 0.0
+        hold = self.number(m["hold"], join(path, "hold"), 0.0) if "hold" in m else 0.0
         roles: list[Slot | None] = []
         if "roles" in m:
-            items = self.seq(m["roles"], _join(path, "roles"))
+            items = self.seq(m["roles"], join(path, "roles"))
             roles = [self.slot(item, f"{path}.roles[{i}]") for i, item in enumerate(items)]
         by_players: dict[int, tuple[Slot | None, ...] | None] = {}
         if "roles_by_players" in m:
             by_players = self.by_players(
-                m["roles_by_players"], _join(path, "roles_by_players"), self.slots_for
+                m["roles_by_players"], join(path, "roles_by_players"), self.slots_for
             )
         goalie = None
         if "goalie" in m:
-            goalie = self.slot(m["goalie"], _join(path, "goalie"))
+            goalie = self.slot(m["goalie"], join(path, "goalie"))
             if not self.has_goalie:
-                self.error(
-                    m["goalie"], _join(path, "goalie"),
+                self.bad(
+                    m["goalie"], join(path, "goalie"),
                     "the playbook has no goalie; give one at the top level (goalie:) first",
                 )  # fmt: skip
         top = self.max_field_players
         if "roles" in m and roles and top is not None:
             missing = [n for n in range(1, top + 1) if n not in by_players and len(roles) < n]
             if missing:
-                self.error(
-                    m["roles"], _join(path, "roles"),
+                self.bad(
+                    m["roles"], join(path, "roles"),
                     f"{_count(len(roles), 'slot')}, but the team fields up to {top} field players: add "
                     f"slots, or roles_by_players for {', '.join(map(str, missing))}",
                 )  # fmt: skip
@@ -404,7 +362,7 @@ class _Builder:
     def slots_for(self, node: Node, path: str, n: int) -> tuple[Slot | None, ...] | None:
         items = self.seq(node, path)
         if items and len(items) != n:
-            self.error(
+            self.bad(
                 node, path, f"{_count(len(items), 'slot')} for {n} field players; give exactly {n}"
             )
         return tuple(self.slot(item, f"{path}[{i}]") for i, item in enumerate(items))
@@ -414,7 +372,7 @@ class _Builder:
             role = self.ref(node, path, "roles")
             return Slot(role) if role else None
         if not isinstance(node, Map):
-            self.error(
+            self.bad(
                 node,
                 path,
                 f"expected a role name or {{role: ..., sub_role: ...}}, got {describe(node)}",
@@ -423,14 +381,14 @@ class _Builder:
         m = self.mapping(node, path, SLOT_KEYS)
         if m is None or "role" not in m:
             return None
-        role = self.ref(m["role"], _join(path, "role"), "roles")
+        role = self.ref(m["role"], join(path, "role"), "roles")
         sub = None
         if "sub_role" in m:
-            spath = _join(path, "sub_role")
+            spath = join(path, "sub_role")
             sub = self.ref(m["sub_role"], spath, "sub_roles")
             allowed = self.role_sub_roles.get(role or "")
             if sub is not None and allowed is not None and sub not in allowed:
-                self.error(
+                self.bad(
                     m["sub_role"], spath,
                     f"sub-role {sub!r} is not one of role {role}'s sub-roles: {', '.join(allowed)}",
                 )  # fmt: skip
@@ -442,7 +400,7 @@ class _Builder:
         m = self.mapping(node, path, ROLE_KEYS)
         if m is None or "sub_roles" not in m:
             return None
-        items = self.seq(m["sub_roles"], _join(path, "sub_roles"))
+        items = self.seq(m["sub_roles"], join(path, "sub_roles"))
         choices = [
             self.sub_role_choice(item, f"{path}.sub_roles[{i}]") for i, item in enumerate(items)
         ]
@@ -456,11 +414,11 @@ class _Builder:
         if m is None:
             return None
         sub = (
-            self.ref(m["sub_role"], _join(path, "sub_role"), "sub_roles")
+            self.ref(m["sub_role"], join(path, "sub_role"), "sub_roles")
             if "sub_role" in m
             else None
         )
-        when = self.condition(m["when"], _join(path, "when")) if "when" in m else ALWAYS
+        when = self.condition(m["when"], join(path, "when")) if "when" in m else ALWAYS
         return SubRoleChoice(sub or "", when or ALWAYS)
 
     def sub_role(self, name: str, node: Node, path: str) -> SubRole | None:
@@ -468,18 +426,18 @@ class _Builder:
         if m is None:
             return None
         position = (
-            self.position(m["position"], _join(path, "position"), name) if "position" in m else None
+            self.position(m["position"], join(path, "position"), name) if "position" in m else None
         )
         heading = (
-            self.heading(m["heading"], _join(path, "heading")) if "heading" in m else FaceBall()
+            self.heading(m["heading"], join(path, "heading")) if "heading" in m else FaceBall()
         )
         flags: set[str] = set()
         if "flags" in m:
-            fpath = _join(path, "flags")
+            fpath = join(path, "flags")
             for i, item in enumerate(self.seq(m["flags"], fpath)):
                 flag = self.choice(item, f"{fpath}[{i}]", FLAGS, "flag")
                 if flag in flags:
-                    self.error(item, f"{fpath}[{i}]", f"flag {flag!r} is listed twice")
+                    self.bad(item, f"{fpath}[{i}]", f"flag {flag!r} is listed twice")
                 elif flag is not None:
                     flags.add(flag)
         if position is None or heading is None:
@@ -491,13 +449,13 @@ class _Builder:
     ) -> tuple[str, dict[str, Node]] | None:
         """A mapping whose ``type`` says which other keys it has."""
         if not isinstance(node, Map):
-            self.error(node, path, f"expected a {kind} mapping with a type, got {describe(node)}")
+            self.bad(node, path, f"expected a {kind} mapping with a type, got {describe(node)}")
             return None
         type_node = next((v for k, v in node.entries if k.value == "type"), None)
         if type_node is None:
-            self.error(node, path, f"missing key 'type' ({kind} type: one of {', '.join(keys)})")
+            self.bad(node, path, f"missing key 'type' ({kind} type: one of {', '.join(keys)})")
             return None
-        t = self.choice(type_node, _join(path, "type"), keys, f"{kind} type")
+        t = self.choice(type_node, join(path, "type"), keys, f"{kind} type")
         if t is None:
             return None
         m = self.mapping(node, path, {"type": True, **keys[t]})
@@ -511,18 +469,18 @@ class _Builder:
         return POSITION_BUILDERS[kind](self, m, path, owner)
 
     def p_point(self, m: dict[str, Node], path: str, owner: str) -> PositionModel | None:
-        at = self.point(m["at"], _join(path, "at")) if "at" in m else None
+        at = self.point(m["at"], join(path, "at")) if "at" in m else None
         return None if at is None else FixedPoint(at)
 
     def p_ball_offset(self, m: dict[str, Node], path: str, owner: str) -> PositionModel | None:
         offset = None
         if "offset" in m:
-            offset = self.point(m["offset"], _join(path, "offset"), on_field=False)
+            offset = self.point(m["offset"], join(path, "offset"), on_field=False)
         if self.field is None:  # already a problem; the default corners are unknown
             return None
         b = self.field.bounds
-        lo = self.point(m["min"], _join(path, "min")) if "min" in m else (b.x_min, b.y_min)
-        hi = self.point(m["max"], _join(path, "max")) if "max" in m else (b.x_max, b.y_max)
+        lo = self.point(m["min"], join(path, "min")) if "min" in m else (b.x_min, b.y_min)
+        hi = self.point(m["max"], join(path, "max")) if "max" in m else (b.x_max, b.y_max)
         if lo is None or hi is None:
             return None
         given = m.get("max") or m.get("min")
@@ -531,15 +489,15 @@ class _Builder:
         return None if offset is None else BallOffset(offset, lo, hi)
 
     def p_path(self, m: dict[str, Node], path: str, owner: str) -> PositionModel | None:
-        wpath = _join(path, "waypoints")
+        wpath = join(path, "waypoints")
         waypoints = [
             self.point(item, f"{wpath}[{i}]")
             for i, item in enumerate(self.seq(m["waypoints"], wpath) if "waypoints" in m else ())
         ]
         speed = DEFAULT_PATH_SPEED
         if "speed" in m:
-            speed = self.number(m["speed"], _join(path, "speed"), minimum=0.0)
-        closed = self.boolean(m["closed"], _join(path, "closed")) if "closed" in m else True
+            speed = self.number(m["speed"], join(path, "speed"), 0.0)
+        closed = self.boolean(m["closed"], join(path, "closed")) if "closed" in m else True
         if not waypoints or None in waypoints or speed is None or closed is None:
             return None
         return Path(tuple(waypoints), speed, closed)  # type: ignore[arg-type]
@@ -547,7 +505,7 @@ class _Builder:
     def p_mirror(self, m: dict[str, Node], path: str, owner: str) -> PositionModel | None:
         if "of" not in m:
             return None
-        opath = _join(path, "of")
+        opath = join(path, "of")
         of = self.ref(m["of"], opath, "sub_roles")
         self.mirrors[owner] = (of, m["of"], opath)  # for check_mirror_cycles
         return None if of is None else Mirror(of)
@@ -556,18 +514,18 @@ class _Builder:
         out: list[Sample] = []
         seen: dict[Point, int] = {}
         ok = "samples" in m
-        spath = _join(path, "samples")
+        spath = join(path, "samples")
         for i, item in enumerate(self.seq(m["samples"], spath) if ok else ()):
             ipath = f"{spath}[{i}]"
             s = self.mapping(item, ipath, SAMPLE_KEYS)
             if s is None or len(s) < 2:
                 ok = False
                 continue
-            ball = self.point(s["ball"], _join(ipath, "ball"))
-            at = self.point(s["at"], _join(ipath, "at"))
+            ball = self.point(s["ball"], join(ipath, "ball"))
+            at = self.point(s["at"], join(ipath, "at"))
             if ball is not None and ball in seen:
-                self.error(
-                    s["ball"], _join(ipath, "ball"),
+                self.bad(
+                    s["ball"], join(ipath, "ball"),
                     f"ball position ({ball[0]:g}, {ball[1]:g}) repeats samples[{seen[ball]}]",
                 )  # fmt: skip
             elif ball is not None:
@@ -576,9 +534,7 @@ class _Builder:
                 ok = False
             else:
                 out.append(Sample(ball, at))
-        mirror_y = (
-            self.boolean(m["mirror_y"], _join(path, "mirror_y")) if "mirror_y" in m else False
-        )
+        mirror_y = self.boolean(m["mirror_y"], join(path, "mirror_y")) if "mirror_y" in m else False
         if not ok or not out or mirror_y is None:
             return None
         return Samples(tuple(out), mirror_y)
@@ -593,7 +549,7 @@ class _Builder:
                 nxt = self.mirrors[nxt][0]
             # Report each cycle once, at the member that comes first in the file.
             if nxt == start and min(chain, key=order.__getitem__) == start:
-                self.error(node, path, f"mirror cycle: {' -> '.join([*chain, start])}")
+                self.bad(node, path, f"mirror cycle: {' -> '.join([*chain, start])}")
 
     def heading(self, node: Node, path: str) -> HeadingModel | None:
         typed = self.typed(node, path, HEADING_KEYS, "heading")
@@ -603,7 +559,7 @@ class _Builder:
         if kind == "fixed":
             if "angle" not in m:
                 return None
-            angle = self.number(m["angle"], _join(path, "angle"))
+            angle = self.number(m["angle"], join(path, "angle"))
             return None if angle is None else FixedHeading(angle)
         return FaceBall() if kind == "face_ball" else FaceOpponentGoal()
 
@@ -611,23 +567,23 @@ class _Builder:
 
     def condition(self, node: Node, path: str) -> Condition | None:
         if not isinstance(node, Map):
-            self.error(
+            self.bad(
                 node,
                 path,
                 f"expected a condition such as {{ball_side: left}}, got {describe(node)}",
             )
             return None
         if not node.entries:
-            self.error(node, path, f"empty condition; give one of: {', '.join(CONDITION_TYPES)}")
+            self.bad(node, path, f"empty condition; give one of: {', '.join(CONDITION_TYPES)}")
             return None
         items: list[Condition | None] = []
         for key, value in node.entries:
             k = key.value
             if not isinstance(k, str) or k not in CONDITION_TYPES:
-                self.error(key, _join(path, k), unknown("condition", k, CONDITION_TYPES))
+                self.bad(key, join(path, k), unknown("condition", k, CONDITION_TYPES))
                 items.append(None)
             else:
-                items.append(CONDITION_BUILDERS[k](self, value, _join(path, k)))
+                items.append(CONDITION_BUILDERS[k](self, value, join(path, k)))
         if None in items:
             return None
         return items[0] if len(items) == 1 else All(tuple(items))  # type: ignore[arg-type]
@@ -641,7 +597,7 @@ class _Builder:
     def c_always(self, node: Node, path: str) -> Condition | None:
         v = self.boolean(node, path)
         if v is False:
-            self.error(node, path, "always takes true; to never hold, use {not: {always: true}}")
+            self.bad(node, path, "always takes true; to never hold, use {not: {always: true}}")
         return ALWAYS if v else None
 
     def c_ball_in(self, node: Node, path: str) -> Condition | None:
@@ -651,16 +607,16 @@ class _Builder:
         m = self.mapping(node, path, BALL_IN_KEYS)
         if m is None or "region" not in m:
             return None
-        region = self.choice(m["region"], _join(path, "region"), REGION_NAMES, "region")
-        margin = self.number(m["margin"], _join(path, "margin")) if "margin" in m else 0.0
+        region = self.choice(m["region"], join(path, "region"), REGION_NAMES, "region")
+        margin = self.number(m["margin"], join(path, "margin")) if "margin" in m else 0.0
         return BallIn(region, margin) if region and margin is not None else None
 
     def c_ball_in_rect(self, node: Node, path: str) -> Condition | None:
         m = self.mapping(node, path, RECT_KEYS)
         if m is None or len(m) < 2:
             return None
-        lo = self.point(m["min"], _join(path, "min"))
-        hi = self.point(m["max"], _join(path, "max"))
+        lo = self.point(m["min"], join(path, "min"))
+        hi = self.point(m["max"], join(path, "max"))
         if lo is None or hi is None or not self.check_min_max(lo, hi, m["max"], path):
             return None
         return BallInRect(lo[0], lo[1], hi[0], hi[1])
@@ -670,11 +626,11 @@ class _Builder:
         return BallSide(side) if side else None
 
     def c_ball_lost_for(self, node: Node, path: str) -> Condition | None:
-        s = self.number(node, path, minimum=0.0)
+        s = self.number(node, path, 0.0)
         return None if s is None else BallLostFor(s)
 
     def c_since_kickoff_below(self, node: Node, path: str) -> Condition | None:
-        s = self.number(node, path, minimum=0.0)
+        s = self.number(node, path, 0.0)
         return None if s is None else SinceKickoffBelow(s)
 
     def c_game_state(self, node: Node, path: str) -> Condition | None:
@@ -695,18 +651,18 @@ class _Builder:
         if m is None:
             return None
         if not m:
-            self.error(node, path, "give min, max or both")
+            self.bad(node, path, "give min, max or both")
             return None
-        lo = self.integer(m["min"], _join(path, "min"), 0, MAX_TEAM_SIZE) if "min" in m else 0
+        lo = self.integer(m["min"], join(path, "min"), 0, MAX_TEAM_SIZE) if "min" in m else 0
         hi = (
-            self.integer(m["max"], _join(path, "max"), 0, MAX_TEAM_SIZE)
+            self.integer(m["max"], join(path, "max"), 0, MAX_TEAM_SIZE)
             if "max" in m
             else MAX_TEAM_SIZE
         )
         if lo is None or hi is None:
             return None
         if lo > hi:
-            self.error(m.get("max") or m["min"], path, f"min ({lo}) is greater than max ({hi})")
+            self.bad(m.get("max") or m["min"], path, f"min ({lo}) is greater than max ({hi})")
             return None
         return FieldPlayers(lo, hi)
 
@@ -728,50 +684,20 @@ class _Builder:
 
     # -- values -----------------------------------------------------------------------------
 
-    def mapping(self, node: Node, path: str, keys: Mapping[str, bool]) -> dict[str, Node] | None:
-        """The entries of a mapping with the given keys; unknown keys and missing required
-        ones are problems."""
-        if not isinstance(node, Map):
-            self.error(
-                node, path, f"expected a mapping with {', '.join(keys)}, got {describe(node)}"
-            )
-            return None
-        out: dict[str, Node] = {}
-        for key, value in node.entries:
-            k = key.value
-            if not isinstance(k, str) or k not in keys:
-                self.error(key, _join(path, k), unknown("key", k, keys))
-            else:
-                out[k] = value
-        for k, required in keys.items():
-            if required and k not in out:
-                self.error(node, path, f"missing key {k!r}")
-        return out
+    def span(self, lo: float, hi: float, lo_open: bool) -> str:
+        # A playbook's ranges are worded: 'at least 0', 'from 1 to 11'.
+        return f"from {lo:g} to {hi:g}" if math.isfinite(hi) else f"at least {lo:g}"
 
-    def seq(self, node: Node, path: str) -> tuple[Node, ...]:
+    def seq(self, node: Node, path: str, *, non_empty: bool = True) -> tuple[Node, ...]:
         """The items of a non-empty list (none after a problem)."""
-        if not isinstance(node, Seq):
-            self.error(node, path, f"expected a list, got {describe(node)}")
-            return ()
-        if not node.items:
-            self.error(node, path, "the list must not be empty")
-        return node.items
-
-    def text(self, node: Node, path: str, *, non_empty: bool = False) -> str | None:
-        if not isinstance(node, Scalar) or not isinstance(node.value, str):
-            self.error(node, path, f"expected text, got {describe(node)}")
-            return None
-        if non_empty and not node.value.strip():
-            self.error(node, path, "must not be empty")
-            return None
-        return node.value
+        return super().seq(node, path, non_empty=non_empty) or ()
 
     def name(self, node: Node, path: str) -> str | None:
         if not isinstance(node, Scalar) or not isinstance(node.value, str):
-            self.error(node, path, f"expected a name, got {describe(node)}")
+            self.bad(node, path, f"expected a name, got {describe(node)}")
             return None
         if not _NAME.fullmatch(node.value):
-            self.error(
+            self.bad(
                 node, path,
                 f"{node.value!r} is not a name: a letter or _, then letters, digits or _, "
                 "at most 64 characters",
@@ -784,57 +710,15 @@ class _Builder:
         name = self.name(node, path)
         names = self.names.get(table)
         if name is not None and names is not None and name not in names:
-            self.error(node, path, unknown(TABLES[table], name, names))
+            self.bad(node, path, unknown(TABLES[table], name, names))
             return None
         return name
-
-    def choice(self, node: Node, path: str, options: Iterable[str], kind: str) -> str | None:
-        options = list(options)
-        if not isinstance(node, Scalar) or not isinstance(node.value, str):
-            self.error(
-                node, path, f"expected a {kind} ({', '.join(options)}), got {describe(node)}"
-            )
-            return None
-        if node.value not in options:
-            self.error(node, path, unknown(kind, node.value, options))
-            return None
-        return node.value
-
-    def boolean(self, node: Node, path: str) -> bool | None:
-        if not isinstance(node, Scalar) or not isinstance(node.value, bool):
-            self.error(node, path, f"expected true or false, got {describe(node)}")
-            return None
-        return node.value
-
-    def number(self, node: Node, path: str, *, minimum: float | None = None) -> float | None:
-        v = node.value if isinstance(node, Scalar) else None
-        if not isinstance(v, int | float) or isinstance(v, bool):
-            self.error(node, path, f"expected a number, got {describe(node)}")
-            return None
-        if not math.isfinite(v):
-            self.error(node, path, f"expected a finite number, got {v}")
-            return None
-        if minimum is not None and v < minimum:
-            self.error(node, path, f"must be at least {minimum:g}, got {v}")
-            return None
-        return float(v)
-
-    def integer(self, node: Node, path: str, minimum: int, maximum: int | None) -> int | None:
-        v = node.value if isinstance(node, Scalar) else None
-        if not isinstance(v, int) or isinstance(v, bool):
-            self.error(node, path, f"expected a whole number, got {describe(node)}")
-            return None
-        if v < minimum or (maximum is not None and v > maximum):
-            span = f"from {minimum} to {maximum}" if maximum is not None else f"at least {minimum}"
-            self.error(node, path, f"must be {span}, got {v}")
-            return None
-        return v
 
     def point(self, node: Node, path: str, *, on_field: bool = True) -> Point | None:
         """[x, y]; a point (not an offset) must lie on the field, inside its outer lines."""
         if not isinstance(node, Seq) or len(node.items) != 2:
             got = f"{len(node.items)} values" if isinstance(node, Seq) else describe(node)
-            self.error(node, path, f"expected a point [x, y], got {got}")
+            self.bad(node, path, f"expected a point [x, y], got {got}")
             return None
         xy = [self.number(c, f"{path}[{i}]") for i, c in enumerate(node.items)]
         if xy[0] is None or xy[1] is None:
@@ -845,7 +729,7 @@ class _Builder:
             for i, axis in enumerate("xy"):
                 lo, hi = spans[i]
                 if not lo <= xy[i] <= hi:
-                    self.error(
+                    self.bad(
                         node.items[i], f"{path}[{i}]",
                         f"{axis} = {xy[i]:g} is off the {self.field.name} field "
                         f"({axis} from {lo:g} to {hi:g})",
@@ -857,7 +741,7 @@ class _Builder:
         ok = True
         for i, axis in enumerate("xy"):
             if lo[i] > hi[i]:
-                self.error(
+                self.bad(
                     where, path, f"min {axis} ({lo[i]:g}) is greater than max {axis} ({hi[i]:g})"
                 )
                 ok = False
