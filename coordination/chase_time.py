@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 Point = tuple[float, float]
 Pose = tuple[float, float, float]
+_TWO_PI = 2.0 * math.pi
 
 
 @dataclass(frozen=True)
@@ -106,21 +107,30 @@ def chase_time(
     """
     if ball_frames_seen < 0:
         raise ValueError(f"ball_frames_seen must be >= 0, got {ball_frames_seen}")
+    x, y, theta = robot_pose
+    bx, by = ball
+    gx, gy = opponent_goal
     # A NaN would otherwise vanish in the final max() and report a time of zero: the robot
     # would claim the ball on garbage.
-    if not all(math.isfinite(v) for v in (*robot_pose, *ball, *opponent_goal)):
+    isfinite = math.isfinite
+    if not (
+        isfinite(x) and isfinite(y) and isfinite(theta) and isfinite(bx) and isfinite(by)
+        and isfinite(gx) and isfinite(gy)
+    ):  # fmt: skip
         raise ValueError("chase_time needs finite pose, ball and goal coordinates")
-    x, y, theta = robot_pose
     distance = math.dist((x, y), ball)
     walk = distance / config.forward_speed_mps
     # Standing on the ball there is nothing to turn toward.
-    bearing = math.atan2(ball[1] - y, ball[0] - x) if distance > 0.0 else theta
-    turn = abs(wrap_angle(bearing - theta)) / config.turn_speed_radps
+    bearing = math.atan2(by - y, bx - x) if distance > 0.0 else theta
+    turn = abs((bearing - theta + math.pi) % _TWO_PI - math.pi) / config.turn_speed_radps
     total = walk + turn
     if fallen:
         total += config.get_up_time_s
     if ball_frames_seen < params.min_ball_frames:
         total += params.few_frames_penalty_s
-    if is_lined_up((x, y), ball, opponent_goal, params.alignment_tolerance_rad):
-        total -= params.lined_up_bonus_s
+    # is_lined_up, with the distance and bearing already at hand (the same arithmetic).
+    if distance != 0.0 and not (bx == gx and by == gy):
+        to_goal = math.atan2(gy - by, gx - bx)
+        if abs((bearing - to_goal + math.pi) % _TWO_PI - math.pi) <= params.alignment_tolerance_rad:
+            total -= params.lined_up_bonus_s
     return max(0.0, total)

@@ -223,24 +223,41 @@ class Network:
             return math.inf
         return max(0, self._config.budget - self._sent)
 
+    # The three below run for every packet and every send; plain loops over what is usually
+    # an empty tuple cost far less than a generator each time.
     def is_mute(self, player: int, now: float) -> bool:
-        return player in self._forced_mute or any(
-            w.player == player and w.window.contains(now) for w in self._config.mute
-        )
+        if player in self._forced_mute:
+            return True
+        for w in self._config.mute:
+            if w.player == player and w.window.start_s <= now < w.window.end_s:
+                return True
+        return False
 
     def is_deaf(self, player: int, now: float) -> bool:
-        return player in self._forced_deaf or any(
-            w.player == player and w.window.contains(now) for w in self._config.deaf
-        )
+        if player in self._forced_deaf:
+            return True
+        for w in self._config.deaf:
+            if w.player == player and w.window.start_s <= now < w.window.end_s:
+                return True
+        return False
 
     def in_breakdown(self, now: float) -> bool:
-        return self._forced_breakdown or any(w.contains(now) for w in self._config.breakdowns)
+        if self._forced_breakdown:
+            return True
+        for w in self._config.breakdowns:
+            if w.start_s <= now < w.end_s:
+                return True
+        return False
 
     def should_send(self, player: int, now: float) -> bool:
         """Whether ``player`` may send at ``now``: not mute, budget left, and its send interval
         (the rate, stretched by even pacing) has passed. Asking changes nothing."""
-        self._check_player(player)
-        if self.is_mute(player, now) or self.budget_remaining <= 0:
+        if player not in self._anchor:
+            self._check_player(player)
+        if self.is_mute(player, now):
+            return False
+        budget = self._config.budget
+        if budget is not None and budget - self._sent <= 0:  # no budget remaining
             return False
         return now + _TIME_SLACK_S >= self._due(player, now)
 
@@ -263,7 +280,8 @@ class Network:
         if self.in_breakdown(now):
             self._broken_down += len(receivers)
             return True
-        draws = self._rng.random((len(receivers), 4))
+        # As Python floats: the same values, without numpy scalars in the loop below.
+        draws = self._rng.random((len(receivers), 4)).tolist()
         burst = self._config.burst
         for receiver, (u_state, u_burst, u_loss, u_jitter) in zip(receivers, draws, strict=True):
             link = (sender, receiver)

@@ -96,18 +96,45 @@ def tiered_claim(
     ``others`` are the teammates heard from that compete for the role; ``holding`` says whether
     ``me`` claimed it last time. ``me.claiming`` is not read: only higher numbers call off.
     """
-    others = tuple(others)
-    numbers = [me.player_number, *(o.player_number for o in others)]
-    if len(set(numbers)) != len(numbers):
-        raise ValueError(f"player numbers must be unique, got {numbers}")
-    best = min([me.value, *(o.value for o in others)])
-    if math.isinf(me.value):
+    return _claim(
+        me.player_number, me.value,
+        [(o.player_number, o.value, o.claiming) for o in others], holding, thresholds,
+    )  # fmt: skip
+
+
+def _claim(
+    number: int, value: float, others: list[tuple[int, float, bool]], holding: bool,
+    thresholds: Thresholds,
+) -> bool:  # fmt: skip
+    """``tiered_claim`` on plain values: (player number, value, claiming) per teammate. The
+    checks are ``Claim``'s and ``tiered_claim``'s, in the same order; the arithmetic is the
+    same, so the answer is too (this runs for every robot in every simulated frame)."""
+    if not value >= 0.0:  # also rejects NaN
+        raise ValueError(f"metric value must be >= 0, got {value}")
+    best = value
+    for _, v, _ in others:
+        if not v >= 0.0:
+            raise ValueError(f"metric value must be >= 0, got {v}")
+        if v < best:
+            best = v
+    if others:
+        numbers = [number, *(o[0] for o in others)]
+        if len(set(numbers)) != len(numbers):
+            raise ValueError(f"player numbers must be unique, got {numbers}")
+    if value == math.inf:
         return False  # inf - inf would be NaN; a robot that cannot reach never claims
-    gap = me.value - best
-    callers = [o for o in others if o.claiming and o.player_number > me.player_number]
+    gap = value - best
+    callers = False
+    beats_all = True
+    lambda_ = thresholds.lambda_
+    for n, v, claiming in others:
+        if claiming and n > number:
+            callers = True
+            if not value < v - lambda_:
+                beats_all = False
     if not callers:
         return gap < thresholds.epsilon or (holding and gap < thresholds.delta)
-    return all(me.value < b.value - thresholds.lambda_ for b in callers)
+    return beats_all
 
 
 class ChaseCandidate(Protocol):
@@ -146,12 +173,10 @@ def decide_chaser(
     >>> decide_chaser(Candidate(2, 3.0, False), [Candidate(3, 3.2, True)], was_chasing=False)
     False
     """
-    return tiered_claim(
-        Claim(me.player_number, me.chase_time, me.calling),
-        (Claim(m.player_number, m.chase_time, m.calling) for m in mates),
-        holding=was_chasing,
-        thresholds=thresholds,
-    )
+    return _claim(
+        me.player_number, me.chase_time,
+        [(m.player_number, m.chase_time, m.calling) for m in mates], was_chasing, thresholds,
+    )  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -172,12 +197,11 @@ def decide_defender(
 ) -> bool:
     """The CHASER rule with distance to own goal as the metric and "claims DEFENDER" as the
     call. ``mates`` must already exclude the chasers (see ``field_role``)."""
-    return tiered_claim(
-        Claim(me.player_number, me.distance_to_own_goal, me.claims_defender),
-        (Claim(m.player_number, m.distance_to_own_goal, m.claims_defender) for m in mates),
-        holding=was_defending,
-        thresholds=thresholds,
-    )
+    return _claim(
+        me.player_number, me.distance_to_own_goal,
+        [(m.player_number, m.distance_to_own_goal, m.claims_defender) for m in mates],
+        was_defending, thresholds,
+    )  # fmt: skip
 
 
 @dataclass(frozen=True)

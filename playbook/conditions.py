@@ -129,7 +129,10 @@ class All:
     key: ClassVar[str] = "all"
 
     def holds(self, situation: Situation, field: FieldGeometry) -> bool:
-        return all(c.holds(situation, field) for c in self.items)
+        for c in self.items:  # a loop, not all(...): no generator per evaluation
+            if not c.holds(situation, field):
+                return False
+        return True
 
 
 @dataclass(frozen=True)
@@ -138,7 +141,10 @@ class Any:
     key: ClassVar[str] = "any"
 
     def holds(self, situation: Situation, field: FieldGeometry) -> bool:
-        return any(c.holds(situation, field) for c in self.items)
+        for c in self.items:
+            if c.holds(situation, field):
+                return True
+        return False
 
 
 @dataclass(frozen=True)

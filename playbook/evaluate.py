@@ -7,7 +7,13 @@ from dataclasses import asdict, dataclass, replace
 
 from playbook import runtime
 from playbook.model import Formation, Playbook, Role, Slot, Strategy, SubRole
-from playbook.positions import GOAL_BOX_CLEARANCE, PositionContext
+from playbook.positions import (
+    GOAL_BOX_CLEARANCE,
+    BallOffset,
+    FixedPoint,
+    PositionContext,
+    Samples,
+)
 from playbook.situation import Situation
 
 
@@ -55,6 +61,11 @@ def resolve_situation(pb: Playbook, situation: Situation) -> Situation:
     return situation
 
 
+# Position models whose answer depends on the ball alone, never on the context.
+_CONTEXT_FREE = frozenset((FixedPoint, BallOffset, Samples))
+_NO_CONTEXT: PositionContext = None  # type: ignore[assignment]
+
+
 def target_for(
     pb: Playbook, slot: Slot, situation: Situation, *, on_ball: bool = False
 ) -> Target:
@@ -64,12 +75,17 @@ def target_for(
         if slot.sub_role is not None
         else choose_sub_role(pb, pb.roles[slot.role], situation)
     )
-    ball = situation.ball
+    ball = (situation.ball_x, situation.ball_y)
+    position = sub.position
     if on_ball:
         x, y = ball
+    elif type(position) in _CONTEXT_FREE:
+        # These models read only the ball: no context to build (a simulated match asks for
+        # targets hundreds of thousands of times).
+        x, y = position.position(ball, _NO_CONTEXT)
     else:
         ctx = PositionContext(pb.field, situation.game_time, lambda n: pb.sub_roles[n].position)
-        x, y = sub.position.position(ball, ctx)
+        x, y = position.position(ball, ctx)
     if "avoid_own_goal_box" in sub.flags:
         box = pb.field.region("own_goal_box")
         x, y = runtime.push_out_of_rect(

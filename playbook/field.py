@@ -9,7 +9,7 @@ area are the same rectangle).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from types import MappingProxyType
 
 
@@ -54,11 +54,14 @@ class FieldGeometry:
     line_width: float
     ball_diameter: float
 
-    @property
+    # The field is frozen, so derived numbers are worked out once per instance (a simulated
+    # match asks for them hundreds of thousands of times). ``cached_property`` writes the
+    # instance dict directly; equality, hashing and repr still see only the fields.
+    @cached_property
     def half_length(self) -> float:
         return self.length / 2.0
 
-    @property
+    @cached_property
     def half_width(self) -> float:
         return self.width / 2.0
 
@@ -89,7 +92,11 @@ class FieldGeometry:
 
     def region(self, name: str) -> Rect:
         """A named region (see ``REGION_NAMES``); raises KeyError for an unknown name."""
-        return _regions(self)[name]
+        return self._region_table[name]
+
+    @cached_property
+    def _region_table(self) -> MappingProxyType[str, Rect]:
+        return _regions(self)
 
 
 def _box(field: FieldGeometry, side: int, depth: float, width: float) -> Rect:

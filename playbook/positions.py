@@ -113,13 +113,16 @@ class Samples:
     def triangulation(self) -> Triangulation:
         return triangulate(tuple(s.ball for s in self.effective))
 
-    def position(self, ball: Point, ctx: PositionContext) -> Point:
-        tri = self.triangulation
+    @cached_property
+    def _tables(self) -> tuple[tuple[Point, ...], tuple[Point, ...], Triangulation]:
+        """What ``interpolate`` reads, built once (the samples are frozen)."""
         eff = self.effective
+        return tuple(s.ball for s in eff), tuple(s.target for s in eff), self.triangulation
+
+    def position(self, ball: Point, ctx: PositionContext) -> Point:
+        balls, targets, tri = self._tables
         return runtime.interpolate(
-            ball[0], ball[1],
-            tuple(s.ball for s in eff), tuple(s.target for s in eff),
-            tri.triangles, tri.edges,
+            ball[0], ball[1], balls, targets, tri.triangles, tri.edges
         )  # fmt: skip
 
 

@@ -212,21 +212,24 @@ class _Heard:
         )
 
 
-@dataclass(frozen=True)
 class _Frame:
-    """One decision frame's inputs, worked out once."""
+    """One decision frame's inputs, worked out once (a plain slotted record: one is made per
+    robot per frame). ``known``: some sighting, own or reported, stands behind ``ball``."""
 
-    p: Perceived
-    g: GameInfo
-    plan: PlanView
-    ball: Point
-    lost_for: float
-    frames: int
-    mates: dict[int, _Heard]
+    __slots__ = ("p", "g", "plan", "ball", "lost_for", "frames", "mates", "known")
 
-    @property
-    def known(self) -> bool:
-        return math.isfinite(self.lost_for)
+    def __init__(
+        self, p: Perceived, g: GameInfo, plan: PlanView, ball: Point, lost_for: float,
+        frames: int, mates: dict[int, _Heard],
+    ) -> None:  # fmt: skip
+        self.p = p
+        self.g = g
+        self.plan = plan
+        self.ball = ball
+        self.lost_for = lost_for
+        self.frames = frames
+        self.mates = mates
+        self.known = math.isfinite(lost_for)
 
 
 class PlaybookBrain:
@@ -271,6 +274,9 @@ class PlaybookBrain:
         self._opp_goal = (hl, 0.0)
         self._own_goal = (-hl, 0.0)
         self._box = self.field.region("own_goal_box")
+        self._active: frozenset[int] | None = None
+        self._field_players = 1
+        self._goalie_active = False
 
     # -- messages -------------------------------------------------------------------------------
 
@@ -361,16 +367,20 @@ class PlaybookBrain:
             else math.inf
         )  # fmt: skip
         playing = g.state == "PLAYING"
-        situation = Situation(
-            ball_x=ball[0] if playing else 0.0,
-            ball_y=ball[1] if playing else 0.0,
-            game_state=g.state,
-            field_players=max(sum(1 for n in g.active if n != self._goalie), 1),
-            goalie_active=self._goalie is not None and self._goalie in g.active,
-            since_kickoff=g.since_kickoff,
-            ball_lost_for=lost_for if playing else 0.0,
-            game_time=g.now,
-        )
+        active = g.active
+        if active is not self._active:
+            # Worked out again only when the game controller's list changes.
+            self._active = active
+            self._field_players = max(sum(1 for n in active if n != self._goalie), 1)
+            self._goalie_active = self._goalie is not None and self._goalie in active
+        # Positional, in field order: ball_x, ball_y, game_state, field_players,
+        # goalie_active, since_kickoff, ball_lost_for, game_time.
+        if playing:
+            situation = Situation(ball[0], ball[1], g.state, self._field_players,
+                                  self._goalie_active, g.since_kickoff, lost_for, g.now)  # fmt: skip
+        else:
+            situation = Situation(0.0, 0.0, g.state, self._field_players, self._goalie_active,
+                                  g.since_kickoff, 0.0, g.now)  # fmt: skip
         plan = PlanView(self.playbook, situation)
         if playing:
             plan = self._debounced(plan, situation, g.now)

@@ -60,6 +60,7 @@ from coordination.situational import backup_position
 
 _TALKING_STATES = frozenset(("READY", "SET", "PLAYING"))  # SPL counts messages only then
 _MISSING = object()
+_STILL = (0.0, 0.0, 0.0)
 
 
 def _brain_config(team: TeamSpec) -> BrainConfig:
@@ -169,6 +170,8 @@ class Match:
         self._sent: list[tuple[int, int]] = []
         self._delivered: list[tuple[int, int, int]] = []
         self._events_seen = 0
+        self._active_numbers: list[tuple[int, ...] | None] = [None, None]
+        self._active_sets: list[frozenset[int]] = [frozenset(), frozenset()]
         self.kicks = 0
         self._apply(self.referee.start())
         self._state = self.world.state()
@@ -281,46 +284,52 @@ class Match:
                 inbox.setdefault(self._index[(t, d.receiver)], []).append(msg)
                 self._delivered.append((t, d.sender, d.receiver))
         since = ref.since_kickoff(now)
-        active = [
-            frozenset(s.number for i, s in enumerate(self.robots) if s.team == t and on_field[i])
-            for t in (0, 1)
-        ]
         games = [
-            GameInfo(now, state, since, ref.kickoff_team == t, active[t], unexpected)
+            GameInfo(now, state, since, ref.kickoff_team == t, self._active_now(t, on_field),
+                     unexpected)
             for t in (0, 1)
-        ]
+        ]  # fmt: skip
         talking = state in _TALKING_STATES
         decisions = self.decisions
         commands = []
+        networks = self.networks
+        balls = tracker.ball
+        frames_seen = tracker.frames_seen
+        sent = self._sent
         for i, brain in enumerate(self.brains):
             if not on_field[i]:
                 decisions[i] = None
-                commands.append((0.0, 0.0, 0.0))
+                commands.append(_STILL)
                 continue
-            if i in inbox:
-                brain.hear(inbox[i], now)
+            messages = inbox.get(i)
+            if messages is not None:
+                brain.hear(messages, now)
             # The away team sees the field turned round: its own frame is the world's rotated
             # by half a turn.
-            x, y, h = est[i]
-            bx, by = tracker.ball[i]
-            if brain.team == 1:
+            team = brain.team
+            pose_est = est[i]
+            x, y, h = pose_est
+            bx, by = balls[i]
+            if team == 1:
                 x, y, h, bx, by = -x, -y, _wrap(h + math.pi), -bx, -by
-            p = Perceived((x, y, h), (bx, by), ages[i], tracker.frames_seen[i], fallen[i])
-            d = brain.decide(p, games[brain.team])
+            p = Perceived((x, y, h), (bx, by), ages[i], frames_seen[i], fallen[i])
+            d = brain.decide(p, games[team])
             decisions[i] = d
-            tx, ty, th = d.target
-            if brain.team == 1:
-                tx, ty, th = -tx, -ty, th + math.pi
+            target = d.target
+            if team == 1:
+                tx, ty, th = target
+                target = (-tx, -ty, th + math.pi)
             # The robot walks by where it believes it is.
-            commands.append(walk_command(est[i], (tx, ty, th), NAO_WALK))
+            commands.append(walk_command(pose_est, target, NAO_WALK))
             if d.kick and world.kick(i):
                 self.kicks += 1
-            net = self.networks[brain.team]
-            if talking and net is not None and net.should_send(brain.number, now):
-                msg = brain.message(p, now)
-                if msg is not None:
-                    net.send(brain.number, now, encode(msg))
-                    self._sent.append((brain.team, brain.number))
+            if talking:
+                net = networks[team]
+                if net is not None and net.should_send(brain.number, now):
+                    msg = brain.message(p, now)
+                    if msg is not None:
+                        net.send(brain.number, now, encode(msg))
+                        sent.append((team, brain.number))
         world.drive(commands, dt, [p[2] for p in poses])
         for _ in range(self.physics_substeps):
             world.step(self.physics_dt)
@@ -334,6 +343,17 @@ class Match:
         self.frame += 1
         self._wall += time.perf_counter() - t0
         return False
+
+    def _active_now(self, team: int, on_field: list[bool]) -> frozenset[int]:
+        """The player numbers of ``team`` on the field; the same object while that holds, so
+        that a brain can tell at a glance that nothing changed."""
+        numbers = tuple(
+            s.number for s, on in zip(self.robots, on_field, strict=True) if on and s.team == team
+        )
+        if numbers != self._active_numbers[team]:
+            self._active_numbers[team] = numbers
+            self._active_sets[team] = frozenset(numbers)
+        return self._active_sets[team]
 
     def _timeline(self, team: int, net: Network, now: float) -> None:
         """Loss changes the scenario schedules for this team."""

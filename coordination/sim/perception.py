@@ -80,12 +80,14 @@ def visible(
     half_fov = config.fov_rad / 2.0
     r2 = config.occluder_radius_m**2
     blockers = [(k, p[0], p[1]) for k, p in enumerate(poses) if on_field[k]]
+    max_range = config.max_range_m
+    pi = math.pi
     out = []
     for i, (x, y, th) in enumerate(poses):
         dx, dy = bx - x, by - y
         rng = math.hypot(dx, dy)
-        bearing = wrap(math.atan2(dy, dx) - th)
-        ok = can_see[i] and rng <= config.max_range_m and abs(bearing) <= half_fov
+        bearing = (math.atan2(dy, dx) - th + pi) % _TWO_PI - pi  # wrap(), written out
+        ok = can_see[i] and rng <= max_range and abs(bearing) <= half_fov
         if ok and rng > 0.0:
             inv = 1.0 / (rng * rng)
             for k, ox, oy in blockers:
@@ -131,10 +133,11 @@ class Perception:
         estimates: list[Pose] = []
         seen: list[bool] = []
         rel: list[Point] = []
+        pi = math.pi
         for (x, y, th), (ex, ey, et), view, (u_miss, u1, u2) in zip(
             poses, errors, visible(poses, can_see, on_field, ball, c), draws, strict=True
         ):
-            estimates.append((x + ex, y + ey, wrap(th + et)))
+            estimates.append((x + ex, y + ey, (th + et + pi) % _TWO_PI - pi))
             ok, rng, bearing = view
             if ok and u_miss >= c.miss_probability + c.miss_per_m * rng:
                 # Box-Muller: the two uniforms become the range and bearing noise.
@@ -208,7 +211,10 @@ class BallTracker:
             bx, by = bx + vx * dt, by + vy * dt
             if seen:
                 rel = obs.ball_relative[i]
-                zx, zy = relative_to_field(obs.pose_estimate[i], rel)
+                # relative_to_field, written out
+                ex, ey, eth = obs.pose_estimate[i]
+                cth, sth = math.cos(eth), math.sin(eth)
+                zx, zy = ex + cth * rel[0] - sth * rel[1], ey + sth * rel[0] + cth * rel[1]
                 if now - self.last_seen[i] > c.reset_after_s:
                     bx, by, vx, vy = zx, zy, 0.0, 0.0
                 else:

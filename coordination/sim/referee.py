@@ -201,7 +201,6 @@ class Referee:
     ) -> list[Action]:  # fmt: skip
         """Look at the world at ``now`` (``dt`` since the last look) and act. ``on_field``:
         which robots are on the field."""
-        on_field = np.asarray(on_field, dtype=bool)
         acts: list[Action] = []
         self._penalties(now, world, on_field, acts)
         if self.state != FINISHED and now >= self.match_seconds:
@@ -229,13 +228,14 @@ class Referee:
         self.events.append(Event(now, "state", state))
 
     def _penalties(
-        self, now: float, world: WorldState, on_field: np.ndarray, acts: list[Action]
+        self, now: float, world: WorldState, on_field: Sequence[bool], acts: list[Action]
     ) -> None:
-        for i in np.flatnonzero((self.penalized_until <= now) & ~on_field):
-            if math.isfinite(self.penalized_until[i]):
-                self.penalized_until[i] = -math.inf
-                acts.append(PlaceRobot(int(i), *self._return_pose(int(i), world.ball)))
-                self.events.append(Event(now, "unpenalty", team=self.robots[i].team, robot=int(i)))
+        until = self.penalized_until
+        for i, on in enumerate(on_field):  # plain loop: most frames nobody is off the field
+            if not on and until[i] <= now and math.isfinite(until[i]):
+                until[i] = -math.inf
+                acts.append(PlaceRobot(i, *self._return_pose(i, world.ball)))
+                self.events.append(Event(now, "unpenalty", team=self.robots[i].team, robot=i))
         while self._pending and self._pending[0].at_s <= now:
             p = self._pending.pop(0)
             self.penalize(p.robot, now, p.seconds, acts, "scheduled")
@@ -245,7 +245,7 @@ class Referee:
         acts.append(RemoveRobot(i))
         self.events.append(Event(now, "penalty", why, team=self.robots[i].team, robot=i))
 
-    def _manual_placement(self, world: WorldState, on_field: np.ndarray) -> list[Action]:
+    def _manual_placement(self, world: WorldState, on_field: Sequence[bool]) -> list[Action]:
         acts: list[Action] = []
         circle = self.field.centre_circle_diameter / 2.0
         for i, spec in enumerate(self.robots):
@@ -300,12 +300,28 @@ class Referee:
             out.append(np.flatnonzero(inside))
         return out
 
+    def _in_own_box(self, world: WorldState, on_field: Sequence[bool]) -> list[list[int]]:
+        """``goal_box_counts`` as lists, in plain floats: numpy costs more than it saves on a
+        dozen robots, and this runs every playing frame."""
+        box = self.field.region("own_goal_box")
+        x_min, y_min, x_max, y_max = box.x_min, box.y_min, box.x_max, box.y_max
+        out: list[list[int]] = [[], []]
+        poses = world.poses.tolist()
+        for i, (spec, (px, py, _)) in enumerate(zip(self.robots, poses, strict=True)):
+            if not on_field[i]:
+                continue
+            sign = 1.0 if spec.team == 0 else -1.0
+            x, y = sign * px, sign * py
+            if x_min <= x <= x_max and y_min <= y <= y_max:
+                out[spec.team].append(i)
+        return out
+
     def _illegal_defence(
-        self, now: float, dt: float, world: WorldState, on_field: np.ndarray
+        self, now: float, dt: float, world: WorldState, on_field: Sequence[bool]
     ) -> list[Action]:
         acts: list[Action] = []
         c = self.config
-        for team, inside in enumerate(self.goal_box_counts(world, on_field)):
+        for team, inside in enumerate(self._in_own_box(world, on_field)):
             if len(inside) <= c.goal_box_limit:
                 self._illegal_for[team] = 0.0
                 continue
@@ -318,7 +334,7 @@ class Referee:
                 continue
             goalie = self.goalie_numbers[team]
             field_players = sorted(
-                (int(i) for i in inside if self.robots[i].number != goalie),
+                (i for i in inside if self.robots[i].number != goalie),
                 key=lambda i: -self.robots[i].number,
             )
             excess = len(inside) - c.goal_box_limit

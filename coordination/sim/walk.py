@@ -88,7 +88,12 @@ def limit_command(previous: Command, wanted: Command, limits: WalkLimits, dt: fl
     >>> limit_command((0.0, 0.0, 0.0), (1.0, 0.0, 0.0), WalkLimits(), 0.1)
     (0.06, 0.0, 0.0)
     """
-    tx, ty, tw = clip_speed(wanted, limits)
+    tx, ty, tw = wanted  # clip_speed, written out
+    ax = limits.forward_mps if tx >= 0.0 else limits.backward_mps
+    r = math.hypot(tx / ax, ty / limits.sideways_mps)
+    if r > 1.0:
+        tx, ty = tx / r, ty / r
+    tw = min(max(tw, -limits.turn_radps), limits.turn_radps)
     px, py, pw = previous
     dx, dy = tx - px, ty - py
     step = math.hypot(dx, dy)
@@ -106,16 +111,27 @@ def walk_command(
     """The wanted omni command, robot frame, that brings field-frame ``pose`` to ``target``.
     Far away the robot faces its path; close by it turns to the target heading. Speeds are
     clipped to the limits; accelerations are left to ``limit_command``."""
-    rx, ry = to_robot_frame(pose, target[0], target[1])
+    # to_robot_frame, wrap and clip_speed written out: this runs for every robot every frame.
+    px, py, pth = pose
+    tx, ty, tth = target
+    dx, dy = tx - px, ty - py
+    c, s = math.cos(pth), math.sin(pth)
+    rx, ry = c * dx + s * dy, -s * dx + c * dy
     dist = math.hypot(rx, ry)
-    final_error = wrap(target[2] - pose[2])
+    pi = math.pi
+    final_error = (tth - pth + pi) % _TWO_PI - pi
     if dist < gains.arrive_m and abs(final_error) < gains.arrive_rad:
         return (0.0, 0.0, 0.0)
-    travel = math.atan2(target[1] - pose[1], target[0] - pose[0])
+    travel = math.atan2(ty - py, tx - px)
     blend = min(max((dist - gains.near_m) / (gains.far_m - gains.near_m), 0.0), 1.0)
-    heading = target[2] + blend * wrap(travel - target[2])
-    turn_error = wrap(heading - pose[2])
+    heading = tth + blend * ((travel - tth + pi) % _TWO_PI - pi)
+    turn_error = (heading - pth + pi) % _TWO_PI - pi
     # Sideways is slow: while the path is far off the nose, mostly turn first.
     facing = min(max(math.cos(turn_error), 0.2), 1.0) if blend > 0.0 else 1.0
     k = gains.position_gain * facing
-    return clip_speed((k * rx, k * ry, gains.turn_gain * turn_error), limits)
+    vx, vy, w = k * rx, k * ry, gains.turn_gain * turn_error
+    ax = limits.forward_mps if vx >= 0.0 else limits.backward_mps
+    r = math.hypot(vx / ax, vy / limits.sideways_mps)
+    if r > 1.0:
+        vx, vy = vx / r, vy / r
+    return (vx, vy, min(max(w, -limits.turn_radps), limits.turn_radps))
