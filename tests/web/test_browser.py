@@ -1,6 +1,7 @@
 """The editor in headless Chromium: the page draws the field, a drag and Save change the YAML
 file, the preview agrees with `playbook show`, the export download is `playbook export`'s
-output, two tabs share edits, and the live view plays a scenario and shows roles.
+output, two tabs share edits, the live view plays a scenario and shows roles, and uploads of
+a YAML playbook and of a HELIOS file reach the editor.
 
 Drags are real mouse drags on the canvas: the camera is held straight above the field, so a
 field point's place on the screen follows from the camera the tab reports.
@@ -272,3 +273,45 @@ def test_live_view_runs_a_scenario_and_shows_roles(app, page):
     screenshot(page, "05_live_view")
     tap(page, page.get_by_role("button", name="Pause", exact=True))
     wait_for(lambda: not app.live.runner.playing, what="the pause")
+
+
+def _upload(page, path) -> None:
+    """Opens the Upload folder and hands the file to the upload button's file chooser."""
+    show_tab(page, "Edit")
+    button = page.get_by_role("button", name="Upload YAML playbook or HELIOS .conf")
+    if not button.is_visible():
+        tap(page, page.get_by_text("Upload", exact=True).first)
+    with page.expect_file_chooser(timeout=WAIT_MS) as chooser:
+        tap(page, button)
+    chooser.value.set_files(str(path))
+
+
+def test_upload_yaml_playbook_and_helios_file(browser, fresh_app):
+    from pathlib import Path
+
+    data = Path(__file__).resolve().parents[1] / "playbook"
+    tab = open_tab(browser, fresh_app)
+    try:
+        # A YAML playbook replaces the document (undoably) and is not yet saved.
+        _upload(tab, data / "io" / "good" / "minimal.yaml")
+        wait_for(
+            lambda: fresh_app.state.playbook.name == "Minimal", what="the uploaded playbook"
+        )
+        tab.get_by_text("loaded minimal.yaml").first.wait_for(timeout=WAIT_MS)
+        assert fresh_app.state.dirty
+        fresh_app.state.undo()
+        wait_for(
+            lambda: fresh_app.state.playbook.name == "Northern Bites 2008",
+            what="undo of the upload",
+        )
+        # A HELIOS file adds one samples sub-role per player.
+        _upload(tab, data / "data" / "helios" / "v2-three.conf")
+        wait_for(
+            lambda: "HELIOS_P2" in fresh_app.state.playbook.sub_roles, what="HELIOS sub-roles"
+        )
+        sub = fresh_app.state.playbook.sub_roles["HELIOS_P2"]
+        assert sub.position.kind == "samples"
+        assert len(sub.position.samples) == 2
+        screenshot(tab, "07_upload_helios")
+    finally:
+        tab.close()
