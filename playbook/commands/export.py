@@ -11,7 +11,6 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-import tempfile
 
 SUMMARY = "write a playbook as one standalone Python module (standard library only) for robots"
 
@@ -23,31 +22,15 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
-def write_atomically(path: str, text: str) -> None:
-    """Write ``text`` to a temporary file beside ``path``, then rename it over ``path``."""
-    directory = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(dir=directory, prefix=".playbook-export-", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        # mkstemp makes the file private; an exported module is meant to be read and copied.
-        mode = os.stat(path).st_mode & 0o7777 if os.path.exists(path) else 0o644
-        os.chmod(tmp, mode)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
-
-
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     from playbook.export import export_source
-    from playbook.io import PlaybookError, load
+    from playbook.io import PlaybookError, load, write_atomic
+
+    if args.output is not None and _same_file(args.output, args.file):
+        print(f"{args.output}: is the playbook being exported; choose another output",
+              file=sys.stderr)
+        return 1
 
     try:
         pb = load(args.file)
@@ -67,8 +50,16 @@ def main(argv: list[str] | None = None) -> int:
         sys.stdout.write(text)
         return 0
     try:
-        write_atomically(args.output, text)
+        # The previous module is kept as OUT.py.bak: a robot's last good code is not lost.
+        write_atomic(args.output, text)
     except OSError as err:
         print(f"{args.output}: cannot write: {err.strerror or err}", file=sys.stderr)
         return 1
     return 0
+
+
+def _same_file(a: str, b: str) -> bool:
+    try:
+        return os.path.samefile(a, b)
+    except OSError:
+        return False

@@ -180,7 +180,7 @@ def main(argv: list[str] | None = None) -> int:
 
     if args.output:
         try:
-            write_atomic(args.output, out, backup=False)
+            write_atomic(args.output, out)  # an overwritten file is kept as OUT.bak
         except OSError as err:
             return _err(f"{args.output}: cannot write: {err.strerror or err}")
     else:

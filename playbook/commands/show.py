@@ -35,6 +35,13 @@ def _seconds(text: str) -> float:
     return v
 
 
+def _finite_seconds(text: str) -> float:
+    v = _seconds(text)
+    if not math.isfinite(v):
+        raise argparse.ArgumentTypeError(f"expected a finite number of seconds, got {text!r}")
+    return v
+
+
 def _players(text: str) -> int:
     try:
         n = int(text)
@@ -56,7 +63,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--no-goalie", action="store_true", help="the goalie is not on the field")
     p.add_argument("--since-kickoff", type=_seconds, default=math.inf, metavar="S")
     p.add_argument("--ball-lost-for", type=_seconds, default=0.0, metavar="S")
-    p.add_argument("--game-time", type=_seconds, default=0.0, metavar="S")
+    p.add_argument("--game-time", type=_finite_seconds, default=0.0, metavar="S")
     p.add_argument("--json", action="store_true", help="print the targets as a JSON list")
     return p
 

@@ -111,3 +111,17 @@ def test_enumerations_come_from_the_loader_tables():
     assert defs["position"]["properties"]["type"]["enum"] == list(POSITION_TYPES)
     assert defs["sub_role"]["properties"]["flags"]["items"]["enum"] == list(FLAGS)
     assert defs["condition"]["properties"]["ball_in"]["anyOf"][0]["enum"] == list(REGION_NAMES)
+
+
+def test_the_command_leaves_the_old_file_when_writing_fails(tmp_path, monkeypatch, capsys):
+    target = tmp_path / "s.json"
+    target.write_text("previous")
+
+    def crash(*args, **kwargs):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr("os.replace", crash)
+    assert schema_command.main(["-o", str(target)]) == 1
+    assert "No space left on device" in capsys.readouterr().err
+    assert target.read_text() == "previous"
+    assert [p.name for p in tmp_path.iterdir()] == ["s.json"]

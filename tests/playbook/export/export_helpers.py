@@ -6,8 +6,6 @@ import math
 import random
 import types
 
-import pytest
-
 from playbook.model import Playbook
 from playbook.positions import Mirror, Samples
 from playbook.situation import GAME_STATES
@@ -75,8 +73,7 @@ def random_situations(pb: Playbook, n: int, seed: int) -> list[tuple[tuple, dict
 
 
 def yaml_loader():
-    """``playbook.io.load``, or skip the test while the loader is not there yet."""
-    io = pytest.importorskip("playbook.io")
-    if not hasattr(io, "load"):
-        pytest.skip("playbook.io has no load() yet")
-    return io.load
+    """``playbook.io.load``: a broken loader must fail these tests, not skip them."""
+    from playbook.io import load
+
+    return load

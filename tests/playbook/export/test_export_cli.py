@@ -35,8 +35,11 @@ def fake_io(monkeypatch):
             raise FileNotFoundError(2, "No such file or directory", path)
         return rich_playbook()
 
+    from playbook.io import write_atomic
+
     module = types.ModuleType("playbook.io")
     module.load = load
+    module.write_atomic = write_atomic
     module.PlaybookError = FakePlaybookError
     monkeypatch.setitem(sys.modules, "playbook.io", module)
     import playbook
@@ -62,7 +65,9 @@ def test_writes_output_atomically(fake_io, tmp_path, capsys):
     out.write_text("old")
     assert command.main(["strategies/rich.yaml", "-o", str(out)]) == 0
     assert out.read_text() == export_source(rich_playbook(), "strategies/rich.yaml")
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["robot.py"]  # no temp file left
+    # No temp file left; the module it replaced is kept as a backup.
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["robot.py", "robot.py.bak"]
+    assert (tmp_path / "robot.py.bak").read_text() == "old"
     assert capsys.readouterr() == ("", "")
     assert load_exported(out.read_text()).SOURCE == "strategies/rich.yaml"
 
@@ -82,6 +87,15 @@ def test_unreadable_file(fake_io, capsys):
 def test_unwritable_output_leaves_nothing(fake_io, tmp_path, capsys):
     assert command.main(["x.yaml", "-o", str(tmp_path / "no" / "dir" / "robot.py")]) == 1
     assert "cannot write" in capsys.readouterr().err
+
+
+def test_refuses_to_overwrite_the_playbook_it_reads(tmp_path, capsys):
+    src = tmp_path / "mine.yaml"
+    src.write_bytes(open(os.path.join(REPO, "strategies", "nbites2008.yaml"), "rb").read())
+    before = src.read_bytes()
+    assert command.main([str(src), "-o", str(tmp_path / "." / "mine.yaml")]) == 1
+    assert "is the playbook being exported" in capsys.readouterr().err
+    assert src.read_bytes() == before
 
 
 def test_unexportable_playbook(fake_io, monkeypatch, capsys):
