@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up .venv, then opens the field editor on the shipped playbook (127.0.0.1; the URL is
-# printed). Arguments go to `playbook edit`, e.g. `bash scripts/run.sh my.yaml --port 8081`.
+# printed). Arguments go to `playbook edit`, e.g. `bash scripts/run.sh my.yaml --port 8081`;
+# a relative FILE is taken from the directory you run this in.
 set -euo pipefail
-cd "$(dirname "$0")/.."
-bash scripts/setup.sh
-exec .venv/bin/playbook edit "$@"
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+bash "$ROOT/scripts/setup.sh"
+exec "$ROOT/.venv/bin/playbook" edit "$@"

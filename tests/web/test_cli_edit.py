@@ -60,3 +60,13 @@ def test_default_is_the_shipped_playbook_and_loopback():
     args = edit.parser().parse_args([])
     assert args.host == "127.0.0.1" and args.file is None
     assert edit.default_playbook().name == "nbites2008.yaml"
+
+
+def test_an_address_it_cannot_listen_on_exits_1_at_once(capsys):
+    # 192.0.2.1 (TEST-NET-1) is never an address of this machine: binding fails, nothing is sent.
+    assert edit.main(["--host", "192.0.2.1", "--port", "0"]) == 1
+    assert "cannot serve on 192.0.2.1" in capsys.readouterr().err
+
+
+def test_loopback_is_an_address_it_can_listen_on():
+    assert edit.address_problem("127.0.0.1") is None

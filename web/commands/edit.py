@@ -51,10 +51,34 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
+def address_problem(host: str) -> str | None:
+    """Why the server could not listen on ``host``, or None. Asked before viser starts: given
+    an address it cannot bind, viser's start-up waits forever instead of failing."""
+    import socket
+
+    try:
+        infos = socket.getaddrinfo(host, None, type=socket.SOCK_STREAM)
+    except (socket.gaierror, UnicodeError) as err:
+        return f"cannot resolve {host!r}: {err}"
+    family, _, _, _, sockaddr = infos[0]
+    with socket.socket(family, socket.SOCK_STREAM) as s:
+        try:
+            # Port 0: only the address is in question; a busy port viser handles itself.
+            s.bind((sockaddr[0], 0, *sockaddr[2:]))
+        except OSError as err:
+            return f"cannot serve on {host}: {err.strerror or err}"
+    return None
+
+
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     from playbook.io import PlaybookError
     from web.app import EditorApp
+
+    problem = address_problem(args.host)
+    if problem is not None:
+        print(f"playbook edit: {problem}", file=sys.stderr)
+        return 1
 
     try:
         path = args.file if args.file is not None else str(default_playbook())
