@@ -72,6 +72,8 @@ def assign_min_distance(
     >>> assign_min_distance({2: (0.0, 0.0), 3: (2.0, 0.0)}, [(2.0, 1.0), (0.0, 1.0)])
     {2: 1, 3: 0}
     """
+    if len(robot_positions) <= ENUMERATE_UP_TO:
+        return _min_distance_by_enumeration(robot_positions, slot_positions)
     numbers, costs, k = _cost_matrix_nm(robot_positions, slot_positions)
     n = len(numbers)
     best = _least_total(costs)
@@ -99,6 +101,47 @@ def assign_min_distance(
         else:  # the optimum always extends the robots already fixed
             raise AssertionError("no column keeps the least total; this is a bug")
     return result
+
+
+# Up to this many robots ``assign_min_distance`` enumerates the assignments (5! = 120) instead
+# of solving n**2 small linear assignment problems: the same answer, several times faster.
+ENUMERATE_UP_TO = 5
+
+
+def _min_distance_by_enumeration(
+    robot_positions: Mapping[int, Point], slot_positions: Sequence[Point]
+) -> dict[int, int]:
+    """``assign_min_distance`` by trying every assignment: the least total in whole
+    nanometres, then, among the assignments that reach it, the lexicographically smallest
+    slot list in player-number order (a robot left over counts as slot ``k``), which is
+    exactly what the solver-based tie-break picks."""
+    numbers = sorted(robot_positions)
+    n = len(numbers)
+    k = min(n, len(slot_positions))
+    costs: list[list[int]] = []
+    for number in numbers:
+        rx, ry = robot_positions[number]
+        row = [0] * n
+        for j in range(k):
+            sx, sy = slot_positions[j]
+            d = math.hypot(sx - rx, sy - ry)
+            if not math.isfinite(d):
+                raise ValueError(f"non-finite position for robot {number} or slot {j}")
+            row[j] = round(d * _NM_PER_M)
+        costs.append(row)
+    best_total = -1
+    best_cols: tuple[int, ...] = ()
+    for cols in itertools.permutations(range(n)):
+        total = 0
+        for i, c in enumerate(cols):
+            total += costs[i][c]
+        if best_total < 0 or total < best_total:
+            best_total, best_cols = total, tuple(c if c < k else k for c in cols)
+        elif total == best_total:
+            key = tuple(c if c < k else k for c in cols)
+            if key < best_cols:
+                best_cols = key
+    return {numbers[i]: c for i, c in enumerate(best_cols) if c < k}
 
 
 def assign_min_max(

@@ -172,6 +172,8 @@ class Match:
         self._events_seen = 0
         self._active_numbers: list[tuple[int, ...] | None] = [None, None]
         self._active_sets: list[frozenset[int]] = [frozenset(), frozenset()]
+        self._on_key: tuple[bool, ...] | None = None
+        self._active_pair: tuple[frozenset[int], frozenset[int]] = (frozenset(), frozenset())
         self.kicks = 0
         self._apply(self.referee.start())
         self._state = self.world.state()
@@ -284,9 +286,13 @@ class Match:
                 inbox.setdefault(self._index[(t, d.receiver)], []).append(msg)
                 self._delivered.append((t, d.sender, d.receiver))
         since = ref.since_kickoff(now)
+        on_key = tuple(on_field)
+        if on_key != self._on_key:  # who is on the field changes only now and then
+            self._on_key = on_key
+            self._active_pair = (self._active_now(0, on_field), self._active_now(1, on_field))
+        active = self._active_pair
         games = [
-            GameInfo(now, state, since, ref.kickoff_team == t, self._active_now(t, on_field),
-                     unexpected)
+            GameInfo(now, state, since, ref.kickoff_team == t, active[t], unexpected)
             for t in (0, 1)
         ]  # fmt: skip
         talking = state in _TALKING_STATES

@@ -231,7 +231,10 @@ class BallTracker:
                 self.frames_seen[i] = min(self.frames_seen[i] + 1, cap)
             else:
                 self.frames_seen[i] = max(self.frames_seen[i] - 1, 0)
-            self.ball[i] = (min(max(bx, -hx), hx), min(max(by, -hy), hy))
+            # min(max(v, -h), h) written as comparisons (the same value, -0.0 included).
+            bx = -hx if -hx > bx else bx
+            by = -hy if -hy > by else by
+            self.ball[i] = (hx if hx < bx else bx, hy if hy < by else by)
             self.velocity[i] = (vx, vy)
 
     def age(self, now: float) -> list[float]:

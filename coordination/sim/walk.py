@@ -93,7 +93,10 @@ def limit_command(previous: Command, wanted: Command, limits: WalkLimits, dt: fl
     r = math.hypot(tx / ax, ty / limits.sideways_mps)
     if r > 1.0:
         tx, ty = tx / r, ty / r
-    tw = min(max(tw, -limits.turn_radps), limits.turn_radps)
+    # min(max(v, lo), hi) written as comparisons (the same value, NaN and -0.0 included).
+    lo, hi = -limits.turn_radps, limits.turn_radps
+    tw = lo if lo > tw else tw
+    tw = hi if hi < tw else tw
     px, py, pw = previous
     dx, dy = tx - px, ty - py
     step = math.hypot(dx, dy)
@@ -101,7 +104,9 @@ def limit_command(previous: Command, wanted: Command, limits: WalkLimits, dt: fl
     if step > max_step:
         dx, dy = dx * max_step / step, dy * max_step / step
     max_turn = limits.turn_accel_radps2 * dt
-    dw = min(max(tw - pw, -max_turn), max_turn)
+    dw = tw - pw
+    dw = -max_turn if -max_turn > dw else dw
+    dw = max_turn if max_turn < dw else dw
     return (px + dx, py + dy, pw + dw)
 
 
@@ -123,15 +128,25 @@ def walk_command(
     if dist < gains.arrive_m and abs(final_error) < gains.arrive_rad:
         return (0.0, 0.0, 0.0)
     travel = math.atan2(ty - py, tx - px)
-    blend = min(max((dist - gains.near_m) / (gains.far_m - gains.near_m), 0.0), 1.0)
+    # min(max(v, lo), hi) written as comparisons (the same value, NaN and -0.0 included).
+    blend = (dist - gains.near_m) / (gains.far_m - gains.near_m)
+    blend = 0.0 if 0.0 > blend else blend
+    blend = 1.0 if 1.0 < blend else blend
     heading = tth + blend * ((travel - tth + pi) % _TWO_PI - pi)
     turn_error = (heading - pth + pi) % _TWO_PI - pi
     # Sideways is slow: while the path is far off the nose, mostly turn first.
-    facing = min(max(math.cos(turn_error), 0.2), 1.0) if blend > 0.0 else 1.0
+    if blend > 0.0:
+        facing = math.cos(turn_error)
+        facing = 0.2 if 0.2 > facing else facing
+        facing = 1.0 if 1.0 < facing else facing
+    else:
+        facing = 1.0
     k = gains.position_gain * facing
     vx, vy, w = k * rx, k * ry, gains.turn_gain * turn_error
     ax = limits.forward_mps if vx >= 0.0 else limits.backward_mps
     r = math.hypot(vx / ax, vy / limits.sideways_mps)
     if r > 1.0:
         vx, vy = vx / r, vy / r
-    return (vx, vy, min(max(w, -limits.turn_radps), limits.turn_radps))
+    lo, hi = -limits.turn_radps, limits.turn_radps
+    w = lo if lo > w else w
+    return (vx, vy, hi if hi < w else w)
