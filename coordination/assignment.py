@@ -36,21 +36,24 @@ MAX_MIN_MAX_ORDERINGS = math.factorial(8)
 
 def _cost_matrix_nm(
     robot_positions: Mapping[int, Point], slot_positions: Sequence[Point]
-) -> tuple[list[int], np.ndarray, int]:
+) -> tuple[list[int], list[list[int]], int]:
     """Player numbers in ascending order, a square cost matrix in nanometres (rows: robots,
-    columns: the slots to fill then zero-cost "left over" columns), and the number of slots."""
+    columns: the slots to fill then zero-cost "left over" columns), and the number of slots.
+    Plain lists: the enumerations index it far faster than an array."""
     numbers = sorted(robot_positions)
     n = len(numbers)
     k = min(n, len(slot_positions))
-    costs = np.zeros((n, n), dtype=np.int64)
-    for i, number in enumerate(numbers):
+    costs: list[list[int]] = []
+    for number in numbers:
         rx, ry = robot_positions[number]
+        row = [0] * n
         for j in range(k):
             sx, sy = slot_positions[j]
             d = math.hypot(sx - rx, sy - ry)
             if not math.isfinite(d):
                 raise ValueError(f"non-finite position for robot {number} or slot {j}")
-            costs[i, j] = round(d * _NM_PER_M)
+            row[j] = round(d * _NM_PER_M)
+        costs.append(row)
     return numbers, costs, k
 
 
@@ -74,8 +77,9 @@ def assign_min_distance(
     """
     if len(robot_positions) <= ENUMERATE_UP_TO:
         return _min_distance_by_enumeration(robot_positions, slot_positions)
-    numbers, costs, k = _cost_matrix_nm(robot_positions, slot_positions)
+    numbers, rows_nm, k = _cost_matrix_nm(robot_positions, slot_positions)
     n = len(numbers)
+    costs = np.array(rows_nm, dtype=np.int64).reshape(n, n)
     best = _least_total(costs)
     # Fix robots one at a time, in player-number order, to the earliest column that still
     # allows the optimum: exact lexicographic tie-breaking with n**2 small solves.
@@ -115,20 +119,8 @@ def _min_distance_by_enumeration(
     nanometres, then, among the assignments that reach it, the lexicographically smallest
     slot list in player-number order (a robot left over counts as slot ``k``), which is
     exactly what the solver-based tie-break picks."""
-    numbers = sorted(robot_positions)
+    numbers, costs, k = _cost_matrix_nm(robot_positions, slot_positions)
     n = len(numbers)
-    k = min(n, len(slot_positions))
-    costs: list[list[int]] = []
-    for number in numbers:
-        rx, ry = robot_positions[number]
-        row = [0] * n
-        for j in range(k):
-            sx, sy = slot_positions[j]
-            d = math.hypot(sx - rx, sy - ry)
-            if not math.isfinite(d):
-                raise ValueError(f"non-finite position for robot {number} or slot {j}")
-            row[j] = round(d * _NM_PER_M)
-        costs.append(row)
     best_total = -1
     best_cols: tuple[int, ...] = ()
     for cols in itertools.permutations(range(n)):
@@ -162,7 +154,7 @@ def assign_min_max(
     best_rows: tuple[int, ...] = ()
     # rows[j] is the robot (row) standing on slot j.
     for rows in itertools.permutations(range(n), k):
-        spread = tuple(sorted((int(costs[r, j]) for j, r in enumerate(rows)), reverse=True))
+        spread = tuple(sorted((costs[r][j] for j, r in enumerate(rows)), reverse=True))
         slot_of = [k] * n
         for j, r in enumerate(rows):
             slot_of[r] = j

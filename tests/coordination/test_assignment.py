@@ -124,3 +124,31 @@ def test_against_brute_force(robots, slots):
     assert assign_min_max(robots, slots) == brute_force(
         robots, slots, lambda c: sorted(c, reverse=True)
     )
+
+
+@given(
+    st.integers(min_value=1, max_value=5).flatmap(
+        lambda n: st.tuples(
+            st.lists(
+                st.tuples(st.integers(-3, 3), st.integers(-2, 2)), min_size=n, max_size=n
+            ),
+            st.lists(st.tuples(st.integers(-3, 3), st.integers(-2, 2)), min_size=1, max_size=6),
+        )
+    )
+)
+@settings(max_examples=200, deadline=None)
+def test_enumeration_and_solver_paths_agree(data):
+    # Integer grids make ties common: the tie-break by player number must match too.
+    robots, slots = data
+    positions = {i + 2: (float(x), float(y)) for i, (x, y) in enumerate(robots)}
+    slot_positions = [(float(x), float(y)) for x, y in slots]
+    import coordination.assignment as a
+
+    by_enumeration = a._min_distance_by_enumeration(positions, slot_positions)
+    saved = a.ENUMERATE_UP_TO
+    try:
+        a.ENUMERATE_UP_TO = 0
+        by_solver = a.assign_min_distance(positions, slot_positions)
+    finally:
+        a.ENUMERATE_UP_TO = saved
+    assert by_enumeration == by_solver
