@@ -2,17 +2,22 @@
 a scenario's match headless, with a progress bar, and print a summary table.
 
 Exit status: 0 when the match was played, 1 when the scenario (or a playbook it names) is
-not valid or cannot be read, 2 for a usage error.
+not valid or cannot be read or an output file cannot be written (checked before the match
+where possible), 2 for a usage error. With ``--json -`` the report alone goes to stdout and
+the progress bar and table go to stderr.
 """
 
 from __future__ import annotations
 
 import argparse
 import math
+import os
+import stat
 import sys
 from contextlib import ExitStack
 from pathlib import Path
 
+MAX_SEED = 2**63 - 1
 SUMMARY = "play a scenario's simulated match and report its team-play measures"
 
 
@@ -42,9 +47,44 @@ def _seed(text: str) -> int:
         v = int(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
-    if not 0 <= v < 2**63:
-        raise argparse.ArgumentTypeError(f"seed must be >= 0, got {text}")
+    if not 0 <= v <= MAX_SEED:
+        raise argparse.ArgumentTypeError(f"seed must be from 0 to {MAX_SEED}, got {text}")
     return v
+
+
+def writable(path: str) -> str | None:
+    """Why ``path`` cannot be written as an output file, or None when it looks writable:
+    checked before the match, so a typo does not cost a whole match."""
+    target = Path(path)
+    if target.is_dir():
+        return "is a directory"
+    parent = target.parent
+    if not parent.exists():
+        return f"no such directory: {parent}"
+    if not parent.is_dir():
+        return f"not a directory: {parent}"
+    if target.exists():
+        if not os.access(target, os.W_OK):
+            return "permission denied"
+    elif not os.access(parent, os.W_OK | os.X_OK):
+        return f"permission denied in {parent}"
+    return None
+
+
+def write_report(path: str, text: str) -> None:
+    """The report into ``path``: atomically for a regular file (or a new one); written in
+    place for a device or pipe (/dev/stdout, say), which a rename would replace."""
+    try:
+        regular = stat.S_ISREG(os.stat(path).st_mode)
+    except FileNotFoundError:
+        regular = True
+    if regular:
+        from playbook.io import write_atomic
+
+        write_atomic(path, text, backup=False)
+    else:
+        with open(path, "w", encoding="utf-8") as fh:
+            fh.write(text)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -66,30 +106,44 @@ def main(argv: list[str] | None = None) -> int:
         sc = sc.with_minutes(args.minutes)
     if args.seed is not None:
         sc = sc.with_seed(args.seed)
-    with ExitStack() as stack:
-        replay = None
-        if args.replay:
-            try:
+    for out in (args.json, args.replay):
+        if out and out != "-" and (why := writable(out)) is not None:
+            print(f"{out}: cannot write: {why}", file=sys.stderr)
+            return 1
+    # With the report on stdout, everything else goes to stderr: stdout stays valid JSON.
+    to_stderr = args.json == "-"
+    try:
+        with ExitStack() as stack:
+            replay = None
+            if args.replay:
                 replay = stack.enter_context(open(args.replay, "w", encoding="utf-8"))
-            except OSError as exc:
-                print(f"{args.replay}: cannot write: {exc.strerror or exc}", file=sys.stderr)
-                return 1
-        match = Match(sc, replay_to=replay)
-        match.reset()
-        if args.quiet:
-            report = match.run()
-        else:
-            report = _run_with_progress(match, sc.name)
+            match = Match(sc, replay_to=replay)
+            match.reset()
+            if args.quiet:
+                report = match.run()
+            else:
+                report = _run_with_progress(match, sc.name, to_stderr)
+    except OSError as exc:  # the replay log is the one file written during the match
+        if not args.replay:
+            raise
+        print(f"{args.replay}: cannot write: {exc.strerror or exc}", file=sys.stderr)
+        return 1
     if args.json == "-":
         sys.stdout.write(report_json(report))
+        sys.stdout.flush()
     elif args.json:
-        Path(args.json).write_text(report_json(report), encoding="utf-8")
+        try:
+            write_report(args.json, report_json(report))
+        except OSError as exc:
+            print(f"{args.json}: cannot write: {exc.strerror or exc}", file=sys.stderr)
+            return 1
     if not args.quiet:
-        print_summary(report)
+        print_summary(report, to_stderr)
     return 0
 
 
-def _run_with_progress(match, name: str) -> dict:
+def _run_with_progress(match, name: str, to_stderr: bool = False) -> dict:
+    from rich.console import Console
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 
     columns = (
@@ -98,12 +152,12 @@ def _run_with_progress(match, name: str) -> dict:
         TextColumn("{task.completed:.0f}/{task.total:.0f} s"),
         TimeRemainingColumn(),
     )
-    with Progress(*columns, transient=True) as progress:
+    with Progress(*columns, transient=True, console=Console(stderr=to_stderr)) as progress:
         task = progress.add_task(name, total=match.scenario.match.seconds)
         return match.run(lambda done, total: progress.update(task, completed=done))
 
 
-def print_summary(report: dict) -> None:
+def print_summary(report: dict, to_stderr: bool = False) -> None:
     from rich.console import Console
     from rich.table import Table
 
@@ -136,7 +190,7 @@ def print_summary(report: dict) -> None:
     ]  # fmt: skip
     for row in rows:
         table.add_row(*row)
-    console = Console()
+    console = Console(stderr=to_stderr)
     console.print(table)
     console.print(
         f"{report['sim_seconds']:.0f} s simulated ({report['playing_seconds']:.0f} s of play) in "

@@ -98,6 +98,7 @@ def main(argv: list[str] | None = None) -> int:
     from coordination.sweep.store import StoreError
     from coordination.sweep.summary import SUMMARY as SUMMARY_FILE
     from coordination.sweep.summary import markdown, print_console
+    from playbook.io import write_atomic
     from playbook.io.errors import PlaybookError
 
     err = Console(stderr=True, highlight=False)
@@ -119,6 +120,11 @@ def main(argv: list[str] | None = None) -> int:
               f"{spec.seeds} seeds), {len(skipped) + len(invalid)} combinations skipped; "
               f"results would go to {out}/")  # fmt: skip
         return 0
+    try:  # before a backend is started: a cluster takes a while to come up
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        print(f"{out}: cannot use as output folder: {exc.strerror or exc}", file=sys.stderr)
+        return 1
     retries = DEFAULT_RETRIES if args.retries is None else args.retries
     started = time.perf_counter()
     try:
@@ -141,15 +147,21 @@ def main(argv: list[str] | None = None) -> int:
     wall = time.perf_counter() - started
     figures: list[Path] = []
     title = spec.name
-    if not args.no_plots and run.rows:
-        if "heatmaps" in spec.plots:
-            figures += plots.heatmaps(run.rows, out, title)
-        if "headline" in spec.plots:
-            h = plots.headline(run.rows, out, title)
-            figures += [h] if h is not None else []
     target = args.target_loss if args.target_loss is not None else spec.recommend.target_loss
     rec = recommend(run.rows, target, spec.recommend.decider) if target is not None else None
-    (out / SUMMARY_FILE).write_text(markdown(run, rec, figures, args.top), encoding="utf-8")
+    try:
+        if not args.no_plots and run.rows:
+            if "heatmaps" in spec.plots:
+                figures += plots.heatmaps(run.rows, out, title)
+            if "headline" in spec.plots:
+                h = plots.headline(run.rows, out, title)
+                figures += [h] if h is not None else []
+        summary = out / SUMMARY_FILE
+        write_atomic(summary, markdown(run, rec, figures, args.top), backup=False)
+    except OSError as exc:
+        print(f"playbook sweep: cannot write into {out}/: {exc.strerror or exc} (the results "
+              f"are in {out}/results.csv)", file=sys.stderr)  # fmt: skip
+        return 1
     print_console(run, rec, args.top, out_console)
     rate = run.match_minutes / wall if wall > 0 else 0.0
     out_console.print(

@@ -115,15 +115,24 @@ class LocalPool:
         try:
             while pending or suspects or inflight:
                 pool = self._fresh_pool()
-                if suspects:
+                queue = suspects if suspects else pending
+                try:
+                    if suspects:
+                        if not inflight:
+                            i = suspects.popleft()
+                            inflight[pool.submit(fn, items[i])] = i
+                    else:
+                        # No more in flight than workers: a queued item is never a bystander.
+                        while pending and len(inflight) < self._workers:
+                            i = pending.popleft()
+                            inflight[pool.submit(fn, items[i])] = i
+                except BrokenProcessPool:
+                    # A worker died since the last round: the item not submitted goes back,
+                    # uncharged; those in flight come back from wait() as victims.
+                    queue.appendleft(i)
                     if not inflight:
-                        i = suspects.popleft()
-                        inflight[pool.submit(fn, items[i])] = i
-                else:
-                    # No more in flight than workers: a queued item is never a bystander.
-                    while pending and len(inflight) < self._workers:
-                        i = pending.popleft()
-                        inflight[pool.submit(fn, items[i])] = i
+                        self._drop_pool()
+                        continue
                 finished, _ = wait(inflight, return_when=FIRST_COMPLETED)
                 victims: list[int] = []
                 for f in finished:

@@ -14,7 +14,10 @@ matplotlib is imported when a figure is drawn, never with this module.
 
 from __future__ import annotations
 
+import contextlib
 import math
+import os
+import tempfile
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
@@ -42,6 +45,23 @@ def _pyplot():
     import matplotlib.pyplot as plt
 
     return plt
+
+
+def save(fig, path: Path, dpi: int) -> None:
+    """``fig`` as a PNG at ``path``, atomically: a temporary file in the same folder, synced,
+    then renamed over the old figure, so a crash never leaves half a PNG."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fig.savefig(fh, format="png", dpi=dpi)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(tmp)
+        raise
 
 
 def _cells(rows: Sequence[Row], metric: str) -> dict[tuple[float, float, float], list[float]]:
@@ -113,8 +133,10 @@ def heatmaps(rows: Sequence[Row], out: Path, title: str = "") -> list[Path]:
         fig.suptitle(f"{title + ': ' if title else ''}{label}\n(decider 'seed', {n} matches, "
                      "other parameters pooled)", fontsize=10)  # fmt: skip
         path = out / name
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
+        try:
+            save(fig, path, dpi=110)
+        finally:
+            plt.close(fig)
         written.append(path)
     return written
 
@@ -150,6 +172,8 @@ def headline(rows: Sequence[Row], out: Path, title: str = "") -> Path | None:
     ax.set_title(f"{title + ': ' if title else ''}one chaser vs packet loss ({n} matches; "
                  "bars: one standard error)", fontsize=10)  # fmt: skip
     path = out / "headline.png"
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    try:
+        save(fig, path, dpi=120)
+    finally:
+        plt.close(fig)
     return path

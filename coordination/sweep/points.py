@@ -4,8 +4,8 @@ Everything here is a pure function of the sweep file, never of the order points 
 every backend computes the same rows:
 
 - the grid is the product of its axes, in the fixed order of ``spec.PARAMETERS``;
-- random draws come from one generator seeded by the sweep seed, drawn before anything else
-  and rounded to 6 significant digits, so a value reads back from the CSV exactly;
+- random draws come from one generator seeded by the sweep seed, drawn before anything else,
+  parameter by parameter in ``PARAMETERS`` order (never the file's key order), and rounded to 6 significant digits, so a value reads back from the CSV exactly;
 - the match seed of a point depends on the sweep seed, the scenario and the replicate only:
   every parameter setting plays the same matches of randomness (common random numbers), so
   differences between settings are not drowned in seed noise;
@@ -89,12 +89,16 @@ def _round(x: float) -> float:
 
 
 def draw(random: RandomSpec, sweep_seed: int) -> list[Params]:
-    """The random samples, each one value per drawn parameter."""
+    """The random samples, each one value per drawn parameter. The parameters are drawn in
+    ``PARAMETERS`` order, whatever order the sweep file (or ``random.draws``) names them in,
+    so reordering the keys under ``random:`` changes no value."""
     rng = np.random.default_rng([sweep_seed, 0x5EED])
+    order = list(PARAMETERS)
+    draws = sorted(random.draws, key=lambda nd: order.index(nd[0]))
     out: list[Params] = []
     for _ in range(random.samples):
         sample: list[tuple[str, Value]] = []
-        for name, dist in random.draws:
+        for name, dist in draws:
             if isinstance(dist, Choice):
                 sample.append((name, dist.options[int(rng.integers(len(dist.options)))]))
             elif isinstance(dist, Uniform) and dist.log:

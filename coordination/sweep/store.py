@@ -34,7 +34,11 @@ TEXT_COLUMNS = frozenset(("point_id", "scenario", "decider"))
 
 
 class StoreError(Exception):
-    """The results file cannot be resumed (it was written with other columns)."""
+    """The results file cannot be resumed (written with other columns, or damaged), or the
+    output folder cannot be used."""
+
+
+FRESH_HINT = "start afresh with --fresh or choose another --out"
 
 
 def _text(value: object) -> str:
@@ -57,6 +61,18 @@ def _parse(column: str, text: str) -> Value:
         return int(text) if text.lstrip("-").isdigit() else float(text)
     except ValueError:
         return text
+
+
+def _check(column: str, text: str) -> str | None:
+    """Why ``text`` cannot be the value of ``column`` as this module writes it, or None."""
+    if column in TEXT_COLUMNS or text == "":
+        return None
+    try:
+        int(text) if column in INT_COLUMNS else float(text)
+    except ValueError:
+        kind = "a whole number" if column in INT_COLUMNS else "a number"
+        return f"{column}={text!r} is not {kind}"
+    return None
 
 
 def row_for(point: Point, outcome: Outcome) -> dict[str, str]:
@@ -86,27 +102,38 @@ def _line(values: Sequence[str]) -> str:
 
 def read_rows(path: Path, columns: Sequence[str] = COLUMNS) -> tuple[list[dict[str, str]], int]:
     """The complete rows of a results file and the byte length they take; a torn last row
-    is not counted. Raises StoreError when the header is not ``columns``."""
-    data = path.read_bytes()
+    is not counted. Raises StoreError when the header is not ``columns`` or a complete row
+    is damaged (not UTF-8, a value that is not a number), naming the line."""
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise StoreError(f"{path}: cannot read: {exc.strerror or exc}") from exc
     end = data.rfind(b"\n") + 1  # everything after the last newline is a torn write
-    text = data[:end].decode("utf-8")
-    lines = text.splitlines(keepends=True)
+    try:
+        text = data[:end].decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data[: exc.start].count(b"\n") + 1
+        raise StoreError(f"{path}:{line}: not UTF-8 text (damaged?); {FRESH_HINT}") from exc
+    lines = text.split("\n")[:-1]  # each complete line, without its newline
     if not lines:
         return [], 0
-    header = next(csv.reader([lines[0]]))
+    header = next(csv.reader([lines[0]]), [])
     if tuple(header) != tuple(columns):
         raise StoreError(
-            f"{path}: written with other columns than this version writes; "
-            "start afresh with --fresh or choose another --out"
+            f"{path}: written with other columns than this version writes; {FRESH_HINT}"
         )
     rows: list[dict[str, str]] = []
-    good = len(lines[0].encode("utf-8"))
-    for line in lines[1:]:
+    good = len(lines[0].encode("utf-8")) + 1
+    for number, line in enumerate(lines[1:], 2):
         fields = next(csv.reader([line]), [])
         if len(fields) != len(columns):
             break  # a torn row (a kill between two partial writes): it and what follows go
-        rows.append(dict(zip(columns, fields, strict=True)))
-        good += len(line.encode("utf-8"))
+        row = dict(zip(columns, fields, strict=True))
+        for column, value in row.items():
+            if (why := _check(column, value)) is not None:
+                raise StoreError(f"{path}:{number}: {why} (damaged?); {FRESH_HINT}")
+        rows.append(row)
+        good += len(line.encode("utf-8")) + 1
     return rows, good
 
 
@@ -121,19 +148,26 @@ class ResultsFile:
 
     @classmethod
     def open(cls, folder: Path, *, fresh: bool = False) -> ResultsFile:
-        folder.mkdir(parents=True, exist_ok=True)
+        """Raises StoreError when the folder cannot be used or the file cannot be resumed."""
         path = folder / RESULTS
         rows: list[dict[str, str]] = []
-        if path.exists() and not fresh:
-            rows, good = read_rows(path)
-            if good == 0:
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+            if path.exists() and not fresh:
+                rows, good = read_rows(path)
+                if good == 0:
+                    path.write_text(_line(COLUMNS), encoding="utf-8")
+                elif good < path.stat().st_size:
+                    with path.open("r+b") as fh:
+                        fh.truncate(good)
+            else:
                 path.write_text(_line(COLUMNS), encoding="utf-8")
-            elif good < path.stat().st_size:
-                with path.open("r+b") as fh:
-                    fh.truncate(good)
-        else:
-            path.write_text(_line(COLUMNS), encoding="utf-8")
-        fh = path.open("a", encoding="utf-8", newline="")
+            fh = path.open("a", encoding="utf-8", newline="")
+        except OSError as exc:
+            detail = exc.strerror or str(exc)
+            if exc.filename is not None and Path(exc.filename) != folder:
+                detail = f"{exc.filename}: {detail}"
+            raise StoreError(f"{folder}: cannot use as output folder: {detail}") from exc
         return cls(path, {r["point_id"]: r for r in rows}, fh)
 
     def done(self) -> set[str]:
@@ -194,5 +228,7 @@ def write_failures(folder: Path, failures: Iterable[Failure]) -> Path:
             p = f.point
             fh.write(_line([p.point_id, p.scenario, str(p.replicate), str(p.seed),
                             describe(p.params), str(f.attempts), f.error]))  # fmt: skip
+        fh.flush()
+        os.fsync(fh.fileno())
     os.replace(tmp, path)
     return path

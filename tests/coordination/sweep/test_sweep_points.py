@@ -107,3 +107,16 @@ def test_minutes_are_part_of_a_point():
     b, _ = expand(replace(s, minutes=0.5))
     assert {p.point_id for p in a}.isdisjoint({p.point_id for p in b})
     assert all(p.minutes == 0.5 for p in b)
+
+
+def test_the_order_of_keys_under_random_changes_no_draw():
+    head = "format: 1\nseed: 5\nscenarios: [tiny.yaml]\nrandom:\n"
+    keys = ["  samples: 6", "  loss: {uniform: [0, 0.9]}", "  epsilon: {uniform: [0.1, 0.5]}",
+            "  budget: {choice: [null, 600, 1200]}", "  delta: {log_uniform: [0.6, 3.0]}"]  # fmt: skip
+    a = spec(head + "\n".join(keys) + "\n")
+    b = spec(head + "\n".join(reversed(keys)) + "\n")
+    assert expand(a) == expand(b)
+    # And for a RandomSpec built in code, whatever order its draws are listed in.
+    assert a.random is not None
+    backwards = replace(a.random, draws=tuple(reversed(a.random.draws)))
+    assert draw(backwards, 5) == draw(a.random, 5)

@@ -212,6 +212,8 @@ def test_the_command_writes_figures_and_summary(reference, tmp_path, capsys):
     names = {p.name for p in work.glob("*.png")}
     assert names == {"heatmap-one_chaser.png", "heatmap-role_switches.png", "headline.png"}
     assert "## Recommendation" in (work / "summary.md").read_text()
+    # Written by rename: no temporary file is left beside them, and no backup either.
+    assert not [p.name for p in work.iterdir() if p.name.startswith(".") or ".bak" in p.name]
 
 
 def test_a_bad_sweep_file_is_reported_with_its_location(tmp_path, capsys):
@@ -225,3 +227,33 @@ def test_dry_run_counts_points_and_runs_nothing(sweep_file, tmp_path, capsys):
     assert sweep_main([str(sweep_file), "--dry-run", "--out", str(tmp_path / "x")]) == 0
     assert "8 points (1 scenarios x 2 seeds), 0 combinations skipped" in capsys.readouterr().out
     assert not (tmp_path / "x").exists()
+
+
+def test_an_output_folder_that_is_a_file_is_refused(sweep_file, tmp_path, capsys):
+    taken = tmp_path / "taken"
+    taken.write_text("x")
+    assert sweep_main([str(sweep_file), "--out", str(taken), "--workers", "1", "--quiet"]) == 1
+    err = capsys.readouterr().err
+    assert err.startswith(f"{taken}: cannot use as output folder: ") and "Traceback" not in err
+    assert taken.read_text() == "x"
+
+
+@pytest.mark.parametrize("damage", ["metric", "bytes"])
+def test_a_damaged_results_file_stops_the_resume_with_its_line(reference, tmp_path, capsys, damage):
+    _, _, out, _ = reference
+    work = tmp_path / "out"
+    shutil.copytree(out, work)
+    path = work / RESULTS
+    lines = path.read_bytes().split(b"\n")
+    if damage == "metric":
+        fields = lines[3].split(b",")
+        fields[list(csv.reader([lines[0].decode()]))[0].index("one_chaser")] = b"abc"
+        lines[3] = b",".join(fields)
+    else:
+        lines[3] = lines[3][:4] + b"\xff" + lines[3][4:]
+    path.write_bytes(b"\n".join(lines))
+    args = [str(Path(reference[0].file)), "--out", str(work), "--workers", "1", "--quiet"]
+    assert sweep_main(args) == 1
+    err = capsys.readouterr().err
+    assert f"{path}:4: " in err and "--fresh" in err and "Traceback" not in err
+    assert sweep_main([*args, "--fresh", "--dry-run"]) == 0

@@ -87,3 +87,62 @@ def test_failures_file(tmp_path):
     lines = path.read_text().splitlines()
     assert lines[0] == "point_id,scenario,replicate,seed,params,attempts,error"
     assert lines[1].startswith("id04,tiny,4,14,epsilon=0.4,3,worker process died")
+
+
+def three_rows(tmp_path):
+    with ResultsFile.open(tmp_path) as store:
+        for i in range(3):
+            store.append(row_for(point(i), outcome(i)))
+    return tmp_path / RESULTS
+
+
+def test_a_damaged_row_is_reported_at_its_line_not_read_as_text(tmp_path):
+    path = three_rows(tmp_path)
+    lines = path.read_text().splitlines(keepends=True)
+    one = COLUMNS.index("one_chaser")
+    fields = lines[3].rstrip("\n").split(",")
+    fields[one] = "abc"
+    path.write_text("".join(lines[:3]) + ",".join(fields) + "\n")
+    with pytest.raises(StoreError) as info:
+        ResultsFile.open(tmp_path)
+    assert str(info.value).startswith(f"{path}:4: one_chaser='abc' is not a number")
+    assert "--fresh" in str(info.value)
+    fields[one], fields[COLUMNS.index("seed")] = "0.5", "1.5"
+    path.write_text("".join(lines[:3]) + ",".join(fields) + "\n")
+    with pytest.raises(StoreError, match=r":4: seed='1.5' is not a whole number"):
+        ResultsFile.open(tmp_path)
+    with ResultsFile.open(tmp_path, fresh=True) as store:  # the hint works
+        assert store.done() == set()
+
+
+def test_bytes_that_are_not_utf8_are_reported_at_their_line(tmp_path):
+    path = three_rows(tmp_path)
+    data = path.read_bytes().split(b"\n")
+    data[2] = data[2][:5] + b"\xff\xfe" + data[2][5:]
+    path.write_bytes(b"\n".join(data))
+    with pytest.raises(StoreError, match=rf"^{path}:3: not UTF-8 .*--fresh"):
+        ResultsFile.open(tmp_path)
+    with ResultsFile.open(tmp_path, fresh=True) as store:
+        assert store.done() == set()
+
+
+def test_an_output_folder_that_is_a_file_is_a_store_error(tmp_path):
+    f = tmp_path / "taken"
+    f.write_text("x")
+    with pytest.raises(StoreError, match=rf"^{f}: cannot use as output folder: File exists"):
+        ResultsFile.open(f)
+    with pytest.raises(StoreError, match=rf"^{f / 'sub'}: cannot use as output folder: "):
+        ResultsFile.open(f / "sub")
+
+
+def test_the_failures_file_is_synced_before_the_rename(tmp_path, monkeypatch):
+    import coordination.sweep.store as store
+
+    events = []
+    monkeypatch.setattr(store.os, "fsync", lambda fd: events.append("fsync"))
+    real_replace = store.os.replace
+    monkeypatch.setattr(store.os, "replace",
+                        lambda a, b: (events.append("replace"), real_replace(a, b)))  # fmt: skip
+    write_failures(tmp_path, [])
+    assert events == ["fsync", "replace"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["failures.csv"]
