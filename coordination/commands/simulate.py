@@ -10,12 +10,13 @@ the progress bar and table go to stderr.
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import stat
 import sys
 from contextlib import ExitStack
 from pathlib import Path
+
+from playbook.argtypes import real, whole
 
 MAX_SEED = 2**63 - 1
 SUMMARY = "play a scenario's simulated match and report its team-play measures"
@@ -24,32 +25,12 @@ SUMMARY = "play a scenario's simulated match and report its team-play measures"
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="playbook simulate", description=SUMMARY)
     p.add_argument("scenario", metavar="SCENARIO", help="scenario YAML file (see scenarios/)")
-    p.add_argument("--minutes", type=_positive, help="match length, overriding the scenario's")
-    p.add_argument("--seed", type=_seed, help="random seed, overriding the scenario's")
+    p.add_argument("--minutes", type=real(0.0, 120.0, what="minutes", lo_open=True), help="match length, overriding the scenario's")
+    p.add_argument("--seed", type=whole(0, MAX_SEED, what="seed"), help="random seed, overriding the scenario's")
     p.add_argument("--json", metavar="OUT", help="write the report as JSON to OUT ('-': stdout)")
     p.add_argument("--replay", metavar="OUT", help="write a replay log (JSON Lines) to OUT")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar and no table")
     return p
-
-
-def _positive(text: str) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number of minutes, got {text!r}") from None
-    if not (0 < v <= 120 and math.isfinite(v)):
-        raise argparse.ArgumentTypeError(f"minutes must be > 0 and <= 120, got {text}")
-    return v
-
-
-def _seed(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
-    if not 0 <= v <= MAX_SEED:
-        raise argparse.ArgumentTypeError(f"seed must be from 0 to {MAX_SEED}, got {text}")
-    return v
 
 
 def writable(path: str) -> str | None:

@@ -13,38 +13,10 @@ import sys
 import time
 from pathlib import Path
 
+from playbook.argtypes import real, whole
+
 SUMMARY = "run a parameter sweep of simulated matches; rank, plot and recommend thresholds"
 EXIT_FAILED_POINTS = 3
-
-
-def _positive(text: str) -> int:
-    try:
-        n = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
-    if n < 1:
-        raise argparse.ArgumentTypeError(f"expected at least 1, got {n}")
-    return n
-
-
-def _count(text: str) -> int:
-    try:
-        n = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
-    if n < 0:
-        raise argparse.ArgumentTypeError(f"expected 0 or more, got {n}")
-    return n
-
-
-def _fraction(text: str) -> float:
-    try:
-        x = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a loss rate in [0, 1], got {text!r}") from None
-    if not 0.0 <= x <= 1.0:
-        raise argparse.ArgumentTypeError(f"expected a loss rate in [0, 1], got {text!r}")
-    return x
 
 
 def parser() -> argparse.ArgumentParser:
@@ -53,19 +25,19 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, metavar="DIR",
                    help="output folder (default: sweep-results/NAME/); a run there resumes")  # fmt: skip
     where = p.add_mutually_exclusive_group()
-    where.add_argument("--workers", type=_positive, metavar="N",
+    where.add_argument("--workers", type=whole(1), metavar="N",
                        help="local process pool size (default: all cores)")  # fmt: skip
     where.add_argument("--scheduler", metavar="tcp://HOST:PORT",
                        help="run on the Dask cluster of this scheduler")  # fmt: skip
-    where.add_argument("--local-cluster", type=_positive, metavar="N",
+    where.add_argument("--local-cluster", type=whole(1), metavar="N",
                        help="start a Dask cluster of N local workers for this sweep")  # fmt: skip
-    p.add_argument("--retries", type=_count, default=None, metavar="N",
+    p.add_argument("--retries", type=whole(0), default=None, metavar="N",
                    help="runs again of a point whose worker raised or died (default: 2)")  # fmt: skip
     p.add_argument("--fresh", action="store_true", help="discard earlier results in --out")
     p.add_argument(
-        "--top", type=_positive, default=15, metavar="N", help="rows of the ranked table"
+        "--top", type=whole(1), default=15, metavar="N", help="rows of the ranked table"
     )
-    p.add_argument("--target-loss", type=_fraction, metavar="P",
+    p.add_argument("--target-loss", type=real(0.0, 1.0, what="a loss rate"), metavar="P",
                    help="recommend thresholds for this loss rate (default: the sweep file's)")  # fmt: skip
     p.add_argument("--no-plots", action="store_true", help="write no figures")
     p.add_argument(

@@ -7,6 +7,7 @@ import json
 import math
 import sys
 
+from playbook.argtypes import real, whole
 from playbook.situation import GAME_STATES
 
 SUMMARY = "print the roles and target poses a playbook gives for a ball position"
@@ -25,45 +26,18 @@ def _pair(text: str) -> tuple[float, float]:
     return (x, y)
 
 
-def _seconds(text: str) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected seconds, got {text!r}") from None
-    if math.isnan(v) or v < 0:
-        raise argparse.ArgumentTypeError(f"expected seconds >= 0, got {text!r}")
-    return v
-
-
-def _finite_seconds(text: str) -> float:
-    v = _seconds(text)
-    if not math.isfinite(v):
-        raise argparse.ArgumentTypeError(f"expected a finite number of seconds, got {text!r}")
-    return v
-
-
-def _players(text: str) -> int:
-    try:
-        n = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
-    if n < 1:
-        raise argparse.ArgumentTypeError(f"expected at least 1 field player, got {n}")
-    return n
-
-
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="playbook show", description=SUMMARY)
     p.add_argument("file", help="playbook YAML file")
     p.add_argument("--ball", type=_pair, required=True, metavar="X,Y", help="ball position (m)")
     p.add_argument("--strategy", help="force this strategy")
     p.add_argument("--formation", help="force this formation")
-    p.add_argument("--players", type=_players, help="active field players (default: all)")
+    p.add_argument("--players", type=whole(1, what="field players"), help="active field players (default: all)")
     p.add_argument("--state", choices=GAME_STATES, default="PLAYING", help="game state")
     p.add_argument("--no-goalie", action="store_true", help="the goalie is not on the field")
-    p.add_argument("--since-kickoff", type=_seconds, default=math.inf, metavar="S")
-    p.add_argument("--ball-lost-for", type=_seconds, default=0.0, metavar="S")
-    p.add_argument("--game-time", type=_finite_seconds, default=0.0, metavar="S")
+    p.add_argument("--since-kickoff", type=real(0.0, what="seconds", finite=False), default=math.inf, metavar="S")
+    p.add_argument("--ball-lost-for", type=real(0.0, what="seconds", finite=False), default=0.0, metavar="S")
+    p.add_argument("--game-time", type=real(0.0, what="seconds"), default=0.0, metavar="S")
     p.add_argument("--json", action="store_true", help="print the targets as a JSON list")
     return p
 

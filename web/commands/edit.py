@@ -13,6 +13,8 @@ import sys
 import time
 from pathlib import Path
 
+from playbook.argtypes import whole
+
 SUMMARY = "edit a playbook in the browser: field, tree, preview and live simulator"
 
 
@@ -29,16 +31,6 @@ def default_playbook() -> Path:
     return path
 
 
-def _port(text: str) -> int:
-    try:
-        port = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a port number, got {text!r}") from None
-    if not 0 <= port <= 65535:
-        raise argparse.ArgumentTypeError(f"a port is 0..65535, got {port}")
-    return port
-
-
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="playbook edit", description=SUMMARY)
     p.add_argument("file", nargs="?", help="playbook YAML file (default: the shipped playbook)")
@@ -46,7 +38,7 @@ def parser() -> argparse.ArgumentParser:
         "--host", default="127.0.0.1",
         help="address to serve on (default 127.0.0.1: this machine only; 0.0.0.0: every interface)",
     )  # fmt: skip
-    p.add_argument("--port", type=_port, default=8080, help="port (default 8080; 0: any free one)")
+    p.add_argument("--port", type=whole(0, 65535, what="a port"), default=8080, help="port (default 8080; 0: any free one)")
     p.add_argument("--no-live", action="store_true", help="leave out the live simulator view")
     return p
 

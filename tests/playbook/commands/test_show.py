@@ -42,7 +42,7 @@ def test_table_output_names_strategy_and_formation(capsys):
         (["--ball", "a,b"], "expected X,Y"),
         (["--ball", "nan,0"], "finite"),
         (["--ball", "0,0", "--players", "0"], "at least 1"),
-        (["--ball", "0,0", "--since-kickoff", "-1"], ">= 0"),
+        (["--ball", "0,0", "--since-kickoff", "-1"], "at least 0"),
         (["--ball", "0,0", "--game-time", "inf"], "finite"),
         (["--ball", "0,0", "--state", "PLAY"], "invalid choice"),
     ],
