@@ -372,8 +372,17 @@ class EditorState:
             t = doc.get(key)
             if name is not None and not (isinstance(t, MutableMapping) and name in t):
                 fixed[attr] = None
-        if fixed:
-            self.selection = replace(s, **fixed)
+        if not fixed:
+            return
+        if "strategy" in fixed or "formation" in fixed:
+            # The whole path above the role is gone (an upload undone, another playbook
+            # loaded): a role left hanging there would select nothing the tree shows.
+            try:
+                self.selection = default_selection(self.playbook)
+                return
+            except (KeyError, IndexError):
+                pass
+        self.selection = replace(s, **fixed)
 
 
 def default_selection(pb: Playbook) -> Selection:

@@ -173,3 +173,18 @@ def test_every_subscriber_sees_every_change(state):
     unsubscribe()
     state.undo()
     assert len(seen_a) == len(seen_b) + 1
+
+
+def test_undoing_an_upload_of_another_playbook_selects_a_whole_path(state):
+    # The upload (a shipped playbook with other strategy and formation names) moves the
+    # selection there; undo brings back the first document, and with it a selection the tree
+    # can show, not a role under no formation.
+    from web.editor import default_selection
+
+    shipped = Path(__file__).resolve().parents[2] / "strategies" / "spl7.yaml"
+    before = state.playbook
+    assert state.replace_text(shipped.read_text(encoding="utf-8"), "spl7.yaml")
+    state.undo()
+    assert state.playbook.name == before.name
+    assert state.selection == default_selection(before)
+    assert None not in (state.selection.strategy, state.selection.formation)
