@@ -33,7 +33,6 @@ column.
 
 from __future__ import annotations
 
-import importlib.util
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field, fields, replace
@@ -49,6 +48,7 @@ from playbook.io.checker import Checker
 from playbook.io.errors import PlaybookError, Problem
 from playbook.io.yamlsafe import Node, Scalar, parse, read_limited
 from playbook.model import Playbook
+from playbook.shipped import shipped_file
 
 SCENARIO_FORMAT = 1
 POLICIES = ("playbook", "simple")
@@ -206,16 +206,8 @@ def _default_playbook_loader(path: Path) -> Playbook:
 
 
 def shipped_strategy(name: str) -> Path | None:
-    """The shipped playbook ``strategies/NAME.yaml``, if there is one. ``strategies`` is a
-    data folder installed as a (namespace) package, so it is looked up by its locations."""
-    if not name.isidentifier():
-        return None
-    spec = importlib.util.find_spec("strategies")
-    for folder in (spec.submodule_search_locations or []) if spec is not None else []:
-        candidate = Path(folder) / f"{name}.yaml"
-        if candidate.is_file():
-            return candidate
-    return None
+    """The shipped playbook ``strategies/NAME.yaml``, if there is one."""
+    return shipped_file("strategies", name)
 
 
 # -- the located checker -------------------------------------------------------------------------

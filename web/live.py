@@ -9,7 +9,6 @@ the ``playbook simulate`` report.
 
 from __future__ import annotations
 
-import importlib.util
 import threading
 import time
 from collections.abc import Callable
@@ -25,6 +24,7 @@ from coordination.scenario import load as load_scenario
 from coordination.scenario import loads as loads_scenario
 from coordination.sim.replay import Snapshot
 from playbook.io import PlaybookError
+from playbook.shipped import shipped_files
 from web.editor import EditorState
 from web.field_view import FieldView
 from web.live_runner import Frame, LiveRunner
@@ -68,13 +68,7 @@ class ScenarioChoice:
 
 def shipped_scenarios() -> list[Path]:
     """``scenarios/*.yaml`` where the package is installed (a data folder, like strategies)."""
-    spec = importlib.util.find_spec("scenarios")
-    folders = (spec.submodule_search_locations or []) if spec is not None else []
-    seen: dict[str, Path] = {}
-    for folder in folders:
-        for p in sorted(Path(folder).glob("*.yaml")):
-            seen.setdefault(p.name, p)
-    return list(seen.values())
+    return shipped_files("scenarios")
 
 
 def edited_scenario(state: EditorState) -> Scenario:

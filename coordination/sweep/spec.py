@@ -28,7 +28,6 @@ A parameter a point does not set keeps the scenario's value.
 
 from __future__ import annotations
 
-import importlib.util
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -38,6 +37,7 @@ from coordination.deciders import DECIDERS
 from playbook.io.checker import Checker, describe, span, unknown
 from playbook.io.errors import PlaybookError, Problem
 from playbook.io.yamlsafe import Map, Node, Scalar, parse
+from playbook.shipped import shipped_file
 
 SWEEP_FORMAT = 1
 PLOTS = ("heatmaps", "headline")
@@ -217,20 +217,8 @@ def loads(
 
 
 def shipped_scenario(name: str) -> Path | None:
-    """The shipped scenario ``scenarios/NAME.yaml``, if there is one.
-
-    The folder is a namespace package (data, no ``__init__``); its search locations are read
-    directly because ``importlib.resources`` refuses the non-folder entry an editable install
-    adds to a namespace package's path."""
-    try:
-        found = importlib.util.find_spec("scenarios")
-    except (ImportError, ValueError):
-        return None
-    for folder in (found.submodule_search_locations or []) if found is not None else []:
-        candidate = Path(folder) / f"{name}.yaml"
-        if candidate.is_file():
-            return candidate
-    return None
+    """The shipped scenario ``scenarios/NAME.yaml``, if there is one."""
+    return shipped_file("scenarios", name)
 
 
 class _Checker(Checker):

@@ -12,6 +12,8 @@ import argparse
 import os
 import sys
 
+from playbook.commands import load_or_report
+
 SUMMARY = "write a playbook as one standalone Python module (standard library only) for robots"
 
 
@@ -25,21 +27,15 @@ def parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     from playbook.export import export_source
-    from playbook.io import PlaybookError, load, write_atomic
+    from playbook.io import write_atomic
 
     if args.output is not None and _same_file(args.output, args.file):
         print(f"{args.output}: is the playbook being exported; choose another output",
               file=sys.stderr)
         return 1
 
-    try:
-        pb = load(args.file)
-    except PlaybookError as err:
-        for problem in err.problems:
-            print(problem, file=sys.stderr)
-        return 1
-    except OSError as err:
-        print(f"{args.file}: cannot read: {err.strerror or err}", file=sys.stderr)
+    pb = load_or_report(args.file)
+    if pb is None:
         return 1
     try:
         text = export_source(pb, args.file)

@@ -8,6 +8,7 @@ import math
 import sys
 
 from playbook.argtypes import real, whole
+from playbook.commands import load_or_report
 from playbook.situation import GAME_STATES
 
 SUMMARY = "print the roles and target poses a playbook gives for a ball position"
@@ -60,17 +61,10 @@ def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     args = parser().parse_args(_join_negative_ball(argv))
     from playbook.evaluate import evaluate
-    from playbook.io import PlaybookError, load
     from playbook.situation import Situation
 
-    try:
-        pb = load(args.file)
-    except PlaybookError as err:
-        for problem in err.problems:
-            print(problem, file=sys.stderr)
-        return 1
-    except OSError as err:
-        print(f"{args.file}: cannot read: {err.strerror or err}", file=sys.stderr)
+    pb = load_or_report(args.file)
+    if pb is None:
         return 1
     for kind, name, table in (
         ("strategy", args.strategy, pb.strategies),
