@@ -1,0 +1,117 @@
+"""The project's GameController: states, kick-off, halves, goals, penalties, budget."""
+
+import io
+import socket
+
+import pytest
+
+from agent.comm.gamecontroller import Penalty, State, decode
+from agent.commands import gamecontroller as cli
+from agent.gamecontroller.core import CommandError, GameControllerCore, GCConfig
+from agent.gamecontroller.server import GameControllerServer
+
+
+def core(**kw):
+    return GameControllerCore(GCConfig(teams=(17, 4), **kw))
+
+
+def test_states_follow_the_rules_and_the_clock_runs_only_in_playing():
+    c = core(half_seconds=60)
+    for cmd in ("start", "ready", "set", "play"):
+        c.command(cmd)
+    assert c.state is State.PLAYING
+    with pytest.raises(CommandError, match="SET follows READY, INITIAL"):
+        c.command("set")
+    c.advance(10.0)
+    assert c.data().secs_remaining == 50
+    c.command("goal 17")
+    assert c.state is State.READY and c.score == [1, 0] and c.data().kicking_team == 4
+    c.advance(20.0)  # READY: the clock stands
+    assert c.data().secs_remaining == 50
+    c.command("set")
+    c.command("play")
+    c.advance(80.0)  # the half runs out
+    assert c.state is State.FINISHED
+    c.command("start")
+    d = c.data()
+    assert d.state is State.INITIAL and d.first_half is False and d.kicking_team == 4
+    assert d.secs_remaining == 60
+    c.command("finish")
+    with pytest.raises(CommandError, match="game is over"):
+        c.command("start")
+    with pytest.raises(CommandError, match="unknown command"):
+        c.command("dance")
+
+
+def test_penalties_count_down_and_end():
+    c = core(penalty_seconds=45)
+    c.command("penalise 3 4 player_pushing")
+    c.advance(10.2)
+    p = c.data().team(4).player(3)
+    assert p.penalty is Penalty.PLAYER_PUSHING and p.secs_till_unpenalised == 35
+    c.advance(45.0)
+    assert c.data().team(4).player(3).penalty is Penalty.NONE
+    c.command("penalise 2")
+    assert c.data().team(17).player(2).penalty is Penalty.MANUAL
+    c.command("unpenalise 2")
+    assert c.data().team(17).player(2).penalty is Penalty.NONE
+    with pytest.raises(CommandError, match="player must be in 1..5"):
+        c.command("penalise 9")
+
+
+def test_budget_is_counted_in_ready_set_and_playing_only():
+    c = core(budget=10)
+    c.count_message(17)  # INITIAL: not counted
+    c.command("ready")
+    c.count_message(17)
+    c.count_message(17)
+    c.count_message(4)
+    d = c.data()
+    assert (d.team(17).message_budget, d.team(4).message_budget) == (8, 9)
+
+
+def test_budget_counted_from_real_packets_on_the_team_ports():
+    rx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    rx.bind(("127.0.0.1", 0))
+    rx.settimeout(5.0)
+    c = core(budget=1200)
+    c.command("ready")
+    with GameControllerServer(
+        c, destinations=[rx.getsockname()], team_ports={17: 0, 4: 0}
+    ) as server:
+        tx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        for _ in range(7):
+            tx.sendto(b"any team packet", ("127.0.0.1", server.team_ports[17]))
+        for _ in range(3):
+            tx.sendto(b"x", ("127.0.0.1", server.team_ports[4]))
+        tx.close()
+        assert server.wait_heard(10, timeout_s=5.0)
+        server.send_packet()
+        d = decode(rx.recv(2048))
+    rx.close()
+    assert (d.team(17).message_budget, d.team(4).message_budget) == (1193, 1197)
+
+
+def test_driven_command_line_answers_each_line(monkeypatch, capsys):
+    rx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    rx.bind(("127.0.0.1", 0))
+    rx.settimeout(5.0)
+    host, port = rx.getsockname()
+    monkeypatch.setattr("sys.stdin", io.StringIO("ready\ntime 0.0\ntime 1.2\nfly\nquit\n"))
+    code = cli.main(["--driven", "--teams", "17,4", "--team-port", "0", "--team-port", "0",
+                     "--dest", f"{host}:{port}"])  # fmt: skip
+    out = capsys.readouterr().out.splitlines()
+    assert code == 0
+    assert out[0].startswith("listening 17:")
+    assert out[1:] == ["ok 0 1200 1200", "ok 1 1200 1200", "ok 3 1200 1200",
+                       "error unknown command 'fly'; known: start, ready, set, play, "
+                       "penalise, unpenalise, goal, finish"]  # fmt: skip
+    packets = [decode(rx.recv(2048)) for _ in range(3)]
+    rx.close()
+    assert [p.packet_number for p in packets] == [1, 2, 3]
+    assert packets[-1].state is State.READY
+
+
+def test_usage_errors_exit_2(capsys):
+    assert cli.main(["--teams", "1"]) == 2
+    assert "--teams" in capsys.readouterr().err
