@@ -61,7 +61,9 @@ def _teams(text: str) -> tuple[int, int]:
     try:
         a, b = (int(x) for x in text.split(","))
     except ValueError:
-        raise argparse.ArgumentTypeError(f"--teams: expected two numbers like 1,2, got {text!r}")
+        raise argparse.ArgumentTypeError(
+            f"--teams: expected two numbers like 1,2, got {text!r}"
+        ) from None
     for t in (a, b):
         if not 0 <= t <= 255:
             raise argparse.ArgumentTypeError(f"--teams: a team number is 0..255, got {t}")
