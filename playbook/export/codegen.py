@@ -139,6 +139,9 @@ def _constants(pb: Playbook, source_name: str) -> list[str]:
         f"GAME_STATES = {tuple_literal(repr(name(s, 'game state')) for s in GAME_STATES)}",
         "# Field players at full strength (the goalie not counted).",
         f"MAX_FIELD_PLAYERS = {number(pb.max_field_players, 'team_size')}",
+        "# The goalie's player number; None when the playbook plans no goalie.",
+        "GOALIE_NUMBER = "
+        + ("None" if pb.goalie is None else number(pb.goalie_number, "goalie_number")),
         f"DEFAULT_STRATEGY = {name_literal(pb.default_strategy, 'default_strategy')}",
         "# Active field players -> strategy; any other number takes the default.",
         f"STRATEGY_BY_PLAYERS = {{{by_players}}}",
@@ -195,6 +198,7 @@ def _role(pb: Playbook, key: str, role: Role) -> list[str]:
 def _formations(pb: Playbook) -> list[str]:
     lines = [_RULE, "# Formations: the slots (role, pinned sub-role or None) for n field players"]
     table = []
+    holds = []
     for key, form in _entries(pb, "formations"):
         lines += ["", ""] + _formation(key, form)
         if form.assign not in ASSIGNMENTS:
@@ -203,6 +207,7 @@ def _formations(pb: Playbook) -> list[str]:
         goalie = form.goalie if form.goalie is not None else pb.goalie
         goalie_code = "None" if goalie is None else _slot(goalie, f"formations.{key}.goalie")
         table.append(f"    {key!r}: (formation_{key}, {chase_time}, {goalie_code}),")
+        holds.append(f"    {key!r}: {number(form.hold, f'formations.{key}.hold')},")
     return [
         *lines,
         "",
@@ -210,6 +215,10 @@ def _formations(pb: Playbook) -> list[str]:
         "# Formation -> (slots, first slot chases (chase_time), goalie slot or None).",
         "_FORMATIONS = {",
         *table,
+        "}",
+        "# Formation -> how long play keeps the roles it was set up with, s.",
+        "FORMATION_HOLD = {",
+        *holds,
         "}",
     ]
 
