@@ -25,7 +25,7 @@ reads another robot's state: teammates exist for it only as the messages it rece
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
 from coordination.assignment import assign_min_distance
@@ -236,8 +236,12 @@ class PlaybookBrain:
     """A robot playing its team's playbook."""
 
     def __init__(
-        self, team: int, number: int, playbook: Playbook, config: BrainConfig = BrainConfig()
-    ) -> None:
+        self, team: int, number: int, playbook: Playbook, config: BrainConfig = BrainConfig(),
+        plan_view: Callable[..., PlanView] | None = None,
+    ) -> None:  # fmt: skip
+        """``plan_view(playbook, situation, formation=None)`` answers the playbook for a
+        situation (``PlanView`` by default; the agent passes one for its exported module)."""
+        self._plan_view = PlanView if plan_view is None else plan_view
         self.team = team
         self.number = number
         self.playbook = playbook
@@ -381,7 +385,7 @@ class PlaybookBrain:
         else:
             situation = Situation(0.0, 0.0, g.state, self._field_players, self._goalie_active,
                                   g.since_kickoff, 0.0, g.now)  # fmt: skip
-        plan = PlanView(self.playbook, situation)
+        plan = self._plan_view(self.playbook, situation)
         if playing:
             plan = self._debounced(plan, situation, g.now)
         f = _Frame(p, g, plan, ball, lost_for, frames, mates)
@@ -413,7 +417,7 @@ class PlaybookBrain:
             self._formation = chosen
         if self._formation == chosen:
             return plan
-        return PlanView(self.playbook, situation, formation=self._formation)
+        return self._plan_view(self.playbook, situation, formation=self._formation)
 
     def _stand(self, f: _Frame) -> Decision:
         """INITIAL, SET and FINISHED: stand where it is, keeping the role it set up in."""
