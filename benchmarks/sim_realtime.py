@@ -33,7 +33,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--profile", type=int, default=0, metavar="N")
     args = p.parse_args(argv)
 
-    from coordination import scenario
+    from coordination.sim import scenario
     from coordination.sim.match import Match
 
     sc = scenario.load(args.scenario).with_minutes(args.minutes)

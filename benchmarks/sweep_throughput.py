@@ -29,9 +29,9 @@ def _sweep_text(scenario: str, points: int, minutes: float) -> str:
 
 def measure(workers: int, text: str) -> tuple[float, float, int]:
     """(simulated match-minutes, wall seconds, points) of one sweep on ``workers``."""
-    from coordination.sweep.backends import LocalPool
-    from coordination.sweep.runner import run_sweep
-    from coordination.sweep.spec import loads
+    from coordination.sim.sweep.backends import LocalPool
+    from coordination.sim.sweep.runner import run_sweep
+    from coordination.sim.sweep.spec import loads
 
     spec = loads(text, "throughput.yaml")
     with tempfile.TemporaryDirectory() as tmp:

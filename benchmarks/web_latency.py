@@ -40,7 +40,7 @@ sys.path.insert(0, str(ROOT))
 
 from web.app import EditorApp  # noqa: E402
 from web.commands.edit import default_playbook  # noqa: E402
-from web.editor import Selection  # noqa: E402
+from web.editor.state import Selection  # noqa: E402
 
 FIVE_V_FIVE = "five-a-side"  # scenarios/five-a-side.yaml: spl7 against spl7, 5 robots each
 SUB_ROLE = "MIDFIELD_WAIT"  # a point sub-role of the shipped playbook

@@ -153,3 +153,14 @@ def backup_should_chase(ball: Point, field: FieldGeometry) -> bool:
     the field", except deep in the goal box where the Goalbox rule keeps it out."""
     x, y = _check_point(ball)
     return field.region("back_third").contains(x, y) and field_player_may_chase(ball, field)
+
+
+def outside_circle(x: float, y: float, radius: float) -> Point:
+    """(x, y) pushed out of the circle of ``radius`` around the centre spot, toward the own
+    half when it is the centre itself."""
+    d = math.hypot(x, y)
+    if d >= radius:
+        return (x, y)
+    if d < 1e-9:
+        return (-radius, 0.0)
+    return (x * radius / d, y * radius / d)

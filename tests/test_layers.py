@@ -1,5 +1,6 @@
 """The house rule of DESIGN.md: imports point down only (web -> agent -> coordination ->
-playbook), and the pure decision modules of coordination stay free of the physics engine."""
+playbook); inside coordination, the pure team-play floor (the brain included) never imports the
+simulator floor (coordination.sim) nor the physics engine; the simulator never imports agent."""
 
 import ast
 import subprocess
@@ -58,6 +59,58 @@ def test_importing_playbook_and_its_cli_loads_no_upper_layer():
         "import sys, playbook, playbook.cli, playbook.evaluate;"
         "print(sorted(m for m in sys.modules if m.split('.')[0] in "
         "('coordination', 'agent', 'web', 'viser', 'pymunk')))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
+
+
+def imported_modules(path: Path) -> set[str]:
+    names = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            names |= {a.name for a in node.names}
+        elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+            names.add(node.module)
+            names |= {f"{node.module}.{a.name}" for a in node.names}
+    return names
+
+
+def pure_team_play() -> list[Path]:
+    """coordination's modules outside the simulator floor and the commands."""
+    return [
+        p
+        for p in modules_of("coordination")
+        if not {"sim", "commands"} & set(p.relative_to(ROOT / "coordination").parts)
+    ]
+
+
+def test_pure_team_play_never_imports_the_simulator():
+    bad = [
+        f"{p.relative_to(ROOT)} imports {sorted(m for m in imported_modules(p) if m.startswith('coordination.sim'))}"
+        for p in pure_team_play()
+        if any(
+            m == "coordination.sim" or m.startswith("coordination.sim.")
+            for m in imported_modules(p)
+        )
+    ]
+    assert bad == []
+
+
+def test_the_brain_is_on_the_pure_floor():
+    assert (ROOT / "coordination" / "brain" / "__init__.py") in pure_team_play()
+
+
+def test_the_simulator_never_imports_agent_or_web():
+    sim = sorted((ROOT / "coordination" / "sim").rglob("*.py"))
+    bad = [str(p.relative_to(ROOT)) for p in sim if imported_top_levels(p) & {"agent", "web"}]
+    assert sim and bad == []
+
+
+def test_importing_the_brain_loads_no_simulator_agent_or_web():
+    code = (
+        "import sys, coordination.brain;"
+        "print(sorted(m for m in sys.modules if m.split('.')[0] in ('agent', 'web', 'viser', "
+        "'pymunk') or m == 'coordination.sim' or m.startswith('coordination.sim.')))"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"

@@ -14,13 +14,13 @@ from typing import Any
 
 import viser
 
-from web.drag import Dragger
-from web.editor import Change, EditorState, Selection
+from web.editor.drag import Dragger
+from web.editor.files import FilesPanel
+from web.editor.model_view import ModelView
+from web.editor.preview import PreviewSettings, PreviewView
+from web.editor.state import Change, EditorState, Selection
+from web.editor.tree import TreePanel
 from web.field_view import FieldView
-from web.files import FilesPanel
-from web.model_view import ModelView
-from web.preview import PreviewSettings, PreviewView
-from web.tree import TreePanel
 
 VIEWS = ("Editor", "Live simulator")
 
@@ -140,6 +140,6 @@ def _make_live(
     on_play: Callable[[], None],
 ) -> Any:
     # Imported here: the simulator (pymunk) loads only when the live view is wanted.
-    from web.live import LiveView
+    from web.live.view import LiveView
 
     return LiveView(server, gui, state, field_view, on_play=on_play)

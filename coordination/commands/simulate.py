@@ -73,7 +73,7 @@ def main(argv: list[str] | None = None) -> int:
         args = parser().parse_args(argv)
     except SystemExit as exc:  # argparse exits on --help and on usage errors
         return exc.code if isinstance(exc.code, int) else 2
-    from coordination import scenario as scenarios
+    from coordination.sim import scenario as scenarios
     from coordination.sim.match import Match, report_json
     from playbook.io import PlaybookError
 

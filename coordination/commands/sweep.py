@@ -48,7 +48,7 @@ def parser() -> argparse.ArgumentParser:
 
 
 def _backend(args: argparse.Namespace, retries: int):
-    from coordination.sweep.backends import DaskBackend, LocalPool
+    from coordination.sim.sweep.backends import DaskBackend, LocalPool
 
     if args.scheduler:
         return DaskBackend(args.scheduler, retries=retries)
@@ -61,15 +61,15 @@ def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     from rich.console import Console
 
-    from coordination.sweep import plots
-    from coordination.sweep.backends import DEFAULT_RETRIES
-    from coordination.sweep.points import expand
-    from coordination.sweep.recommend import recommend
-    from coordination.sweep.runner import check_points, run_sweep
-    from coordination.sweep.spec import load
-    from coordination.sweep.store import StoreError
-    from coordination.sweep.summary import SUMMARY as SUMMARY_FILE
-    from coordination.sweep.summary import markdown, print_console
+    from coordination.sim.sweep import plots
+    from coordination.sim.sweep.backends import DEFAULT_RETRIES
+    from coordination.sim.sweep.points import expand
+    from coordination.sim.sweep.recommend import recommend
+    from coordination.sim.sweep.runner import check_points, run_sweep
+    from coordination.sim.sweep.spec import load
+    from coordination.sim.sweep.store import StoreError
+    from coordination.sim.sweep.summary import SUMMARY as SUMMARY_FILE
+    from coordination.sim.sweep.summary import markdown, print_console
     from playbook.io import write_atomic
     from playbook.io.errors import PlaybookError
 

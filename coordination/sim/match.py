@@ -30,18 +30,11 @@ from typing import IO
 
 import numpy as np
 
+from coordination.brain import BrainConfig, Decision, GameInfo, Perceived, PlaybookBrain
 from coordination.messages import Decoder, encode
-from coordination.network import Network
-from coordination.scenario import Scenario, TeamSpec
-from coordination.sim.brain import (
-    BrainConfig,
-    Decision,
-    GameInfo,
-    Perceived,
-    PlaybookBrain,
-    SimpleBrain,
-)
 from coordination.sim.metrics import TEAM_NAMES, Metrics
+from coordination.sim.network import Network
+from coordination.sim.opponents import SimpleBrain
 from coordination.sim.perception import BallTracker, Perception, PerceptionConfig
 from coordination.sim.referee import (
     FINISHED,
@@ -54,6 +47,8 @@ from coordination.sim.referee import (
     ScheduledPenalty,
 )
 from coordination.sim.replay import ReplayLog, RobotView, Snapshot
+from coordination.sim.scenario import Scenario, TeamSpec
+from coordination.sim.skills import SIM_SKILLS
 from coordination.sim.walk import NAO_WALK, walk_command
 from coordination.sim.world import RobotSpec, World, WorldConfig
 from coordination.situational import backup_position
@@ -150,7 +145,9 @@ class Match:
             if team.policy == "playbook":
                 assert team.playbook is not None
                 self.brains.append(
-                    PlaybookBrain(s.team, s.number, team.playbook, _brain_config(team))
+                    PlaybookBrain(
+                        s.team, s.number, team.playbook, _brain_config(team), skills=SIM_SKILLS
+                    )
                 )
             else:
                 self.brains.append(SimpleBrain(s.team, s.number, field, len(team.players)))

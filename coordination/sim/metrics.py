@@ -22,7 +22,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from coordination.sim.brain import Decision
+from coordination.brain import Decision
 
 TEAM_NAMES = ("home", "away")
 

@@ -1,6 +1,6 @@
 """`playbook import-helios FILE.conf`: HELIOS / fedit2 formation players as `samples` sub-roles.
 
-The formation file is read by ``playbook.helios`` (which documents the formats and frames); the
+The formation file is read by ``playbook.io.helios`` (which documents the formats and frames); the
 chosen players become one sub-role each, scaled from the 105 x 68 m 2D pitch to the chosen SPL
 field. The output is YAML in the playbook format:
 
@@ -114,7 +114,6 @@ def main(argv: list[str] | None = None) -> int:
     from ruamel.yaml.comments import CommentedMap
 
     from playbook.field import FIELDS
-    from playbook.helios import check_selection, parse, to_sub_roles
     from playbook.io import (
         PlaybookError,
         dumps_document,
@@ -123,6 +122,7 @@ def main(argv: list[str] | None = None) -> int:
         loads,
         write_atomic,
     )
+    from playbook.io.helios import check_selection, parse, to_sub_roles
 
     try:
         formation = parse(Path(args.file))

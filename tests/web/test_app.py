@@ -9,7 +9,7 @@ import pytest
 
 from playbook.positions import Samples
 from web.app import EditorApp
-from web.editor import Selection
+from web.editor.state import Selection
 
 DATA = Path(__file__).parent / "data" / "edit_me.yaml"
 

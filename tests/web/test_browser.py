@@ -23,9 +23,9 @@ from PIL import Image
 
 from playbook.cli import main as playbook
 from playbook.io import load
-from web.editor import Selection
+from web.editor.preview import AUTO
+from web.editor.state import Selection
 from web.field_view import CARPET, LINE
-from web.preview import AUTO
 
 pytestmark = pytest.mark.browser
 

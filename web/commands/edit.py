@@ -23,7 +23,7 @@ DEFAULT = "nbites2008"
 
 def default_playbook() -> Path:
     """The shipped playbook the README starts from."""
-    from coordination.scenario import shipped_strategy
+    from coordination.sim.scenario import shipped_strategy
 
     path = shipped_strategy(DEFAULT)
     if path is None:

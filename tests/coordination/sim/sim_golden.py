@@ -29,8 +29,8 @@ def play(path: Path) -> dict:
     """The report of ``path`` played for ``SECONDS`` with ``SEED``, without the wall-clock
     measures, plus every robot's and the ball's final pose at full precision (the report
     rounds to 6 decimals, which could hide a drift)."""
-    from coordination.scenario import load
     from coordination.sim.match import Match
+    from coordination.sim.scenario import load
 
     sc = load(path).with_minutes(SECONDS / 60.0).with_seed(SEED)
     match = Match(sc)

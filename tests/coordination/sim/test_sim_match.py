@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from coordination import scenario as scenarios
-from coordination.sim.brain import PlanView
+from coordination.brain import PlanView
+from coordination.sim import scenario as scenarios
 from coordination.sim.match import Match, report_json
 from coordination.situational import backup_position
 from playbook.evaluate import evaluate

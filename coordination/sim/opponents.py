@@ -1,0 +1,71 @@
+"""Opponents that need no playbook: the simulator's stand-ins for the other team."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+
+from coordination.brain import GOALIE, Decision, GameInfo, Perceived, Pose
+from coordination.messages import TeamMessage
+from coordination.roles import CHASER
+from coordination.sim.skills import approach, ready_to_kick, search_turn
+from coordination.situational import field_player_may_chase, goalie_should_chase, outside_circle
+from playbook.field import FieldGeometry
+
+
+class SimpleBrain:
+    """The opponent that needs no playbook and no network: every field player chases the ball
+    (as the Northern Bites' own robots did at RoboCup 2008, "always in the chaser role with no
+    communication"); the goalie, player 1, guards the goal line and clears balls from its box.
+    """
+
+    def __init__(self, team: int, number: int, field: FieldGeometry, team_size: int) -> None:
+        self.team = team
+        self.number = number
+        self.field = field
+        self.is_goalie = number == 1
+        self._team_size = max(team_size, 1)
+        self._opp_goal = (field.half_length, 0.0)
+        self.last: Decision | None = None
+
+    def hear(self, messages: Iterable[TeamMessage | None], now: float) -> None:
+        """Deaf by design."""
+
+    def decide(self, p: Perceived, g: GameInfo) -> Decision:
+        f = self.field
+        known = math.isfinite(p.ball_age)
+        ball = p.ball
+        role = GOALIE if self.is_goalie else CHASER
+        chasing = False
+        kick = False
+        if g.state == "READY":
+            # Spread over the own half, outside the centre circle.
+            k = self.number - 1
+            y = f.half_width * (0.6 - 1.2 * k / max(self._team_size - 1, 1))
+            x = -f.half_length + 0.3 if self.is_goalie else -f.half_length * 0.45
+            target: Pose = (x, 0.0 if self.is_goalie else y, 0.0)
+        elif g.state != "PLAYING":
+            target = p.pose
+        elif self.is_goalie:
+            y = min(max(ball[1], -f.goal_width / 2.0), f.goal_width / 2.0)
+            target = (-f.half_length + 0.3, y, 0.0)
+            chasing = known and goalie_should_chase(ball, f, field_player_claims_chaser=True)
+        else:
+            chasing = known and field_player_may_chase(ball, f)
+            target = p.pose
+        if chasing:
+            target = approach(p.pose, ball, self._opp_goal)
+            kick = ready_to_kick(p.pose, ball, self._opp_goal)
+        if g.state == "PLAYING" and not self.is_goalie and p.ball_age > 2.0:
+            target, kick = search_turn(p.pose), False
+        if g.state == "PLAYING" and not g.kickoff_ours and g.since_kickoff < 10.0:
+            if math.hypot(ball[0], ball[1]) < 0.2:
+                x, y = outside_circle(target[0], target[1], f.centre_circle_diameter / 2.0 + 0.1)
+                target, kick = (x, y, target[2]), False
+        d = Decision(target, role, "", "simple", chasing, kick, False, ball, p.ball_age)
+        self.last = d
+        return d
+
+    def message(self, p: Perceived, now: float) -> None:
+        return None
+

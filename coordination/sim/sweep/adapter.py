@@ -1,0 +1,165 @@
+"""The one call from the sweep into the simulator: play one point, return its row.
+
+``compute`` is what every backend ships to its workers, so it must be importable by name and
+free of any state of the process that submitted it. It reads the scenario file itself (once
+per worker process), applies the point's parameters to the home team (the team under test)
+with ``dataclasses.replace`` on the scenario's frozen objects, plays the match and flattens
+the report into the fixed metric columns of ``store``.
+
+A test hook lives here too: with ``PLAYBOOK_SWEEP_CRASH_DIR`` set, a file named after a point
+id holding a number N makes the next N runs of that point kill their process (``os._exit``),
+as a segfaulting or OOM-killed worker would. It costs one environment lookup per point.
+"""
+
+from __future__ import annotations
+
+import functools
+import os
+import time
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from coordination.sim.sweep.points import Point
+from coordination.sim.sweep.spec import PARAMETERS, Value
+
+CRASH_DIR_ENV = "PLAYBOOK_SWEEP_CRASH_DIR"
+CRASH_EXIT_CODE = 70
+
+# The report's measures as flat columns: how to read each from the report (home team).
+METRICS: dict[str, tuple[str, ...]] = {
+    "sim_seconds": ("sim_seconds",),
+    "playing_seconds": ("playing_seconds",),
+    "one_chaser": ("chasers", "home", "1"),
+    "no_chaser": ("chasers", "home", "0"),
+    "multi_chaser": ("chasers", "home", "2+"),
+    "ball_unknown": ("chasers", "home", "ball_unknown"),
+    "role_switches_per_minute": ("role_switches_per_minute", "home"),
+    "goals_for": ("goals", "home"),
+    "goals_against": ("goals", "away"),
+    "illegal_defender_seconds": ("illegal_defender_seconds", "home"),
+    "messages_sent": ("messages", "home", "sent"),
+    "messages_delivered": ("messages", "home", "delivered"),
+    "messages_dropped": ("messages", "home", "dropped"),
+    "messages_refused": ("messages", "home", "refused"),
+    "backup_position_seconds": ("backup_position_seconds", "home"),
+    "penalties": ("penalties",),
+    "falls": ("falls",),
+    "kicks": ("kicks",),
+}
+
+
+class InvalidPoint(ValueError):
+    """The point's parameters do not make a valid configuration for its scenario (e.g. it
+    sets epsilon above the scenario's delta). Not retried: it is recorded as skipped."""
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What one run of a point gives: the effective parameter values (the scenario's where
+    the point sets none), the flat metrics, and the wall time of the match (the one number
+    that differs between runs)."""
+
+    point_id: str
+    effective: tuple[tuple[str, Value], ...]
+    metrics: tuple[tuple[str, float | int], ...]
+    wall_seconds: float
+
+
+@functools.lru_cache(maxsize=32)
+def _scenario(path: str):
+    # Workers play many points of few scenarios: parse each file (and its playbook) once.
+    from coordination.sim.scenario import load
+
+    return load(Path(path))
+
+
+def configure(point: Point):
+    """The point's scenario with its parameters applied (raises InvalidPoint)."""
+    scenario = _scenario(point.scenario_path)
+    if point.minutes is not None:
+        scenario = scenario.with_minutes(point.minutes)
+    p = dict(point.params)
+    home = scenario.home
+    brain, net = home.brain, home.network
+    try:
+        chaser = brain.chaser
+        if {"epsilon", "delta", "lambda"} & p.keys():
+            chaser = type(chaser)(
+                epsilon=float(p.get("epsilon", chaser.epsilon)),  # type: ignore[arg-type]
+                delta=float(p.get("delta", chaser.delta)),  # type: ignore[arg-type]
+                lambda_=float(p.get("lambda", chaser.lambda_)),  # type: ignore[arg-type]
+            )
+        brain = replace(
+            brain,
+            decider=p.get("decider", brain.decider),
+            chaser=chaser,
+            mate_timeout_s=p.get("dead_teammate_timeout_s", brain.mate_timeout_s),
+            comm_timeout_s=p.get("comm_timeout_s", brain.comm_timeout_s),
+        )
+        net = replace(
+            net,
+            loss=p.get("loss", net.loss),
+            send_rate_hz=p.get("send_rate_hz", net.send_rate_hz),
+            budget=p.get("budget", net.budget),
+            latency_s=p.get("latency_s", net.latency_s),
+        )
+    except ValueError as exc:  # the frozen configs check themselves
+        raise InvalidPoint(str(exc)) from None
+    if home.policy != "playbook" and p:
+        raise InvalidPoint("the home team plays no playbook, so it has no parameters to set")
+    return replace(scenario, home=replace(home, brain=brain, network=net))
+
+
+def effective(scenario) -> tuple[tuple[str, Value], ...]:
+    """Every sweep parameter as the home team of ``scenario`` plays it."""
+    b, n = scenario.home.brain, scenario.home.network
+    values: dict[str, Value] = {
+        "decider": b.decider, "epsilon": b.chaser.epsilon, "delta": b.chaser.delta,
+        "lambda": b.chaser.lambda_, "loss": n.loss, "send_rate_hz": n.send_rate_hz,
+        "budget": n.budget, "latency_s": n.latency_s,
+        "dead_teammate_timeout_s": b.mate_timeout_s, "comm_timeout_s": b.comm_timeout_s,
+    }  # fmt: skip
+    return tuple((name, values[name]) for name in PARAMETERS)
+
+
+def flatten(report: dict) -> tuple[tuple[str, float | int], ...]:
+    out = []
+    for column, keys in METRICS.items():
+        value = report
+        for k in keys:
+            value = value[k]
+        out.append((column, value))
+    return tuple(out)
+
+
+def _maybe_crash(point_id: str) -> None:
+    folder = os.environ.get(CRASH_DIR_ENV)
+    if not folder:
+        return
+    marker = Path(folder) / point_id
+    try:
+        left = int(marker.read_text() or "0")
+    except (OSError, ValueError):
+        return
+    if left > 0:
+        marker.write_text(str(left - 1))
+        os._exit(CRASH_EXIT_CODE)
+
+
+def simulate(scenario, seed: int) -> dict:
+    """Play one match of ``scenario`` with ``seed``; the simulate command's report."""
+    from coordination.sim.match import Match
+
+    with Match(scenario) as match:
+        match.reset(seed)
+        return match.run()
+
+
+def compute(point: Point) -> Outcome:
+    """Play ``point``; what every backend runs on its workers."""
+    _maybe_crash(point.point_id)
+    scenario = configure(point)
+    t0 = time.perf_counter()
+    report = simulate(scenario, point.seed)
+    wall = time.perf_counter() - t0
+    return Outcome(point.point_id, effective(scenario), flatten(report), wall)

@@ -1,0 +1,82 @@
+"""Uploads and the status line: HELIOS formations become samples sub-roles; text that is not
+one is refused without touching the document."""
+
+import shutil
+from pathlib import Path
+
+import pytest
+
+from playbook.positions import Samples
+from web.editor import document as docs
+from web.editor.files import import_helios, status_markdown
+from web.editor.state import EditorState
+
+DATA = Path(__file__).resolve().parents[1] / "data" / "edit_me.yaml"
+
+HELIOS = """\
+Formation DelaunayTriangulation 2
+Begin Roles
+1 Goalie 0
+2 LeftBack -1
+3 RightBack 2
+End Roles
+Begin Samples 2 3
+----- 0 -----
+Ball 0 0
+1 -50 0
+2 -21 -13.6
+3 -21 13.6
+----- 1 -----
+Ball -52.5 34
+1 -50 3.4
+2 -42 6.8
+3 -42 30.6
+----- 2 -----
+Ball 30 -20
+1 -48 -2
+2 -10 -20
+3 -10 5
+End Samples
+End
+"""
+
+
+@pytest.fixture
+def state(tmp_path):
+    p = tmp_path / "pb.yaml"
+    shutil.copy(DATA, p)
+    return EditorState.open(p)
+
+
+def test_helios_players_become_samples_sub_roles(state):
+    assert state.edit("import", lambda d: import_helios(d, HELIOS, "three.conf", None))
+    assert state.valid
+    for name in ("HELIOS_P2", "HELIOS_P3"):
+        pos = state.playbook.sub_roles[name].position
+        assert isinstance(pos, Samples) and len(pos.samples) == 3
+    # HELIOS y points to the right of the attack; ours to the left: the left back is at +y.
+    assert state.playbook.sub_roles["HELIOS_P2"].position.samples[0].target[1] > 0
+
+
+def test_chosen_players_only(state):
+    state.edit("import", lambda d: import_helios(d, HELIOS, "three.conf", [3]))
+    assert "HELIOS_P3" in state.playbook.sub_roles and "HELIOS_P2" not in state.playbook.sub_roles
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [("not a formation\n", "three.conf:1:"), ("/etc/passwd", "not a HELIOS formation")],
+)
+def test_not_a_formation_is_refused(state, text, message):
+    before = state.yaml_text()
+    assert not state.edit("import", lambda d: import_helios(d, text, "three.conf", None))
+    assert message in state.message
+    assert state.yaml_text() == before
+
+
+def test_status_shows_problems_with_locations(state):
+    state.edit("break", lambda d: docs.set_position_type(d, "WAIT", "point", (0.0, 0.0)))
+    state.edit("break", lambda d: d["sub_roles"]["WAIT"]["position"].__setitem__("at", [9, 9]))
+    text = status_markdown(state)
+    assert "not valid, cannot be saved" in text
+    assert "pb.yaml:" in text and "sub_roles.WAIT.position.at" in text

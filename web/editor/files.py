@@ -1,0 +1,156 @@
+"""The file row of the panel: undo and redo, save and reload, export, upload, messages.
+
+Save refuses an invalid playbook and a file that changed on disk since it was read (another
+editor, a text editor), and says why; ``Save anyway`` overwrites such a change. Export sends
+the module ``playbook export`` would print for the saved file. An upload is a YAML playbook
+(it replaces the document, undoably) or a HELIOS formation (its players become ``samples``
+sub-roles).
+"""
+
+from __future__ import annotations
+
+from collections.abc import MutableMapping
+from pathlib import PurePath
+
+import viser
+from ruamel.yaml.comments import CommentedMap, CommentedSeq
+
+from playbook.io.helios import HeliosError, parse, to_sub_roles
+from playbook.positions import Samples
+from web.editor import document as docs
+from web.editor.state import EditorState
+
+YAML_SUFFIXES = (".yaml", ".yml")
+
+
+def status_markdown(state: EditorState) -> str:
+    name = PurePath(state.path).name
+    if not state.valid:
+        head = f"**{name}**: not valid, cannot be saved"
+    elif state.dirty:
+        head = f"**{name}**: unsaved changes"
+    else:
+        head = f"**{name}**: saved"
+    lines = [head]
+    if state.message:
+        lines += ["", *(f"> {line}" for line in state.message.splitlines())]
+    if state.problems:
+        lines += ["", "Problems:", ""]
+        lines += [f"- `{p}`" for p in state.problems[:30]]
+        if len(state.problems) > 30:
+            lines.append(f"- ... and {len(state.problems) - 30} more")
+    return "\n".join(lines)
+
+
+def samples_mapping(model: Samples) -> CommentedMap:
+    pos = CommentedMap(type="samples")
+    pos["samples"] = CommentedSeq(
+        docs.flow_map(ball=docs.flow_pair(s.ball), at=docs.flow_pair(s.target))
+        for s in model.samples
+    )
+    if model.mirror_y:
+        pos["mirror_y"] = True
+    return pos
+
+
+def import_helios(
+    doc: MutableMapping, text: str, filename: str, players: list[int] | None
+) -> list[str]:
+    """Adds (or replaces) one samples sub-role per chosen HELIOS player (all but the goalie,
+    player 1, when none are chosen). Returns the names."""
+    if "\n" not in text:
+        # helios.parse takes a string without a newline for a path; an upload is never one.
+        raise docs.EditError(f"{filename}: not a HELIOS formation (a single line)")
+    try:
+        formation = parse(text, name=filename)
+    except HeliosError as err:
+        raise docs.EditError("\n".join(str(p) for p in err.problems)) from None
+    chosen = players or list(range(2, formation.players + 1))
+    try:
+        subs = to_sub_roles(formation, docs.field_of(doc), chosen)
+    except ValueError as err:
+        raise docs.EditError(str(err)) from None
+    table = docs.table(doc, "sub_role")
+    for name, sub in subs.items():
+        assert isinstance(sub.position, Samples)
+        table[name] = CommentedMap(position=samples_mapping(sub.position))
+    return list(subs)
+
+
+def _players(text: str) -> list[int] | None:
+    text = text.strip()
+    if not text or text == "all":
+        return None
+    try:
+        return [int(p) for p in text.replace(" ", "").split(",")]
+    except ValueError:
+        raise docs.EditError(f"HELIOS players: expected numbers like 2,3,4, got {text!r}") from None
+
+
+class FilesPanel:
+    def __init__(self, gui: viser.GuiApi, state: EditorState) -> None:
+        self.state = state
+        self.status = gui.add_markdown("")
+        history = gui.add_button_group("History", ("Undo", "Redo"))
+        history.on_click(lambda e: state.undo() if e.target.value == "Undo" else state.redo())
+        self.save = gui.add_button("Save", icon=viser.Icon.DEVICE_FLOPPY)
+        self.save.on_click(lambda _e: state.save())
+        self.save_anyway = gui.add_button(
+            "Save anyway (overwrite the file)", color="red", visible=False
+        )
+        self.save_anyway.on_click(lambda _e: state.save(force=True))
+        self.reload = gui.add_button("Reload from disk")
+        self.reload.on_click(lambda _e: state.reload())
+        self.export = gui.add_button("Export Python module", icon=viser.Icon.DOWNLOAD)
+        self.export.on_click(self._export)
+        with gui.add_folder("Generated code", expand_by_default=False):
+            self.show_code = gui.add_button_group("Generated module", ("Show", "Hide"))
+            self.code = gui.add_markdown("")
+            self.show_code.on_click(lambda e: self._show_code(e.target.value == "Show"))
+        with gui.add_folder("Upload", expand_by_default=False):
+            self.helios_players = gui.add_text(
+                "HELIOS players", initial_value="all", hint="e.g. 2,3,4,5"
+            )
+            self.upload = gui.add_upload_button(
+                "Upload YAML playbook or HELIOS .conf", icon=viser.Icon.UPLOAD
+            )
+            self.upload.on_upload(lambda _e: self._uploaded())
+        self.refresh()
+
+    def _export(self, event: viser.GuiEvent) -> None:
+        if event.client is None:
+            return
+        if not self.state.valid:
+            self.state.say("export: the playbook has problems; the last valid one would differ")
+            return
+        source = self.state.export_source()
+        name = PurePath(self.state.path).stem + ".py"
+        event.client.send_file_download(name, source.encode("utf-8"), save_immediately=True)
+
+    def _show_code(self, show: bool) -> None:
+        # Hidden means empty: a module of several hundred lines slows the page down.
+        self.code.content = "```python\n" + self.state.export_source() + "```" if show else ""
+
+    def _uploaded(self) -> None:
+        upload = self.upload.value
+        try:
+            text = upload.content.decode("utf-8")
+        except UnicodeDecodeError:
+            self.state.say(f"{upload.name}: not UTF-8 text")
+            return
+        if upload.name.lower().endswith(YAML_SUFFIXES):
+            self.state.replace_text(text, upload.name)
+            return
+        try:
+            players = _players(self.helios_players.value)
+        except docs.EditError as err:
+            self.state.say(str(err))
+            return
+        self.state.edit(
+            f"import HELIOS {upload.name}", lambda d: import_helios(d, text, upload.name, players)
+        )
+
+    def refresh(self) -> None:
+        self.status.content = status_markdown(self.state)
+        self.save.disabled = not self.state.valid
+        self.save_anyway.visible = self.state.conflict
