@@ -23,13 +23,14 @@ from dataclasses import dataclass, field
 from agent.behavior.geometry import to_robot
 from agent.behavior.navigator import Navigator
 from agent.behavior.player import Player
+from agent.behavior.skills import AGENT_SKILLS
 from agent.behavior.tracking import Tracking
 from agent.comm import send_policy
 from agent.game import GameTracker, GameView
 from agent.platform.base import HeadRequest, MotionKind, MotionRequest
 from agent.playbook_module import ExportedPlaybook, exported_plan_view
+from coordination.brain import BrainConfig, Decision, Perceived, PlaybookBrain
 from coordination.messages import Decoder, encode
-from coordination.sim.brain import BrainConfig, Decision, Perceived, PlaybookBrain
 
 STEPS = (
     "perception", "world model", "team messages in", "GameController", "team decisions",
@@ -80,7 +81,7 @@ class Brain:
         self.now = 0.0
         clock = self._clock
         self.team = PlaybookBrain(team_number, player, playbook, config.brain,
-                                  plan_view=exported_plan_view)  # fmt: skip
+                                  skills=AGENT_SKILLS, plan_view=exported_plan_view)  # fmt: skip
         self.decoder: Decoder = self.team.decoder
         self.gc = GameTracker(team_number, player)
         self.nav = Navigator(clock, self.field, config.navigator)

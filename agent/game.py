@@ -8,7 +8,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 
 from agent.comm.gamecontroller import GameControlData, Penalty, Receiver
-from coordination.sim.brain import GameInfo
+from coordination.brain import GameInfo
 
 
 @dataclass(frozen=True)

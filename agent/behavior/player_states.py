@@ -6,7 +6,8 @@ from __future__ import annotations
 
 import math
 
-from agent.behavior.geometry import angle_behind, behind, to_robot, wrap
+from agent.behavior.geometry import angle_behind, behind, wrap
+from agent.behavior.skills import KICK_SPOT_M, ready_to_kick
 
 GAME_STATES = {
     "INITIAL": "gameInitial",
@@ -28,9 +29,6 @@ STAND_UP_S = 0.5  # gameReady: stand this long before walking
 APPROACH_M = 0.7  # chase -> approachBall
 ORBIT_M = 0.4  # approachBall circles the ball at this radius
 BEHIND_RAD = 0.45  # approachBall -> positionForKick once this close to behind the ball
-KICK_SPOT_M = 0.2  # positionForKick stands this far behind the ball
-KICK_REACH_M = 0.32
-KICK_ALIGN_RAD = 0.3
 LOOK_AROUND_EVERY_S = 8.0
 
 
@@ -152,20 +150,13 @@ def approachBall(player):
     return player.stay()
 
 
-def _ready_to_kick(pose, ball, goal) -> bool:
-    fx, fy = to_robot(pose, ball[0], ball[1])
-    want = math.atan2(goal[1] - ball[1], goal[0] - ball[0])
-    return (math.hypot(fx, fy) < KICK_REACH_M and abs(math.atan2(fy, fx)) < KICK_ALIGN_RAD
-            and abs(wrap(pose[2] - want)) < KICK_ALIGN_RAD)  # fmt: skip
-
-
 def positionForKick(player):
     t = player.followRole()
     if t is not None:
         return t
     ball, goal = _ball_goal(player)
     pose = player.pose
-    if _ready_to_kick(pose, ball, goal):
+    if ready_to_kick(pose, ball, goal):
         return player.goNow("kick")
     if angle_behind(pose, ball, goal) > 2 * BEHIND_RAD:
         return player.goLater("approachBall")
@@ -212,7 +203,7 @@ def goalieChase(player):
     if t is not None:
         return t
     ball, goal = _ball_goal(player)
-    if _ready_to_kick(player.pose, ball, goal):
+    if ready_to_kick(player.pose, ball, goal):
         player.nav.switchTo("kick")
     else:
         player.nav.goTo(behind(ball, goal, KICK_SPOT_M))

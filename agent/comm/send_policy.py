@@ -1,7 +1,7 @@
 """When a robot sends its team message: the one call the agent makes, so that the team-play
 policy (``coordination``) can replace it without touching the agent.
 
-Today's rule is the network config's pacing (``coordination.network``): at most
+Today's rule is the network config's pacing (``coordination.sim.network``): at most
 ``rate_hz``; with a budget, "even" pacing spreads what is left over the time left among the
 team's senders (B-Human style). Messages count only in READY, SET and PLAYING.
 """

@@ -6,8 +6,9 @@ import random
 import pytest
 
 from agent.playbook_module import ExportedPlaybook, ExportError, exported_plan_view, load_module
+from coordination.brain import BrainConfig, GameInfo, Perceived, PlaybookBrain
 from coordination.messages import TeamMessage
-from coordination.sim.brain import GameInfo, Perceived, PlaybookBrain
+from coordination.sim.skills import SIM_SKILLS
 from playbook.export import export_source
 from playbook.io import load
 
@@ -21,8 +22,10 @@ def test_exported_module_brain_decides_as_the_yaml_brain(path, tmp_path):
     out.write_text(export_source(pb, path))
     exported = ExportedPlaybook(load_module(out))
     team = list(range(1, pb.team_size + 1))
-    yaml_brain = PlaybookBrain(0, 2, pb)
-    module_brain = PlaybookBrain(0, 2, exported, plan_view=exported_plan_view)
+    yaml_brain = PlaybookBrain(0, 2, pb, BrainConfig(), skills=SIM_SKILLS)
+    module_brain = PlaybookBrain(
+        0, 2, exported, BrainConfig(), skills=SIM_SKILLS, plan_view=exported_plan_view
+    )
     rng = random.Random(3)
     hl, hw = pb.field.half_length, pb.field.half_width
     for frame in range(600):
