@@ -40,40 +40,23 @@ class TeamUdpConfig:
     destination: tuple[str, int] | None = None
 
 
-class TeamUdp:
-    """One robot's team socket."""
+class Inbox:
+    """A bound UDP socket read without blocking: what has arrived, or what arrives within a
+    deadline."""
 
-    def __init__(self, config: TeamUdpConfig) -> None:
-        self.config = config
-        self.decoder = Decoder()
-        self.sent = 0
+    def __init__(self, interface: str, port: int, *, broadcast: bool = False) -> None:
         self._sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         try:
             self._sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-            if config.destination is None:
+            if broadcast:
                 self._sock.setsockopt(socket.SOL_SOCKET, socket.SO_BROADCAST, 1)
-            port = (
-                team_port(config.team, config.port_offset) if config.port is None else config.port
-            )
-            self._sock.bind((config.interface, port))
+            self._sock.bind((interface, port))
             self._sock.setblocking(False)
         except OSError:
             self._sock.close()
             raise
         self.port = self._sock.getsockname()[1]
-        self.destination = config.destination or (
-            "<broadcast>",
-            team_port(config.team, config.port_offset),
-        )
-
-    def send(self, payload: bytes) -> None:
-        """Send one packet; ValueError for more than 128 bytes (the SPL limit)."""
-        if len(payload) > MAX_PACKET_BYTES:
-            raise ValueError(
-                f"a team packet is at most {MAX_PACKET_BYTES} bytes, not {len(payload)}"
-            )
-        self._sock.sendto(payload, self.destination)
-        self.sent += 1
+        self.received = 0
 
     def receive_packets(self, limit: int = 256) -> list[bytes]:
         """Every datagram waiting now (up to ``limit``), without blocking."""
@@ -86,6 +69,7 @@ class TeamUdp:
             except OSError:  # e.g. ICMP port unreachable from an earlier send on loopback
                 continue
             out.append(data)
+        self.received += len(out)
         return out
 
     def wait_packets(self, count: int, timeout_s: float) -> list[bytes]:
@@ -101,6 +85,42 @@ class TeamUdp:
                 out.extend(self.receive_packets())
         return out
 
+    def fileno(self) -> int:
+        return self._sock.fileno()
+
+    def close(self) -> None:
+        self._sock.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+class TeamUdp(Inbox):
+    """One robot's team socket."""
+
+    def __init__(self, config: TeamUdpConfig) -> None:
+        self.config = config
+        self.decoder = Decoder()
+        self.sent = 0
+        port = team_port(config.team, config.port_offset) if config.port is None else config.port
+        super().__init__(config.interface, port, broadcast=config.destination is None)
+        self.destination = config.destination or (
+            "<broadcast>",
+            team_port(config.team, config.port_offset),
+        )
+
+    def send(self, payload: bytes) -> None:
+        """Send one packet; ValueError for more than 128 bytes (the SPL limit)."""
+        if len(payload) > MAX_PACKET_BYTES:
+            raise ValueError(
+                f"a team packet is at most {MAX_PACKET_BYTES} bytes, not {len(payload)}"
+            )
+        self._sock.sendto(payload, self.destination)
+        self.sent += 1
+
     def decode(self, packets: list[bytes]) -> list[TeamMessage]:
         """The well-formed messages of this team among ``packets``; the rest is counted in
         ``decoder.stats`` and dropped."""
@@ -110,15 +130,3 @@ class TeamUdp:
             if msg is not None:
                 out.append(msg)
         return out
-
-    def fileno(self) -> int:
-        return self._sock.fileno()
-
-    def close(self) -> None:
-        self._sock.close()
-
-    def __enter__(self) -> TeamUdp:
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()

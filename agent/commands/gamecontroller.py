@@ -9,7 +9,8 @@ READY, SET and PLAYING) and reporting what is left in every packet.
 ``--driven`` is for a simulated match: the clock is the match's. Each input line is then
 ``time T [HEARD]`` (advance to T s of simulated time, after counting until HEARD team packets
 have been heard in all; a packet is sent whenever a 0.5 s step of simulated time is due) or a
-command as above; each gets one answer line on stdout, ``ok SENT BUDGET1 BUDGET2 ...`` or
+command as above, or ``sync STATE KICKING S0 S1 SECS`` (the game as the simulated referee
+decided it); each gets one answer line on stdout, ``ok SENT BUDGET1 BUDGET2 ...`` or
 ``error MESSAGE``.
 """
 
@@ -116,6 +117,7 @@ def _answer(server, ok: bool, text: str = "") -> None:
 
 def _driven(server, wait_s: float) -> int:
     """One answer per input line; packets on simulated time."""
+    from agent.comm.gamecontroller import State
     from agent.gamecontroller.core import CommandError
 
     core = server.core
@@ -126,6 +128,15 @@ def _driven(server, wait_s: float) -> int:
             continue
         if words[0] == "quit":
             break
+        if words[0] == "sync":
+            try:
+                state, kicking, s0, s1, secs = words[1:6]
+                core.sync(State[state], int(kicking), (int(s0), int(s1)), float(secs))
+            except (ValueError, KeyError) as exc:
+                _answer(server, False, f"expected 'sync STATE KICKING S0 S1 SECS': {exc}")
+                continue
+            _answer(server, True)
+            continue
         if words[0] != "time":
             try:
                 core.command(line)

@@ -190,6 +190,14 @@ class GameControllerCore:
             raise ValueError(f"not a team of this game: {team_number}")
         return self.config.teams.index(team_number)
 
+    def sync(self, state: State, kicking_team: int, score: tuple[int, int], secs: float) -> None:
+        """Take the game as a referee outside decided it (a simulated match's): state,
+        kick-off team number, score and the time left, without the terminal's rules."""
+        self.state = state
+        self.kicking = self._team_index(kicking_team)
+        self.score = [int(score[0]), int(score[1])]
+        self.secs_remaining = max(0.0, float(secs))
+
     # -- the packet -------------------------------------------------------------------------------
 
     def data(self) -> GameControlData:

@@ -30,6 +30,14 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--json", metavar="OUT", help="write the report as JSON to OUT ('-': stdout)")
     p.add_argument("--replay", metavar="OUT", help="write a replay log (JSON Lines) to OUT")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar and no table")
+    p.add_argument("--agents", choices=("none", "processes"), default="none",
+                   help="'processes': the home team's robots run as 'playbook agent' processes "
+                   "(team packets over loopback UDP through the scenario's network model)")
+    p.add_argument("--agents-team", choices=("home", "both"), default="home",
+                   help="with --agents processes: whose robots are processes")
+    p.add_argument("--agent-wait", type=real(0.0, 3600.0, what="seconds", lo_open=True),
+                   default=10.0, help="how long a frame waits for a slow agent before it "
+                   "counts as late")  # fmt: skip
     return p
 
 
@@ -98,6 +106,8 @@ def main(argv: list[str] | None = None) -> int:
             replay = None
             if args.replay:
                 replay = stack.enter_context(open(args.replay, "w", encoding="utf-8"))
+            if args.agents == "processes":
+                return _with_agents(sc, args, to_stderr)
             match = Match(sc, replay_to=replay)
             match.reset()
             if args.quiet:
@@ -118,6 +128,37 @@ def main(argv: list[str] | None = None) -> int:
         except OSError as exc:
             print(f"{args.json}: cannot write: {exc.strerror or exc}", file=sys.stderr)
             return 1
+    if not args.quiet:
+        print_summary(report, to_stderr)
+    return 0
+
+
+def _with_agents(sc, args, to_stderr: bool) -> int:
+    """The match with agent processes; crashed and late agents reported on stderr."""
+    from coordination.sim.match import report_json
+    from coordination.sim.process_match import ProcessMatch, ProcessMatchConfig
+
+    if args.replay:
+        print("--replay: not available with --agents processes (each agent can --log)",
+              file=sys.stderr)  # fmt: skip
+        return 2
+    teams = (0, 1) if args.agents_team == "both" else (0,)
+    try:
+        pm = ProcessMatch(sc, ProcessMatchConfig(teams=teams, agent_wait_s=args.agent_wait))
+    except ValueError as exc:
+        print(f"{args.scenario}: {exc}", file=sys.stderr)
+        return 1
+    report = pm.run() if args.quiet else _run_with_progress(pm, sc.name, to_stderr)
+    for team, number, why in pm.crashed:
+        print(f"agent of {('home', 'away')[team]} player {number} crashed: {why}",
+              file=sys.stderr)  # fmt: skip
+    for (team, number), frames in pm.late.items():
+        print(f"agent of {('home', 'away')[team]} player {number}: late in {frames} frames",
+              file=sys.stderr)  # fmt: skip
+    if args.json == "-":
+        sys.stdout.write(report_json(report))
+    elif args.json:
+        write_report(args.json, report_json(report))
     if not args.quiet:
         print_summary(report, to_stderr)
     return 0

@@ -1,0 +1,98 @@
+"""``playbook agent --team T --player N --playbook EXPORTED.py [--world HOST:PORT]``: one
+robot's agent. The exported module (``playbook export`` output) is all it plays by: no YAML
+is read. ``--world`` joins a simulated match (the simulator starts agents with it); without
+it the agent needs a robot platform, which this build does not have yet (exit 1, saying so).
+
+Exit status: 0 when the match ended, 1 when the playbook module, the world or a port cannot
+be used, 2 for a usage error.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from playbook.argtypes import real, whole
+
+SUMMARY = "run one robot's agent (behaviour FSAs, team brain, GameController, team UDP)"
+
+
+def _address(text: str) -> tuple[str, int]:
+    host, sep, port = text.rpartition(":")
+    if not sep or not host:
+        raise argparse.ArgumentTypeError(f"expected HOST:PORT, got {text!r}")
+    return host, whole(1, 65535, what="port")(port)
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="playbook agent", description=SUMMARY)
+    p.add_argument("--team", type=whole(0, 255, what="team number"), required=True)
+    p.add_argument("--player", type=whole(1, 20, what="player number"), required=True)
+    p.add_argument("--playbook", required=True, metavar="EXPORTED.py",
+                   help="the module 'playbook export' wrote")  # fmt: skip
+    p.add_argument("--world", type=_address, metavar="HOST:PORT",
+                   help="join the simulated world listening there")  # fmt: skip
+    p.add_argument("--interface", default="127.0.0.1", help="address the UDP sockets bind")
+    p.add_argument("--port-offset", type=whole(0, 50000, what="offset"), default=0)
+    p.add_argument("--navigator", choices=("omni", "spin-walk-spin"), default="omni")
+    p.add_argument("--log", metavar="FILE", help="write a per-frame log (msgpack) to FILE")
+    p.add_argument("--wait-s", type=real(0.0, what="seconds"), default=10.0,
+                   help="with --world: how long to wait for packets the world announced")  # fmt: skip
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    try:
+        args = parser().parse_args(argv)
+    except SystemExit as exc:
+        return exc.code if isinstance(exc.code, int) else 2
+    from agent.playbook_module import ExportError, ExportedPlaybook, load_module
+
+    try:
+        playbook = ExportedPlaybook(load_module(args.playbook))
+    except ExportError as exc:
+        print(f"playbook agent: {exc}", file=sys.stderr)
+        return 1
+    if args.world is None:
+        print("playbook agent: no robot platform in this build yet; join a simulated match "
+              "with --world HOST:PORT", file=sys.stderr)  # fmt: skip
+        return 1
+    try:
+        return _in_world(args, playbook)
+    except (OSError, ConnectionError) as exc:
+        print(f"playbook agent: {exc}", file=sys.stderr)
+        return 1
+
+
+def _in_world(args, playbook) -> int:
+    from agent.brain import AgentConfig, Brain
+    from agent.comm.team_udp import Inbox, TeamUdp, TeamUdpConfig
+    from agent.log import FrameLog, config_from_dict
+    from agent.platform.sim import SimPlatform
+    from agent.runner import Runner
+
+    team = TeamUdp(TeamUdpConfig(args.team, interface=args.interface, port=0))
+    gc = Inbox(args.interface, 0)
+    platform = SimPlatform(*args.world, team=args.team, player=args.player,
+                           team_port=team.port, gc_port=gc.port)  # fmt: skip
+    c = platform.config
+    b = c["brain"]
+    config = config_from_dict({**b, "navigator": args.navigator,
+                               "send_rate_hz": c["send_rate_hz"]})  # fmt: skip
+    relay = tuple(c["relay"])
+    team.destination = (str(relay[0]), int(relay[1]))
+    brain = Brain(args.team, args.player, playbook, AgentConfig(
+        brain=config.brain, navigator=args.navigator, send_rate_hz=config.send_rate_hz))  # fmt: skip
+    log = None
+    if args.log:
+        log = FrameLog(args.log, team=args.team, player=args.player, playbook=args.playbook,
+                       config=brain.agent_config)  # fmt: skip
+    try:
+        Runner(brain, platform, team, gc, log=log, wait_s=args.wait_s).run()
+    finally:
+        if log is not None:
+            log.close()
+        platform.close()
+        team.close()
+        gc.close()
+    return 0

@@ -1,0 +1,84 @@
+"""The simulator as the agent's body: a ``Platform`` over the world server's control channel
+(``coordination.sim.wire``). ``sense()`` waits for the world's next frame, with the
+simulator's perception model as the percept; ``act()`` answers it with this frame's motion
+request and what the world reports of the robot (its team decision and FSA states)."""
+
+from __future__ import annotations
+
+import socket
+
+from agent.platform.base import HeadRequest, JointCommand, Leds, MotionRequest, SensorFrame
+from coordination.sim import wire
+
+
+class WorldEnded(Exception):
+    """The world ended the match (or went away)."""
+
+
+class SimPlatform:
+    accepts_joints = False
+
+    def __init__(
+        self, host: str, port: int, *, team: int, player: int, team_port: int, gc_port: int,
+        timeout_s: float = 60.0,
+    ) -> None:  # fmt: skip
+        self._conn = socket.create_connection((host, port), timeout=timeout_s)
+        self._conn.settimeout(None)
+        wire.send(self._conn, {"type": "hello", "team": team, "player": player,
+                               "team_port": team_port, "gc_port": gc_port})  # fmt: skip
+        config = wire.receive(self._conn, timeout_s)
+        if config is None or config.get("type") != "config":
+            raise ConnectionError(f"the world did not configure this robot: {config!r}")
+        self.config = config
+        self.cycle_s = 1.0 / float(config["decision_hz"])
+        self.frame = -1
+        self.expected_team = 0  # team packets the world has sent to this robot so far
+        self.expected_gc = 0  # GameController packets sent so far
+        self._report: dict = {}
+
+    def sense(self) -> SensorFrame:
+        try:
+            msg = wire.receive(self._conn)
+        except wire.ChannelClosed as exc:
+            raise WorldEnded(str(exc)) from None
+        if msg is None or msg.get("type") != "frame":
+            raise WorldEnded("the match is over")
+        self.frame = msg["frame"]
+        self.expected_team = int(msg["team"])
+        self.expected_gc = int(msg["gc"])
+        percept = (tuple(msg["pose"]), tuple(msg["ball"]), float(msg["age"]),
+                   int(msg["frames"]), bool(msg["fallen"]))  # fmt: skip
+        return SensorFrame(time_s=float(msg["t"]), fallen=bool(msg["fallen"]), percept=percept)
+
+    def report(self, decision, states: tuple[str, str, str], sent: int) -> None:
+        """What goes back with the next ``act()``: the team decision (for the match's
+        measures), the FSA states (for the live view) and how many team packets were sent."""
+        self._report = {
+            "decision": {
+                "role": decision.role, "sub_role": decision.sub_role,
+                "formation": decision.formation, "chasing": decision.chasing,
+                "backup": decision.backup, "ball": list(decision.ball),
+                "ball_lost_for": decision.ball_lost_for, "chase_time": decision.chase_time,
+            },
+            "states": list(states), "sent": sent,
+        }  # fmt: skip
+
+    def act(
+        self,
+        motion: MotionRequest | JointCommand,
+        head: HeadRequest | None = None,
+        leds: Leds | None = None,
+        sounds: tuple[str, ...] = (),
+    ) -> None:
+        if isinstance(motion, JointCommand):
+            raise TypeError("the simulated body takes motion requests, not joint commands")
+        target = list(motion.target) if motion.target is not None else [0.0, 0.0, 0.0]
+        reply = {"frame": self.frame, "motion": [motion.kind.value, target, list(motion.velocity)],
+                 **self._report}  # fmt: skip
+        try:
+            wire.send(self._conn, reply)
+        except wire.ChannelClosed as exc:
+            raise WorldEnded(str(exc)) from None
+
+    def close(self) -> None:
+        self._conn.close()

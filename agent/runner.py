@@ -1,0 +1,58 @@
+"""The agent's loop: gather a frame's input from the body and the sockets, run the Brain,
+hand its output to the body and the team socket, log both.
+
+With a simulated world the body says how many team and GameController packets were sent to
+this robot so far; the runner waits (up to ``wait_s``) until it holds them, so that frames run
+in lockstep and a seed fixes the match. On a real body it takes whatever has arrived."""
+
+from __future__ import annotations
+
+from agent.brain import Brain, FrameInput
+from agent.comm.team_udp import Inbox, TeamUdp
+from agent.platform.sim import WorldEnded
+
+
+class Runner:
+    def __init__(self, brain: Brain, platform, team: TeamUdp, gc: Inbox, *, log=None,
+                 wait_s: float = 10.0) -> None:  # fmt: skip
+        self.brain = brain
+        self.platform = platform
+        self.team = team
+        self.gc = gc
+        self.log = log
+        self.wait_s = wait_s
+        self.frames = 0
+
+    def _packets(self, inbox: Inbox, expected: int | None) -> tuple[bytes, ...]:
+        if expected is None:
+            return tuple(inbox.receive_packets())
+        return tuple(inbox.wait_packets(expected - inbox.received, self.wait_s))
+
+    def step(self) -> bool:
+        """One frame; False once the world has ended the match."""
+        try:
+            sensors = self.platform.sense()
+        except WorldEnded:
+            return False
+        p = self.platform
+        team = self._packets(self.team, getattr(p, "expected_team", None))
+        gc = self._packets(self.gc, getattr(p, "expected_gc", None))
+        inp = FrameInput(sensors.time_s, sensors.percept, team, gc)
+        out = self.brain.step(inp)
+        if out.packet is not None:
+            self.team.send(out.packet)
+        if hasattr(p, "report"):
+            p.report(out.decision, out.states, self.team.sent)
+        try:
+            p.act(out.motion, out.head)
+        except WorldEnded:
+            return False
+        if self.log is not None:
+            self.log.frame(inp, out)
+        self.frames += 1
+        return True
+
+    def run(self) -> int:
+        while self.step():
+            pass
+        return self.frames

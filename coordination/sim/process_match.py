@@ -1,0 +1,421 @@
+"""A match of agent processes: the simulator process is the world, the project's
+GameController (driven on simulated time) is the referee's voice, each chosen robot is its
+own ``playbook agent`` process.
+
+- Control channel (``coordination.sim.wire``, loopback TCP): every frame the world sends each
+  agent its percept and how many team and GameController packets have been sent to it so far;
+  the agent answers with its motion request, its decision and how many team packets it sent.
+- Team packets are real UDP on loopback: agents send to the world's relay, which passes them
+  through the scenario's network model (the match's ``Network``: loss, latency, budget,
+  breakdowns, deaf and mute robots) and on to the receivers' UDP ports; the relay also mirrors
+  each to the GameController's team port, where it counts the budget.
+- Lockstep: each side waits until it holds what the other announced, so the same seed gives
+  the same report. A slow agent is waited for ``agent_wait_s``, then counted late (its last
+  decision stands). An agent that dies is reported with the tail of its stderr and taken off
+  the field; the match goes on without it.
+
+The simulator never imports ``agent``: agents and the GameController are started by command
+line (``coordination.sim.processes``).
+"""
+
+from __future__ import annotations
+
+import math
+import select
+import socket
+import tempfile
+import time
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+from coordination.brain import Decision, GameInfo, Perceived
+from coordination.messages import Decoder, TeamMessage, encode
+from coordination.sim import wire
+from coordination.sim.match import Match
+from coordination.sim.processes import PLAYBOOK, Child, DrivenGameController
+from coordination.sim.referee import RemoveRobot
+from coordination.sim.scenario import Scenario
+
+#: Team numbers on the wire for the home and the away team.
+TEAM_NUMBERS = (1, 2)
+NO_BUDGET = 65535  # the most a GameController packet can say: no budget in practice
+
+
+@dataclass
+class AgentSeat:
+    """One agent process and what the world knows of it."""
+
+    index: int  # the robot's index in the match
+    team: int  # 0 home, 1 away
+    number: int
+    child: Child
+    conn: socket.socket | None = None
+    team_addr: tuple[str, int] | None = None
+    team_sent_to: int = 0  # team packets the relay sent to it
+    sent_by: int = 0  # team packets received from it
+    outgoing: bytes | None = None
+    crashed: str | None = None  # why, with the tail of its stderr
+    late: int = 0
+    states: tuple[str, str, str] = ("", "", "")
+    last: Decision | None = None
+    removed: bool = False
+
+    @property
+    def team_number(self) -> int:
+        return TEAM_NUMBERS[self.team]
+
+
+class RemoteRobot:
+    """Stands in for a robot's brain in the ``Match``: what it hears goes out by UDP, its
+    decision comes back from its agent process."""
+
+    def __init__(self, hub: ProcessMatch, seat: AgentSeat, is_goalie: bool) -> None:
+        self.hub = hub
+        self.seat = seat
+        self.team = seat.team
+        self.number = seat.number
+        self.is_goalie = is_goalie
+        self.last: Decision | None = None
+        self._decoder = Decoder()
+
+    def hear(self, messages, now: float) -> None:
+        seat = self.seat
+        if seat.crashed or seat.team_addr is None:
+            return
+        for msg in messages:
+            if msg is None:
+                continue
+            self.hub.relay_send(encode(replace(msg, team=seat.team_number)), seat.team_addr)
+            seat.team_sent_to += 1
+
+    def decide(self, p: Perceived, g: GameInfo) -> Decision:
+        self.hub.frame_begin(g.now)
+        seat = self.seat
+        d = None if seat.crashed else self.hub.exchange(seat, p, g.now)
+        if d is None:
+            d = seat.last or _still(p)
+        seat.last = self.last = d
+        return d
+
+    def message(self, p: Perceived, now: float) -> TeamMessage | None:
+        data, self.seat.outgoing = self.seat.outgoing, None
+        if data is None:
+            return None
+        msg = self._decoder.decode(data, team=self.seat.team_number)
+        return None if msg is None else replace(msg, team=self.team)
+
+
+def _still(p: Perceived) -> Decision:
+    return Decision(p.pose, "NONE", "", "", False, False, False, p.ball, math.inf)
+
+
+@dataclass
+class ProcessMatchConfig:
+    """teams: which teams' robots are agent processes (0 home, 1 away). agent_wait_s: how
+    long a frame waits for a slow agent (generous: two cores may be busy). start_s: how long
+    agents may take to start and connect. agent_args: extra arguments for every agent."""
+
+    teams: tuple[int, ...] = (0,)
+    agent_wait_s: float = 10.0
+    start_s: float = 60.0
+    agent_args: tuple[str, ...] = ()
+    kill_after_s: dict[tuple[int, int], float] = field(default_factory=dict)  # tests: (team, n)
+
+
+class ProcessMatch:
+    """``run()`` plays the scenario with agent processes and returns the report (the keys
+    of an in-process match's); ``crashed`` and ``late`` say how the agents fared."""
+
+    def __init__(self, scenario: Scenario, config: ProcessMatchConfig = ProcessMatchConfig()):
+        for t in config.teams:
+            if scenario.teams[t].playbook is None:
+                raise ValueError(
+                    f"team {t} plays the simple policy, which has no playbook to run as agents"
+                )
+        self.scenario = scenario
+        self.config = config
+        self.match = Match(scenario)
+        self.seats: list[AgentSeat] = []
+        self.gc: DrivenGameController | None = None
+        self._dir = tempfile.TemporaryDirectory(prefix="nbplaybook-match-")
+        self._frame_synced = -1
+        self._penalised: set[int] = set()
+        self.pids: list[int] = []
+
+    # -- the loop ---------------------------------------------------------------------------------
+
+    def run(self, progress=None, *, seed: int | None = None) -> dict:
+        m = self.match
+        m.reset(seed)
+        try:
+            self._start()
+            total = self.scenario.match.seconds
+            every = max(1, int(round(1.0 / m.decision_dt)))
+            while not m.step():
+                self._kill_scheduled(m.time)
+                if progress is not None and m.frame % every == 0:
+                    progress(m.time, total)
+            return m.report()
+        finally:
+            self.close()
+
+    @property
+    def crashed(self) -> list[tuple[int, int, str]]:
+        """(team, player, why and stderr tail) of every agent that died during the match."""
+        return [(s.team, s.number, s.crashed) for s in self.seats if s.crashed]
+
+    @property
+    def late(self) -> dict[tuple[int, int], int]:
+        return {(s.team, s.number): s.late for s in self.seats if s.late}
+
+    # -- start and end ----------------------------------------------------------------------------
+
+    def _start(self) -> None:
+        from playbook.export import export_source
+
+        m, sc = self.match, self.scenario
+        self._listen = socket.create_server(("127.0.0.1", 0))
+        self._relay = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self._relay.bind(("127.0.0.1", 0))
+        port = self._listen.getsockname()[1]
+        for t in self.config.teams:
+            team = sc.teams[t]
+            path = Path(self._dir.name) / f"team{t}.py"
+            path.write_text(export_source(team.playbook, f"{sc.name} team {t}"), encoding="utf-8")
+            for n in team.players:
+                argv = [*PLAYBOOK, "agent", "--team", str(TEAM_NUMBERS[t]), "--player", str(n),
+                        "--playbook", str(path), "--world", f"127.0.0.1:{port}",
+                        *self.config.agent_args]  # fmt: skip
+                child = Child(f"agent {TEAM_NUMBERS[t]}/{n}", argv)
+                self.pids.append(child.pid)
+                self.seats.append(AgentSeat(m._index[(t, n)], t, n, child))
+        self._accept()
+        self._start_gamecontroller()
+        for seat in self.seats:
+            if seat.crashed is None:
+                self._configure(seat)
+        for seat in self.seats:
+            brain = m.brains[seat.index]
+            m.brains[seat.index] = RemoteRobot(self, seat, getattr(brain, "is_goalie", False))
+
+    def _accept(self) -> None:
+        """Take each agent's hello: who it is, its team and GameController ports."""
+        deadline = time.monotonic() + self.config.start_s
+        waiting = {(s.team_number, s.number): s for s in self.seats}
+        self._gc_addrs: list[tuple[str, int]] = []
+        while waiting and time.monotonic() < deadline:
+            for s in list(waiting.values()):
+                if not s.child.alive():
+                    s.crashed = f"ended before joining the match:\n{s.child.stderr_tail()}"
+                    del waiting[(s.team_number, s.number)]
+            ready, _, _ = select.select([self._listen], [], [], 0.2)
+            if not ready:
+                continue
+            conn, _ = self._listen.accept()
+            hello = wire.receive(conn, 10.0)
+            key = (hello.get("team"), hello.get("player")) if hello else None
+            if key not in waiting:
+                conn.close()
+                continue
+            seat = waiting.pop(key)
+            seat.conn = conn
+            seat.team_addr = ("127.0.0.1", int(hello["team_port"]))
+            self._gc_addrs.append(("127.0.0.1", int(hello["gc_port"])))
+        for s in waiting.values():
+            s.crashed = f"did not join within {self.config.start_s} s:\n{s.child.stderr_tail()}"
+
+    def _start_gamecontroller(self) -> None:
+        sc = self.scenario
+        budgets = [t.network.budget for t in sc.teams if t.network is not None]
+        budget = min(budgets) if budgets and all(b is not None for b in budgets) else NO_BUDGET
+        players = max(len(t.players) for t in sc.teams)
+        args = ["--teams", f"{TEAM_NUMBERS[0]},{TEAM_NUMBERS[1]}", "--players", str(players),
+                "--half-seconds", str(max(1, math.ceil(sc.match.seconds))),
+                "--penalty-seconds", str(min(255, math.ceil(sc.match.penalty_seconds))),
+                "--budget", str(min(budget, NO_BUDGET)), "--team-port", "0", "--team-port", "0",
+                "--wait-s", str(self.config.agent_wait_s)]  # fmt: skip
+        for host, gc_port in self._gc_addrs:
+            args += ["--dest", f"{host}:{gc_port}"]
+        self.gc = DrivenGameController(args, self.config.agent_wait_s + 5.0)
+        self.pids.append(self.gc.child.pid)
+        self._mirrored = 0
+
+    def _configure(self, seat: AgentSeat) -> None:
+        team = self.scenario.teams[seat.team]
+        b = team.brain
+        net = team.network
+        wire.send(seat.conn, {
+            "type": "config", "relay": list(self._relay.getsockname()),
+            "decision_hz": self.scenario.match.decision_hz,
+            "send_rate_hz": net.send_rate_hz if net is not None else 6.0,
+            "brain": {
+                "decider": b.decider, "chaser": list(_thresholds(b.chaser)),
+                "defender": list(_thresholds(b.defender)), "mate_timeout_s": b.mate_timeout_s,
+                "comm_timeout_s": b.comm_timeout_s, "own_ball_trust_s": b.own_ball_trust_s,
+            },
+        })  # fmt: skip
+
+    def close(self) -> None:
+        """End every process (agents first, by a message, then the GameController)."""
+        for s in self.seats:
+            if s.conn is not None:
+                try:
+                    wire.send(s.conn, {"type": "end"})
+                except wire.ChannelClosed:
+                    pass
+        for s in self.seats:
+            s.child.end()
+            if s.conn is not None:
+                s.conn.close()
+                s.conn = None
+            s.child.remove_log()
+        if self.gc is not None:
+            self.gc.close()
+            self.gc = None
+        for sock in (getattr(self, "_listen", None), getattr(self, "_relay", None)):
+            if sock is not None:
+                sock.close()
+        self._dir.cleanup()
+
+    # -- each frame -------------------------------------------------------------------------------
+
+    def frame_begin(self, now: float) -> None:
+        """Once per frame, before the first agent decides: take crashed robots off, tell the
+        GameController what the referee decided and advance it to ``now``."""
+        m = self.match
+        if self._frame_synced == m.frame:
+            return
+        self._frame_synced = m.frame
+        for s in self.seats:
+            if s.crashed and not s.removed:
+                s.removed = True
+                m._apply([RemoveRobot(s.index)])
+        self._drain_relay(0.0)
+        gc, ref = self.gc, m.referee
+        assert gc is not None
+        secs = max(0.0, self.scenario.match.seconds - now)
+        kicking = TEAM_NUMBERS[ref.kickoff_team]
+        gc.ask(f"sync {ref.state} {kicking} {ref.score[0]} {ref.score[1]} {secs:.3f}")
+        penalised = {i for i, p in enumerate(ref.penalized(now).tolist()) if p}
+        for i in sorted(penalised ^ self._penalised):
+            spec = m.robots[i]
+            verb = "penalise" if i in penalised else "unpenalise"
+            gc.ask(f"{verb} {spec.number} {TEAM_NUMBERS[spec.team]}")
+        self._penalised = penalised
+        gc.ask(f"time {now:.6f} {self._mirrored}")
+
+    def exchange(self, seat: AgentSeat, p: Perceived, now: float) -> Decision | None:
+        """One frame with one agent; None when it is late or has died."""
+        assert self.gc is not None and seat.conn is not None
+        frame = self.match.frame
+        try:
+            wire.send(seat.conn, {
+                "type": "frame", "frame": frame, "t": now, "pose": list(p.pose),
+                "ball": list(p.ball), "age": p.ball_age, "frames": p.ball_frames,
+                "fallen": p.fallen, "team": seat.team_sent_to, "gc": self.gc.sent,
+            })  # fmt: skip
+            reply = self._reply(seat, frame)
+        except wire.ChannelClosed as exc:
+            self._crash(seat, f"connection lost ({exc})")
+            return None
+        if reply is None:
+            if not seat.child.alive():
+                self._crash(seat, "died")
+            else:
+                seat.late += 1
+            return None
+        self._await_packets(seat, int(reply.get("sent", 0)))
+        seat.states = tuple(reply.get("states", ("", "", "")))[:3]
+        return _decision(p, reply, self.match.decision_dt)
+
+    def _reply(self, seat: AgentSeat, frame: int) -> dict | None:
+        deadline = time.monotonic() + self.config.agent_wait_s
+        while True:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                return None
+            reply = wire.receive(seat.conn, min(left, 0.5))
+            if reply is None:
+                if not seat.child.alive():
+                    return None
+                continue
+            if reply.get("frame") == frame:
+                return reply
+            # an answer to a frame it was late for: dropped
+
+    def _crash(self, seat: AgentSeat, why: str) -> None:
+        seat.child.end(grace_s=1.0)
+        seat.crashed = f"{why}; exit status {seat.child.proc.returncode}:\n{seat.child.stderr_tail()}"
+
+    def _kill_scheduled(self, now: float) -> None:
+        for s in self.seats:
+            at = self.config.kill_after_s.get((s.team, s.number))
+            if at is not None and now >= at and s.child.alive():
+                s.child.proc.kill()
+
+    # -- the relay --------------------------------------------------------------------------------
+
+    def relay_send(self, data: bytes, addr: tuple[str, int]) -> None:
+        try:
+            self._relay.sendto(data, addr)
+        except OSError:
+            pass
+
+    def _await_packets(self, seat: AgentSeat, total: int) -> None:
+        deadline = time.monotonic() + self.config.agent_wait_s
+        while seat.sent_by < total:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                break
+            self._drain_relay(left)
+
+    def _drain_relay(self, timeout_s: float) -> None:
+        ready, _, _ = select.select([self._relay], [], [], timeout_s)
+        if not ready:
+            return
+        by_port = {s.team_addr[1]: s for s in self.seats if s.team_addr is not None}
+        assert self.gc is not None
+        while True:
+            try:
+                data, (_, port) = self._relay.recvfrom(2048)
+            except (BlockingIOError, InterruptedError):
+                break
+            except OSError:
+                break
+            seat = by_port.get(port)
+            if seat is None:
+                continue
+            seat.sent_by += 1
+            seat.outgoing = data
+            # The GameController hears the team port as the real one does: every packet.
+            self.relay_send(data, ("127.0.0.1", self.gc.team_ports[seat.team_number]))
+            self._mirrored += 1
+            self._relay.setblocking(False)
+        self._relay.setblocking(True)
+
+
+def _thresholds(t) -> tuple[float, float, float]:
+    return (t.epsilon, t.delta, t.lambda_)
+
+
+def _decision(p: Perceived, reply: dict, dt: float) -> Decision:
+    """The agent's answer as the Match's Decision: its motion request turned into a walk
+    target (team frame) and a kick, with the team decision it made."""
+    d = reply["decision"]
+    kind, target, velocity = reply["motion"]
+    x, y, h = p.pose
+    kick = kind == "kick"
+    if kind == "walk_to":
+        rx, ry, rh = target
+        c, s = math.cos(h), math.sin(h)
+        goal = (x + c * rx - s * ry, y + s * rx + c * ry, h + rh)
+    elif kind == "walk":
+        vx, vy, w = velocity  # a one-second look-ahead of the asked velocity
+        c, s = math.cos(h), math.sin(h)
+        goal = (x + c * vx - s * vy, y + s * vx + c * vy, h + w)
+    else:  # stand, sit, kick, stand_up: stay put
+        goal = p.pose
+    return Decision(
+        goal, d["role"], d["sub_role"], d["formation"], bool(d["chasing"]), kick,
+        bool(d["backup"]), tuple(d["ball"]), float(d["ball_lost_for"]), float(d["chase_time"]),
+    )  # fmt: skip
