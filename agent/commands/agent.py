@@ -46,7 +46,7 @@ def main(argv: list[str] | None = None) -> int:
         args = parser().parse_args(argv)
     except SystemExit as exc:
         return exc.code if isinstance(exc.code, int) else 2
-    from agent.playbook_module import ExportError, ExportedPlaybook, load_module
+    from agent.playbook_module import ExportedPlaybook, ExportError, load_module
 
     try:
         playbook = ExportedPlaybook(load_module(args.playbook))

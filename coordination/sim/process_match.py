@@ -345,7 +345,9 @@ class ProcessMatch:
 
     def _crash(self, seat: AgentSeat, why: str) -> None:
         seat.child.end(grace_s=1.0)
-        seat.crashed = f"{why}; exit status {seat.child.proc.returncode}:\n{seat.child.stderr_tail()}"
+        seat.crashed = (
+            f"{why}; exit status {seat.child.proc.returncode}:\n{seat.child.stderr_tail()}"
+        )
 
     def _kill_scheduled(self, now: float) -> None:
         for s in self.seats:
