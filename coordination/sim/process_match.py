@@ -25,7 +25,7 @@ import select
 import socket
 import tempfile
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from coordination.brain import Decision, GameInfo, Perceived
@@ -109,7 +109,7 @@ def _still(p: Perceived) -> Decision:
     return Decision(p.pose, "NONE", "", "", False, False, False, p.ball, math.inf)
 
 
-@dataclass
+@dataclass(frozen=True)
 class ProcessMatchConfig:
     """teams: which teams' robots are agent processes (0 home, 1 away). agent_wait_s: how
     long a frame waits for a slow agent (generous: two cores may be busy). start_s: how long
@@ -119,14 +119,16 @@ class ProcessMatchConfig:
     agent_wait_s: float = 10.0
     start_s: float = 60.0
     agent_args: tuple[str, ...] = ()
-    kill_after_s: dict[tuple[int, int], float] = field(default_factory=dict)  # tests: (team, n)
+    # For tests: ((team, player), seconds) of agents to kill during the match.
+    kill_after_s: tuple[tuple[tuple[int, int], float], ...] = ()
 
 
 class ProcessMatch:
     """``run()`` plays the scenario with agent processes and returns the report (the keys
     of an in-process match's); ``crashed`` and ``late`` say how the agents fared."""
 
-    def __init__(self, scenario: Scenario, config: ProcessMatchConfig = ProcessMatchConfig()):
+    def __init__(self, scenario: Scenario, config: ProcessMatchConfig | None = None):
+        config = config if config is not None else ProcessMatchConfig()
         for t in config.teams:
             if scenario.teams[t].playbook is None:
                 raise ValueError(
@@ -350,8 +352,9 @@ class ProcessMatch:
         )
 
     def _kill_scheduled(self, now: float) -> None:
+        kills = dict(self.config.kill_after_s)
         for s in self.seats:
-            at = self.config.kill_after_s.get((s.team, s.number))
+            at = kills.get((s.team, s.number))
             if at is not None and now >= at and s.child.alive():
                 s.child.proc.kill()
 

@@ -78,7 +78,7 @@ def test_report_has_the_keys_of_an_in_process_match(one_minute):
 
 
 def test_a_killed_agent_is_reported_and_the_match_goes_on():
-    pm = ProcessMatch(_scenario(0.5), ProcessMatchConfig(kill_after_s={(0, 3): 15.0}))
+    pm = ProcessMatch(_scenario(0.5), ProcessMatchConfig(kill_after_s=(((0, 3), 15.0),)))
     report = pm.run()
     assert report["sim_seconds"] >= 30.0
     [(team, number, why)] = pm.crashed
