@@ -51,9 +51,14 @@ def parser() -> argparse.ArgumentParser:
         default="home",
         help="with --agents processes: whose robots are processes",
     )
-    p.add_argument("--agent-wait", type=real(0.0, 3600.0, what="seconds", lo_open=True),
-                   default=10.0, help="how long a frame waits for a slow agent before it "
-                   "counts as late")  # fmt: skip
+    p.add_argument(
+        "--agent-wait",
+        type=real(0.0, 3600.0, what="seconds", lo_open=True),
+        default=10.0,
+        help="how long a frame waits for a slow agent before it counts as late",
+    )
+    p.add_argument("--agent-logs", metavar="DIR", help="with --agents processes: each agent "
+                   "writes its per-frame log into DIR (see 'playbook replay')")  # fmt: skip
     return p
 
 
@@ -160,7 +165,10 @@ def _with_agents(sc, args, to_stderr: bool) -> int:
         return 2
     teams = (0, 1) if args.agents_team == "both" else (0,)
     try:
-        pm = ProcessMatch(sc, ProcessMatchConfig(teams=teams, agent_wait_s=args.agent_wait))
+        if args.agent_logs is not None and not Path(args.agent_logs).is_dir():
+            raise ValueError(f"--agent-logs: not a directory: {args.agent_logs}")
+        pm = ProcessMatch(sc, ProcessMatchConfig(teams=teams, agent_wait_s=args.agent_wait,
+                                                 log_dir=args.agent_logs))  # fmt: skip
     except ValueError as exc:
         print(f"{args.scenario}: {exc}", file=sys.stderr)
         return 1

@@ -113,12 +113,15 @@ def _still(p: Perceived) -> Decision:
 class ProcessMatchConfig:
     """teams: which teams' robots are agent processes (0 home, 1 away). agent_wait_s: how
     long a frame waits for a slow agent (generous: two cores may be busy). start_s: how long
-    agents may take to start and connect. agent_args: extra arguments for every agent."""
+    agents may take to start and connect. agent_args: extra arguments for every agent.
+    log_dir: where each agent writes its per-frame log, ``agent-TEAM-PLAYER.log``, next to
+    the exported modules they played (so that ``playbook replay`` finds them)."""
 
     teams: tuple[int, ...] = (0,)
     agent_wait_s: float = 10.0
     start_s: float = 60.0
     agent_args: tuple[str, ...] = ()
+    log_dir: str | None = None  # each agent logs its frames there (with the modules it played)
     # For tests: ((team, player), seconds) of agents to kill during the match.
     kill_after_s: tuple[tuple[tuple[int, int], float], ...] = ()
 
@@ -180,14 +183,17 @@ class ProcessMatch:
         self._relay = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         self._relay.bind(("127.0.0.1", 0))
         port = self._listen.getsockname()[1]
+        folder = Path(self.config.log_dir or self._dir.name)
         for t in self.config.teams:
             team = sc.teams[t]
-            path = Path(self._dir.name) / f"team{t}.py"
+            path = folder / f"team{TEAM_NUMBERS[t]}.py"
             path.write_text(export_source(team.playbook, f"{sc.name} team {t}"), encoding="utf-8")
             for n in team.players:
                 argv = [*PLAYBOOK, "agent", "--team", str(TEAM_NUMBERS[t]), "--player", str(n),
                         "--playbook", str(path), "--world", f"127.0.0.1:{port}",
                         *self.config.agent_args]  # fmt: skip
+                if self.config.log_dir is not None:
+                    argv += ["--log", str(folder / f"agent-{TEAM_NUMBERS[t]}-{n}.log")]
                 child = Child(f"agent {TEAM_NUMBERS[t]}/{n}", argv)
                 self.pids.append(child.pid)
                 self.seats.append(AgentSeat(m._index[(t, n)], t, n, child))
