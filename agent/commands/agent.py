@@ -26,10 +26,12 @@ def _address(text: str) -> tuple[str, int]:
 
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="playbook agent", description=SUMMARY)
-    p.add_argument("--team", type=whole(0, 255, what="team number"), required=True)
-    p.add_argument("--player", type=whole(1, 20, what="player number"), required=True)
-    p.add_argument("--playbook", required=True, metavar="EXPORTED.py",
-                   help="the module 'playbook export' wrote")  # fmt: skip
+    p.add_argument("--config", metavar="FILE",
+                   help="a robot config of a deploy bundle (robots/player-N.json): team, "
+                   "player, interface, ports, navigator, playbook")  # fmt: skip
+    p.add_argument("--team", type=whole(0, 255, what="team number"))
+    p.add_argument("--player", type=whole(1, 20, what="player number"))
+    p.add_argument("--playbook", metavar="EXPORTED.py", help="the module 'playbook export' wrote")
     p.add_argument("--world", type=_address, metavar="HOST:PORT",
                    help="join the simulated world listening there")  # fmt: skip
     p.add_argument("--interface", default="127.0.0.1", help="address the UDP sockets bind")
@@ -48,6 +50,21 @@ def main(argv: list[str] | None = None) -> int:
         return exc.code if isinstance(exc.code, int) else 2
     from agent.playbook_module import ExportedPlaybook, ExportError, load_module
 
+    if args.config is not None:
+        from agent.bundle import read_config
+
+        try:
+            cfg = read_config(args.config)
+        except ValueError as exc:
+            print(f"playbook agent: {exc}", file=sys.stderr)
+            return 1
+        args.team, args.player, args.playbook = cfg["team"], cfg["player"], cfg["playbook"]
+        args.interface, args.port_offset = cfg["interface"], cfg["port_offset"]
+        args.navigator = cfg["navigator"]
+    missing = [f"--{n}" for n in ("team", "player", "playbook") if getattr(args, n) is None]
+    if missing:
+        print(f"playbook agent: give {', '.join(missing)} (or --config FILE)", file=sys.stderr)
+        return 2
     try:
         playbook = ExportedPlaybook(load_module(args.playbook))
     except ExportError as exc:
