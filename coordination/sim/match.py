@@ -451,6 +451,7 @@ class Match:
                 backup=bool(d and d.backup), fallen=bool(fallen[i]),
                 penalized=bool(penalized[i]), target=target,
                 chase_time=d.chase_time if d else math.inf,
+                fsa_state=getattr(self.brains[i], "fsa_state", ""),
             ))  # fmt: skip
         return Snapshot(
             frame=self.frame, time=self.time, state=ref.state,

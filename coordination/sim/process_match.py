@@ -78,6 +78,13 @@ class RemoteRobot:
         self.last: Decision | None = None
         self._decoder = Decoder()
 
+    @property
+    def fsa_state(self) -> str:
+        """What the live view shows: the agent's player / tracking / navigator states."""
+        if self.seat.crashed:
+            return "crashed"
+        return " / ".join(x for x in self.seat.states if x)
+
     def hear(self, messages, now: float) -> None:
         seat = self.seat
         if seat.crashed or seat.team_addr is None:
@@ -146,23 +153,63 @@ class ProcessMatch:
         self._frame_synced = -1
         self._penalised: set[int] = set()
         self.pids: list[int] = []
+        self._listen: socket.socket | None = None
+        self._relay: socket.socket | None = None
 
-    # -- the loop ---------------------------------------------------------------------------------
+    # -- the loop (the shape of ``Match``: reset, step, snapshot, report, close) ------------
 
     def run(self, progress=None, *, seed: int | None = None) -> dict:
-        m = self.match
-        m.reset(seed)
+        """Play the whole match and end every process; returns the report."""
         try:
-            self._start()
+            self.reset(seed)
+            m = self.match
             total = self.scenario.match.seconds
             every = max(1, int(round(1.0 / m.decision_dt)))
-            while not m.step():
-                self._kill_scheduled(m.time)
+            while not self.step():
                 if progress is not None and m.frame % every == 0:
                     progress(m.time, total)
             return m.report()
         finally:
             self.close()
+
+    def reset(self, seed: int | None = None):
+        """Start afresh: the match reset, agents and GameController (re)started."""
+        if self.seats or self.gc is not None:
+            self._end_processes()
+        self.seats = []
+        self._frame_synced = -1
+        self._penalised = set()
+        snap = self.match.reset(seed)
+        self._start()
+        return snap
+
+    def step(self) -> bool:
+        """One decision frame with every agent; True once the match is over."""
+        done = self.match.step()
+        self._kill_scheduled(self.match.time)
+        return done
+
+    @property
+    def done(self) -> bool:
+        return self.match.done
+
+    def snapshot(self):
+        return self.match.snapshot()
+
+    def report(self) -> dict:
+        return self.match.report()
+
+    def set_loss(self, p: float, team: int = 0) -> None:
+        self.match.set_loss(p, team)
+
+    def set_breakdown(self, on: bool, team: int = 0) -> None:
+        self.match.set_breakdown(on, team)
+
+    def set_deaf(self, player: int, on: bool, team: int = 0) -> None:
+        self.match.set_deaf(player, on, team)
+
+    def set_mute(self, player: int, on: bool, team: int = 0) -> None:
+        self.match.set_mute(player, on, team)
 
     @property
     def crashed(self) -> list[tuple[int, int, str]]:
@@ -264,7 +311,12 @@ class ProcessMatch:
         })  # fmt: skip
 
     def close(self) -> None:
-        """End every process (agents first, by a message, then the GameController)."""
+        """End every process and remove the match's temporary files (idempotent)."""
+        self._end_processes()
+        self._dir.cleanup()
+
+    def _end_processes(self) -> None:
+        """Agents first, by a message, then the GameController; sockets closed."""
         for s in self.seats:
             if s.conn is not None:
                 try:
@@ -283,7 +335,7 @@ class ProcessMatch:
         for sock in (getattr(self, "_listen", None), getattr(self, "_relay", None)):
             if sock is not None:
                 sock.close()
-        self._dir.cleanup()
+        self._listen = self._relay = None
 
     # -- each frame -------------------------------------------------------------------------------
 

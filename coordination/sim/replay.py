@@ -37,6 +37,7 @@ class RobotView:
     penalized: bool
     target: tuple[float, float, float] | None
     chase_time: float = math.inf
+    fsa_state: str = ""  # an agent process's FSA states (player / tracking / navigator)
 
 
 @dataclass(frozen=True)

@@ -3,7 +3,7 @@ player, tracking and navigator FSAs on it."""
 
 import math
 
-from agent_kit import GC, frame
+from agent_kit import GC, exported_nbites_fixture, frame  # noqa: F401 (a fixture)
 from agent_kit import brain as make_brain
 
 from agent.brain import STEPS

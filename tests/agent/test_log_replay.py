@@ -3,7 +3,7 @@
 import math
 
 import msgpack
-from agent_kit import GC, frame
+from agent_kit import GC, exported_nbites_fixture, frame  # noqa: F401 (a fixture)
 from agent_kit import brain as make_brain
 
 from agent.commands import replay as replay_cli

@@ -80,6 +80,8 @@ class LiveRunner:
         self.playing = False
         self.speed = 1.0
         self.frames_drawn = 0
+        self.agents = False  # the home robots as agent processes
+        self.match = None
         self._messages: list[tuple[float, tuple[int, int, int]]] = []
         self.load(scenario, seed)
         self._thread = threading.Thread(target=self._run, name="web-live", daemon=True)
@@ -90,7 +92,13 @@ class LiveRunner:
     def load(self, scenario: Scenario, seed: int | None = None) -> None:
         with self._lock:
             self.scenario = scenario
-            self.match = Match(scenario)
+            self._close_match()
+            if self.agents:
+                from coordination.sim.process_match import ProcessMatch
+
+                self.match = ProcessMatch(scenario)
+            else:
+                self.match = Match(scenario)
             self._prev: Snapshot | None = None
             self._cur = self.match.reset(seed)
             self._owed = 0.0
@@ -103,6 +111,16 @@ class LiveRunner:
 
     def reset(self, seed: int | None = None) -> None:
         self.load(self.scenario, seed)
+
+    def set_agents(self, on: bool) -> None:
+        """Play the home robots as agent processes (or in process again), from the start."""
+        self.agents = bool(on)
+        self.load(self.scenario)
+
+    def _close_match(self) -> None:
+        close = getattr(self.match, "close", None)
+        if close is not None:
+            close()
 
     def play(self) -> None:
         with self._lock:
@@ -155,6 +173,8 @@ class LiveRunner:
         self._stop.set()
         self._wake.set()
         self._thread.join(timeout=2.0)
+        with self._lock:
+            self._close_match()
 
     # --- the loop ----------------------------------------------------------------------------
 

@@ -169,12 +169,14 @@ def metrics_markdown(report: dict, snap: Snapshot) -> str:
 
 
 def roles_markdown(snap: Snapshot) -> str:
-    rows = ["| team | # | role | sub-role | chasing |", "|---|---|---|---|---|"]
+    """The home team's roles; with agent processes, each robot's FSA states too."""
+    fsa = any(r.fsa_state for r in snap.robots)
+    head = "| team | # | role | sub-role | chasing |" + (" FSA states |" if fsa else "")
+    rows = [head, "|---|---|---|---|---|" + ("---|" if fsa else "")]
     for r in snap.robots:
         if r.team == 0:
-            rows.append(
-                f"| home | {r.number} | {r.role} | {r.sub_role} | {'yes' if r.chasing else ''} |"
-            )
+            row = f"| home | {r.number} | {r.role} | {r.sub_role} | {'yes' if r.chasing else ''} |"
+            rows.append(row + (f" {r.fsa_state} |" if fsa else ""))
     return "\n".join(rows)
 
 
@@ -280,6 +282,10 @@ class LiveView:
                     and self.runner.set_mute(int(self.robot.value), self.mute.value)
                 )
             )
+        self.agents = gui.add_checkbox("Home robots as agent processes", initial_value=False)
+        self.agents.on_update(
+            lambda e: e.client is not None and self._set_agents(self.agents.value)
+        )
         self.status = gui.add_markdown("")
         self.roles = gui.add_markdown("")
         self.plot = ChaserPlot(gui)
@@ -318,6 +324,12 @@ class LiveView:
         self.breakdown.value = False
         self._sync_robot()
         self.runner.set_speed(self.speed.value)
+
+    def _set_agents(self, on: bool) -> None:
+        self.status.content = "starting the agents..." if on else ""
+        self.runner.set_agents(on)
+        self._after_load()
+        self.status.content = ""
 
     def _sync_robot(self) -> None:
         n = int(self.robot.value)
