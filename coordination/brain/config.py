@@ -43,4 +43,3 @@ class BrainConfig:
     reassign_period_s: float = 0.5
     formation_debounce_s: float = 0.2
     kickoff_circle_s: float = 10.0
-

@@ -31,7 +31,7 @@ from coordination.assignment import assign_min_distance
 from coordination.brain.config import BrainConfig
 from coordination.brain.frame import Decision, GameInfo, Perceived, Point, Pose
 from coordination.brain.mates import Heard, Teammates
-from coordination.brain.plan import PlanView
+from coordination.brain.plan import LibraryPlaybook, PlanAnswer, PlaybookSource
 from coordination.brain.skills import BallSkills
 from coordination.chase_time import chase_time
 from coordination.deciders import get_decider
@@ -49,7 +49,7 @@ from coordination.situational import (
     update_kickoff_hold,
 )
 from playbook.field import FieldGeometry
-from playbook.model import Playbook, Slot
+from playbook.model import Playbook
 from playbook.positions import GOAL_BOX_CLEARANCE
 from playbook.runtime import push_out_of_rect
 from playbook.situation import Situation
@@ -68,7 +68,7 @@ class _Frame:
     __slots__ = ("p", "g", "plan", "ball", "lost_for", "frames", "mates", "known")
 
     def __init__(
-        self, p: Perceived, g: GameInfo, plan: PlanView, ball: Point, lost_for: float,
+        self, p: Perceived, g: GameInfo, plan: PlanAnswer, ball: Point, lost_for: float,
         frames: int, mates: dict[int, Heard],
     ) -> None:  # fmt: skip
         self.p = p
@@ -82,13 +82,19 @@ class _Frame:
 
 
 class PlaybookBrain:
-    """A robot playing its team's playbook."""
+    """A robot playing its team's playbook.
+
+    ``playbook``: a library ``Playbook`` (wrapped in ``LibraryPlaybook``) or any
+    ``PlaybookSource``: the brain asks its playbook for the field, the goalie's number and
+    ``plan(situation, formation=None)``, nothing else, so a robot can feed it from the
+    exported standalone module instead of the library. ``skills``: how its body plays the
+    ball (``BallSkills``)."""
 
     def __init__(
         self,
         team: int,
         number: int,
-        playbook: Playbook,
+        playbook: Playbook | PlaybookSource,
         config: BrainConfig | None = None,
         *,
         skills: BallSkills,
@@ -96,11 +102,13 @@ class PlaybookBrain:
         self.team = team
         self.skills = skills
         self.number = number
-        self.playbook = playbook
-        self.field: FieldGeometry = playbook.field
+        self.playbook: PlaybookSource = (
+            LibraryPlaybook(playbook) if isinstance(playbook, Playbook) else playbook
+        )
+        self.field: FieldGeometry = self.playbook.field
         self.config = config if config is not None else BrainConfig()
         # The goalie's number, when the playbook plans a goalie.
-        self._goalie = playbook.goalie_number if playbook.goalie is not None else None
+        self._goalie = self.playbook.goalie_number
         self.is_goalie = number == self._goalie
         self._decider = get_decider(config.decider)
         self.decoder = Decoder()
@@ -223,7 +231,7 @@ class PlaybookBrain:
         else:
             situation = Situation(0.0, 0.0, g.state, self._field_players, self._goalie_active,
                                   g.since_kickoff, 0.0, g.now)  # fmt: skip
-        plan = PlanView(self.playbook, situation)
+        plan = self.playbook.plan(situation)
         if playing:
             plan = self._debounced(plan, situation, g.now)
         f = _Frame(p, g, plan, ball, lost_for, frames, mates)
@@ -239,11 +247,11 @@ class PlaybookBrain:
         self.last = d
         return d
 
-    def _debounced(self, plan: PlanView, situation: Situation, now: float) -> PlanView:
+    def _debounced(self, plan: PlanAnswer, situation: Situation, now: float) -> PlanAnswer:
         """The formation in play changes once the playbook has answered the new one for
         ``formation_debounce_s``: a ball estimate jittering across a region's edge would
         otherwise flip the formation, and every role with it, frame after frame."""
-        chosen = plan.chosen.name
+        chosen = plan.chosen
         if not self._was_playing or not self._formation:
             self._formation, self._candidate = chosen, chosen
             return plan
@@ -255,7 +263,7 @@ class PlaybookBrain:
             self._formation = chosen
         if self._formation == chosen:
             return plan
-        return PlanView(self.playbook, situation, formation=self._formation)
+        return self.playbook.plan(situation, formation=self._formation)
 
     def _stand(self, f: _Frame) -> Decision:
         """INITIAL, SET and FINISHED: stand where it is, keeping the role it set up in."""
@@ -270,7 +278,7 @@ class PlaybookBrain:
         if t is None:
             index = self._share_out(f, f.mates, first=0)
             t = f.plan.target(index)
-            self._setup_rank = _rank(f.plan.slots, index)
+            self._setup_rank = _rank(f.plan.roles, index)
         x, y = min(t.x, -0.3), t.y
         if not f.g.kickoff_ours:
             x, y = outside_circle(x, y, self.field.centre_circle_diameter / 2.0 + 0.2)
@@ -281,7 +289,7 @@ class PlaybookBrain:
         """PLAYING: choose what to do (goalie, fail-safe or a formation slot), then how to
         walk: onto the ball from behind when chasing, kept legal around the kick-off."""
         cfg, g, p, ball = self.config, f.g, f.p, f.ball
-        form = f.plan.formation
+        form = f.plan
         if not self._was_playing:
             # Play starts: the roles just set up are held for the formation's hold time.
             self._hold = KickoffHold(g.now, form.hold) if form.hold > 0 else None
@@ -346,7 +354,7 @@ class PlaybookBrain:
     def _in_slot(self, f: _Frame) -> tuple[Pose, str, str, bool]:
         """A formation slot's target; the robot chases when that target is the ball."""
         index = self._field_slot(f)
-        self._last_slot = (f.plan.formation.assign, index)
+        self._last_slot = (f.plan.assign, index)
         t = f.plan.target(index)
         on_ball = math.hypot(t.x - f.ball[0], t.y - f.ball[1]) < ON_BALL_M
         chasing = f.known and on_ball and field_player_may_chase(f.ball, self.field)
@@ -381,8 +389,8 @@ class PlaybookBrain:
         held = self._held_slot(f)
         if held is not None:
             return held
-        n_slots = len(f.plan.slots)
-        if f.plan.formation.assign != "chase_time":
+        n_slots = len(f.plan.roles)
+        if f.plan.assign != "chase_time":
             return self._share_out(f, f.mates, first=0)
         field_mates = [h for n, h in f.mates.items() if n != self._goalie]
         me = Candidate(self.number, self._chase_time, self._chasing,
@@ -423,7 +431,7 @@ class PlaybookBrain:
         hold = self._hold
         if hold is None or not hold.holding or f.plan.name != self._hold_formation:
             return None
-        same = [i for i, slot in enumerate(f.plan.slots) if slot.role == self._hold_role]
+        same = [i for i, role in enumerate(f.plan.roles) if role == self._hold_role]
         if not same:
             return None
         return same[self._hold_rank] if self._hold_rank < len(same) else same[0]
@@ -433,7 +441,7 @@ class PlaybookBrain:
         least total distance between it plus ``mates`` (their reported poses) and the slots.
         Recomputed only every ``reassign_period_s`` unless the formation or the robots change;
         a robot left over takes the last slot."""
-        n_slots = len(f.plan.slots)
+        n_slots = len(f.plan.roles)
         pool = tuple(sorted({self.number, *(n for n in mates if n != self._goalie)}))
         key = (f.plan.name, first, n_slots)
         due = f.g.now - self._slot_since >= self.config.reassign_period_s
@@ -454,9 +462,9 @@ class PlaybookBrain:
         return index
 
 
-def _rank(slots: tuple[Slot, ...], index: int) -> int:
+def _rank(roles: tuple[str, ...], index: int) -> int:
     """How many slots before ``index`` have the same role."""
-    return sum(1 for s in slots[:index] if s.role == slots[index].role)
+    return sum(1 for r in roles[:index] if r == roles[index])
 
 
 def _dist(pose: Pose, point: Point) -> float:

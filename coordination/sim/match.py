@@ -31,7 +31,13 @@ from typing import IO
 import numpy as np
 
 from coordination.brain import BrainConfig, Decision, GameInfo, Perceived, PlaybookBrain
-from coordination.messages import Decoder, encode
+from coordination.sim.controller import (
+    BrainController,
+    Controller,
+    Controllers,
+    Inputs,
+    TeamDecoder,
+)
 from coordination.sim.metrics import TEAM_NAMES, Metrics
 from coordination.sim.network import Network
 from coordination.sim.opponents import SimpleBrain
@@ -54,7 +60,6 @@ from coordination.sim.world import RobotSpec, World, WorldConfig
 from coordination.situational import backup_position
 
 _TALKING_STATES = frozenset(("READY", "SET", "PLAYING"))  # SPL counts messages only then
-_MISSING = object()
 _STILL = (0.0, 0.0, 0.0)
 
 
@@ -81,8 +86,13 @@ class Match:
         record: bool = False,
         replay_to: IO[str] | None = None,
         world_config: WorldConfig | None = None,
+        controllers: Controllers | None = None,
     ) -> None:
+        """``controllers``: who decides for which robot, ``(team, number) -> factory``, made
+        afresh at every reset; a robot not named gets its team's default (the playbook brain,
+        or the opponent its scenario names)."""
         self.scenario = scenario
+        self._factories = dict(controllers or {})
         self.record = record or replay_to is not None
         self._replay_to = replay_to
         self.world_config = world_config or WorldConfig()
@@ -111,53 +121,19 @@ class Match:
         pconf = replace(PerceptionConfig(), **dict(sc.perception))
         self.perception = Perception(n, pconf, rngs[1])
         self.tracker = BallTracker(n, (field.carpet.x_max, field.carpet.y_max))
-        m = sc.match
-        goalies = tuple(
-            (t.playbook.goalie_number if t.playbook is not None and t.playbook.goalie else 1)
-            for t in sc.teams
-        )
-        self.referee = Referee(
-            field, specs, goalies, rngs[2], m.seconds,
-            RefereeConfig(
-                initial_seconds=m.initial_seconds, ready_seconds=m.ready_seconds,
-                set_seconds=m.set_seconds, penalty_seconds=m.penalty_seconds,
-                goal_box_limit=m.goal_box_limit,
-                penalize_illegal_defender=m.penalize_illegal_defender,
-            ),
-            penalties=[
-                ScheduledPenalty(self._index[(p.team, p.player)], p.at_s, p.seconds)
-                for p in sc.penalties
-            ],
-            robot_radius_m=self.world_config.robot_radius_m,
-        )  # fmt: skip
+        self.referee = self._referee(rngs[2])
         self.networks: list[Network | None] = []
         for t, team in enumerate(sc.teams):
             if team.policy == "playbook":
-                self.networks.append(Network(team.network, rngs[3 + t], team.players, m.seconds))
-            else:
-                self.networks.append(None)
-        self._decoders = [Decoder(), Decoder()]
-        self._base_loss = [t.network.loss for t in sc.teams]
-        self._loss_now = list(self._base_loss)
-        self.brains: list[PlaybookBrain | SimpleBrain] = []
-        for s in specs:
-            team = sc.teams[s.team]
-            if team.policy == "playbook":
-                assert team.playbook is not None
-                self.brains.append(
-                    PlaybookBrain(
-                        s.team, s.number, team.playbook, _brain_config(team), skills=SIM_SKILLS
-                    )
+                self.networks.append(
+                    Network(team.network, rngs[3 + t], team.players, sc.match.seconds)
                 )
             else:
-                self.brains.append(SimpleBrain(s.team, s.number, field, len(team.players)))
-        self._backup_xy: list[tuple[float, float] | None] = []
-        for s, brain in zip(specs, self.brains, strict=True):
-            if isinstance(brain, PlaybookBrain) and not brain.is_goalie:
-                bx, by = backup_position(s.number, field)
-                self._backup_xy.append((bx * self._sign_of(s.team), by * self._sign_of(s.team)))
-            else:
-                self._backup_xy.append(None)
+                self.networks.append(None)
+        self._base_loss = [t.network.loss for t in sc.teams]
+        self._loss_now = list(self._base_loss)
+        self.controllers: list[Controller] = self._controllers()
+        self._backup_xy = [self._backup_spot(s) for s in specs]
         self.metrics = Metrics([s.team for s in specs], [s.number for s in specs])
         self._placements = sorted(sc.ball_placements, key=lambda b: b.at_s)
         self.frame = 0
@@ -185,6 +161,60 @@ class Match:
         self._wall = 0.0
         self._reset_done = True
         return self.snapshot()
+
+    def _referee(self, rng: np.random.Generator) -> Referee:
+        sc, m = self.scenario, self.scenario.match
+        goalies = tuple(
+            (t.playbook.goalie_number if t.playbook is not None and t.playbook.goalie else 1)
+            for t in sc.teams
+        )
+        return Referee(
+            sc.field, list(self.robots), goalies, rng, m.seconds,
+            RefereeConfig(
+                initial_seconds=m.initial_seconds, ready_seconds=m.ready_seconds,
+                set_seconds=m.set_seconds, penalty_seconds=m.penalty_seconds,
+                goal_box_limit=m.goal_box_limit,
+                penalize_illegal_defender=m.penalize_illegal_defender,
+            ),
+            penalties=[
+                ScheduledPenalty(self._index[(p.team, p.player)], p.at_s, p.seconds)
+                for p in sc.penalties
+            ],
+            robot_radius_m=self.world_config.robot_radius_m,
+        )  # fmt: skip
+
+    def _controllers(self) -> list[Controller]:
+        """Every robot's controller: the caller's where it named one, else the team's own
+        (the playbook brain, with one packet decoder per team, or the scenario's opponent)."""
+        sc = self.scenario
+        decoders = [TeamDecoder(0), TeamDecoder(1)]
+        out: list[Controller] = []
+        for s in self.robots:
+            factory = self._factories.get((s.team, s.number))
+            team = sc.teams[s.team]
+            if factory is not None:
+                out.append(factory(s.team, s.number))
+            elif team.policy == "playbook":
+                assert team.playbook is not None
+                brain = PlaybookBrain(
+                    s.team, s.number, team.playbook, _brain_config(team), skills=SIM_SKILLS
+                )
+                out.append(BrainController(brain, decoders[s.team]))
+            else:
+                simple = SimpleBrain(s.team, s.number, sc.field, len(team.players))
+                out.append(BrainController(simple, decoders[s.team]))
+        return out
+
+    def _backup_spot(self, s: RobotSpec) -> tuple[float, float] | None:
+        """Where a field player of a playbook team goes in the fail-safe, world frame (None
+        for the goalie and for a team without a playbook)."""
+        pb = self.scenario.teams[s.team].playbook
+        if pb is None or self.scenario.teams[s.team].policy != "playbook":
+            return None
+        if pb.goalie is not None and s.number == pb.goalie_number:
+            return None
+        bx, by = backup_position(s.number, self.scenario.field)
+        return (bx * self._sign_of(s.team), by * self._sign_of(s.team))
 
     @staticmethod
     def _sign_of(team: int) -> float:
@@ -231,6 +261,38 @@ class Match:
         t0 = time.perf_counter()
         now = self.frame * self.decision_dt
         self.time = now
+        ws, unexpected = self._judge(now)
+        if ws is None:
+            # The final whistle ends the match at this instant: no frame is played.
+            self._state = self.world.state()
+            self.done = True
+            self._wall += time.perf_counter() - t0
+            return True
+        state = self.referee.state
+        dt = self.decision_dt
+        poses = [tuple(p) for p in ws.poses.tolist()]
+        fallen = self.world.fallen()
+        ages = self._perceive(now, poses, fallen, (float(ws.ball[0]), float(ws.ball[1])))
+        inbox = self._deliver(now)
+        commands = self._decide(now, state, unexpected, inbox, fallen, ages)
+        self.world.drive(commands, dt, [p[2] for p in poses])
+        for _ in range(self.physics_substeps):
+            self.world.step(self.physics_dt)
+        if state == PLAYING:
+            self.metrics.frame(dt, self.decisions, ages, poses, self._backup_xy)
+        else:
+            self.metrics.not_playing()
+        self._state = ws
+        if self.replay is not None:
+            self.replay.add(self.snapshot())
+        self.frame += 1
+        self._wall += time.perf_counter() - t0
+        return False
+
+    def _judge(self, now: float):
+        """The referee looks and acts, and the scenario's ball placements fall due. Returns
+        the world state to play this frame from (None once FINISHED) and whether the ball went
+        out or a robot was penalised this frame."""
         world, ref = self.world, self.referee
         ws = world.state()
         last = world.last_touch
@@ -243,109 +305,96 @@ class Match:
             self._apply(acts)
             ws = world.state()
         if ref.state == FINISHED:
-            # The final whistle ends the match at this instant: no frame is played.
-            self._state = ws
-            self.done = True
-            self._wall += time.perf_counter() - t0
-            return True
+            return None, False
         unexpected = False
         for e in ref.events[self._events_seen :]:
             unexpected |= e.kind in ("ball_out", "penalty")
         self._events_seen = len(ref.events)
-        state = ref.state
-        on_field = world.on_field
-        fallen = world.fallen()
-        dt = self.decision_dt
-        poses = [tuple(p) for p in ws.poses.tolist()]
-        ball = (float(ws.ball[0]), float(ws.ball[1]))
+        return ws, unexpected
+
+    def _perceive(self, now: float, poses: list, fallen: list, ball: tuple[float, float]):
+        """Every robot's own sighting and pose estimate; returns the ball estimates' ages."""
+        on_field = self.world.on_field
         can_see = [o and not f for o, f in zip(on_field, fallen, strict=True)]
-        obs = self.perception.observe(poses, can_see, on_field, ball, dt)
-        tracker = self.tracker
-        tracker.update(now, dt, obs)
-        self._estimate = est = obs.pose_estimate
-        ages = tracker.age(now)
-        inbox: dict[int, list] = {}
+        obs = self.perception.observe(poses, can_see, on_field, ball, self.decision_dt)
+        self.tracker.update(now, self.decision_dt, obs)
+        self._estimate = obs.pose_estimate
+        return self.tracker.age(now)
+
+    def _deliver(self, now: float) -> dict[int, list[bytes]]:
+        """What the networks deliver at ``now``, by receiving robot's index."""
+        inbox: dict[int, list[bytes]] = {}
         self._delivered = []
         self._sent = []
         for t, net in enumerate(self.networks):
             if net is None:
                 continue
             self._timeline(t, net, now)
-            # A broadcast reaches several teammates as the same bytes; the decoder is a pure
-            # function of them, so each packet is decoded once per frame (by the team's decoder)
-            # and every receiver gets what its own decoder would have given it.
-            decoded: dict[bytes, object] = {}
-            decoder = self._decoders[t]
             for d in net.deliver(now):
-                msg = decoded.get(d.payload, _MISSING)
-                if msg is _MISSING:
-                    msg = decoded[d.payload] = decoder.decode(d.payload, team=t)
-                inbox.setdefault(self._index[(t, d.receiver)], []).append(msg)
+                inbox.setdefault(self._index[(t, d.receiver)], []).append(d.payload)
                 self._delivered.append((t, d.sender, d.receiver))
-        since = ref.since_kickoff(now)
+        return inbox
+
+    def _games(self, now: float, state: str, unexpected: bool) -> list[GameInfo]:
+        on_field = self.world.on_field
         on_key = tuple(on_field)
         if on_key != self._on_key:  # who is on the field changes only now and then
             self._on_key = on_key
             self._active_pair = (self._active_now(0, on_field), self._active_now(1, on_field))
         active = self._active_pair
-        games = [
-            GameInfo(now, state, since, ref.kickoff_team == t, active[t], unexpected)
-            for t in (0, 1)
-        ]  # fmt: skip
+        since = self.referee.since_kickoff(now)
+        kickoff = self.referee.kickoff_team
+        return [GameInfo(now, state, since, kickoff == t, active[t], unexpected) for t in (0, 1)]
+
+    def _decide(self, now, state, unexpected, inbox, fallen, ages) -> list:
+        """Every robot on the field decides through its controller and, when its network
+        allows, sends; returns the walk commands."""
+        games = self._games(now, state, unexpected)
         talking = state in _TALKING_STATES
-        decisions = self.decisions
+        on_field = self.world.on_field
+        est, balls = self._estimate, self.tracker.ball
+        frames_seen = self.tracker.frames_seen
+        decisions, networks, robots, sent = self.decisions, self.networks, self.robots, self._sent
         commands = []
-        networks = self.networks
-        balls = tracker.ball
-        frames_seen = tracker.frames_seen
-        sent = self._sent
-        for i, brain in enumerate(self.brains):
+        for i, controller in enumerate(self.controllers):
             if not on_field[i]:
                 decisions[i] = None
                 commands.append(_STILL)
                 continue
-            messages = inbox.get(i)
-            if messages is not None:
-                brain.hear(messages, now)
             # The away team sees the field turned round: its own frame is the world's rotated
             # by half a turn.
-            team = brain.team
+            team, number = robots[i].team, robots[i].number
             pose_est = est[i]
             x, y, h = pose_est
             bx, by = balls[i]
             if team == 1:
                 x, y, h, bx, by = -x, -y, _wrap(h + math.pi), -bx, -by
             p = Perceived((x, y, h), (bx, by), ages[i], frames_seen[i], fallen[i])
-            d = brain.decide(p, games[team])
-            decisions[i] = d
-            target = d.target
-            if team == 1:
-                tx, ty, th = target
-                target = (-tx, -ty, th + math.pi)
-            # The robot walks by where it believes it is.
-            commands.append(walk_command(pose_est, target, NAO_WALK))
-            if d.kick and world.kick(i):
+            net = networks[team]
+            may_send = talking and net is not None and net.should_send(number, now)
+            out = controller.step(Inputs(p, tuple(inbox.get(i, ())), games[team], may_send))
+            decisions[i] = out.decision
+            commands.append(self._walk(team, pose_est, out))
+            if out.kick and self.world.kick(i):
                 self.kicks += 1
-            if talking:
-                net = networks[team]
-                if net is not None and net.should_send(brain.number, now):
-                    msg = brain.message(p, now)
-                    if msg is not None:
-                        net.send(brain.number, now, encode(msg))
-                        sent.append((team, brain.number))
-        world.drive(commands, dt, [p[2] for p in poses])
-        for _ in range(self.physics_substeps):
-            world.step(self.physics_dt)
-        if state == PLAYING:
-            self.metrics.frame(dt, decisions, ages, poses, self._backup_xy)
-        else:
-            self.metrics.not_playing()
-        self._state = ws
-        if self.replay is not None:
-            self.replay.add(self.snapshot())
-        self.frame += 1
-        self._wall += time.perf_counter() - t0
-        return False
+            if may_send and out.message is not None:
+                net.send(number, now, out.message)
+                sent.append((team, number))
+        return commands
+
+    @staticmethod
+    def _walk(team: int, pose_est, out):
+        """The walk command for a controller's output; the robot walks by where it believes
+        it is."""
+        if out.velocity is not None:
+            return out.velocity
+        if out.target is None:
+            return _STILL
+        target = out.target
+        if team == 1:
+            tx, ty, th = target
+            target = (-tx, -ty, th + math.pi)
+        return walk_command(pose_est, target, NAO_WALK)
 
     def _active_now(self, team: int, on_field: list[bool]) -> frozenset[int]:
         """The player numbers of ``team`` on the field; the same object while that holds, so
