@@ -28,7 +28,7 @@ from agent.behavior.tracking import Tracking
 from agent.comm import send_policy
 from agent.game import GameTracker, GameView
 from agent.platform.base import HeadRequest, MotionKind, MotionRequest
-from agent.playbook_module import ExportedPlaybook, exported_plan_view
+from agent.playbook_module import ExportedPlaybook
 from coordination.brain import BrainConfig, Decision, Perceived, PlaybookBrain
 from coordination.messages import Decoder, encode
 
@@ -80,8 +80,7 @@ class Brain:
         self.agent_config = config
         self.now = 0.0
         clock = self._clock
-        self.team = PlaybookBrain(team_number, player, playbook, config.brain,
-                                  skills=AGENT_SKILLS, plan_view=exported_plan_view)  # fmt: skip
+        self.team = PlaybookBrain(team_number, player, playbook, config.brain, skills=AGENT_SKILLS)
         self.decoder: Decoder = self.team.decoder
         self.gc = GameTracker(team_number, player)
         self.nav = Navigator(clock, self.field, config.navigator)

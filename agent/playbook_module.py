@@ -58,15 +58,9 @@ class _Slot:
     sub_role: str | None
 
 
-@dataclass(frozen=True)
-class _Formation:
-    name: str
-    assign: str
-    hold: float
-
-
 class ExportedPlaybook:
-    """What ``PlaybookBrain`` reads of a playbook, from an exported module."""
+    """``coordination.brain``'s ``PlaybookSource`` (the field, the goalie's number, a plan
+    per situation), answered by an exported module."""
 
     def __init__(self, module: ModuleType) -> None:
         self.module = module
@@ -77,15 +71,17 @@ class ExportedPlaybook:
         ):
             raise ExportError(f"the module's field {module.FIELD!r} is not one this agent knows")
         self.field: FieldGeometry = field
-        self.goalie_number = module.GOALIE_NUMBER if module.GOALIE_NUMBER is not None else 1
-        # PlaybookBrain only asks whether a goalie is planned.
-        self.goalie = True if module.GOALIE_NUMBER is not None else None
+        self.goalie_number: int | None = module.GOALIE_NUMBER
         self.max_field_players = module.MAX_FIELD_PLAYERS
         self.name = getattr(module, "PLAYBOOK_NAME", "")
 
+    def plan(self, situation: Situation, formation: str | None = None) -> ExportedPlanView:
+        return ExportedPlanView(self, situation, formation)
+
 
 class ExportedPlanView:
-    """``coordination``'s PlanView, answered by the exported module."""
+    """``coordination.brain``'s ``PlanAnswer``, answered by the exported module's ``decide``
+    and tables."""
 
     def __init__(
         self, pb: ExportedPlaybook, situation: Situation, formation: str | None = None
@@ -96,31 +92,22 @@ class ExportedPlanView:
         q = (s.ball_x, s.ball_y, s.game_state, players, s.goalie_active, s.since_kickoff,
              s.ball_lost_for)  # fmt: skip
         strategy = m.STRATEGY_BY_PLAYERS.get(players, m.DEFAULT_STRATEGY)
-        chosen = m._STRATEGIES[strategy](*q)
-        name = chosen if formation is None else formation
-        self.situation = s
+        self.chosen: str = m._STRATEGIES[strategy](*q)
+        self.name: str = self.chosen if formation is None else formation
+        slots_of, chase_time, goalie = m._FORMATIONS[self.name]
         self.strategy = strategy
-        self.chosen = self._formation(m, chosen)
-        self.formation = self._formation(m, name)
-        slots_of, _, goalie = m._FORMATIONS[name]
+        self.situation = s
+        self.assign = "chase_time" if chase_time else "min_distance"
+        self.hold = float(m.FORMATION_HOLD[self.name])
         self.slots = tuple(_Slot(r, sub) for r, sub in slots_of(players))
+        self.roles = tuple(slot.role for slot in self.slots)
         self.goalie_slot = _Slot(*goalie) if goalie is not None and s.goalie_active else None
         _, _, targets = m.decide(
-            s.ball_x, s.ball_y, formation=name, field_players=players, strategy=strategy,
+            s.ball_x, s.ball_y, formation=self.name, field_players=players, strategy=strategy,
             game_state=s.game_state, goalie_active=s.goalie_active,
             since_kickoff=s.since_kickoff, ball_lost_for=s.ball_lost_for, game_time=s.game_time,
         )  # fmt: skip
         self._targets = [Target(**t) for t in targets]
-
-    @staticmethod
-    def _formation(m: ModuleType, name: str) -> _Formation:
-        _, chase_time, _ = m._FORMATIONS[name]
-        return _Formation(name, "chase_time" if chase_time else "min_distance",
-                          float(m.FORMATION_HOLD[name]))  # fmt: skip
-
-    @property
-    def name(self) -> str:
-        return self.formation.name
 
     def target(self, i: int) -> Target:
         return self._targets[i]
@@ -129,10 +116,3 @@ class ExportedPlanView:
         if self.goalie_slot is None:
             return None
         return self._targets[len(self.slots)]
-
-
-def exported_plan_view(
-    pb: ExportedPlaybook, situation: Situation, formation: str | None = None
-) -> ExportedPlanView:
-    """The ``plan_view`` a ``PlaybookBrain`` playing an exported module is given."""
-    return ExportedPlanView(pb, situation, formation)

@@ -28,9 +28,10 @@ import time
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from coordination.brain import Decision, GameInfo, Perceived
-from coordination.messages import Decoder, TeamMessage, encode
+from coordination.brain import Decision, Perceived
+from coordination.messages import Decoder, encode
 from coordination.sim import wire
+from coordination.sim.controller import Inputs, Output
 from coordination.sim.match import Match
 from coordination.sim.processes import PLAYBOOK, Child, DrivenGameController
 from coordination.sim.referee import RemoveRobot
@@ -65,18 +66,15 @@ class AgentSeat:
         return TEAM_NUMBERS[self.team]
 
 
-class RemoteRobot:
-    """Stands in for a robot's brain in the ``Match``: what it hears goes out by UDP, its
-    decision comes back from its agent process."""
+class RemoteController:
+    """The ``Controller`` of a robot whose mind is an agent process: what it heard goes out
+    by UDP, what it does comes back from the process."""
 
-    def __init__(self, hub: ProcessMatch, seat: AgentSeat, is_goalie: bool) -> None:
+    def __init__(self, hub: ProcessMatch, seat: AgentSeat) -> None:
         self.hub = hub
         self.seat = seat
-        self.team = seat.team
-        self.number = seat.number
-        self.is_goalie = is_goalie
-        self.last: Decision | None = None
-        self._decoder = Decoder()
+        self._in = Decoder()  # packets as the match's network carries them (team index)
+        self._out = Decoder()  # packets as the agent sends them (team number)
 
     @property
     def fsa_state(self) -> str:
@@ -85,35 +83,27 @@ class RemoteRobot:
             return "crashed"
         return " / ".join(x for x in self.seat.states if x)
 
-    def hear(self, messages, now: float) -> None:
-        seat = self.seat
-        if seat.crashed or seat.team_addr is None:
-            return
-        for msg in messages:
-            if msg is None:
-                continue
-            self.hub.relay_send(encode(replace(msg, team=seat.team_number)), seat.team_addr)
-            seat.team_sent_to += 1
-
-    def decide(self, p: Perceived, g: GameInfo) -> Decision:
-        self.hub.frame_begin(g.now)
-        seat = self.seat
-        d = None if seat.crashed else self.hub.exchange(seat, p, g.now)
-        if d is None:
-            d = seat.last or _still(p)
-        seat.last = self.last = d
-        return d
-
-    def message(self, p: Perceived, now: float) -> TeamMessage | None:
-        data, self.seat.outgoing = self.seat.outgoing, None
-        if data is None:
-            return None
-        msg = self._decoder.decode(data, team=self.seat.team_number)
-        return None if msg is None else replace(msg, team=self.team)
-
-
-def _still(p: Perceived) -> Decision:
-    return Decision(p.pose, "NONE", "", "", False, False, False, p.ball, math.inf)
+    def step(self, inputs: Inputs) -> Output:
+        hub, seat, p = self.hub, self.seat, inputs.perceived
+        hub.frame_begin(inputs.game.now)
+        if seat.crashed:
+            return Output(decision=seat.last)
+        for packet in inputs.heard:
+            msg = self._in.decode(packet, team=seat.team)
+            if msg is not None and seat.team_addr is not None:
+                hub.relay_send(encode(replace(msg, team=seat.team_number)), seat.team_addr)
+                seat.team_sent_to += 1
+        out = hub.exchange(seat, p, inputs.game.now)
+        if out is None:  # late or dead: it goes on as it went
+            return Output(target=seat.last.target if seat.last else None, decision=seat.last)
+        seat.last = out.decision
+        message = None
+        data, seat.outgoing = seat.outgoing, None
+        if data is not None and inputs.may_send:
+            msg = self._out.decode(data, team=seat.team_number)
+            if msg is not None:
+                message = encode(replace(msg, team=seat.team))
+        return replace(out, message=message)
 
 
 @dataclass(frozen=True)
@@ -146,7 +136,10 @@ class ProcessMatch:
                 )
         self.scenario = scenario
         self.config = config
-        self.match = Match(scenario)
+        robots = [(t, n) for t, team in enumerate(scenario.teams) for n in team.players]
+        self._index = {key: i for i, key in enumerate(robots)}
+        remote = {(t, n): self._controller for t in config.teams for n in scenario.teams[t].players}
+        self.match = Match(scenario, controllers=remote)
         self.seats: list[AgentSeat] = []
         self.gc: DrivenGameController | None = None
         self._dir = tempfile.TemporaryDirectory(prefix="nbplaybook-match-")
@@ -179,9 +172,14 @@ class ProcessMatch:
         self.seats = []
         self._frame_synced = -1
         self._penalised = set()
-        snap = self.match.reset(seed)
+        seed = self.scenario.seed if seed is None else int(seed)
         self._start()
-        return snap
+        return self.match.reset(seed)
+
+    def _controller(self, team: int, number: int) -> RemoteController:
+        """The factory the match calls at reset, once the agents have joined."""
+        seat = next(s for s in self.seats if (s.team, s.number) == (team, number))
+        return RemoteController(self, seat)
 
     def step(self) -> bool:
         """One decision frame with every agent; True once the match is over."""
@@ -225,7 +223,7 @@ class ProcessMatch:
     def _start(self) -> None:
         from playbook.export import export_source
 
-        m, sc = self.match, self.scenario
+        sc = self.scenario
         self._listen = socket.create_server(("127.0.0.1", 0))
         self._relay = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         self._relay.bind(("127.0.0.1", 0))
@@ -243,15 +241,12 @@ class ProcessMatch:
                     argv += ["--log", str(folder / f"agent-{TEAM_NUMBERS[t]}-{n}.log")]
                 child = Child(f"agent {TEAM_NUMBERS[t]}/{n}", argv)
                 self.pids.append(child.pid)
-                self.seats.append(AgentSeat(m._index[(t, n)], t, n, child))
+                self.seats.append(AgentSeat(self._index[(t, n)], t, n, child))
         self._accept()
         self._start_gamecontroller()
         for seat in self.seats:
             if seat.crashed is None:
                 self._configure(seat)
-        for seat in self.seats:
-            brain = m.brains[seat.index]
-            m.brains[seat.index] = RemoteRobot(self, seat, getattr(brain, "is_goalie", False))
 
     def _accept(self) -> None:
         """Take each agent's hello: who it is, its team and GameController ports."""
@@ -364,7 +359,7 @@ class ProcessMatch:
         self._penalised = penalised
         gc.ask(f"time {now:.6f} {self._mirrored}")
 
-    def exchange(self, seat: AgentSeat, p: Perceived, now: float) -> Decision | None:
+    def exchange(self, seat: AgentSeat, p: Perceived, now: float) -> Output | None:
         """One frame with one agent; None when it is late or has died."""
         assert self.gc is not None and seat.conn is not None
         frame = self.match.frame
@@ -386,7 +381,7 @@ class ProcessMatch:
             return None
         self._await_packets(seat, int(reply.get("sent", 0)))
         seat.states = tuple(reply.get("states", ("", "", "")))[:3]
-        return _decision(p, reply, self.match.decision_dt)
+        return _output(p, reply)
 
     def _reply(self, seat: AgentSeat, frame: int) -> dict | None:
         deadline = time.monotonic() + self.config.agent_wait_s
@@ -461,24 +456,22 @@ def _thresholds(t) -> tuple[float, float, float]:
     return (t.epsilon, t.delta, t.lambda_)
 
 
-def _decision(p: Perceived, reply: dict, dt: float) -> Decision:
-    """The agent's answer as the Match's Decision: its motion request turned into a walk
-    target (team frame) and a kick, with the team decision it made."""
+def _output(p: Perceived, reply: dict) -> Output:
+    """The agent's answer as a controller's Output: its motion request as a walk target
+    (team frame), a walk velocity or a kick, with the team decision it made."""
     d = reply["decision"]
     kind, target, velocity = reply["motion"]
-    x, y, h = p.pose
-    kick = kind == "kick"
+    decision = Decision(
+        p.pose, d["role"], d["sub_role"], d["formation"], bool(d["chasing"]), kind == "kick",
+        bool(d["backup"]), tuple(d["ball"]), float(d["ball_lost_for"]), float(d["chase_time"]),
+    )  # fmt: skip
     if kind == "walk_to":
+        x, y, h = p.pose
         rx, ry, rh = target
         c, s = math.cos(h), math.sin(h)
         goal = (x + c * rx - s * ry, y + s * rx + c * ry, h + rh)
-    elif kind == "walk":
-        vx, vy, w = velocity  # a one-second look-ahead of the asked velocity
-        c, s = math.cos(h), math.sin(h)
-        goal = (x + c * vx - s * vy, y + s * vx + c * vy, h + w)
-    else:  # stand, sit, kick, stand_up: stay put
-        goal = p.pose
-    return Decision(
-        goal, d["role"], d["sub_role"], d["formation"], bool(d["chasing"]), kick,
-        bool(d["backup"]), tuple(d["ball"]), float(d["ball_lost_for"]), float(d["chase_time"]),
-    )  # fmt: skip
+        return Output(target=goal, decision=replace(decision, target=goal))
+    if kind == "walk":
+        return Output(velocity=tuple(velocity), decision=decision)
+    # stand, sit, stand_up, kick: no walking
+    return Output(kick=kind == "kick", decision=decision)
