@@ -86,3 +86,12 @@ def test_a_killed_agent_is_reported_and_the_match_goes_on():
     assert "exit status -9" in why
     assert [s.removed for s in pm.seats if (s.team, s.number) == (0, 3)] == [True]
     assert _gone(pm.pids) == []
+
+
+def test_slow_agents_are_waited_for_then_counted_late():
+    pm = ProcessMatch(_scenario(0.1), ProcessMatchConfig(agent_wait_s=0.002))
+    report = pm.run()
+    assert report["sim_seconds"] >= 6.0  # the match did not stop for them
+    assert pm.crashed == []
+    assert sum(pm.late.values()) > 0
+    assert _gone(pm.pids) == []
