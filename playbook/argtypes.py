@@ -33,9 +33,7 @@ def whole(
         except ValueError:
             raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
         if (lo is not None and n < lo) or (hi is not None and n > hi):
-            raise argparse.ArgumentTypeError(
-                f"{what} must be {_bounds(lo, hi)}, got {text}"
-            )
+            raise argparse.ArgumentTypeError(f"{what} must be {_bounds(lo, hi)}, got {text}")
         return n
 
     return parse
@@ -68,3 +66,11 @@ def real(
         return v
 
     return parse
+
+
+def host_port(text: str) -> tuple[str, int]:
+    """``HOST:PORT`` as (host, port), the port in 1..65535."""
+    host, sep, port = text.rpartition(":")
+    if not sep or not host:
+        raise argparse.ArgumentTypeError(f"expected HOST:PORT, got {text!r}")
+    return host, whole(1, 65535, what="port")(port)

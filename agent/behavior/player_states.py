@@ -46,18 +46,21 @@ def role_of(state: str) -> str:
 # -- game states ---------------------------------------------------------------------------------
 
 
-def gameInitial(player):
-    t = player.followGame()
-    if t is not None:
+def _still(player, legs: str):
+    """Legs in ``legs`` (a navigator state), head straight: until the game moves on."""
+    if (t := player.followGame()) is not None:
         return t
-    player.nav.switchTo("sit")
+    player.nav.switchTo(legs)
     player.head.switchTo("lookStraight")
     return player.stay()
 
 
+def gameInitial(player):
+    return _still(player, "sit")
+
+
 def gameReady(player):
-    t = player.followGame()
-    if t is not None:
+    if (t := player.followGame()) is not None:
         return t
     if player.stateTime < STAND_UP_S:
         player.nav.switchTo("stop")
@@ -68,8 +71,7 @@ def gameReady(player):
 
 
 def gameSet(player):
-    t = player.followGame()
-    if t is not None:
+    if (t := player.followGame()) is not None:
         return t
     player.nav.switchTo("stop")
     if player.firstFrame():
@@ -78,26 +80,16 @@ def gameSet(player):
 
 
 def gamePenalized(player):
-    t = player.followGame()
-    if t is not None:
-        return t
-    player.nav.switchTo("stop")
-    player.head.switchTo("lookStraight")
-    return player.stay()
+    return _still(player, "stop")
 
 
 def gameFinished(player):
-    t = player.followGame()
-    if t is not None:
-        return t
-    player.nav.switchTo("sit")
-    player.head.switchTo("lookStraight")
-    return player.stay()
+    """The seed's: stop moving and sit into a safe position."""
+    return _still(player, "sit")
 
 
 def gamePlaying(player):
-    t = player.followGame()
-    if t is not None:
+    if (t := player.followGame()) is not None:
         return t
     return player.goNow(player.roleState())
 
@@ -114,8 +106,7 @@ def _track(player):
 
 
 def chase(player):
-    t = player.followRole()
-    if t is not None:
+    if (t := player.followRole()) is not None:
         return t
     ball, _ = _ball_goal(player)
     x, y, _ = player.pose
@@ -128,8 +119,7 @@ def chase(player):
 
 
 def approachBall(player):
-    t = player.followRole()
-    if t is not None:
+    if (t := player.followRole()) is not None:
         return t
     ball, goal = _ball_goal(player)
     pose = player.pose
@@ -151,8 +141,7 @@ def approachBall(player):
 
 
 def positionForKick(player):
-    t = player.followRole()
-    if t is not None:
+    if (t := player.followRole()) is not None:
         return t
     ball, goal = _ball_goal(player)
     pose = player.pose
@@ -168,8 +157,7 @@ def positionForKick(player):
 def kick(player):
     if not player.firstFrame():
         return player.goNow("chase")
-    t = player.followRole()
-    if t is not None:
+    if (t := player.followRole()) is not None:
         return t
     player.nav.switchTo("kick")
     return player.stay()
@@ -177,8 +165,7 @@ def kick(player):
 
 def findBall(player):
     """The 2008 robots' Find Ball: spin and look until the ball (own or reported) is back."""
-    t = player.followRole()
-    if t is not None:
+    if (t := player.followRole()) is not None:
         return t
     player.nav.spinForever(0.8)
     player.head.switchTo("scanBall")
@@ -189,8 +176,7 @@ def findBall(player):
 
 
 def goaliePosition(player):
-    t = player.followRole()
-    if t is not None:
+    if (t := player.followRole()) is not None:
         return t
     player.nav.goTo(player.decision.target, avoid_own_box=player.avoidsOwnBox())
     _track(player)
@@ -199,8 +185,7 @@ def goaliePosition(player):
 
 def goalieChase(player):
     """Clear the ball: straight to the spot behind it, kick when there."""
-    t = player.followRole()
-    if t is not None:
+    if (t := player.followRole()) is not None:
         return t
     ball, goal = _ball_goal(player)
     if ready_to_kick(player.pose, ball, goal):
@@ -213,8 +198,7 @@ def goalieChase(player):
 
 def positionForRole(player):
     """Defender, attacker, supporter, searcher, backup: the sub-role's position."""
-    t = player.followRole()
-    if t is not None:
+    if (t := player.followRole()) is not None:
         return t
     player.nav.goTo(player.decision.target, avoid_own_box=player.avoidsOwnBox())
     if player.head.currentState == "trackBall" and player.head.stateTime > LOOK_AROUND_EVERY_S:

@@ -12,16 +12,9 @@ from __future__ import annotations
 import argparse
 import sys
 
-from playbook.argtypes import real, whole
+from playbook.argtypes import host_port, real, whole
 
 SUMMARY = "run one robot's agent (behaviour FSAs, team brain, GameController, team UDP)"
-
-
-def _address(text: str) -> tuple[str, int]:
-    host, sep, port = text.rpartition(":")
-    if not sep or not host:
-        raise argparse.ArgumentTypeError(f"expected HOST:PORT, got {text!r}")
-    return host, whole(1, 65535, what="port")(port)
 
 
 def parser() -> argparse.ArgumentParser:
@@ -32,7 +25,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--team", type=whole(0, 255, what="team number"))
     p.add_argument("--player", type=whole(1, 20, what="player number"))
     p.add_argument("--playbook", metavar="EXPORTED.py", help="the module 'playbook export' wrote")
-    p.add_argument("--world", type=_address, metavar="HOST:PORT",
+    p.add_argument("--world", type=host_port, metavar="HOST:PORT",
                    help="join the simulated world listening there")  # fmt: skip
     p.add_argument("--interface", default="127.0.0.1", help="address the UDP sockets bind")
     p.add_argument("--port-offset", type=whole(0, 50000, what="offset"), default=0)

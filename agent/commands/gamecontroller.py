@@ -22,16 +22,9 @@ import sys
 import threading
 import time
 
-from playbook.argtypes import real, whole
+from playbook.argtypes import host_port, real, whole
 
 SUMMARY = "the project's GameController: v15 packets at 2 Hz, terminal commands, budgets"
-
-
-def _address(text: str) -> tuple[str, int]:
-    host, sep, port = text.rpartition(":")
-    if not sep or not host:
-        raise argparse.ArgumentTypeError(f"expected HOST:PORT, got {text!r}")
-    return host, whole(1, 65535, what="port")(port)
 
 
 def parser() -> argparse.ArgumentParser:
@@ -45,7 +38,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--budget", type=whole(0, 65535, what="messages"), default=1200)
     p.add_argument("--interface", default="127.0.0.1", help="address the team ports bind")
     p.add_argument("--port-offset", type=whole(0, 50000, what="offset"), default=0)
-    p.add_argument("--dest", type=_address, action="append", metavar="HOST:PORT",
+    p.add_argument("--dest", type=host_port, action="append", metavar="HOST:PORT",
                    help="send packets here (repeatable); default: broadcast on 3838+offset")  # fmt: skip
     p.add_argument("--team-port", type=whole(0, 65535, what="port"), action="append",
                    metavar="PORT", help="listen here instead of 10000+team+offset, one per "
