@@ -33,9 +33,7 @@ def whole(
         except ValueError:
             raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
         if (lo is not None and n < lo) or (hi is not None and n > hi):
-            raise argparse.ArgumentTypeError(
-                f"{what} must be {_bounds(lo, hi)}, got {text}"
-            )
+            raise argparse.ArgumentTypeError(f"{what} must be {_bounds(lo, hi)}, got {text}")
         return n
 
     return parse
@@ -66,5 +64,27 @@ def real(
                 bound = f"> {lo}" + (f" and <= {hi}" if hi is not None else "")
             raise argparse.ArgumentTypeError(f"{what} must be {bound}, got {text}")
         return v
+
+    return parse
+
+
+def reals(count: int, *, what: str = "numbers") -> Callable[[str], tuple[float, ...]]:
+    """``count`` finite numbers separated by commas, e.g. ``0.2,0,0.5``.
+
+    >>> reals(3, what="a velocity")("0.2,0,-0.5")
+    (0.2, 0.0, -0.5)
+    """
+
+    def parse(text: str) -> tuple[float, ...]:
+        parts = text.split(",")
+        try:
+            values = tuple(float(p) for p in parts)
+        except ValueError:
+            values = ()
+        if len(values) != count or not all(math.isfinite(v) for v in values):
+            raise argparse.ArgumentTypeError(
+                f"{what} must be {count} finite numbers separated by commas, got {text!r}"
+            )
+        return values
 
     return parse

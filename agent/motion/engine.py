@@ -35,7 +35,7 @@ from agent.motion.keyframes import (
     WALKING,
     KeyframePlayer,
 )
-from agent.motion.walk import WalkGenerator, WalkSample
+from agent.motion.walk import WalkGenerator, WalkSample, controller_for
 from agent.platform.base import (
     HeadRequest,
     JointCommand,
@@ -80,7 +80,8 @@ class MotionEngine:
         self.last_walk: WalkSample | None = None
         self.ik_failures = 0
         self._walk_origin: Pose2D = (0.0, 0.0, 0.0)  # odometry pose of the walk's world origin
-        self._head = (0.0, 0.0)
+        p = self.walk_params
+        controller_for(p.dt, p.preview_frames, p.com_height)  # solved now, not mid-cycle
 
     @property
     def motion(self) -> str | None:

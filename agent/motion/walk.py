@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -61,7 +62,7 @@ class WalkGenerator:
     def __init__(self, params: WalkParams | None = None, start: Pose2D = (0.0, 0.0, 0.0)):
         self.params = params or WalkParams()
         p = self.params
-        self.controller = PreviewController(p.dt, p.preview_frames, p.com_height)
+        self.controller = controller_for(p.dt, p.preview_frames, p.com_height)
         self.stance = Stance.standing(start, p.foot_spacing)
         self.cart = CartTable(self.controller, self.stance.midpoint)
         self.frame = 0  # the cart's state is the end of period ``frame``
@@ -209,6 +210,13 @@ class WalkGenerator:
             left=left, right=right, support=support, left_leg=left_leg, right_leg=right_leg,
             ik_ok=ok, command=command, standing=self.standing,
         )  # fmt: skip
+
+
+@lru_cache(maxsize=8)
+def controller_for(dt: float, frames: int, com_height: float) -> PreviewController:
+    """The preview gains for these settings, solved once (the Riccati solve takes tens of ms,
+    too long for a 12 ms cycle when a walk restarts)."""
+    return PreviewController(dt, frames, com_height)
 
 
 def _in_torso(torso: Pose2D, height: float, foot: FootPose) -> np.ndarray:

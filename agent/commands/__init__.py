@@ -1,0 +1,1 @@
+"""``playbook`` subcommands of the agent package (registered in pyproject.toml)."""
