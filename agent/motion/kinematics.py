@@ -410,7 +410,7 @@ def _dls(
 def _dls_from(c, target, q, lows, highs, position_only):
     w = 0.0 if position_only else _ORIENTATION_WEIGHT
     eye = np.eye(6) * _DAMPING**2
-    error = math.inf
+    best, since_best = math.inf, 0
     for _ in range(_MAX_ITERATIONS):
         end, jac = jacobian(c.name, q)
         e_pos = target[:3, 3] - end[:3, 3]
@@ -418,6 +418,10 @@ def _dls_from(c, target, q, lows, highs, position_only):
         pos_err, rot_err = float(np.linalg.norm(e_pos)), float(np.linalg.norm(e_rot))
         error = pos_err + w * rot_err
         if pos_err <= POSITION_TOLERANCE * 0.1 and rot_err <= ORIENTATION_TOLERANCE * 0.1:
+            break
+        # Stalled (a joint limit or a singularity in the way): stop rather than creep.
+        best, since_best = (error, 0) if error < 0.99 * best else (best, since_best + 1)
+        if since_best > 10:
             break
         e = np.concatenate([e_pos, w * e_rot])
         jac[3:] *= w

@@ -159,15 +159,17 @@ class WalkGenerator:
 
     # --- sampling ---------------------------------------------------------------------------
 
-    def sample(self, dt: float) -> WalkSample:
-        """Advance ``dt`` seconds (the platform's cycle) and return the walk there."""
+    def sample(self, dt: float, *, legs: bool = True) -> WalkSample:
+        """Advance ``dt`` seconds (the platform's cycle) and return the walk there; without
+        ``legs`` the joint angles are left out (empty), for users that need only the motion
+        (a simulator's walk model)."""
         if not dt >= 0:
             raise ValueError("dt must be non-negative")
         self.time += dt
         p = self.params
         while self.frame * p.dt < self.time - 1e-12:
             self._tick()
-        return self._sample_at(self.time)
+        return self._sample_at(self.time, legs)
 
     def _step_at(self, frame: float) -> tuple[Step | None, float]:
         if self.steps and frame >= self.step_start:
@@ -188,7 +190,7 @@ class WalkGenerator:
     def _torso_now(self) -> Pose2D:
         return self._last_torso or self.stance.frame
 
-    def _sample_at(self, t: float) -> WalkSample:
+    def _sample_at(self, t: float, legs: bool = True) -> WalkSample:
         p = self.params
         offset = t - self.frame * p.dt  # in [-dt, 0]
         com = self.cart.position_at(offset)
@@ -198,8 +200,12 @@ class WalkGenerator:
         left, right, support, command = self._feet(frame)
         yaw = wrap(right[3] + 0.5 * wrap(left[3] - right[3]))
         torso = (float(com[0]), float(com[1]), yaw)
-        left_leg, right_leg, ok = inverse_legs(
-            _in_torso(torso, p.com_height, left), _in_torso(torso, p.com_height, right)
+        left_leg, right_leg, ok = (
+            inverse_legs(
+                _in_torso(torso, p.com_height, left), _in_torso(torso, p.com_height, right)
+            )
+            if legs
+            else ((), (), True)
         )
         self._last_torso = torso
         step, into = self._step_at(frame)
