@@ -80,6 +80,7 @@ class MotionEngine:
         self.last_walk: WalkSample | None = None
         self.ik_failures = 0
         self._walk_origin: Pose2D = (0.0, 0.0, 0.0)  # odometry pose of the walk's world origin
+        self._time: float | None = None
         p = self.walk_params
         controller_for(p.dt, p.preview_frames, p.com_height)  # solved now, not mid-cycle
 
@@ -97,7 +98,7 @@ class MotionEngine:
             start = joints.from_lola(sensors.joints) if sensors.joints else keyframes.STAND
             self.posture = joints.clamp(start)
         self.last_odometry = (0.0, 0.0, 0.0)
-        dt = self.cycle_s
+        dt = self._elapsed(sensors.time_s)
         if sensors.fallen and self.motion not in STAND_UP_MOTIONS:
             getting_up = self.state in (LYING_FRONT, LYING_BACK) and (
                 request.kind is MotionKind.STAND_UP
@@ -123,6 +124,14 @@ class MotionEngine:
         if head_free:
             self._move_head(head, dt)
         return self._command(self._stiffness_normal())
+
+    def _elapsed(self, now: float) -> float:
+        """Seconds since the previous step by the body's clock (cycles the caller missed
+        included, so the walk keeps real time); one cycle when the clock says nothing."""
+        last, self._time = self._time, now
+        if last is None or not 0.0 < now - last <= 10 * self.cycle_s:
+            return self.cycle_s
+        return now - last
 
     # --- what to do ------------------------------------------------------------------------
 

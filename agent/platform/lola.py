@@ -103,7 +103,7 @@ class LolaPlatform:
         force = (sum(fsr[:4]) * wire.GRAVITY, sum(fsr[4:]) * wire.GRAVITY)
         self.contact.update(force)
         self._frame = SensorFrame(
-            time_s=self.stats.cycles * self.cycle_s,
+            time_s=(self.stats.cycles + self.stats.skipped) * self.cycle_s,
             joints=tuple(values["Position"]),
             inertial=inertial,
             fsr=force,

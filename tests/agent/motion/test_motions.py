@@ -186,3 +186,14 @@ def test_no_joint_command_ever_leaves_its_limits(plan):
             command = engine.step(sensors, request, head)
             assert within_limits(command)
             assert all(math.isfinite(v) for v in command.positions)
+
+
+def test_engine_keeps_real_time_when_cycles_are_missed():
+    walk = MotionRequest(MotionKind.WALK, velocity=(0.2, 0.0, 0.0))
+    every, every_other = MotionEngine(), MotionEngine()
+    for i in range(1000):
+        every.step(SensorFrame(time_s=i * 0.012), walk)
+    for i in range(500):
+        every_other.step(SensorFrame(time_s=i * 0.024), walk)
+    assert every_other.odometry[0] == pytest.approx(every.odometry[0], abs=0.02)
+    assert every.odometry[0] > 0.5

@@ -156,12 +156,15 @@ def test_a_fall_is_detected_and_the_robot_gets_up(emulator, sock_path):
         run_motion_loop(body, constant(STAND), cycles=200)
         emulator.body.knock_over("back")
         states = []
+        up_again = threading.Event()
 
         def decide(frame):
             states.append((frame.fallen, body.engine.state))
+            if (True, "lying_back") in states and states[-1] == (False, "standing"):
+                up_again.set()
             return MotionRequest(MotionKind.STAND_UP), None
 
-        run_motion_loop(body, decide, seconds=8.0)
+        run_motion_loop(body, decide, seconds=10.0, stop=up_again)
     assert (True, "lying_back") in states
     assert ("stand_up_back" in {s for _, s in states}) and states[-1] == (False, "standing")
 
