@@ -4,8 +4,9 @@ over LoLA's Unix stream socket (default ``/tmp/robocup``).
 ``sense()`` waits for the robot's next sensor map (one every 12 ms), checks it, and returns a
 ``SensorFrame``: joints in LoLA's order, the inertial unit, each foot's FSR force in newtons,
 the fall detector's verdict (``fallen``), and the odometry of the motion engine's last step.
-``act()`` answers with positions and stiffnesses: a ``JointCommand`` is sent as it is; a
-``MotionRequest`` goes through the ``MotionEngine`` first (LoLA has no walk of its own).
+``act()`` answers with positions and stiffnesses: a ``JointCommand`` is sent clamped to the
+joint limits; a ``MotionRequest`` goes through the ``MotionEngine`` first (LoLA has no walk
+of its own).
 
 An answer sent more than one cycle after its sensor map arrived is *late*: counted in
 ``stats.late`` (and so are maps that had piled up unread, ``stats.skipped``). A closed socket,
@@ -15,12 +16,14 @@ then leaves everything tidy.
 
 from __future__ import annotations
 
+import math
 import select
 import socket
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from agent.motion import joints
 from agent.motion.engine import MotionEngine
 from agent.platform import lola_wire as wire
 from agent.platform.base import (
@@ -125,7 +128,7 @@ class LolaPlatform:
         if isinstance(motion, MotionRequest):
             command = self.engine.step(self._frame, motion, head)
         elif isinstance(motion, JointCommand):
-            command = motion
+            command = safe_command(motion)
         else:
             raise TypeError(f"act() takes a MotionRequest or a JointCommand, not {motion!r}")
         self._leds = wire.led_arrays(leds, self._leds)
@@ -190,6 +193,15 @@ class LolaPlatform:
         if self._sock is None:
             raise LolaError("the LoLA connection is closed")
         return self._sock
+
+
+def safe_command(command: JointCommand) -> JointCommand:
+    """``command`` with every position inside its joint's limits (NaN: the range's middle)
+    and every stiffness in 0..1 (NaN: 0): what reaches the motors never leaves its limits,
+    whoever computed it."""
+    positions = joints.to_lola(joints.clamp(joints.from_lola(command.positions)))
+    stiffness = tuple(0.0 if math.isnan(s) else min(max(s, 0.0), 1.0) for s in command.stiffness)
+    return JointCommand(positions, stiffness)
 
 
 def _connect(path: str, timeout_s: float) -> socket.socket:

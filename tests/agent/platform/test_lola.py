@@ -7,8 +7,10 @@ import time
 
 import msgpack
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from agent.motion import joints, keyframes
+from agent.motion import joints, keyframes, nao
 from agent.motion.loop import constant, run_motion_loop
 from agent.platform import lola_wire as wire
 from agent.platform.base import (
@@ -21,7 +23,7 @@ from agent.platform.base import (
     MotionRequest,
     Platform,
 )
-from agent.platform.lola import LolaPlatform
+from agent.platform.lola import LolaPlatform, safe_command
 from agent.platform.lola_emulator import LolaEmulator
 from agent.platform.lola_wire import LolaError
 
@@ -300,3 +302,19 @@ def test_the_emulator_refuses_a_path_that_is_not_a_socket(tmp_path):
     with pytest.raises(LolaError, match="exists and is not a socket"):
         LolaEmulator(str(path)).start()
     assert path.read_text() == "not a socket"
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    st.lists(st.floats(allow_nan=True, allow_infinity=True), min_size=25, max_size=25),
+    st.lists(st.floats(allow_nan=True, allow_infinity=True), min_size=25, max_size=25),
+)
+def test_a_raw_joint_command_is_clamped_before_it_reaches_the_motors(positions, stiffness):
+    safe = safe_command(JointCommand(tuple(positions), tuple(stiffness)))
+    posture = dict(zip(LOLA_JOINTS, safe.positions, strict=True))
+    assert nao.within_limits(posture)
+    assert all(0.0 <= s <= 1.0 for s in safe.stiffness)
+    for name, given_, sent in zip(LOLA_JOINTS, positions, safe.positions, strict=True):
+        lo, hi = nao.JOINT_LIMITS[name]
+        if lo <= given_ <= hi:
+            assert sent == given_  # inside the limits: untouched
