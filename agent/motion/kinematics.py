@@ -186,7 +186,11 @@ def jacobian(name: str, angles: Sequence[float]) -> tuple[np.ndarray, np.ndarray
     jac = np.empty((6, len(fs) - 1))
     for i, f in enumerate(fs[:-1]):
         z = f[:3, 2]
-        jac[:3, i] = np.cross(z, p - f[:3, 3])
+        r = p - f[:3, 3]
+        # z x r written out: np.cross costs more than the rest of the Jacobian.
+        jac[0, i] = z[1] * r[2] - z[2] * r[1]
+        jac[1, i] = z[2] * r[0] - z[0] * r[2]
+        jac[2, i] = z[0] * r[1] - z[1] * r[0]
         jac[3:, i] = z
     return end, jac
 
