@@ -115,8 +115,10 @@ class MotionEngine:
                 self.player = None
         elif self.walk is not None:
             posture = self._walk_posture(self.walk.sample(dt))
-        else:  # lying and not asked to stand up
+        elif self.state in (LYING_FRONT, LYING_BACK):  # and not asked to stand up
             return self._lying(sensors)
+        else:  # sitting: hold the posture
+            posture = {}
         head_free = self.player is None or not self.player.motion.moves_head
         if head_free:  # the head stays where the head request has it
             posture = {k: v for k, v in posture.items() if not k.startswith("Head")}

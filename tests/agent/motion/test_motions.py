@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from agent.motion import joints, nao
+from agent.motion import joints, keyframes, nao
 from agent.motion.engine import MotionEngine
 from agent.motion.keyframes import (
     MOTIONS,
@@ -197,3 +197,13 @@ def test_engine_keeps_real_time_when_cycles_are_missed():
         every_other.step(SensorFrame(time_s=i * 0.024), walk)
     assert every_other.odometry[0] == pytest.approx(every.odometry[0], abs=0.02)
     assert every.odometry[0] > 0.5
+
+
+def test_sitting_holds_until_asked_to_stand():
+    engine = MotionEngine()
+    commands = engine_run(engine, MotionRequest(MotionKind.SIT), 600)
+    assert engine.state == "sitting"
+    assert commands[-1] == commands[-2] and max(commands[-1].stiffness) > 0
+    assert commands[-1].positions == pytest.approx(joints.to_lola(keyframes.SIT), abs=1e-9)
+    engine_run(engine, MotionRequest(MotionKind.WALK, velocity=(0.1, 0, 0)), 10)
+    assert engine.motion == "stand"
