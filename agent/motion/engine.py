@@ -184,7 +184,7 @@ class MotionEngine:
     def _ensure_walk(self) -> None:
         if self.walk is None:
             self.walk = WalkGenerator(self.walk_params)
-            self._walk_origin = self.odometry
+            self._walk_origin, self.last_walk = self.odometry, None
 
     # --- postures --------------------------------------------------------------------------
 

@@ -207,3 +207,15 @@ def test_sitting_holds_until_asked_to_stand():
     assert commands[-1].positions == pytest.approx(joints.to_lola(keyframes.SIT), abs=1e-9)
     engine_run(engine, MotionRequest(MotionKind.WALK, velocity=(0.1, 0, 0)), 10)
     assert engine.motion == "stand"
+
+
+def test_odometry_carries_on_smoothly_across_a_kick():
+    engine = MotionEngine()
+    walk = MotionRequest(MotionKind.WALK, velocity=(0.2, 0.0, 0.3))
+    deltas = []
+    for request, cycles in ((walk, 600), (MotionRequest(MotionKind.KICK), 500), (walk, 600)):
+        for _ in range(cycles):
+            engine.step(UPRIGHT, request)
+            deltas.append(math.hypot(*engine.last_odometry[:2]))
+    assert max(deltas) < 0.3 * 0.012 * 2  # never a jump, only walking
+    assert math.hypot(*engine.odometry[:2]) > 0.6
