@@ -6,7 +6,7 @@ The engine is in one of the states of ``agent.motion.keyframes`` (unknown at boo
 walking, sitting, lying on the front or back). A request that the state does not allow is
 reached through the states that do: a kick asked for while walking first stops the walk, a
 walk asked for while sitting first stands up. A keyframe motion, once started, runs to its
-end; a fall (``sensors.fallen``) interrupts anything but a stand-up, and leaves the body limp
+end; a body lifted off the ground (no FSR contact for 0.3 s) only stands; a fall (``sensors.fallen``) interrupts anything but a stand-up, and leaves the body limp
 until a ``STAND_UP`` request. Every command is clamped to the joint limits at the end, the
 last line of defence behind the kinematics' and keyframes' own limits.
 
@@ -44,6 +44,7 @@ from agent.platform.base import (
     Pose2D,
     SensorFrame,
 )
+from agent.platform.sensing import FootContact
 
 #: Stiffness by joint group while standing or walking; a fallen body goes limp.
 STIFFNESS = {"legs": 1.0, "arms": 0.6, "head": 0.8, "hands": 0.0}
@@ -51,6 +52,7 @@ LIMP = 0.0
 #: How far (rad) an arm swings per metre its opposite foot is ahead.
 ARM_SWING = 2.0
 MAX_HEAD_SPEED = 8.0  # rad/s, whatever a request asks
+LIFTED_AFTER_S = 0.3
 
 
 def _group(name: str) -> str:
@@ -81,6 +83,9 @@ class MotionEngine:
         self.ik_failures = 0
         self._walk_origin: Pose2D = (0.0, 0.0, 0.0)  # odometry pose of the walk's world origin
         self._time: float | None = None
+        self.contact = FootContact()
+        self._ground_seen = False  # a body without FSRs never reads as lifted
+        self._off_ground_s = 0.0
         p = self.walk_params
         controller_for(p.dt, p.preview_frames, p.com_height)  # solved now, not mid-cycle
 
@@ -99,6 +104,9 @@ class MotionEngine:
             self.posture = joints.clamp(start)
         self.last_odometry = (0.0, 0.0, 0.0)
         dt = self._elapsed(sensors.time_s)
+        lying = sensors.fallen or self.state in (LYING_FRONT, LYING_BACK)
+        if self._lifted(sensors.fsr, dt) and not lying:  # picked up: no walking in the air
+            request = MotionRequest(MotionKind.STAND)
         if sensors.fallen and self.motion not in STAND_UP_MOTIONS:
             getting_up = self.state in (LYING_FRONT, LYING_BACK) and (
                 request.kind is MotionKind.STAND_UP
@@ -126,6 +134,18 @@ class MotionEngine:
         if head_free:
             self._move_head(head, dt)
         return self._command(self._stiffness_normal())
+
+    @property
+    def lifted(self) -> bool:
+        """No foot has touched the ground for ``LIFTED_AFTER_S`` (the robot was picked up)."""
+        return self._ground_seen and self._off_ground_s >= LIFTED_AFTER_S
+
+    def _lifted(self, fsr: tuple[float, float], dt: float) -> bool:
+        if any(self.contact.update(fsr)):
+            self._ground_seen, self._off_ground_s = True, 0.0
+        elif self._ground_seen:
+            self._off_ground_s += dt
+        return self.lifted
 
     def _elapsed(self, now: float) -> float:
         """Seconds since the previous step by the body's clock (cycles the caller missed

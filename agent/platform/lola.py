@@ -2,8 +2,9 @@
 over LoLA's Unix stream socket (default ``/tmp/robocup``).
 
 ``sense()`` waits for the robot's next sensor map (one every 12 ms), checks it, and returns a
-``SensorFrame``: joints in LoLA's order, the inertial unit, each foot's FSR force in newtons,
-the fall detector's verdict (``fallen``), and the odometry of the motion engine's last step.
+``SensorFrame``: joints in LoLA's order, the inertial unit, each foot's FSR force in newtons
+(the engine's foot contact reads them), the fall detector's verdict (``fallen``), and the
+odometry of the motion engine's last step.
 ``act()`` answers with positions and stiffnesses: a ``JointCommand`` is sent clamped to the
 joint limits; a ``MotionRequest`` goes through the ``MotionEngine`` first (LoLA has no walk
 of its own).
@@ -35,7 +36,7 @@ from agent.platform.base import (
     SensorFrame,
 )
 from agent.platform.lola_wire import LolaError
-from agent.platform.sensing import FALLEN, FallDetector, FallStatus, FootContact
+from agent.platform.sensing import FALLEN, FallDetector, FallStatus
 
 
 @dataclass
@@ -73,7 +74,6 @@ class LolaPlatform:
         self.engine = engine or MotionEngine(cycle_s=self.cycle_s)
         self.stats = LolaStats()
         self.fall = FallDetector()
-        self.contact = FootContact()
         self.fall_status = FallStatus("upright", 0.0, None)
         self.sound_player = sound_player
         self._decoder = wire.unpacker()
@@ -104,7 +104,6 @@ class LolaPlatform:
         self.fall_status = self.fall.update(inertial, self.cycle_s)
         fsr = values["FSR"]
         force = (sum(fsr[:4]) * wire.GRAVITY, sum(fsr[4:]) * wire.GRAVITY)
-        self.contact.update(force)
         self._frame = SensorFrame(
             time_s=(self.stats.cycles + self.stats.skipped) * self.cycle_s,
             joints=tuple(values["Position"]),

@@ -219,3 +219,16 @@ def test_odometry_carries_on_smoothly_across_a_kick():
             deltas.append(math.hypot(*engine.last_odometry[:2]))
     assert max(deltas) < 0.3 * 0.012 * 2  # never a jump, only walking
     assert math.hypot(*engine.odometry[:2]) > 0.6
+
+
+def test_a_robot_picked_up_stops_walking_and_walks_on_when_put_down():
+    engine = MotionEngine()
+    walk = MotionRequest(MotionKind.WALK, velocity=(0.2, 0.0, 0.0))
+    on_ground = SensorFrame(time_s=0.0, fsr=(25.0, 25.0))
+    in_the_air = SensorFrame(time_s=0.0, fsr=(0.5, 0.3))
+    engine_run(engine, walk, 500, sensors=on_ground)
+    assert engine.state == "walking" and not engine.lifted
+    engine_run(engine, walk, 200, sensors=in_the_air)
+    assert engine.lifted and engine.state == "standing"
+    engine_run(engine, walk, 10, sensors=on_ground)
+    assert engine.state == "walking"

@@ -124,7 +124,7 @@ def test_round_trip_the_body_stands_as_commanded(emulator, sock_path):
         # The emulator's joints reached the stand posture the engine commanded.
         stand = joints.to_lola({**keyframes.STAND, "HeadYaw": 0.4, "HeadPitch": 0.1})
         assert frame.joints == pytest.approx(stand, abs=2e-3)
-        assert not frame.fallen and body.contact.left and body.contact.right
+        assert not frame.fallen and body.engine.contact.left and body.engine.contact.right
         assert frame.fsr[0] == pytest.approx(frame.fsr[1], rel=0.05)
         assert frame.inertial.accelerometer == pytest.approx((0, 0, -9.81), abs=0.01)
     assert wait_for(lambda: emulator.stats.closed)
