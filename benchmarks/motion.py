@@ -39,27 +39,33 @@ def _ik_rate(chain: str, n: int, position_only: bool = False) -> float:
     return n / (time.perf_counter() - start)
 
 
-def _cycle_costs(step, cycles: int) -> list[float]:
+def _cycle_costs(step, cycles: int) -> list[tuple[float, float]]:
+    """(CPU time of this thread, wall time) of each call: the CPU figure is the cost on one
+    core, the wall figure adds whatever else the machine was running."""
     costs = []
     for _ in range(cycles):
-        t = time.perf_counter()
+        c, t = time.thread_time(), time.perf_counter()
         step()
-        costs.append(time.perf_counter() - t)
+        costs.append((time.thread_time() - c, time.perf_counter() - t))
     return costs
 
 
-def _describe(costs: list[float]) -> str:
-    ms = sorted(c * 1000 for c in costs)
-    p99 = ms[min(len(ms) - 1, int(0.99 * len(ms)))]
-    return f"median {statistics.median(ms):.3f} ms, p99 {p99:.3f} ms, worst {ms[-1]:.3f} ms"
+def _describe(costs: list[tuple[float, float]]) -> str:
+    parts = []
+    for name, ms in (("CPU", [c * 1000 for c, _ in costs]), ("wall", [w * 1000 for _, w in costs])):
+        ms.sort()
+        p99 = ms[min(len(ms) - 1, int(0.99 * len(ms)))]
+        parts.append(f"{name} median {statistics.median(ms):.3f} ms, p99 {p99:.3f} ms, "
+                     f"worst {ms[-1]:.3f} ms")  # fmt: skip
+    return "; ".join(parts)
 
 
-def _walk_costs(cycles: int) -> list[float]:
+def _walk_costs(cycles: int) -> list[tuple[float, float]]:
     from agent.motion.walk import WalkGenerator
 
     walk = WalkGenerator()
     commands = [(0.3, 0.0, 0.0), (0.1, 0.15, 0.0), (0.2, 0.0, 1.0), (-0.1, -0.1, -0.5)]
-    costs: list[float] = []
+    costs: list[tuple[float, float]] = []
     per = cycles // len(commands)
     for command in commands:
         walk.set_velocity(command)
@@ -67,7 +73,7 @@ def _walk_costs(cycles: int) -> list[float]:
     return costs
 
 
-def _engine_costs(cycles: int) -> list[float]:
+def _engine_costs(cycles: int) -> list[tuple[float, float]]:
     from agent.motion.engine import MotionEngine
     from agent.platform.base import HeadRequest, MotionKind, MotionRequest, SensorFrame
 
