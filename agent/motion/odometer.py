@@ -2,8 +2,9 @@
 out, so a simulated robot moves as fast (and as slowly to start, stop and turn) as this walk
 really does.
 
-A simulator body calls ``advance(request, dt)`` once per simulation frame and moves its robot
-by the returned pose change (robot frame of the frame's start), adding the scenario's noise.
+A simulator body calls ``advance(request, dt)`` (or, with the simulator's own walk commands,
+``advance_velocity(velocity, dt)``) once per simulation frame and moves its robot by the
+returned pose change (robot frame of the frame's start), adding the scenario's noise.
 The walk is sampled once per call without the leg IK: the walk's motion does not depend on
 the sampling rate (``tests/agent/motion/test_walk.py``), so the simulator's frame rate does
 not change it.
@@ -50,6 +51,18 @@ class WalkOdometer:
             self.walk.walk_to(request.target)
         else:
             self.walk.stop()
+        return self._moved(dt)
+
+    def advance_velocity(self, velocity: Velocity, dt: float) -> Pose2D:
+        """As ``advance`` for the simulator's own walk commands (vx, vy, omega, robot
+        frame): walk at ``velocity``, or stop at zero."""
+        if any(velocity):
+            self.walk.set_velocity(velocity)
+        else:
+            self.walk.stop()
+        return self._moved(dt)
+
+    def _moved(self, dt: float) -> Pose2D:
         sample = self.walk.sample(dt, legs=False)
         delta = relative(self._torso, sample.torso)
         self._torso = sample.torso

@@ -33,3 +33,14 @@ def test_a_kick_or_stand_request_stops_the_walk():
     for _ in range(30):
         moved = odo.advance(MotionRequest(MotionKind.KICK), 0.1)
     assert odo.standing and moved == pytest.approx((0.0, 0.0, 0.0), abs=1e-4)
+
+
+def test_simulator_velocity_commands_drive_the_same_walk():
+    by_request, by_velocity = WalkOdometer(), WalkOdometer()
+    for _ in range(40):
+        a = by_request.advance(WALK, 0.1)
+        b = by_velocity.advance_velocity(WALK.velocity, 0.1)
+        assert a == pytest.approx(b)
+    for _ in range(30):
+        by_velocity.advance_velocity((0.0, 0.0, 0.0), 0.1)
+    assert by_velocity.standing
