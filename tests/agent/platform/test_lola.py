@@ -1,6 +1,7 @@
 """LoLA: the joint order both ways, the wire format, and the emulator and platform end to end
 (sockets in a temporary folder, bounded waits, everything stops by itself)."""
 
+import os
 import socket
 import threading
 import time
@@ -283,6 +284,10 @@ def test_a_client_that_closes_ends_its_session_cleanly(emulator, sock_path):
     assert emulator.stats.errors == []
     with pytest.raises(LolaError, match="connection is closed"):
         body.sense()
+    started = time.monotonic()
+    emulator.stop()
+    assert time.monotonic() - started < 1.0  # a clean, prompt stop ...
+    assert emulator._thread is None and not os.path.exists(sock_path)  # ... that tidies up
 
 
 def test_silence_and_absence_are_clear_errors(sock_path):
