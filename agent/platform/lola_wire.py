@@ -165,7 +165,7 @@ def unpacker() -> msgpack.Unpacker:
     """A stream decoder with limits that fit LoLA's small maps (a hostile peer cannot make it
     allocate much)."""
     return msgpack.Unpacker(
-        raw=False, max_buffer_size=1 << 16, max_array_len=64, max_map_len=64, max_str_len=256
+        raw=False, max_buffer_size=1 << 20, max_array_len=64, max_map_len=64, max_str_len=256
     )
 
 

@@ -323,3 +323,13 @@ def test_a_raw_joint_command_is_clamped_before_it_reaches_the_motors(positions, 
         lo, hi = nao.JOINT_LIMITS[name]
         if lo <= given_ <= hi:
             assert sent == given_  # inside the limits: untouched
+
+
+def test_a_backlog_of_sensor_maps_is_read_not_mistaken_for_garbage():
+    one = wire.encode_sensors(wire.standing_sensor_map())
+    decoder = wire.unpacker()
+    backlog = one * 200  # 2.4 s of maps unread, more than one recv() returns
+    maps = []
+    for start in range(0, len(backlog), 65536):
+        maps += wire.next_maps(decoder, backlog[start : start + 65536], "sensor map")
+    assert len(maps) == 200
