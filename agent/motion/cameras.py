@@ -29,7 +29,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from agent.motion import kinematics as kin
-from agent.motion.nao import WALK_COM_HEIGHT
+from agent.motion import nao
+from agent.motion.nao import NECK_OFFSET_Z, WALK_COM_HEIGHT
 
 
 @dataclass(frozen=True)
@@ -57,6 +58,7 @@ TO_OPTICAL = np.array(
 
 
 def camera(name: str) -> Camera:
+    """The camera called ``name``; an unknown name is a ``ValueError`` naming the known."""
     try:
         return CAMERAS[name]
     except KeyError:
@@ -124,12 +126,51 @@ def camera_pose_ground(
     return np.asarray(torso, dtype=float) @ camera_pose(name, head_yaw, head_pitch)
 
 
+def look_at(
+    point: tuple[float, float, float],
+    *,
+    camera_name: str = "top",
+    torso_height: float = STAND_TORSO_HEIGHT,
+) -> tuple[float, float]:
+    """(HeadYaw, HeadPitch) that put ``point`` (ground frame, m; z = 0 for a ball on the
+    ground, near enough) on camera ``camera_name``'s optical axis, for an upright torso
+    ``torso_height`` up; clamped to the head's limits when the point is out of their reach.
+
+    The cameras sit in the head's x-z plane, so the yaw is the point's bearing; the pitch is
+    found by Newton's method on the angle between the optical axis and the point.
+
+    >>> yaw, pitch = look_at((1.0, 0.0, 0.0))
+    >>> round(yaw, 6), round(pitch, 3)
+    (0.0, 0.45)
+    """
+    cam = camera(name=camera_name)
+    x, y, z = point
+    yaw = math.atan2(y, x)
+    reach = math.hypot(x, y)
+    height = z - (torso_height + NECK_OFFSET_Z)  # the point below the neck: negative
+    ox, _, oz = cam.offset
+
+    def miss(pitch: float) -> float:
+        """How far (rad) the optical axis points above the point."""
+        c, s = math.cos(pitch), math.sin(pitch)
+        cx, cz = c * ox + s * oz, -s * ox + c * oz  # the camera, pitched with the head
+        return math.atan2(-(height - cz), reach - cx) - (pitch + cam.tilt)
+
+    pitch = math.atan2(-height, max(reach, 1e-3)) - cam.tilt
+    for _ in range(8):
+        h = 1e-6
+        slope = (miss(pitch + h) - miss(pitch - h)) / (2 * h)
+        pitch -= miss(pitch) / slope if abs(slope) > 1e-9 else 0.0
+    return nao.clamp_joint("HeadYaw", yaw), nao.clamp_joint("HeadPitch", pitch)
+
+
 __all__ = [
     "CAMERAS",
     "STAND_TORSO_HEIGHT",
     "TO_OPTICAL",
     "camera_pose",
     "camera_pose_ground",
+    "look_at",
     "torso_from_legs",
     "torso_upright",
 ]

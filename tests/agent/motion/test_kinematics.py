@@ -12,6 +12,7 @@ from agent.motion.cameras import (
     TO_OPTICAL,
     camera_pose,
     camera_pose_ground,
+    look_at,
     torso_from_legs,
     torso_upright,
 )
@@ -234,3 +235,23 @@ def test_legs_with_flat_feet_turned_apart_as_the_walk_turns():
         assert got[:3, 2] == pytest.approx((0, 0, 1), abs=1e-9)
         yaw_error = math.atan2(got[1, 0], got[0, 0]) - math.atan2(target[1, 0], target[0, 0])
         assert abs(yaw_error) < math.radians(1.0)
+
+
+@pytest.mark.parametrize("camera", ["top", "bottom"])
+@pytest.mark.parametrize(
+    "point", [(1.0, 0.0, 0.0), (0.8, 0.6, 0.0), (2.5, -1.0, 0.05), (0.9, 0.3, 0.0)]
+)
+def test_look_at_puts_the_point_on_the_optical_axis(camera, point):
+    yaw, pitch = look_at(point, camera_name=camera, torso_height=0.31)
+    pose = camera_pose_ground(camera, yaw, pitch, torso_height=0.31)
+    to_point = np.asarray(point) - pose[:3, 3]
+    axis = pose[:3, 0]
+    angle = math.acos(min(1.0, np.dot(axis, to_point) / np.linalg.norm(to_point)))
+    assert angle < 1e-6
+
+
+def test_look_at_stays_inside_the_head_limits():
+    yaw, pitch = look_at((0.05, -0.01, 0.0))  # at its own feet: the head cannot bend so far
+    assert pitch == nao.JOINT_LIMITS["HeadPitch"][1]
+    yaw, pitch = look_at((-1.0, -0.01, 0.0))  # behind
+    assert yaw == nao.JOINT_LIMITS["HeadYaw"][0]
