@@ -47,6 +47,14 @@ def sock_path(tmp_path):
 
 @pytest.fixture
 def emulator(sock_path):
+    # Patient enough that a busy test machine does not look like a stalled client.
+    emu = LolaEmulator(sock_path, stall_s=3.0).start()
+    yield emu
+    emu.stop()
+
+
+@pytest.fixture
+def impatient(sock_path):
     emu = LolaEmulator(sock_path, stall_s=0.3).start()
     yield emu
     emu.stop()
@@ -182,7 +190,8 @@ def test_a_late_answer_is_counted(emulator, sock_path):
         assert "3 late answers" in body.stats.report()
 
 
-def test_a_client_that_reads_but_never_answers_is_dropped_with_a_reason(emulator, sock_path):
+def test_a_client_that_reads_but_never_answers_is_dropped_with_a_reason(impatient, sock_path):
+    emulator = impatient
     with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as raw:
         raw.connect(sock_path)
         raw.settimeout(5.0)
@@ -195,7 +204,8 @@ def test_a_client_that_reads_but_never_answers_is_dropped_with_a_reason(emulator
         assert body.sense().joints
 
 
-def test_a_client_that_stops_reading_is_dropped_with_a_reason(emulator, sock_path):
+def test_a_client_that_stops_reading_is_dropped_with_a_reason(impatient, sock_path):
+    emulator = impatient
     with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as raw:
         raw.connect(sock_path)
         assert wait_for(lambda: emulator.stats.errors)
