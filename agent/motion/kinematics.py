@@ -233,7 +233,7 @@ def inverse(
     The legs are solved in closed form; ``keep_sole_flat`` replaces the target's tilt by a
     sole parallel to the torso's x-y plane (the ground under an upright torso), keeping its
     yaw. The head and arms use damped least squares from ``initial`` (default: the zero pose
-    and two more starts), clamped to the limits at every iteration; ``position_only`` ignores
+    and three more starts), clamped to the limits at every iteration; ``position_only`` ignores
     the target's orientation (an arm has five joints for six constraints). The angles
     returned are always inside the limits: when the target cannot be reached the answer is
     the nearest clamped solution with ``ok=False``.
@@ -398,7 +398,7 @@ def _dls(
     highs = np.array([nao.JOINT_LIMITS[j][1] for j in c.joints])
     starts = [np.asarray(initial, dtype=float)] if initial is not None else []
     starts += [np.clip(np.zeros(len(c.rows)), lows, highs), 0.5 * (lows + highs)]
-    starts.append(lows + 0.25 * (highs - lows))
+    starts += [lows + 0.25 * (highs - lows), lows + 0.75 * (highs - lows)]
     best, best_error = None, math.inf
     for start in starts:
         _check_angles(c, start)
