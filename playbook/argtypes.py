@@ -74,3 +74,25 @@ def host_port(text: str) -> tuple[str, int]:
     if not sep or not host:
         raise argparse.ArgumentTypeError(f"expected HOST:PORT, got {text!r}")
     return host, whole(1, 65535, what="port")(port)
+
+
+def reals(count: int, *, what: str = "numbers") -> Callable[[str], tuple[float, ...]]:
+    """``count`` finite numbers separated by commas, e.g. ``0.2,0,0.5``.
+
+    >>> reals(3, what="a velocity")("0.2,0,-0.5")
+    (0.2, 0.0, -0.5)
+    """
+
+    def parse(text: str) -> tuple[float, ...]:
+        parts = text.split(",")
+        try:
+            values = tuple(float(p) for p in parts)
+        except ValueError:
+            values = ()
+        if len(values) != count or not all(math.isfinite(v) for v in values):
+            raise argparse.ArgumentTypeError(
+                f"{what} must be {count} finite numbers separated by commas, got {text!r}"
+            )
+        return values
+
+    return parse
