@@ -14,7 +14,9 @@ from agent.platform.sim import WorldEnded
 
 class Runner:
     def __init__(self, brain: Brain, platform, team: TeamUdp, gc: Inbox, *, log=None,
-                 wait_s: float = 10.0) -> None:  # fmt: skip
+                 wait_s: float = 10.0, ended: tuple[type[BaseException], ...] = ()) -> None:  # fmt: skip
+        """``ended``: the body's exceptions that end the run (besides the world's end)."""
+        self._ended = (WorldEnded, *ended)
         self.brain = brain
         self.platform = platform
         self.team = team
@@ -32,7 +34,7 @@ class Runner:
         """One frame; False once the world has ended the match."""
         try:
             sensors = self.platform.sense()
-        except WorldEnded:
+        except self._ended:
             return False
         p = self.platform
         team = self._packets(self.team, getattr(p, "expected_team", None))
@@ -45,14 +47,19 @@ class Runner:
             p.report(out.decision, out.states, self.team.sent)
         try:
             p.act(out.motion, out.head)
-        except WorldEnded:
+        except self._ended:
             return False
         if self.log is not None:
             self.log.frame(inp, out)
         self.frames += 1
         return True
 
-    def run(self) -> int:
+    def run(self, seconds: float | None = None) -> int:
+        """Frames until the body or world ends (or ``seconds`` of wall time); how many ran."""
+        import time
+
+        end = None if seconds is None else time.monotonic() + seconds
         while self.step():
-            pass
+            if end is not None and time.monotonic() >= end:
+                break
         return self.frames

@@ -1,7 +1,8 @@
 """``playbook agent --team T --player N --playbook EXPORTED.py [--world HOST:PORT]``: one
 robot's agent. The exported module (``playbook export`` output) is all it plays by: no YAML
 is read. ``--world`` joins a simulated match (the simulator starts agents with it); without
-it the agent needs a robot platform, which this build does not have yet (exit 1, saying so).
+it the body is a Nao V6 through LoLA (``--platform lola --socket PATH``; ``playbook
+lola-emulator`` stands in for a robot).
 
 Exit status: 0 when the match ended, 1 when the playbook module, the world or a port cannot
 be used, 2 for a usage error.
@@ -25,8 +26,32 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--team", type=whole(0, 255, what="team number"))
     p.add_argument("--player", type=whole(1, 20, what="player number"))
     p.add_argument("--playbook", metavar="EXPORTED.py", help="the module 'playbook export' wrote")
-    p.add_argument("--world", type=host_port, metavar="HOST:PORT",
-                   help="join the simulated world listening there")  # fmt: skip
+    p.add_argument(
+        "--world",
+        type=host_port,
+        metavar="HOST:PORT",
+        help="join the simulated world listening there (the simulated body)",
+    )
+    p.add_argument(
+        "--platform",
+        choices=("sim", "lola"),
+        default=None,
+        help="the body: 'sim' with --world (the default then), 'lola' a Nao V6 "
+        "through LoLA's socket (the default without --world)",
+    )
+    p.add_argument(
+        "--socket",
+        default=None,
+        metavar="PATH",
+        help="--platform lola: LoLA's Unix socket (default /tmp/robocup)",
+    )
+    p.add_argument(
+        "--seconds",
+        type=real(0.0, what="seconds", lo_open=True),
+        help="stop after this much wall time (default: run until the body ends)",
+    )
+    p.add_argument("--send-rate", type=real(0.0, 100.0, what="Hz", lo_open=True), default=6.0,
+                   help="--platform lola: team messages per second at most (6)")  # fmt: skip
     p.add_argument("--interface", default="127.0.0.1", help="address the UDP sockets bind")
     p.add_argument("--port-offset", type=whole(0, 50000, what="offset"), default=0)
     p.add_argument("--navigator", choices=("omni", "spin-walk-spin"), default="omni")
@@ -63,15 +88,54 @@ def main(argv: list[str] | None = None) -> int:
     except ExportError as exc:
         print(f"playbook agent: {exc}", file=sys.stderr)
         return 1
-    if args.world is None:
-        print("playbook agent: no robot platform in this build yet; join a simulated match "
-              "with --world HOST:PORT", file=sys.stderr)  # fmt: skip
-        return 1
+    platform = args.platform or ("sim" if args.world is not None else "lola")
+    if platform == "sim" and args.world is None:
+        print("playbook agent: --platform sim needs --world HOST:PORT", file=sys.stderr)
+        return 2
     try:
+        if platform == "lola":
+            return _on_lola(args, playbook)
         return _in_world(args, playbook)
-    except (OSError, ConnectionError) as exc:
+    except (OSError, ConnectionError, ValueError) as exc:
         print(f"playbook agent: {exc}", file=sys.stderr)
         return 1
+
+
+def _on_lola(args, playbook) -> int:
+    """On a Nao: LoLA's socket for the body, the field network for the GameController and
+    the team (broadcast on the team port)."""
+    from agent.brain import AgentConfig, Brain
+    from agent.comm.gamecontroller import GAMECONTROLLER_PORT
+    from agent.comm.team_udp import Inbox, TeamUdp, TeamUdpConfig
+    from agent.log import FrameLog
+    from agent.platform.lola import LolaPlatform
+    from agent.platform.lola_wire import DEFAULT_SOCKET, LolaError
+    from agent.runner import Runner
+
+    try:
+        body = LolaPlatform(args.socket or DEFAULT_SOCKET)
+    except LolaError as exc:
+        print(f"playbook agent: LoLA: {exc}", file=sys.stderr)
+        return 1
+    team = TeamUdp(TeamUdpConfig(args.team, interface=args.interface, port_offset=args.port_offset))
+    gc = Inbox(args.interface, GAMECONTROLLER_PORT + args.port_offset, broadcast=True)
+    brain = Brain(args.team, args.player, playbook,
+                  AgentConfig(navigator=args.navigator, send_rate_hz=args.send_rate))  # fmt: skip
+    log = None
+    if args.log:
+        log = FrameLog(args.log, team=args.team, player=args.player, playbook=args.playbook,
+                       config=brain.agent_config)  # fmt: skip
+    try:
+        runner = Runner(brain, body, team, gc, log=log, ended=(LolaError,))
+        frames = runner.run(args.seconds)
+    finally:
+        if log is not None:
+            log.close()
+        body.close()
+        team.close()
+        gc.close()
+    print(f"playbook agent: {frames} frames; LoLA: {body.stats.report()}", file=sys.stderr)
+    return 0
 
 
 def _in_world(args, playbook) -> int:
@@ -98,7 +162,7 @@ def _in_world(args, playbook) -> int:
         log = FrameLog(args.log, team=args.team, player=args.player, playbook=args.playbook,
                        config=brain.agent_config)  # fmt: skip
     try:
-        Runner(brain, platform, team, gc, log=log, wait_s=args.wait_s).run()
+        Runner(brain, platform, team, gc, log=log, wait_s=args.wait_s).run(args.seconds)
     finally:
         if log is not None:
             log.close()

@@ -27,9 +27,10 @@ def test_agent_reads_a_bundle_config(tmp_path, capsys):
     out = tmp_path / "b"
     bundle_cli.main(["--team", "9", "-o", str(out), "--players", "3"])
     capsys.readouterr()
-    # A valid config: the agent gets as far as asking for a body.
-    assert agent_cli.main(["--config", str(out / "robots" / "player-3.json")]) == 1
-    assert "no robot platform" in capsys.readouterr().err
+    # A valid config: the agent gets as far as connecting to its body (LoLA; none here).
+    assert agent_cli.main(["--config", str(out / "robots" / "player-3.json"),
+                           "--socket", str(tmp_path / "no-lola")]) == 1  # fmt: skip
+    assert "cannot connect to LoLA" in capsys.readouterr().err
     bad = out / "robots" / "player-3.json"
     bad.write_text(json.dumps({**json.loads(bad.read_text()), "player": 99}))
     assert agent_cli.main(["--config", str(bad)]) == 1
