@@ -14,8 +14,11 @@ from agent.platform.sim import WorldEnded
 
 class Runner:
     def __init__(self, brain: Brain, platform, team: TeamUdp, gc: Inbox, *, log=None,
-                 wait_s: float = 10.0, ended: tuple[type[BaseException], ...] = ()) -> None:  # fmt: skip
-        """``ended``: the body's exceptions that end the run (besides the world's end)."""
+                 wait_s: float = 10.0, ended: tuple[type[BaseException], ...] = (),
+                 returns=None) -> None:  # fmt: skip
+        """``ended``: the body's exceptions that end the run (besides the world's end).
+        ``returns``: a ``ReturnSender`` answering the GameController (on a real field)."""
+        self.returns = returns
         self._ended = (WorldEnded, *ended)
         self.brain = brain
         self.platform = platform
@@ -43,6 +46,8 @@ class Runner:
         out = self.brain.step(inp)
         if out.packet is not None:
             self.team.send(out.packet)
+        if self.returns is not None:
+            self.returns.maybe_send(inp.time_s, self.brain.perceived)
         if hasattr(p, "report"):
             p.report(out.decision, out.states, self.team.sent)
         try:

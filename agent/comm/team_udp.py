@@ -57,18 +57,20 @@ class Inbox:
             raise
         self.port = self._sock.getsockname()[1]
         self.received = 0
+        self.last_sender: str | None = None  # the address the newest datagram came from
 
     def receive_packets(self, limit: int = 256) -> list[bytes]:
         """Every datagram waiting now (up to ``limit``), without blocking."""
         out = []
         for _ in range(limit):
             try:
-                data, _ = self._sock.recvfrom(_RECV_BYTES)
+                data, (host, _) = self._sock.recvfrom(_RECV_BYTES)
             except (BlockingIOError, InterruptedError):
                 break
             except OSError:  # e.g. ICMP port unreachable from an earlier send on loopback
                 continue
             out.append(data)
+            self.last_sender = host
         self.received += len(out)
         return out
 

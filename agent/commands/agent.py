@@ -106,6 +106,7 @@ def _on_lola(args, playbook) -> int:
     the team (broadcast on the team port)."""
     from agent.brain import AgentConfig, Brain
     from agent.comm.gamecontroller import GAMECONTROLLER_PORT
+    from agent.comm.return_packets import ReturnSender
     from agent.comm.team_udp import Inbox, TeamUdp, TeamUdpConfig
     from agent.log import FrameLog
     from agent.platform.lola import LolaPlatform
@@ -125,12 +126,14 @@ def _on_lola(args, playbook) -> int:
     if args.log:
         log = FrameLog(args.log, team=args.team, player=args.player, playbook=args.playbook,
                        config=brain.agent_config)  # fmt: skip
+    returns = ReturnSender(args.team, args.player, gc, args.port_offset)
     try:
-        runner = Runner(brain, body, team, gc, log=log, ended=(LolaError,))
+        runner = Runner(brain, body, team, gc, log=log, ended=(LolaError,), returns=returns)
         frames = runner.run(args.seconds)
     finally:
         if log is not None:
             log.close()
+        returns.close()
         body.close()
         team.close()
         gc.close()

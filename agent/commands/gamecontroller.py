@@ -43,6 +43,9 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--team-port", type=whole(0, 65535, what="port"), action="append",
                    metavar="PORT", help="listen here instead of 10000+team+offset, one per "
                    "team in --teams order (0: any free port, printed at start)")  # fmt: skip
+    p.add_argument("--return-port", type=whole(0, 65535, what="port"), default=None,
+                   metavar="PORT", help="listen for robots' return packets here instead of "
+                   "3939+offset (0: any free port)")  # fmt: skip
     p.add_argument("--driven", action="store_true", help="simulated time, from stdin")
     p.add_argument("--seconds", type=real(0.0, what="seconds", lo_open=True),
                    help="stop after this much wall time")  # fmt: skip
@@ -87,7 +90,7 @@ def main(argv: list[str] | None = None) -> int:
         ports = dict(zip(teams, args.team_port, strict=True)) if args.team_port else None
         server = GameControllerServer(
             core, interface=args.interface, port_offset=args.port_offset,
-            destinations=args.dest, team_ports=ports,
+            destinations=args.dest, team_ports=ports, return_port=args.return_port,
         )  # fmt: skip
     except (ValueError, OSError) as exc:
         print(f"playbook gamecontroller: {exc}", file=sys.stderr)
@@ -184,7 +187,7 @@ def _wall(server, seconds: float | None) -> int:
         if line is None or line.strip() == "quit":
             break
         if line.strip() == "status":
-            print(_status(core), flush=True)
+            print(_status(core, server.robots_heard), flush=True)
             continue
         if not line.strip():
             continue
@@ -195,7 +198,7 @@ def _wall(server, seconds: float | None) -> int:
     return 0
 
 
-def _status(core) -> str:
+def _status(core, heard) -> str:
     t = core.config.teams
     pens = ", ".join(f"{t[i]}/{n} {left:.0f}s" for (i, n), (_, until) in sorted(core.penalties.items())
                      for left in [until - core.now])  # fmt: skip
@@ -203,5 +206,6 @@ def _status(core) -> str:
         f"{core.state.name} {'first' if core.first_half else 'second'} half, "
         f"{core.secs_remaining:.0f} s left, score {core.score[0]}:{core.score[1]}, "
         f"kick-off {t[core.kicking]}, budget {core.budget[0]}/{core.budget[1]}, "
-        f"penalised: {pens or 'none'}"
+        f"penalised: {pens or 'none'}, robots heard: "
+        f"{', '.join(f'{t}/{n}' for t, n in sorted(heard)) or 'none'}"
     )

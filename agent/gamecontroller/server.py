@@ -7,7 +7,14 @@ import select
 import socket
 import time
 
-from agent.comm.gamecontroller import GAMECONTROLLER_PORT, encode
+from agent.comm.gamecontroller import (
+    GAMECONTROLLER_PORT,
+    RETURN_PORT,
+    PacketError,
+    ReturnData,
+    decode_return,
+    encode,
+)
 from agent.comm.team_udp import team_port
 from agent.gamecontroller.core import GameControllerCore
 
@@ -28,9 +35,14 @@ class GameControllerServer:
         port_offset: int = 0,
         destinations: list[Address] | None = None,
         team_ports: dict[int, int] | None = None,
+        return_port: int | None = None,
     ) -> None:
+        """``return_port``: where robots' return packets arrive (None: 3939 moved by
+        ``port_offset``; 0: any free port)."""
         self.core = core
         self.sent = 0
+        self.robots_heard: dict[tuple[int, int], ReturnData] = {}  # (team, player) -> newest
+        self._returns: socket.socket | None = None
         self._out = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         self._listen: dict[int, socket.socket] = {}
         try:
@@ -45,10 +57,16 @@ class GameControllerServer:
                 s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
                 s.bind((interface, port))
                 s.setblocking(False)
+            r = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            self._returns = r
+            r.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+            r.bind((interface, RETURN_PORT + port_offset if return_port is None else return_port))
+            r.setblocking(False)
         except OSError:
             self.close()
             raise
         self.team_ports = {t: s.getsockname()[1] for t, s in self._listen.items()}
+        self.return_port = r.getsockname()[1]
 
     def send_packet(self) -> bytes:
         """Send the current game data to every destination; returns the packet."""
@@ -64,7 +82,11 @@ class GameControllerServer:
     def poll(self, timeout_s: float = 0.0) -> int:
         """Count the team packets waiting (waiting up to ``timeout_s`` for the first);
         returns how many were counted."""
-        ready, _, _ = select.select(list(self._listen.values()), [], [], max(0.0, timeout_s))
+        assert self._returns is not None
+        socks = [*self._listen.values(), self._returns]
+        ready, _, _ = select.select(socks, [], [], max(0.0, timeout_s))
+        if self._returns in ready:
+            self._read_returns()
         n = 0
         for team, s in self._listen.items():
             if s not in ready:
@@ -79,6 +101,21 @@ class GameControllerServer:
                 self.core.count_message(team)
                 n += 1
         return n
+
+    def _read_returns(self) -> None:
+        assert self._returns is not None
+        while True:
+            try:
+                data, _ = self._returns.recvfrom(2048)
+            except (BlockingIOError, InterruptedError):
+                return
+            except OSError:
+                continue
+            try:
+                r = decode_return(data)
+            except PacketError:
+                continue  # counted nowhere: a robot's bad answer must not stop the game
+            self.robots_heard[(r.team, r.player)] = r
 
     def heard(self) -> int:
         return sum(self.core.counted)
@@ -98,6 +135,8 @@ class GameControllerServer:
         self._out.close()
         for s in self._listen.values():
             s.close()
+        if self._returns is not None:
+            self._returns.close()
 
     def __enter__(self) -> GameControllerServer:
         return self

@@ -282,7 +282,7 @@ class ProcessMatch:
         args = ["--teams", f"{TEAM_NUMBERS[0]},{TEAM_NUMBERS[1]}", "--players", str(players),
                 "--half-seconds", str(max(1, math.ceil(sc.match.seconds))),
                 "--penalty-seconds", str(min(255, math.ceil(sc.match.penalty_seconds))),
-                "--budget", str(min(budget, NO_BUDGET)), "--team-port", "0", "--team-port", "0",
+                "--budget", str(min(budget, NO_BUDGET)), "--team-port", "0", "--team-port", "0", "--return-port", "0",
                 "--wait-s", str(self.config.agent_wait_s)]  # fmt: skip
         for host, gc_port in self._gc_addrs:
             args += ["--dest", f"{host}:{gc_port}"]

@@ -1,11 +1,13 @@
 """The project's GameController: states, kick-off, halves, goals, penalties, budget."""
 
 import io
+import os
 import socket
+import time
 
 import pytest
 
-from agent.comm.gamecontroller import Penalty, State, decode
+from agent.comm.gamecontroller import Penalty, State, decode, decode_return
 from agent.commands import gamecontroller as cli
 from agent.gamecontroller.core import CommandError, GameControllerCore, GCConfig
 from agent.gamecontroller.server import GameControllerServer
@@ -77,7 +79,7 @@ def test_budget_counted_from_real_packets_on_the_team_ports():
     c = core(budget=1200)
     c.command("ready")
     with GameControllerServer(
-        c, destinations=[rx.getsockname()], team_ports={17: 0, 4: 0}
+        c, destinations=[rx.getsockname()], team_ports={17: 0, 4: 0}, return_port=0
     ) as server:
         tx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         for _ in range(7):
@@ -99,6 +101,7 @@ def test_driven_command_line_answers_each_line(monkeypatch, capsys):
     host, port = rx.getsockname()
     monkeypatch.setattr("sys.stdin", io.StringIO("ready\ntime 0.0\ntime 1.2\nfly\nquit\n"))
     code = cli.main(["--driven", "--teams", "17,4", "--team-port", "0", "--team-port", "0",
+                     "--return-port", "0",
                      "--dest", f"{host}:{port}"])  # fmt: skip
     out = capsys.readouterr().out.splitlines()
     assert code == 0
@@ -115,3 +118,77 @@ def test_driven_command_line_answers_each_line(monkeypatch, capsys):
 def test_usage_errors_exit_2(capsys):
     assert cli.main(["--teams", "1"]) == 2
     assert "--teams" in capsys.readouterr().err
+
+
+def test_wall_time_gamecontroller_sends_2_hz_and_takes_terminal_commands():
+    import subprocess
+    import sys
+    import time
+
+    rx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    rx.bind(("127.0.0.1", 0))
+    rx.settimeout(5.0)
+    host, port = rx.getsockname()
+    proc = subprocess.Popen(
+        [sys.executable, "-c", "from playbook.cli import run; run()", "gamecontroller",
+         "--teams", "17,4", "--team-port", "0", "--team-port", "0", "--return-port", "0",
+         "--dest", f"{host}:{port}",
+         "--seconds", "30"],
+        stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    try:
+        first = decode(rx.recv(2048))
+        t0 = time.monotonic()
+        proc.stdin.write("ready\n")
+        proc.stdin.flush()
+        states, n = [], 0
+        while time.monotonic() - t0 < 1.6:
+            states.append(decode(rx.recv(2048)).state)
+            n += 1
+        proc.stdin.write("quit\n")
+        proc.stdin.flush()
+        assert proc.wait(10) == 0
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        rx.close()
+    assert first.state is State.INITIAL
+    assert 2 <= n <= 5  # 2 Hz
+    assert states[-1] is State.READY
+
+
+def test_return_packets_are_heard_and_robots_answer_the_gamecontroller():
+    from agent.comm.gamecontroller import encode_return
+    from agent.comm.return_packets import ReturnSender
+    from agent.comm.team_udp import Inbox
+    from coordination.brain import Perceived
+
+    c = core()
+    with GameControllerServer(c, destinations=[], team_ports={17: 0, 4: 0}, return_port=0) as s:
+        tx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        tx.sendto(b"RGrt junk", ("127.0.0.1", s.return_port))
+        tx.sendto(encode_return(3, 17, fallen=False, pose=(1.0, 0.5, 0.0), ball_age=None,
+                                ball=(0.0, 0.0)), ("127.0.0.1", s.return_port))  # fmt: skip
+        tx.close()
+        deadline = time.monotonic() + 5.0
+        while (17, 3) not in s.robots_heard and time.monotonic() < deadline:
+            s.poll(0.1)
+        assert s.robots_heard[(17, 3)].pose[:2] == pytest.approx((1.0, 0.5))
+    # The robot's side: it answers where the GameController's packets come from.
+    offset = 20000 + os.getpid() % 10000
+    gc_sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    gc_sock.bind(("127.0.0.1", 3939 + offset))
+    gc_sock.settimeout(5.0)
+    with Inbox("127.0.0.1", 0) as inbox:
+        sender = ReturnSender(17, 2, inbox, port_offset=offset)
+        p = Perceived((0.5, 0.0, 0.0), (1.5, 0.0), 0.2, 3, False)
+        assert not sender.maybe_send(0.0, p)  # no GameController heard yet
+        gc_sock.sendto(b"a GameController packet", ("127.0.0.1", inbox.port))
+        inbox.wait_packets(1, 5.0)
+        assert sender.maybe_send(1.0, p)
+        assert not sender.maybe_send(1.5, p)  # once a second
+        r = decode_return(gc_sock.recv(64))
+        sender.close()
+    gc_sock.close()
+    assert (r.player, r.team, r.ball_age) == (2, 17, pytest.approx(0.2))
+    assert r.ball == pytest.approx((1.0, 0.0))
