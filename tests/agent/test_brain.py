@@ -117,3 +117,26 @@ def test_penalised_and_finished(exported_nbites):
     gc.core.command("finish")
     out = b.step(frame(1.1, gc=(encode(gc.core.data()),)))
     assert out.states[0] == "gameFinished" and out.motion.kind is MotionKind.SIT
+
+
+def test_goalie_positions_then_clears_a_ball_in_its_box(exported_nbites):
+    b = make_brain(exported_nbites, player=1)
+    gc = GC()
+    out = _play(b, gc, pose=(-2.7, 0.0, 0.0), ball=(0.5, 0.5), frames=30)
+    assert out.decision.role == "GOALIE" and out.states[0] == "goaliePosition"
+    out = b.step(frame(3.1, pose=(-2.7, 0.0, 0.0), ball=(-2.6, 0.2), team=[_slow_mate(31)]))
+    assert out.decision.chasing and out.states[0] == "goalieChase"
+    assert out.motion.kind is MotionKind.WALK_TO
+
+
+def test_positioned_players_look_around_for_landmarks_now_and_then(exported_nbites):
+    b = make_brain(exported_nbites, player=3)
+    gc = GC()
+    seen = set()
+    packets = gc.to("ready", "set", "play")
+    for k in range(200):
+        out = b.step(frame(0.1 * k, pose=(-2.0, -1.0, 0.0), ball=(1.5, 1.0),
+                           gc=packets if k == 0 else (), team=[_slow_mate(k)]))  # fmt: skip
+        seen.add((out.states[0], out.states[1]))
+    assert ("positionForRole", "lookAround") in seen
+    assert ("positionForRole", "trackBall") in seen
