@@ -14,5 +14,5 @@ random:
   samples: 24
   send_rate_hz: {log_uniform: [0.5, 10]}
   budget: {choice: [null, 120, 60, 30]}
-  dead_teammate_timeout_s: {uniform: [0.5, 5]}
+  mate_timeout_s: {uniform: [0.5, 5]}
 plots: []

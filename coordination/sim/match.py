@@ -30,7 +30,7 @@ from typing import IO
 
 import numpy as np
 
-from coordination.brain import BrainConfig, Decision, GameInfo, Perceived, PlaybookBrain
+from coordination.brain import Decision, GameInfo, Perceived, PlaybookBrain
 from coordination.sim.controller import (
     BrainController,
     Controller,
@@ -53,7 +53,7 @@ from coordination.sim.referee import (
     ScheduledPenalty,
 )
 from coordination.sim.replay import ReplayLog, RobotView, Snapshot
-from coordination.sim.scenario import Scenario, TeamSpec
+from coordination.sim.scenario import Scenario
 from coordination.sim.skills import SIM_SKILLS
 from coordination.sim.walk import NAO_WALK, walk_command
 from coordination.sim.world import RobotSpec, World, WorldConfig
@@ -61,18 +61,6 @@ from coordination.situational import backup_position
 
 _TALKING_STATES = frozenset(("READY", "SET", "PLAYING"))  # SPL counts messages only then
 _STILL = (0.0, 0.0, 0.0)
-
-
-def _brain_config(team: TeamSpec) -> BrainConfig:
-    b = team.brain
-    return BrainConfig(
-        decider=b.decider,
-        chaser_thresholds=b.chaser,
-        defender_thresholds=b.defender,
-        mate_timeout_s=b.mate_timeout_s,
-        comm_timeout_s=b.comm_timeout_s,
-        own_ball_trust_s=b.own_ball_trust_s,
-    )
 
 
 class Match:
@@ -197,7 +185,7 @@ class Match:
             elif team.policy == "playbook":
                 assert team.playbook is not None
                 brain = PlaybookBrain(
-                    s.team, s.number, team.playbook, _brain_config(team), skills=SIM_SKILLS
+                    s.team, s.number, team.playbook, team.brain, skills=SIM_SKILLS
                 )
                 out.append(BrainController(brain, decoders[s.team]))
             else:

@@ -26,6 +26,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from coordination.params import section
+
 PACING_POLICIES = ("even", "greedy")
 # Float time steps (0.01 s frames) must not miss a send that is due to the microsecond.
 _TIME_SLACK_S = 1e-9
@@ -75,6 +77,9 @@ class RobotWindow:
     window: Window = Window(0.0)
 
 
+_DEFAULT = {p.name: p.default for p in section("network")}
+
+
 @dataclass(frozen=True)
 class NetworkConfig:
     """Everything about the network that does not change during a run.
@@ -88,12 +93,13 @@ class NetworkConfig:
     deaf / mute: robots that hear / send nothing for a while.
     """
 
-    send_rate_hz: float = 6.0
-    loss: float = 0.0
+    # The defaults of the parameter table's network rows (coordination.params).
+    send_rate_hz: float = _DEFAULT["send_rate_hz"]  # type: ignore[assignment]
+    loss: float = _DEFAULT["loss"]  # type: ignore[assignment]
     burst: GilbertElliott | None = None
-    latency_s: float = 0.0
-    jitter_s: float = 0.0
-    budget: int | None = None
+    latency_s: float = _DEFAULT["latency_s"]  # type: ignore[assignment]
+    jitter_s: float = _DEFAULT["jitter_s"]  # type: ignore[assignment]
+    budget: int | None = _DEFAULT["budget"]  # type: ignore[assignment]
     pacing: str = "even"
     breakdowns: tuple[Window, ...] = ()
     deaf: tuple[RobotWindow, ...] = ()

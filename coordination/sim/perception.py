@@ -21,36 +21,26 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from coordination.params import config_class
+
 Pose = tuple[float, float, float]
 Point = tuple[float, float]
 _TWO_PI = 2.0 * math.pi
 
 
-@dataclass(frozen=True)
-class PerceptionConfig:
-    """Sensor and localisation model. Lengths in m, angles in rad, times in s.
+PerceptionConfig = config_class(
+    "PerceptionConfig",
+    "perception",
+    __name__,
+    """Sensor and localisation model, made from the parameter table's perception section.
+    Lengths in m, angles in rad, times in s.
 
-    fov_rad: horizontal field of view of the camera swept by the head (Nao camera about
-        61 degrees, the head pans about +-60 more, so a robot tracking the ball covers 180).
-    miss_probability + miss_per_m * range: the chance to miss a visible ball in one frame.
-    range_sigma_m + range_sigma_per_m * range: the standard deviation of the measured range.
-    pose_sigma_xy_m / pose_sigma_theta_rad: the long-run spread of the pose estimate error;
-        pose_error_tau_s: how long that error takes to change (its correlation time).
-    occluder_radius_m: a robot hides the ball when the line of sight passes this close to its
-        centre; less than its footprint, as the camera looks down past the legs.
-    """
-
-    fov_rad: float = math.pi
-    max_range_m: float = 5.0
-    miss_probability: float = 0.05
-    miss_per_m: float = 0.03
-    range_sigma_m: float = 0.02
-    range_sigma_per_m: float = 0.05
-    bearing_sigma_rad: float = 0.03
-    pose_sigma_xy_m: float = 0.08
-    pose_sigma_theta_rad: float = 0.04
-    pose_error_tau_s: float = 3.0
-    occluder_radius_m: float = 0.1
+    The chance to miss a visible ball in one frame is miss_probability + miss_per_m * range;
+    the standard deviation of the measured range is range_sigma_m + range_sigma_per_m *
+    range. The field of view is the camera's (about 61 degrees on a Nao) widened by the head
+    pan (about +-60 more), so a robot tracking the ball covers 180; the occluder radius is
+    less than a robot's footprint, as the camera looks down past the legs.""",
+)
 
 
 @dataclass(frozen=True)

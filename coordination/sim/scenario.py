@@ -26,7 +26,10 @@ ball: [{at: 20, place: [2.5, 1.7]}]   # the referee puts the ball there (lost-ba
 
 Every time is seconds of the match clock (from the start of the match, whatever the game
 state); the match length counts on the same clock, so Ready and Set after a goal are part of
-it. The keys each section takes are the ``_Checker`` methods' tables below; values outside
+it. The tunable keys (``teams.T.decider``, ``teams.T.brain``, ``teams.T.thresholds.chaser``, the
+numbers of ``teams.T.network``, ``perception``) are the rows of the parameter table,
+``coordination.params`` (see docs/parameters.md); a retired name is refused with its new one.
+The other keys each section takes are the ``_Checker`` methods' tables below; values outside
 their ranges, unknown keys and player numbers not in the team are reported at their line and
 column.
 """
@@ -39,8 +42,9 @@ from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
-from coordination.deciders import DECIDERS
-from coordination.roles import DEFAULT_CHASER_THRESHOLDS, DEFAULT_DEFENDER_THRESHOLDS, Thresholds
+from coordination.brain import BrainConfig
+from coordination.params import BY_NAME, RETIRED, Param, section
+from coordination.roles import Thresholds
 from coordination.sim.network import (
     PACING_POLICIES,
     GilbertElliott,
@@ -92,24 +96,12 @@ class LossChange:
 
 
 @dataclass(frozen=True)
-class BrainSpec:
-    """Per-team decision settings (see ``coordination.brain.BrainConfig``)."""
-
-    decider: str = "seed"
-    chaser: Thresholds = DEFAULT_CHASER_THRESHOLDS
-    defender: Thresholds = DEFAULT_DEFENDER_THRESHOLDS
-    mate_timeout_s: float = 2.0
-    comm_timeout_s: float = 5.0
-    own_ball_trust_s: float = 1.0
-
-
-@dataclass(frozen=True)
 class TeamSpec:
     policy: str
     players: tuple[int, ...]
     playbook: Playbook | None = None
     playbook_source: str = ""
-    brain: BrainSpec = field(default_factory=BrainSpec)
+    brain: BrainConfig = field(default_factory=BrainConfig)
     network: NetworkConfig = field(default_factory=NetworkConfig)
     loss_changes: tuple[LossChange, ...] = ()
 
@@ -152,24 +144,6 @@ class Scenario:
 
     def with_seed(self, seed: int) -> Scenario:
         return replace(self, seed=seed)
-
-
-# Perception keys a scenario may override, with their allowed ranges (see
-# coordination.sim.perception.PerceptionConfig; kept here so this module stays free of the
-# simulator).
-PERCEPTION_KEYS: dict[str, tuple[float, float]] = {
-    "fov_rad": (0.0, 2 * math.pi),
-    "max_range_m": (0.0, 100.0),
-    "miss_probability": (0.0, 1.0),
-    "miss_per_m": (0.0, 1.0),
-    "range_sigma_m": (0.0, 10.0),
-    "range_sigma_per_m": (0.0, 10.0),
-    "bearing_sigma_rad": (0.0, math.pi),
-    "pose_sigma_xy_m": (0.0, 10.0),
-    "pose_sigma_theta_rad": (0.0, math.pi),
-    "pose_error_tau_s": (1e-3, 1e6),
-    "occluder_radius_m": (0.0, 1.0),
-}
 
 
 # -- loading -------------------------------------------------------------------------------------
@@ -345,7 +319,7 @@ class _Checker(Checker):
         team_size = pb.team_size if pb is not None else MAX_PLAYERS
         players = self.players(m["players"] if "players" in m else None, f"{path}.players",
                                team_size, pb)  # fmt: skip
-        brain = self.brain(m, path) if policy == "playbook" else BrainSpec()
+        brain = self.brain(m, path) if policy == "playbook" else BrainConfig()
         net, changes = (NetworkConfig(), ())
         if "network" in m:
             result = self.network(m["network"], f"{path}.network", players or ())
@@ -405,38 +379,48 @@ class _Checker(Checker):
             out.append(int(n))
         return tuple(out) if len(out) == len(items) else None
 
-    def brain(self, m: dict[str, Node], path: str) -> BrainSpec | None:
-        spec = BrainSpec()
+    def param(self, p: Param, node: Node, path: str) -> tuple[bool, object]:
+        """(ok, value) of one parameter of the table, checked against its row."""
+        if p.nullable and isinstance(node, Scalar) and node.value is None:
+            return True, None
+        if p.choices is not None:
+            v = self.choice(node, path, p.choices, p.name)
+            return v is not None, v
+        lo, hi = p.range
+        x = self.number(node, path, lo, hi, lo_open=p.lo_open, integer=p.type is int,
+                        unit=p.unit)  # fmt: skip
+        return x is not None, (float(x) if p.type is float and x is not None else x)
+
+    def brain(self, m: dict[str, Node], path: str) -> BrainConfig | None:
+        kw: dict[str, Any] = {}
         if "decider" in m:
-            d = self.choice(m["decider"], f"{path}.decider", list(DECIDERS))
-            if d is None:
+            ok, kw["decider"] = self.param(BY_NAME["decider"], m["decider"], f"{path}.decider")
+            if not ok:
                 return None
-            spec = replace(spec, decider=d)
+        defaults = BrainConfig()
         if "thresholds" in m:
             t = self.mapping(
                 m["thresholds"], f"{path}.thresholds", {"chaser": False, "defender": False}
             )
             if t is None:
                 return None
-            for key, default in (("chaser", spec.chaser), ("defender", spec.defender)):
+            for key in ("chaser", "defender"):
                 if key in t:
+                    default = getattr(defaults, f"{key}_thresholds")
                     th = self.thresholds(t[key], f"{path}.thresholds.{key}", default)
                     if th is None:
                         return None
-                    spec = replace(spec, **{key: th})
+                    kw[f"{key}_thresholds"] = th
         if "brain" in m:
-            b = self.mapping(
-                m["brain"], f"{path}.brain",
-                {"mate_timeout_s": False, "comm_timeout_s": False, "own_ball_trust_s": False},
-            )  # fmt: skip
+            rows = {p.name: p for p in section("brain") if p.name != "decider"}
+            b = self.mapping(m["brain"], f"{path}.brain", dict.fromkeys(rows, False), RETIRED)
             if b is None:
                 return None
             for key, v in b.items():
-                x = self.number(v, f"{path}.brain.{key}", 0.0, 3600.0, unit="s")
-                if x is None:
+                ok, kw[key] = self.param(rows[key], v, f"{path}.brain.{key}")
+                if not ok:
                     return None
-                spec = replace(spec, **{key: float(x)})
-        return spec
+        return BrainConfig(**kw)
 
     def thresholds(self, node: Node, path: str, default: Thresholds) -> Thresholds | None:
         t = self.mapping(node, path, {"epsilon": False, "delta": False, "lambda": False})
@@ -444,10 +428,14 @@ class _Checker(Checker):
             return None
         vals = {"epsilon": default.epsilon, "delta": default.delta, "lambda_": default.lambda_}
         for key, v in t.items():
-            x = self.number(v, f"{path}.{key}", 0.0, 1e6)
-            if x is None:
+            if path.endswith(".chaser"):  # the table's rows; DEFENDER ones are in metres
+                ok, x = self.param(BY_NAME[key], v, f"{path}.{key}")
+            else:
+                x = self.number(v, f"{path}.{key}", 0.0, 1e6)
+                ok, x = x is not None, (float(x) if x is not None else None)
+            if not ok:
                 return None
-            vals["lambda_" if key == "lambda" else key] = float(x)
+            vals["lambda_" if key == "lambda" else key] = x
         try:
             return Thresholds(**vals)
         except ValueError as exc:
@@ -459,29 +447,17 @@ class _Checker(Checker):
     ) -> tuple[NetworkConfig, tuple[LossChange, ...]] | None:
         m = self.mapping(
             node, path,
-            {"send_rate_hz": False, "loss": False, "burst": False, "latency_s": False,
-             "jitter_s": False, "budget": False, "pacing": False, "timeline": False},
+            {**{p.name: False for p in section("network")}, "burst": False, "pacing": False,
+             "timeline": False},
         )  # fmt: skip
         if m is None:
             return None
         kw: dict[str, Any] = {}
         ok = True
-        for key, lo, hi, lo_open, unit in (
-            ("send_rate_hz", 0.0, 1000.0, True, "Hz"),
-            ("loss", 0.0, 1.0, False, ""),
-            ("latency_s", 0.0, 60.0, False, "s"),
-            ("jitter_s", 0.0, 60.0, False, "s"),
-        ):
-            if key in m:
-                x = self.number(m[key], f"{path}.{key}", lo, hi, lo_open=lo_open, unit=unit)
-                ok &= x is not None
-                kw[key] = x
-        if "budget" in m:
-            v = m["budget"]
-            if not (isinstance(v, Scalar) and v.value is None):
-                x = self.number(v, f"{path}.budget", 0, 10**9, integer=True, unit="messages")
-                ok &= x is not None
-                kw["budget"] = x
+        for p in section("network"):
+            if p.name in m:
+                good, kw[p.name] = self.param(p, m[p.name], f"{path}.{p.name}")
+                ok &= good
         if "pacing" in m:
             kw["pacing"] = self.choice(m["pacing"], f"{path}.pacing", PACING_POLICIES)
             ok &= kw["pacing"] is not None
@@ -664,13 +640,13 @@ class _Checker(Checker):
         return tuple(out)
 
     def perception(self, node: Node) -> tuple[tuple[str, float], ...]:
-        m = self.mapping(node, "perception", dict.fromkeys(PERCEPTION_KEYS, False))
+        rows = {p.name: p for p in section("perception")}
+        m = self.mapping(node, "perception", dict.fromkeys(rows, False))
         if m is None:
             return ()
         out = []
         for key, v in m.items():
-            lo, hi = PERCEPTION_KEYS[key]
-            x = self.number(v, f"perception.{key}", lo, hi)
-            if x is not None:
-                out.append((key, float(x)))
+            ok, x = self.param(rows[key], v, f"perception.{key}")
+            if ok:
+                out.append((key, x))
         return tuple(out)

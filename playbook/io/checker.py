@@ -99,18 +99,21 @@ class Checker:
         return span(lo, hi, lo_open)
 
     def entries(
-        self, node: Node | None, path: str, keys: Mapping[str, bool]
-    ) -> dict[str, tuple[Scalar, Node]] | None:
+        self, node: Node | None, path: str, keys: Mapping[str, bool],
+        retired: Mapping[str, str] | None = None,
+    ) -> dict[str, tuple[Scalar, Node]] | None:  # fmt: skip
         """The (key, value) nodes of a mapping whose keys are among ``keys`` (name ->
         required); unknown keys, at the key, and missing required ones, at the mapping, are
-        problems."""
+        problems. A key of ``retired`` (old name -> new name) is a problem naming the new."""
         if not isinstance(node, Map):
             self.bad(node, path, f"expected a mapping with {', '.join(keys)}, got {describe(node)}")
             return None
         out: dict[str, tuple[Scalar, Node]] = {}
         for key, value in node.entries:
             k = key.value
-            if not isinstance(k, str) or k not in keys:
+            if retired and isinstance(k, str) and k in retired and k not in keys:
+                self.bad(key, join(path, k), f"'{k}' is retired: it is now '{retired[k]}'")
+            elif not isinstance(k, str) or k not in keys:
                 self.bad(key, join(path, k), unknown("key", k, keys))
             else:
                 out[k] = (key, value)
@@ -120,10 +123,11 @@ class Checker:
         return out
 
     def mapping(
-        self, node: Node | None, path: str, keys: Mapping[str, bool]
-    ) -> dict[str, Node] | None:
+        self, node: Node | None, path: str, keys: Mapping[str, bool],
+        retired: Mapping[str, str] | None = None,
+    ) -> dict[str, Node] | None:  # fmt: skip
         """The value nodes of ``entries``."""
-        m = self.entries(node, path, keys)
+        m = self.entries(node, path, keys, retired)
         return None if m is None else {k: v for k, (_, v) in m.items()}
 
     def seq(self, node: Node, path: str, *, non_empty: bool = True) -> tuple[Node, ...] | None:

@@ -19,6 +19,7 @@ import time
 from dataclasses import dataclass, replace
 from pathlib import Path
 
+from coordination.params import BY_NAME, SECTIONS
 from coordination.sim.sweep.points import Point
 from coordination.sim.sweep.spec import PARAMETERS, Value
 
@@ -81,28 +82,15 @@ def configure(point: Point):
     p = dict(point.params)
     home = scenario.home
     brain, net = home.brain, home.network
+    by = {sec: {k: v for k, v in p.items() if BY_NAME[k].section == sec} for sec in SECTIONS}
     try:
-        chaser = brain.chaser
-        if {"epsilon", "delta", "lambda"} & p.keys():
-            chaser = type(chaser)(
-                epsilon=float(p.get("epsilon", chaser.epsilon)),  # type: ignore[arg-type]
-                delta=float(p.get("delta", chaser.delta)),  # type: ignore[arg-type]
-                lambda_=float(p.get("lambda", chaser.lambda_)),  # type: ignore[arg-type]
-            )
-        brain = replace(
-            brain,
-            decider=p.get("decider", brain.decider),
-            chaser=chaser,
-            mate_timeout_s=p.get("dead_teammate_timeout_s", brain.mate_timeout_s),
-            comm_timeout_s=p.get("comm_timeout_s", brain.comm_timeout_s),
-        )
-        net = replace(
-            net,
-            loss=p.get("loss", net.loss),
-            send_rate_hz=p.get("send_rate_hz", net.send_rate_hz),
-            budget=p.get("budget", net.budget),
-            latency_s=p.get("latency_s", net.latency_s),
-        )
+        chaser = brain.chaser_thresholds
+        if by["chaser"]:
+            c = {"epsilon": chaser.epsilon, "delta": chaser.delta, "lambda": chaser.lambda_}
+            c.update(by["chaser"])
+            chaser = type(chaser)(epsilon=c["epsilon"], delta=c["delta"], lambda_=c["lambda"])
+        brain = replace(brain, chaser_thresholds=chaser, **by["brain"])
+        net = replace(net, **by["network"])
     except ValueError as exc:  # the frozen configs check themselves
         raise InvalidPoint(str(exc)) from None
     if home.policy != "playbook" and p:
@@ -113,13 +101,11 @@ def configure(point: Point):
 def effective(scenario) -> tuple[tuple[str, Value], ...]:
     """Every sweep parameter as the home team of ``scenario`` plays it."""
     b, n = scenario.home.brain, scenario.home.network
-    values: dict[str, Value] = {
-        "decider": b.decider, "epsilon": b.chaser.epsilon, "delta": b.chaser.delta,
-        "lambda": b.chaser.lambda_, "loss": n.loss, "send_rate_hz": n.send_rate_hz,
-        "budget": n.budget, "latency_s": n.latency_s,
-        "dead_teammate_timeout_s": b.mate_timeout_s, "comm_timeout_s": b.comm_timeout_s,
-    }  # fmt: skip
-    return tuple((name, values[name]) for name in PARAMETERS)
+    where = {"brain": b, "chaser": b.chaser_thresholds, "network": n}
+    return tuple(
+        (name, getattr(where[BY_NAME[name].section], "lambda_" if name == "lambda" else name))
+        for name in PARAMETERS
+    )
 
 
 def flatten(report: dict) -> tuple[tuple[str, float | int], ...]:

@@ -28,13 +28,12 @@ A parameter a point does not set keeps the scenario's value.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
-from coordination.deciders import DECIDERS
-from playbook.io.checker import Checker, describe, span, unknown
+from coordination.params import RETIRED, Param, sweepable
+from playbook.io.checker import Checker, describe
 from playbook.io.errors import PlaybookError, Problem
 from playbook.io.yamlsafe import Map, Node, Scalar, parse
 from playbook.shipped import shipped_file
@@ -58,72 +57,29 @@ class Parameter:
     check: Callable[[object], Value]
 
 
-def _number(
-    lo: float, hi: float, *, lo_open: bool = False, unit: str = ""
-) -> Callable[[object], Value]:
+def _threshold(p: Param) -> Callable[[object], Value]:
+    # A threshold may instead name another one, resolved per point when the grid is expanded.
     def check(v: object) -> Value:
-        if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
-            raise ValueError(f"expected a number{unit and ' (' + unit + ')'}, got {v!r}")
-        if v < lo or v > hi or (lo_open and v == lo):
-            raise ValueError(f"must be {span(lo, hi, lo_open)}{unit and ' ' + unit}, got {v}")
-        return float(v)
+        if isinstance(v, str):
+            if v not in THRESHOLD_NAMES:
+                raise ValueError(
+                    f"expected a number ({p.unit}) or one of {', '.join(THRESHOLD_NAMES)}, "
+                    f"got {v!r}"
+                )
+            return v
+        return p.check(v)
 
     return check
 
 
-def _decider(v: object) -> Value:
-    if not isinstance(v, str) or v not in DECIDERS:
-        raise ValueError(unknown("decider", v, DECIDERS))
-    return v
+def _meaning(p: Param) -> str:
+    return f"{p.meaning}{', ' + p.unit if p.unit else ''}"
 
 
-def _budget(v: object) -> Value:
-    if v is None:
-        return None  # no budget at all
-    if isinstance(v, bool) or not isinstance(v, int) or not 0 <= v <= 10**9:
-        raise ValueError(
-            f"expected a whole number of messages >= 0, or null for no limit, got {v!r}"
-        )
-    return int(v)
-
-
-def _threshold(v: object) -> Value:
-    # A threshold may instead name another one, resolved per point when the grid is expanded.
-    if isinstance(v, str):
-        if v not in THRESHOLD_NAMES:
-            raise ValueError(
-                f"expected a number (s) or one of {', '.join(THRESHOLD_NAMES)}, got {v!r}"
-            )
-        return v
-    return _number(0.0, 1e6, unit="s")(v)
-
-
+# The sweepable rows of the parameter table, in table order (the CSV's column order).
 PARAMETERS: dict[str, Parameter] = {
-    p.name: p
-    for p in (
-        Parameter("decider", "CHASER decider: seed, nearest or stay_bonus", _decider),
-        Parameter("epsilon", "chase-time threshold to start claiming, s", _threshold),
-        Parameter("delta", "chase-time threshold to let go (> epsilon), s", _threshold),
-        Parameter("lambda", "chase-time margin to ignore a higher caller, s", _threshold),
-        Parameter("loss", "Bernoulli packet loss per link", _number(0.0, 1.0)),
-        Parameter(
-            "send_rate_hz",
-            "messages per robot per second",
-            _number(0.0, 1000.0, lo_open=True, unit="Hz"),
-        ),
-        Parameter("budget", "team message budget per game (null: none)", _budget),
-        Parameter("latency_s", "network latency, s", _number(0.0, 60.0, unit="s")),
-        Parameter(
-            "dead_teammate_timeout_s",
-            "a teammate silent this long counts as gone, s",
-            _number(0.0, 3600.0, lo_open=True, unit="s"),
-        ),  # fmt: skip
-        Parameter(
-            "comm_timeout_s",
-            "nothing heard this long starts the fail-safe, s",
-            _number(0.0, 3600.0, lo_open=True, unit="s"),
-        ),  # fmt: skip
-    )
+    p.name: Parameter(p.name, _meaning(p), _threshold(p) if p.section == "chaser" else p.check)
+    for p in sweepable()
 }
 
 
@@ -332,7 +288,7 @@ class _Checker(Checker):
         return tuple(out) if len(out) == len(items) else None
 
     def grid(self, node: Node) -> tuple[tuple[str, tuple[Value, ...]], ...] | None:
-        m = self.mapping(node, "grid", dict.fromkeys(PARAMETERS, False))
+        m = self.mapping(node, "grid", dict.fromkeys(PARAMETERS, False), RETIRED)
         if m is None:
             return None
         ok = True
@@ -361,7 +317,7 @@ class _Checker(Checker):
 
     def random(self, node: Node, in_grid: set[str]) -> RandomSpec | None:
         keys = {"samples": True, **dict.fromkeys(PARAMETERS, False)}
-        m = self.entries(node, "random", keys)
+        m = self.entries(node, "random", keys, RETIRED)
         if m is None:
             return None
         for pname in in_grid & m.keys():

@@ -6,7 +6,7 @@ from pathlib import Path
 from coordination.brain import LibraryPlaybook, PlaybookBrain
 from coordination.sim import scenario as scenarios
 from coordination.sim.controller import BrainController
-from coordination.sim.match import Match, _brain_config
+from coordination.sim.match import Match
 from coordination.sim.skills import SIM_SKILLS
 
 ROOT = Path(__file__).resolve().parents[3]
@@ -58,7 +58,7 @@ def test_a_narrow_playbook_source_plays_the_same_match():
     def factory(team, number):
         spec = sc.teams[team]
         sources.append(Narrow(spec.playbook))
-        brain = PlaybookBrain(team, number, sources[-1], _brain_config(spec), skills=SIM_SKILLS)
+        brain = PlaybookBrain(team, number, sources[-1], spec.brain, skills=SIM_SKILLS)
         return BrainController(brain)
 
     narrow = report(sc, {(0, n): factory for n in sc.home.players})

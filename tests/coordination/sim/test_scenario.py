@@ -70,7 +70,7 @@ def test_a_good_scenario_becomes_the_model():
     assert sc.field.name == "nao2008"
     assert sc.home.players == (1, 2, 3, 4) and sc.away.players == (1, 2, 3)
     assert sc.away.policy == "simple" and sc.away.playbook is None
-    assert sc.home.brain.chaser.lambda_ == 1.2
+    assert sc.home.brain.chaser_thresholds.lambda_ == 1.2
     net = sc.home.network
     assert net.loss == 0.1 and net.budget == 600 and net.burst.p_bad_to_good == 0.3
     assert [(w.start_s, w.end_s) for w in net.breakdowns] == [(60.0, 120.0)]
@@ -156,3 +156,28 @@ def test_cannot_read_is_a_problem_too(tmp_path):
     with pytest.raises(PlaybookError) as exc:
         scenarios.load(tmp_path / "missing.yaml")
     assert "cannot read" in str(exc.value)
+
+
+def test_a_retired_brain_key_is_located_and_names_the_new_one(tmp_path):
+    text = (
+        "format: 1\nname: x\nteams:\n  home:\n    playbook: nbites2008\n    players: 2\n"
+        "    brain: {dead_teammate_timeout_s: 3}\n  away: {policy: simple, players: 2}\n"
+    )
+    with pytest.raises(PlaybookError) as exc:
+        scenarios.loads(text, "old.yaml")
+    (p,) = exc.value.problems
+    assert (p.file, p.line, p.column) == ("old.yaml", 7, 13)
+    assert "retired" in p.message and "'mate_timeout_s'" in p.message
+
+
+def test_every_brain_parameter_of_the_table_is_a_scenario_key():
+    from coordination.params import section
+
+    rows = [p for p in section("brain") if p.name != "decider"]
+    brain = ", ".join(f"{p.name}: {p.range[1]}" for p in rows)
+    text = (
+        "format: 1\nname: x\nteams:\n  home:\n    playbook: nbites2008\n    players: 2\n"
+        f"    brain: {{{brain}}}\n  away: {{policy: simple, players: 2}}\n"
+    )
+    config = scenarios.loads(text, "all.yaml").home.brain
+    assert [getattr(config, p.name) for p in rows] == [p.range[1] for p in rows]

@@ -7,7 +7,7 @@ from pathlib import Path
 from coordination.brain import PlaybookBrain
 from coordination.sim import scenario as scenarios
 from coordination.sim.controller import BrainController, Inputs, Output
-from coordination.sim.match import Match, _brain_config
+from coordination.sim.match import Match
 from coordination.sim.skills import SIM_SKILLS
 
 ROOT = Path(__file__).resolve().parents[3]
@@ -36,7 +36,7 @@ def test_the_playbook_brain_supplied_by_the_caller_plays_as_the_default():
         # Its own decoder per robot, not the team's shared one: decoding is pure, so the
         # match is the same.
         home = sc.teams[team]
-        brain = PlaybookBrain(team, number, home.playbook, _brain_config(home), skills=SIM_SKILLS)
+        brain = PlaybookBrain(team, number, home.playbook, home.brain, skills=SIM_SKILLS)
         return BrainController(brain)
 
     controllers = {(0, n): factory for n in sc.home.players}

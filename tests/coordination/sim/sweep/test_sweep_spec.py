@@ -25,7 +25,7 @@ grid:
 random:
   samples: 4
   send_rate_hz: {uniform: [2, 8]}
-  dead_teammate_timeout_s: {log_uniform: [1, 8]}
+  mate_timeout_s: {log_uniform: [1, 8]}
   decider: {choice: [seed, nearest]}
 plots: [headline]
 recommend: {target_loss: 0.3}
@@ -45,7 +45,7 @@ def test_a_good_file_reads_as_written():
     assert dict(spec.random.draws) == {
         "decider": Choice(("seed", "nearest")),
         "send_rate_hz": Uniform(2.0, 8.0),
-        "dead_teammate_timeout_s": Uniform(1.0, 8.0, log=True),
+        "mate_timeout_s": Uniform(1.0, 8.0, log=True),
     }
     assert spec.plots == ("headline",) and spec.recommend.target_loss == 0.3
 
@@ -147,3 +147,25 @@ def test_sweep_modules_import_no_simulator_dask_or_matplotlib():
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
+
+
+@pytest.mark.parametrize(
+    "text, where, path",
+    [
+        (HEAD + "grid:\n  dead_teammate_timeout_s: [1, 2]\n", (4, 3), "grid.dead_teammate_timeout_s"),
+        (HEAD + "random:\n  samples: 2\n  dead_teammate_timeout_s: {uniform: [1, 2]}\n", (5, 3),
+         "random.dead_teammate_timeout_s"),
+    ],
+)  # fmt: skip
+def test_a_retired_parameter_name_is_located_and_names_the_new_one(text, where, path):
+    found = [(line, col, p) for line, col, p, m in problems(text) if "retired" in m]
+    assert found == [(*where, path)]
+    assert any("'mate_timeout_s'" in m for *_, m in problems(text))
+
+
+def test_the_sweep_varies_exactly_the_sweepable_rows_of_the_parameter_table():
+    from coordination.params import PARAMS
+    from coordination.sim.sweep.spec import PARAMETERS
+
+    assert list(PARAMETERS) == [p.name for p in PARAMS if p.sweep]
+    assert {"mate_timeout_s", "comm_timeout_s", "epsilon", "loss"} <= PARAMETERS.keys()
