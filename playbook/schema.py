@@ -54,7 +54,20 @@ def schema_text() -> str:
 
 
 def schema() -> Schema:
-    defs: Schema = {
+    """The JSON Schema of the playbook format: the top-level object, then one definition per
+    part (basic values, the four tables' entries, the position and heading shapes)."""
+    defs: Schema = {**_basic_defs(), **_entry_defs(), **_shape_defs()}
+    return {
+        "$schema": DRAFT,
+        "title": "Playbook",
+        "description": f"A team strategy playbook, format {FORMAT_VERSION} (docs/playbook-format.md)",
+        **_top(),
+        "$defs": defs,
+    }
+
+
+def _basic_defs() -> Schema:
+    return {
         "name": {
             "type": "string",
             "pattern": f"^{NAME_PATTERN}$",
@@ -78,6 +91,12 @@ def schema() -> Schema:
         },
         "slots": _list(_ref("slot")),
         "condition": _condition(),
+    }
+
+
+def _entry_defs() -> Schema:
+    """An entry of each of the four tables: strategy, formation, role, sub-role."""
+    return {
         "strategy": _object(
             STRATEGY_KEYS,
             {
@@ -125,6 +144,11 @@ def schema() -> Schema:
                 },
             },
         ),
+    }
+
+
+def _shape_defs() -> Schema:
+    return {
         "position": _typed(POSITION_KEYS, _position_values(), POSITION_TYPES),
         "heading": _typed(
             HEADING_KEYS,
@@ -132,8 +156,11 @@ def schema() -> Schema:
             HEADING_TYPES,
         ),
     }
+
+
+def _top() -> Schema:
     table = {name: _table(name) for name in ("strategy", "formation", "role", "sub_role")}
-    top = _object(
+    return _object(
         PLAYBOOK_KEYS,
         {
             "format": {"const": FORMAT_VERSION, "description": "the format version"},
@@ -156,13 +183,6 @@ def schema() -> Schema:
             "sub_roles": table["sub_role"],
         },
     )
-    return {
-        "$schema": DRAFT,
-        "title": "Playbook",
-        "description": f"A team strategy playbook, format {FORMAT_VERSION} (docs/playbook-format.md)",
-        **top,
-        "$defs": defs,
-    }
 
 
 def _ref(name: str) -> Schema:

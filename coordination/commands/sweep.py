@@ -34,9 +34,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--retries", type=whole(0), default=None, metavar="N",
                    help="runs again of a point whose worker raised or died (default: 2)")  # fmt: skip
     p.add_argument("--fresh", action="store_true", help="discard earlier results in --out")
-    p.add_argument(
-        "--top", type=whole(1), default=15, metavar="N", help="rows of the ranked table"
-    )
+    p.add_argument("--top", type=whole(1), default=15, metavar="N", help="rows of the ranked table")
     p.add_argument("--target-loss", type=real(0.0, 1.0, what="a loss rate"), metavar="P",
                    help="recommend thresholds for this loss rate (default: the sweep file's)")  # fmt: skip
     p.add_argument("--no-plots", action="store_true", help="write no figures")
@@ -61,16 +59,11 @@ def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     from rich.console import Console
 
-    from coordination.sim.sweep import plots
     from coordination.sim.sweep.backends import DEFAULT_RETRIES
     from coordination.sim.sweep.points import expand
-    from coordination.sim.sweep.recommend import recommend
     from coordination.sim.sweep.runner import check_points, run_sweep
     from coordination.sim.sweep.spec import load
     from coordination.sim.sweep.store import StoreError
-    from coordination.sim.sweep.summary import SUMMARY as SUMMARY_FILE
-    from coordination.sim.sweep.summary import markdown, print_console
-    from playbook.io import write_atomic
     from playbook.io.errors import PlaybookError
 
     err = Console(stderr=True, highlight=False)
@@ -116,7 +109,17 @@ def main(argv: list[str] | None = None) -> int:
         return 130
     finally:
         backend.close()
-    wall = time.perf_counter() - started
+    return _report(args, spec, run, out, time.perf_counter() - started, out_console)
+
+
+def _report(args, spec, run, out: Path, wall: float, out_console) -> int:
+    """After the run: the figures, the summary file, the console table and the failures."""
+    from coordination.sim.sweep import plots
+    from coordination.sim.sweep.recommend import recommend
+    from coordination.sim.sweep.summary import SUMMARY as SUMMARY_FILE
+    from coordination.sim.sweep.summary import markdown, print_console
+    from playbook.io import write_atomic
+
     figures: list[Path] = []
     title = spec.name
     target = args.target_loss if args.target_loss is not None else spec.recommend.target_loss

@@ -210,7 +210,8 @@ def parse(source: str | Path, *, name: str | None = None) -> HeliosFormation:
     )  # fmt: skip
 
 
-def _parse_csv(reader: _Reader) -> HeliosFormation:
+def _csv_header(reader: _Reader) -> tuple[str, tuple[str, ...], int]:
+    """The header records up to 'SampleData': (method, role names, number of players)."""
     method = ""
     role_names: tuple[str, ...] = ()
     declared: int | None = None  # players declared by RoleNumber / RoleName
@@ -246,8 +247,22 @@ def _parse_csv(reader: _Reader) -> HeliosFormation:
         elif not _NAME.match(key):
             raise reader.error(line, 1, f"expected a header record 'Key,values...', got {head!r}")
         # Other keys (RoleType, SymmetryNumber, Marker, SetplayMarker, ...) are not needed.
-    players = declared or DEFAULT_PLAYERS
+    return method, role_names, declared or DEFAULT_PLAYERS
 
+
+def _parse_csv(reader: _Reader) -> HeliosFormation:
+    method, role_names, players = _csv_header(reader)
+    samples = _csv_samples(reader, players)
+    rest = reader.next()
+    if rest is not None:
+        raise reader.error(rest, 1, "text after the end of the samples")
+    if not samples:
+        raise reader.error(None, 1, "no samples: a formation needs at least one sample row")
+    return HeliosFormation(method or "unknown", "csv", role_names, tuple(samples), reader.source)
+
+
+def _csv_samples(reader: _Reader, players: int) -> list[HeliosSample]:
+    """The sample rows up to 'End' (or the end of the file), checked against 'Size'."""
     size: int | None = None
     size_at: _Line | None = None
     has_index: bool | None = None
@@ -323,12 +338,7 @@ def _parse_csv(reader: _Reader) -> HeliosFormation:
             None, 1,
             f"'Size,{size}' on line {size_at.number} but {len(samples)} sample row(s) follow",  # type: ignore[union-attr]
         )  # fmt: skip
-    rest = reader.next()
-    if rest is not None:
-        raise reader.error(rest, 1, "text after the end of the samples")
-    if not samples:
-        raise reader.error(None, 1, "no samples: a formation needs at least one sample row")
-    return HeliosFormation(method or "unknown", "csv", role_names, tuple(samples), reader.source)
+    return samples
 
 
 def _parse_blocks(reader: _Reader) -> HeliosFormation:
@@ -344,6 +354,42 @@ def _parse_blocks(reader: _Reader) -> HeliosFormation:
             f"format version {version} is not supported (versions 2 and 3, or the CSV form)",
         )  # fmt: skip
 
+    role_names = _block_roles(reader, version)
+    players = len(role_names)
+
+    line = reader.expect("'Begin Samples <version> <count>'")
+    fields = _fields(line, None)
+    if [f for f, _ in fields[:2]] != ["Begin", "Samples"] or len(fields) != 4:
+        raise reader.error(line, 1, "expected 'Begin Samples <version> <count>'")
+    _integer(reader, line, fields[2][0], fields[2][1], "sample format version")
+    count = _integer(reader, line, fields[3][0], fields[3][1], "number of samples")
+    if count <= 0:
+        raise reader.error(line, fields[3][1], "number of samples: expected a positive number")
+    begin = line
+
+    samples: list[HeliosSample] = []
+    while True:
+        line = reader.expect("'End Samples'")
+        text = line.text.strip()
+        if text == "End Samples":
+            break
+        samples.append(_block_sample(reader, line, len(samples), players))
+    if len(samples) != count:
+        raise reader.error(
+            line,
+            1,
+            f"'Begin Samples' on line {begin.number} announces {count} samples, found {len(samples)}",
+        )
+    rest = reader.next()
+    if rest is not None and rest.text.strip() == "End":
+        rest = reader.next()
+    if rest is not None:
+        raise reader.error(rest, 1, "text after the end of the formation")
+    return HeliosFormation(method, f"v{version}", tuple(role_names), tuple(samples), reader.source)
+
+
+def _block_roles(reader: _Reader, version: int) -> list[str]:
+    """The role names between 'Begin Roles' and 'End Roles', in player order."""
     line = reader.expect("'Begin Roles'")
     if line.text.strip() != "Begin Roles":
         raise reader.error(line, 1, f"expected 'Begin Roles', got {line.text.strip()!r}")
@@ -368,73 +414,45 @@ def _parse_blocks(reader: _Reader) -> HeliosFormation:
         role_names.append(fields[name_field][0])
     if not role_names:
         raise reader.error(line, 1, "no roles between 'Begin Roles' and 'End Roles'")
-    players = len(role_names)
+    return role_names
 
-    line = reader.expect("'Begin Samples <version> <count>'")
+
+def _block_sample(reader: _Reader, line: _Line, expected: int, players: int) -> HeliosSample:
+    """Sample number ``expected`` from its '----- N -----' ``line``: the ball line, then one
+    line per player."""
+    m = re.fullmatch(r"-+\s*(\S+)\s*-+", line.text.strip())
+    if m is None:
+        raise reader.error(line, 1, f"expected '----- {expected} -----' or 'End Samples'")
+    index = _integer(reader, line, m.group(1), line.text.index(m.group(1)) + 1, "sample index")
+    if index != expected:
+        raise reader.error(line, 1, f"sample index {index} out of order, expected {expected}")
+    start = line
+    line = reader.expect("'Ball <x> <y>'")
     fields = _fields(line, None)
-    if [f for f, _ in fields[:2]] != ["Begin", "Samples"] or len(fields) != 4:
-        raise reader.error(line, 1, "expected 'Begin Samples <version> <count>'")
-    _integer(reader, line, fields[2][0], fields[2][1], "sample format version")
-    count = _integer(reader, line, fields[3][0], fields[3][1], "number of samples")
-    if count <= 0:
-        raise reader.error(line, fields[3][1], "number of samples: expected a positive number")
-    begin = line
-
-    samples: list[HeliosSample] = []
-    while True:
-        line = reader.expect("'End Samples'")
-        text = line.text.strip()
-        if text == "End Samples":
-            break
-        m = re.fullmatch(r"-+\s*(\S+)\s*-+", text)
-        if m is None:
-            raise reader.error(line, 1, f"expected '----- {len(samples)} -----' or 'End Samples'")
-        index = _integer(reader, line, m.group(1), line.text.index(m.group(1)) + 1, "sample index")
-        if index != len(samples):
-            raise reader.error(
-                line, 1, f"sample index {index} out of order, expected {len(samples)}"
-            )
-        start = line
-        line = reader.expect("'Ball <x> <y>'")
+    if len(fields) != 3 or fields[0][0] != "Ball":
+        raise reader.error(line, 1, "expected 'Ball <x> <y>'")
+    ball = (
+        _number(reader, line, fields[1][0], fields[1][1], "ball x"),
+        _number(reader, line, fields[2][0], fields[2][1], "ball y"),
+    )
+    positions: list[Point] = []
+    for unum in range(1, players + 1):
+        line = reader.expect(f"'{unum} <x> <y>' (player {unum} of sample {index})")
         fields = _fields(line, None)
-        if len(fields) != 3 or fields[0][0] != "Ball":
-            raise reader.error(line, 1, "expected 'Ball <x> <y>'")
-        ball = (
-            _number(reader, line, fields[1][0], fields[1][1], "ball x"),
-            _number(reader, line, fields[2][0], fields[2][1], "ball y"),
-        )
-        positions: list[Point] = []
-        for unum in range(1, players + 1):
-            line = reader.expect(f"'{unum} <x> <y>' (player {unum} of sample {index})")
-            fields = _fields(line, None)
-            if len(fields) != 3:
-                raise reader.error(
-                    line, 1, f"expected '{unum} <x> <y>' (player {unum} of sample {index})"
-                )
-            got = _integer(reader, line, fields[0][0], fields[0][1], "player number")
-            if got != unum:
-                raise reader.error(
-                    line, fields[0][1], f"player {got} out of order, expected {unum}"
-                )
-            positions.append(
-                (
-                    _number(reader, line, fields[1][0], fields[1][1], f"player {unum} x"),
-                    _number(reader, line, fields[2][0], fields[2][1], f"player {unum} y"),
-                )
+        if len(fields) != 3:
+            raise reader.error(
+                line, 1, f"expected '{unum} <x> <y>' (player {unum} of sample {index})"
             )
-        samples.append(HeliosSample(ball, tuple(positions), start.number))
-    if len(samples) != count:
-        raise reader.error(
-            line,
-            1,
-            f"'Begin Samples' on line {begin.number} announces {count} samples, found {len(samples)}",
+        got = _integer(reader, line, fields[0][0], fields[0][1], "player number")
+        if got != unum:
+            raise reader.error(line, fields[0][1], f"player {got} out of order, expected {unum}")
+        positions.append(
+            (
+                _number(reader, line, fields[1][0], fields[1][1], f"player {unum} x"),
+                _number(reader, line, fields[2][0], fields[2][1], f"player {unum} y"),
+            )
         )
-    rest = reader.next()
-    if rest is not None and rest.text.strip() == "End":
-        rest = reader.next()
-    if rest is not None:
-        raise reader.error(rest, 1, "text after the end of the formation")
-    return HeliosFormation(method, f"v{version}", tuple(role_names), tuple(samples), reader.source)
+    return HeliosSample(ball, tuple(positions), start.number)
 
 
 # ------------------------------------------------------------------------------ converting

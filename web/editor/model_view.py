@@ -296,95 +296,109 @@ class ModelView:
             self._sync_controls(name, pos, kind)
 
     def _draw(self, name: str, pos: MutableMapping, kind: Any) -> set[str]:
-        ball = self._ball()
+        """The handles and guides of sub-role ``name``'s position, by its type; returns the
+        guides drawn."""
+        drawer = _DRAWERS.get(kind)
+        return set() if drawer is None else drawer(self, name, pos, self._ball())
+
+    def _draw_point(self, name: str, pos: MutableMapping, ball: Point) -> set[str]:
+        """A fixed point: one handle."""
+        drawn: set[str] = set()
+        at = docs.pair(pos["at"])
+        self.handles.put(
+            "point",
+            at,
+            self._drag(name, f"{name}: move", lambda d, xy: docs.set_point(d, name, xy)),
+            colour=EDIT,
+        )
+        return drawn
+
+    def _draw_ball_offset(self, name: str, pos: MutableMapping, ball: Point) -> set[str]:
+        """A ball offset: its handle, and the box it is kept in with its corners."""
         doc = self.state.document
         drawn: set[str] = set()
-        if kind == "point":
-            at = docs.pair(pos["at"])
+        off = docs.pair(pos.get("offset", (0.0, 0.0)))
+        handle = (ball[0] + off[0], ball[1] + off[1])
+        self.handles.put(
+            "offset", handle,
+            self._drag(name, f"{name}: offset", lambda d, xy: docs.set_offset(d, name, (xy[0] - ball[0], xy[1] - ball[1]))),
+            colour=EDIT,
+        )  # fmt: skip
+        self._lines("offset", [(ball, handle)], EDIT, 0.015)
+        lo, hi = docs.limits(doc, name)
+        self._lines("box", box_outline(lo, hi), CORNER)
+        drawn |= {"offset", "box"}
+        self.handles.put(
+            "min",
+            lo,
+            self._drag(
+                name, f"{name}: min corner", lambda d, xy: docs.set_limit(d, name, "min", xy)
+            ),
+            colour=CORNER,
+            shape="square",
+            size=0.06,
+        )
+        if lo != hi:
             self.handles.put(
-                "point",
-                at,
-                self._drag(name, f"{name}: move", lambda d, xy: docs.set_point(d, name, xy)),
-                colour=EDIT,
-            )
-        elif kind == "ball_offset":
-            off = docs.pair(pos.get("offset", (0.0, 0.0)))
-            handle = (ball[0] + off[0], ball[1] + off[1])
-            self.handles.put(
-                "offset", handle,
-                self._drag(name, f"{name}: offset", lambda d, xy: docs.set_offset(d, name, (xy[0] - ball[0], xy[1] - ball[1]))),
-                colour=EDIT,
-            )  # fmt: skip
-            self._lines("offset", [(ball, handle)], EDIT, 0.015)
-            lo, hi = docs.limits(doc, name)
-            self._lines("box", box_outline(lo, hi), CORNER)
-            drawn |= {"offset", "box"}
-            self.handles.put(
-                "min",
-                lo,
+                "max",
+                hi,
                 self._drag(
-                    name, f"{name}: min corner", lambda d, xy: docs.set_limit(d, name, "min", xy)
+                    name,
+                    f"{name}: max corner",
+                    lambda d, xy: docs.set_limit(d, name, "max", xy),
                 ),
                 colour=CORNER,
                 shape="square",
                 size=0.06,
             )
-            if lo != hi:
-                self.handles.put(
-                    "max",
-                    hi,
-                    self._drag(
-                        name,
-                        f"{name}: max corner",
-                        lambda d, xy: docs.set_limit(d, name, "max", xy),
-                    ),
-                    colour=CORNER,
-                    shape="square",
-                    size=0.06,
-                )
-        elif kind == "samples":
-            written = docs.samples(doc, name)
-            for i, (b, at) in enumerate(written):
-                self.handles.put(
-                    f"sample{i}", at,
-                    self._drag(name, f"{name}: move sample {i}", lambda d, xy, i=i: docs.move_sample(d, name, i, xy)),
-                    colour=EDIT, size=0.06,
-                )  # fmt: skip
-                # Sample balls are shown, not dragged: move the preview ball and Replace.
-                self.handles.put(f"ball{i}", b, None, colour=SAMPLE_BALL, size=0.045)
-            model = Samples(
-                tuple(Sample(b, a) for b, a in written), bool(pos.get("mirror_y", False))
-            )
-            balls = [s.ball for s in model.effective]
-            mirrored = [(s.ball, s.target) for s in model.effective[len(written) :]]
-            self._lines("triangulation", triangulation_edges(balls), GUIDE, 0.012)
-            self._lines("samples", [(b, a) for b, a in written], SAMPLE_BALL, 0.012)
-            self._lines("mirrored", [(b, a) for b, a in mirrored], (150, 150, 150), 0.008)
-            drawn |= {"triangulation", "samples", "mirrored"}
-            with self._lock:
-                pending = self.pending
-            target = self._target(self.state.playbook, name)
-            if pending is not None and pending[0] == name and pending[1] == ball:
-                robot = pending[2]
-            else:
-                robot = target or ball
+        return drawn
+
+    def _draw_samples(self, name: str, pos: MutableMapping, ball: Point) -> set[str]:
+        """Samples: a handle per sample, the triangulation, the robot to place."""
+        doc = self.state.document
+        drawn: set[str] = set()
+        written = docs.samples(doc, name)
+        for i, (b, at) in enumerate(written):
             self.handles.put(
-                "robot", robot, self._pending_move(name), colour=(220, 40, 40), size=0.14
-            )
-        elif kind == "path":
-            wps = [docs.pair(w) for w in pos.get("waypoints", [])]
-            for i, w in enumerate(wps):
-                self.handles.put(
-                    f"wp{i}", w,
-                    self._drag(name, f"{name}: move waypoint {i}", lambda d, xy, i=i: docs.move_waypoint(d, name, i, xy)),
-                    colour=EDIT, size=0.07,
-                )  # fmt: skip
-            closed = bool(pos.get("closed", True))
-            pairs = list(zip(wps, wps[1:], strict=False)) + (
-                [(wps[-1], wps[0])] if closed and len(wps) > 2 else []
-            )
-            self._lines("path", pairs, EDIT, 0.015)
-            drawn.add("path")
+                f"sample{i}", at,
+                self._drag(name, f"{name}: move sample {i}", lambda d, xy, i=i: docs.move_sample(d, name, i, xy)),
+                colour=EDIT, size=0.06,
+            )  # fmt: skip
+            # Sample balls are shown, not dragged: move the preview ball and Replace.
+            self.handles.put(f"ball{i}", b, None, colour=SAMPLE_BALL, size=0.045)
+        model = Samples(tuple(Sample(b, a) for b, a in written), bool(pos.get("mirror_y", False)))
+        balls = [s.ball for s in model.effective]
+        mirrored = [(s.ball, s.target) for s in model.effective[len(written) :]]
+        self._lines("triangulation", triangulation_edges(balls), GUIDE, 0.012)
+        self._lines("samples", [(b, a) for b, a in written], SAMPLE_BALL, 0.012)
+        self._lines("mirrored", [(b, a) for b, a in mirrored], (150, 150, 150), 0.008)
+        drawn |= {"triangulation", "samples", "mirrored"}
+        with self._lock:
+            pending = self.pending
+        target = self._target(self.state.playbook, name)
+        if pending is not None and pending[0] == name and pending[1] == ball:
+            robot = pending[2]
+        else:
+            robot = target or ball
+        self.handles.put("robot", robot, self._pending_move(name), colour=(220, 40, 40), size=0.14)
+        return drawn
+
+    def _draw_path(self, name: str, pos: MutableMapping, ball: Point) -> set[str]:
+        """A path: a handle per waypoint and the lines between them."""
+        drawn: set[str] = set()
+        wps = [docs.pair(w) for w in pos.get("waypoints", [])]
+        for i, w in enumerate(wps):
+            self.handles.put(
+                f"wp{i}", w,
+                self._drag(name, f"{name}: move waypoint {i}", lambda d, xy, i=i: docs.move_waypoint(d, name, i, xy)),
+                colour=EDIT, size=0.07,
+            )  # fmt: skip
+        closed = bool(pos.get("closed", True))
+        pairs = list(zip(wps, wps[1:], strict=False)) + (
+            [(wps[-1], wps[0])] if closed and len(wps) > 2 else []
+        )
+        self._lines("path", pairs, EDIT, 0.015)
+        drawn.add("path")
         return drawn
 
     def _sync_controls(self, name: str | None, pos: MutableMapping | None, kind: Any) -> None:
@@ -449,3 +463,12 @@ def _summary(name: str | None, pos: MutableMapping | None) -> str:
     if kind == "mirror":
         extra = f" of {pos.get('of')}"
     return f"**{name}**: {kind}{extra}. {HELP.get(str(kind), '')}"
+
+
+# One drawer per position type (the sub-role's ``type``).
+_DRAWERS = {
+    "point": ModelView._draw_point,
+    "ball_offset": ModelView._draw_ball_offset,
+    "samples": ModelView._draw_samples,
+    "path": ModelView._draw_path,
+}
