@@ -10,9 +10,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from playbook.runtime import wrap_angle
+
 Point = tuple[float, float]
 Pose = tuple[float, float, float]
-_TWO_PI = 2.0 * math.pi
 
 
 @dataclass(frozen=True)
@@ -68,11 +69,6 @@ class ChaseTimeParams:
             raise ValueError(f"min_ball_frames must be >= 0, got {self.min_ball_frames}")
 
 
-def wrap_angle(angle_rad: float) -> float:
-    """The same angle in [-pi, pi)."""
-    return (angle_rad + math.pi) % (2.0 * math.pi) - math.pi
-
-
 def is_lined_up(robot_xy: Point, ball: Point, opponent_goal: Point, tolerance_rad: float) -> bool:
     """True when the robot stands behind the ball on the line from the ball to the goal, i.e.
     walking straight through the ball would push it toward the goal. Field frame."""
@@ -122,7 +118,7 @@ def chase_time(
     walk = distance / config.forward_speed_mps
     # Standing on the ball there is nothing to turn toward.
     bearing = math.atan2(by - y, bx - x) if distance > 0.0 else theta
-    turn = abs((bearing - theta + math.pi) % _TWO_PI - math.pi) / config.turn_speed_radps
+    turn = abs(wrap_angle(bearing - theta)) / config.turn_speed_radps
     total = walk + turn
     if fallen:
         total += config.get_up_time_s
@@ -131,6 +127,6 @@ def chase_time(
     # is_lined_up, with the distance and bearing already at hand (the same arithmetic).
     if distance != 0.0 and not (bx == gx and by == gy):
         to_goal = math.atan2(gy - by, gx - bx)
-        if abs((bearing - to_goal + math.pi) % _TWO_PI - math.pi) <= params.alignment_tolerance_rad:
+        if abs(wrap_angle(bearing - to_goal)) <= params.alignment_tolerance_rad:
             total -= params.lined_up_bonus_s
     return max(0.0, total)

@@ -11,6 +11,11 @@ import math
 _EPS = 1e-12
 
 
+def wrap_angle(a):
+    """The same angle in [-pi, pi): the one angle wrap of the project."""
+    return (a + math.pi) % (2.0 * math.pi) - math.pi
+
+
 def clip(v, lo, hi):
     """v limited to [lo, hi]."""
     if v < lo:

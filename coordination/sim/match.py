@@ -58,6 +58,7 @@ from coordination.sim.skills import SIM_SKILLS
 from coordination.sim.walk import NAO_WALK, walk_command
 from coordination.sim.world import RobotSpec, World, WorldConfig
 from coordination.situational import backup_position
+from playbook.runtime import wrap_angle
 
 _TALKING_STATES = frozenset(("READY", "SET", "PLAYING"))  # SPL counts messages only then
 _STILL = (0.0, 0.0, 0.0)
@@ -356,7 +357,7 @@ class Match:
             x, y, h = pose_est
             bx, by = balls[i]
             if team == 1:
-                x, y, h, bx, by = -x, -y, _wrap(h + math.pi), -bx, -by
+                x, y, h, bx, by = -x, -y, wrap_angle(h + math.pi), -bx, -by
             p = Perceived((x, y, h), (bx, by), ages[i], frames_seen[i], fallen[i])
             net = networks[team]
             may_send = talking and net is not None and net.should_send(number, now)
@@ -477,7 +478,7 @@ class Match:
                 x, y, h = d.target
                 if s.team == 1:
                     x, y, h = -x, -y, h + math.pi
-                target = (x, y, (h + math.pi) % (2 * math.pi) - math.pi)
+                target = (x, y, wrap_angle(h + math.pi))
             robots.append(RobotView(
                 team=s.team, number=s.number,
                 pose=tuple(float(v) for v in ws.poses[i]),
@@ -540,10 +541,6 @@ class Match:
             "kicks": self.kicks,
         }
         return _rounded(report)
-
-
-def _wrap(a: float) -> float:
-    return (a + math.pi) % (2 * math.pi) - math.pi
 
 
 def _rounded(value):

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from coordination.params import config_class
+from playbook.runtime import wrap_angle
 
 Pose = tuple[float, float, float]
 Point = tuple[float, float]
@@ -53,11 +54,6 @@ class Observations:
     pose_estimate: list[Pose]
 
 
-def wrap(a: float) -> float:
-    """An angle in [-pi, pi)."""
-    return (a + math.pi) % _TWO_PI - math.pi
-
-
 def visible(
     poses: Sequence[Pose], can_see: Sequence[bool], on_field: Sequence[bool], ball: Point,
     config: PerceptionConfig,
@@ -71,12 +67,11 @@ def visible(
     r2 = config.occluder_radius_m**2
     blockers = [(k, p[0], p[1]) for k, p in enumerate(poses) if on_field[k]]
     max_range = config.max_range_m
-    pi = math.pi
     out = []
     for i, (x, y, th) in enumerate(poses):
         dx, dy = bx - x, by - y
         rng = math.hypot(dx, dy)
-        bearing = (math.atan2(dy, dx) - th + pi) % _TWO_PI - pi  # wrap(), written out
+        bearing = wrap_angle(math.atan2(dy, dx) - th)
         ok = can_see[i] and rng <= max_range and abs(bearing) <= half_fov
         if ok and rng > 0.0:
             inv = 1.0 / (rng * rng)
@@ -123,11 +118,10 @@ class Perception:
         estimates: list[Pose] = []
         seen: list[bool] = []
         rel: list[Point] = []
-        pi = math.pi
         for (x, y, th), (ex, ey, et), view, (u_miss, u1, u2) in zip(
             poses, errors, visible(poses, can_see, on_field, ball, c), draws, strict=True
         ):
-            estimates.append((x + ex, y + ey, (th + et + pi) % _TWO_PI - pi))
+            estimates.append((x + ex, y + ey, wrap_angle(th + et)))
             ok, rng, bearing = view
             if ok and u_miss >= c.miss_probability + c.miss_per_m * rng:
                 # Box-Muller: the two uniforms become the range and bearing noise.

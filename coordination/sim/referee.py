@@ -33,6 +33,7 @@ import numpy as np
 
 from coordination.sim.world import RobotSpec, WorldState
 from playbook.field import FieldGeometry
+from playbook.runtime import wrap_angle
 
 INITIAL, READY, SET, PLAYING, FINISHED = "INITIAL", "READY", "SET", "PLAYING", "FINISHED"
 
@@ -113,7 +114,7 @@ def to_team(team: int, x: float, y: float, heading: float = 0.0) -> tuple[float,
     if team == 0:
         return (x, y, heading)
     h = heading + math.pi
-    return (-x, -y, (h + math.pi) % (2 * math.pi) - math.pi)
+    return (-x, -y, wrap_angle(h))
 
 
 class Referee:

@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 
 from coordination.brain import BallSkills, Point, Pose
+from playbook.runtime import wrap_angle
 
 BEHIND_TOLERANCE_RAD = 0.45
 ORBIT_M = 0.38
@@ -43,7 +44,7 @@ def ready_to_kick(pose: Pose, ball: Point, goal: Point) -> bool:
     c, s = math.cos(pose[2]), math.sin(pose[2])
     fx, fy = c * dx + s * dy, -s * dx + c * dy
     want = math.atan2(goal[1] - ball[1], goal[0] - ball[0])
-    facing = abs((pose[2] - want + math.pi) % (2 * math.pi) - math.pi)
+    facing = abs(wrap_angle(pose[2] - want))
     return (
         math.hypot(fx, fy) < KICK_DISTANCE_M and abs(math.atan2(fy, fx)) < KICK_ALIGN_RAD
         and facing < KICK_ALIGN_RAD
@@ -53,7 +54,6 @@ def ready_to_kick(pose: Pose, ball: Point, goal: Point) -> bool:
 def search_turn(pose: Pose) -> Pose:
     """Stay put and keep turning: the target heading is always a little further round."""
     return (pose[0], pose[1], pose[2] + SEARCH_TURN_RAD)
-
 
 
 SIM_SKILLS = BallSkills(approach, ready_to_kick, search_turn)

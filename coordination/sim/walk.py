@@ -10,9 +10,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from playbook.runtime import wrap_angle
+
 Command = tuple[float, float, float]
 Pose = tuple[float, float, float]
-_TWO_PI = 2.0 * math.pi
 
 
 @dataclass(frozen=True)
@@ -54,11 +55,6 @@ class WalkGains:
 
 
 DEFAULT_GAINS = WalkGains()
-
-
-def wrap(a: float) -> float:
-    """An angle in [-pi, pi)."""
-    return (a + math.pi) % _TWO_PI - math.pi
 
 
 def to_robot_frame(pose: Pose, x: float, y: float) -> tuple[float, float]:
@@ -123,8 +119,7 @@ def walk_command(
     c, s = math.cos(pth), math.sin(pth)
     rx, ry = c * dx + s * dy, -s * dx + c * dy
     dist = math.hypot(rx, ry)
-    pi = math.pi
-    final_error = (tth - pth + pi) % _TWO_PI - pi
+    final_error = wrap_angle(tth - pth)
     if dist < gains.arrive_m and abs(final_error) < gains.arrive_rad:
         return (0.0, 0.0, 0.0)
     travel = math.atan2(ty - py, tx - px)
@@ -132,8 +127,8 @@ def walk_command(
     blend = (dist - gains.near_m) / (gains.far_m - gains.near_m)
     blend = 0.0 if 0.0 > blend else blend
     blend = 1.0 if 1.0 < blend else blend
-    heading = tth + blend * ((travel - tth + pi) % _TWO_PI - pi)
-    turn_error = (heading - pth + pi) % _TWO_PI - pi
+    heading = tth + blend * wrap_angle(travel - tth)
+    turn_error = wrap_angle(heading - pth)
     # Sideways is slow: while the path is far off the nose, mostly turn first.
     if blend > 0.0:
         facing = math.cos(turn_error)

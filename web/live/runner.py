@@ -10,7 +10,6 @@ change.
 
 from __future__ import annotations
 
-import math
 import threading
 import time
 from collections.abc import Callable
@@ -19,6 +18,7 @@ from dataclasses import dataclass
 from coordination.sim.match import Match
 from coordination.sim.replay import Snapshot
 from coordination.sim.scenario import Scenario
+from playbook.runtime import wrap_angle
 
 DISPLAY_HZ = 40.0
 MAX_STEPS_PER_TICK = 40  # past this the simulator cannot keep up and falls behind the clock
@@ -39,8 +39,7 @@ class Frame:
 
 
 def _lerp_angle(a: float, b: float, t: float) -> float:
-    d = (b - a + math.pi) % (2.0 * math.pi) - math.pi
-    return a + d * t
+    return a + wrap_angle(b - a) * t
 
 
 def blend(
