@@ -30,7 +30,7 @@ from typing import IO
 
 import numpy as np
 
-from coordination.brain import BrainConfig, Decision, GameInfo, Perceived, PlaybookBrain
+from coordination.brain import Decision, GameInfo, Perceived, PlaybookBrain
 from coordination.sim.controller import (
     BrainController,
     Controller,
@@ -53,26 +53,15 @@ from coordination.sim.referee import (
     ScheduledPenalty,
 )
 from coordination.sim.replay import ReplayLog, RobotView, Snapshot
-from coordination.sim.scenario import Scenario, TeamSpec
+from coordination.sim.scenario import Scenario
 from coordination.sim.skills import SIM_SKILLS
 from coordination.sim.walk import NAO_WALK, walk_command
 from coordination.sim.world import RobotSpec, World, WorldConfig
 from coordination.situational import backup_position
+from playbook.runtime import wrap_angle
 
 _TALKING_STATES = frozenset(("READY", "SET", "PLAYING"))  # SPL counts messages only then
 _STILL = (0.0, 0.0, 0.0)
-
-
-def _brain_config(team: TeamSpec) -> BrainConfig:
-    b = team.brain
-    return BrainConfig(
-        decider=b.decider,
-        chaser_thresholds=b.chaser,
-        defender_thresholds=b.defender,
-        mate_timeout_s=b.mate_timeout_s,
-        comm_timeout_s=b.comm_timeout_s,
-        own_ball_trust_s=b.own_ball_trust_s,
-    )
 
 
 class Match:
@@ -197,7 +186,7 @@ class Match:
             elif team.policy == "playbook":
                 assert team.playbook is not None
                 brain = PlaybookBrain(
-                    s.team, s.number, team.playbook, _brain_config(team), skills=SIM_SKILLS
+                    s.team, s.number, team.playbook, team.brain, skills=SIM_SKILLS
                 )
                 out.append(BrainController(brain, decoders[s.team]))
             else:
@@ -368,7 +357,7 @@ class Match:
             x, y, h = pose_est
             bx, by = balls[i]
             if team == 1:
-                x, y, h, bx, by = -x, -y, _wrap(h + math.pi), -bx, -by
+                x, y, h, bx, by = -x, -y, wrap_angle(h + math.pi), -bx, -by
             p = Perceived((x, y, h), (bx, by), ages[i], frames_seen[i], fallen[i])
             net = networks[team]
             may_send = talking and net is not None and net.should_send(number, now)
@@ -489,7 +478,7 @@ class Match:
                 x, y, h = d.target
                 if s.team == 1:
                     x, y, h = -x, -y, h + math.pi
-                target = (x, y, (h + math.pi) % (2 * math.pi) - math.pi)
+                target = (x, y, wrap_angle(h + math.pi))
             robots.append(RobotView(
                 team=s.team, number=s.number,
                 pose=tuple(float(v) for v in ws.poses[i]),
@@ -553,10 +542,6 @@ class Match:
             "kicks": self.kicks,
         }
         return _rounded(report)
-
-
-def _wrap(a: float) -> float:
-    return (a + math.pi) % (2 * math.pi) - math.pi
 
 
 def _rounded(value):

@@ -21,36 +21,27 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from coordination.params import config_class
+from playbook.runtime import wrap_angle
+
 Pose = tuple[float, float, float]
 Point = tuple[float, float]
 _TWO_PI = 2.0 * math.pi
 
 
-@dataclass(frozen=True)
-class PerceptionConfig:
-    """Sensor and localisation model. Lengths in m, angles in rad, times in s.
+PerceptionConfig = config_class(
+    "PerceptionConfig",
+    "perception",
+    __name__,
+    """Sensor and localisation model, made from the parameter table's perception section.
+    Lengths in m, angles in rad, times in s.
 
-    fov_rad: horizontal field of view of the camera swept by the head (Nao camera about
-        61 degrees, the head pans about +-60 more, so a robot tracking the ball covers 180).
-    miss_probability + miss_per_m * range: the chance to miss a visible ball in one frame.
-    range_sigma_m + range_sigma_per_m * range: the standard deviation of the measured range.
-    pose_sigma_xy_m / pose_sigma_theta_rad: the long-run spread of the pose estimate error;
-        pose_error_tau_s: how long that error takes to change (its correlation time).
-    occluder_radius_m: a robot hides the ball when the line of sight passes this close to its
-        centre; less than its footprint, as the camera looks down past the legs.
-    """
-
-    fov_rad: float = math.pi
-    max_range_m: float = 5.0
-    miss_probability: float = 0.05
-    miss_per_m: float = 0.03
-    range_sigma_m: float = 0.02
-    range_sigma_per_m: float = 0.05
-    bearing_sigma_rad: float = 0.03
-    pose_sigma_xy_m: float = 0.08
-    pose_sigma_theta_rad: float = 0.04
-    pose_error_tau_s: float = 3.0
-    occluder_radius_m: float = 0.1
+    The chance to miss a visible ball in one frame is miss_probability + miss_per_m * range;
+    the standard deviation of the measured range is range_sigma_m + range_sigma_per_m *
+    range. The field of view is the camera's (about 61 degrees on a Nao) widened by the head
+    pan (about +-60 more), so a robot tracking the ball covers 180; the occluder radius is
+    less than a robot's footprint, as the camera looks down past the legs.""",
+)
 
 
 @dataclass(frozen=True)
@@ -61,11 +52,6 @@ class Observations:
     ball_seen: list[bool]
     ball_relative: list[Point]
     pose_estimate: list[Pose]
-
-
-def wrap(a: float) -> float:
-    """An angle in [-pi, pi)."""
-    return (a + math.pi) % _TWO_PI - math.pi
 
 
 def visible(
@@ -81,12 +67,11 @@ def visible(
     r2 = config.occluder_radius_m**2
     blockers = [(k, p[0], p[1]) for k, p in enumerate(poses) if on_field[k]]
     max_range = config.max_range_m
-    pi = math.pi
     out = []
     for i, (x, y, th) in enumerate(poses):
         dx, dy = bx - x, by - y
         rng = math.hypot(dx, dy)
-        bearing = (math.atan2(dy, dx) - th + pi) % _TWO_PI - pi  # wrap(), written out
+        bearing = wrap_angle(math.atan2(dy, dx) - th)
         ok = can_see[i] and rng <= max_range and abs(bearing) <= half_fov
         if ok and rng > 0.0:
             inv = 1.0 / (rng * rng)
@@ -133,11 +118,10 @@ class Perception:
         estimates: list[Pose] = []
         seen: list[bool] = []
         rel: list[Point] = []
-        pi = math.pi
         for (x, y, th), (ex, ey, et), view, (u_miss, u1, u2) in zip(
             poses, errors, visible(poses, can_see, on_field, ball, c), draws, strict=True
         ):
-            estimates.append((x + ex, y + ey, (th + et + pi) % _TWO_PI - pi))
+            estimates.append((x + ex, y + ey, wrap_angle(th + et)))
             ok, rng, bearing = view
             if ok and u_miss >= c.miss_probability + c.miss_per_m * rng:
                 # Box-Muller: the two uniforms become the range and bearing noise.
