@@ -18,8 +18,7 @@ import msgpack
 
 from agent.brain import AgentConfig, Brain, FrameInput, FrameOutput
 from agent.playbook_module import ExportedPlaybook, load_module
-from coordination.brain import BrainConfig
-from coordination.roles import Thresholds
+from coordination.sim.wire import brain_from_wire, brain_to_wire
 
 FORMAT = "nbplaybook-agent-log"
 VERSION = 1
@@ -30,25 +29,12 @@ class LogError(ValueError):
 
 
 def config_to_dict(c: AgentConfig) -> dict:
-    b = c.brain
-    return {
-        "navigator": c.navigator, "send_rate_hz": c.send_rate_hz, "decider": b.decider,
-        "chaser": [b.chaser_thresholds.epsilon, b.chaser_thresholds.delta,
-                   b.chaser_thresholds.lambda_],
-        "defender": [b.defender_thresholds.epsilon, b.defender_thresholds.delta,
-                     b.defender_thresholds.lambda_],
-        "mate_timeout_s": b.mate_timeout_s, "comm_timeout_s": b.comm_timeout_s,
-        "own_ball_trust_s": b.own_ball_trust_s,
-    }  # fmt: skip
+    return {"navigator": c.navigator, "send_rate_hz": c.send_rate_hz,
+            "brain": brain_to_wire(c.brain)}  # fmt: skip
 
 
 def config_from_dict(d: dict) -> AgentConfig:
-    brain = BrainConfig(
-        decider=d["decider"], chaser_thresholds=Thresholds(*d["chaser"]),
-        defender_thresholds=Thresholds(*d["defender"]), mate_timeout_s=d["mate_timeout_s"],
-        comm_timeout_s=d["comm_timeout_s"], own_ball_trust_s=d["own_ball_trust_s"],
-    )  # fmt: skip
-    return AgentConfig(brain=brain, navigator=d.get("navigator", "omni"),
+    return AgentConfig(brain=brain_from_wire(d["brain"]), navigator=d.get("navigator", "omni"),
                        send_rate_hz=d.get("send_rate_hz", 6.0))  # fmt: skip
 
 

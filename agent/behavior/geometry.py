@@ -5,13 +5,14 @@ from __future__ import annotations
 
 import math
 
+from playbook.runtime import wrap_angle
+
 Pose = tuple[float, float, float]
 Point = tuple[float, float]
 
 
-def wrap(a: float) -> float:
-    """``a`` in [-pi, pi)."""
-    return (a + math.pi) % (2.0 * math.pi) - math.pi
+# The project's one angle wrap, under the name the behaviours use.
+wrap = wrap_angle
 
 
 def to_robot(pose: Pose, x: float, y: float) -> Point:

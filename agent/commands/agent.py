@@ -153,8 +153,7 @@ def _in_world(args, playbook) -> int:
     platform = SimPlatform(*args.world, team=args.team, player=args.player,
                            team_port=team.port, gc_port=gc.port)  # fmt: skip
     c = platform.config
-    b = c["brain"]
-    config = config_from_dict({**b, "navigator": args.navigator,
+    config = config_from_dict({"brain": c["brain"], "navigator": args.navigator,
                                "send_rate_hz": c["send_rate_hz"]})  # fmt: skip
     relay = tuple(c["relay"])
     team.destination = (str(relay[0]), int(relay[1]))

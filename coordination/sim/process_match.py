@@ -292,17 +292,12 @@ class ProcessMatch:
 
     def _configure(self, seat: AgentSeat) -> None:
         team = self.scenario.teams[seat.team]
-        b = team.brain
         net = team.network
         wire.send(seat.conn, {
             "type": "config", "relay": list(self._relay.getsockname()),
             "decision_hz": self.scenario.match.decision_hz,
             "send_rate_hz": net.send_rate_hz if net is not None else 6.0,
-            "brain": {
-                "decider": b.decider, "chaser": list(_thresholds(b.chaser)),
-                "defender": list(_thresholds(b.defender)), "mate_timeout_s": b.mate_timeout_s,
-                "comm_timeout_s": b.comm_timeout_s, "own_ball_trust_s": b.own_ball_trust_s,
-            },
+            "brain": wire.brain_to_wire(team.brain),
         })  # fmt: skip
 
     def close(self) -> None:
@@ -450,10 +445,6 @@ class ProcessMatch:
             self._mirrored += 1
             self._relay.setblocking(False)
         self._relay.setblocking(True)
-
-
-def _thresholds(t) -> tuple[float, float, float]:
-    return (t.epsilon, t.delta, t.lambda_)
 
 
 def _output(p: Perceived, reply: dict) -> Output:

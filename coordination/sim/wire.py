@@ -8,8 +8,12 @@ import select
 import socket
 import struct
 import time
+from dataclasses import fields
 
 import msgpack
+
+from coordination.brain import BrainConfig
+from coordination.roles import Thresholds
 
 _LENGTH = struct.Struct("<I")
 MAX_MESSAGE_BYTES = 1 << 20
@@ -68,3 +72,30 @@ def _exactly(sock: socket.socket, n: int, deadline: float | None) -> bytes | Non
             raise ChannelClosed("connection closed")
         buf += chunk
     return bytes(buf)
+
+
+_STRUCTURED = ("chaser_thresholds", "defender_thresholds", "robot", "chase")
+
+
+def brain_to_wire(b: BrainConfig) -> dict:
+    """A team's ``BrainConfig`` as plain values: the parameter table's fields as they are,
+    the two threshold triples as lists. (The chase-time model's settings are not parameters
+    of a scenario and keep their defaults.)"""
+    out = {f.name: getattr(b, f.name) for f in fields(b) if f.name not in _STRUCTURED}
+    for name in ("chaser_thresholds", "defender_thresholds"):
+        t = getattr(b, name)
+        out[name] = [t.epsilon, t.delta, t.lambda_]
+    return out
+
+
+def brain_from_wire(d: dict) -> BrainConfig:
+    """The ``BrainConfig`` of ``brain_to_wire``'s output; ValueError for what it cannot be."""
+    known = {f.name for f in fields(BrainConfig)} - set(_STRUCTURED)
+    unknown = set(d) - known - {"chaser_thresholds", "defender_thresholds"}
+    if unknown:
+        raise ValueError(f"unknown brain settings: {', '.join(sorted(unknown))}")
+    kw = {k: v for k, v in d.items() if k in known}
+    for name in ("chaser_thresholds", "defender_thresholds"):
+        if name in d:
+            kw[name] = Thresholds(*d[name])
+    return BrainConfig(**kw)
