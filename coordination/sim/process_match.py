@@ -276,8 +276,10 @@ class ProcessMatch:
 
     def _start_gamecontroller(self) -> None:
         sc = self.scenario
-        budgets = [t.network.budget for t in sc.teams if t.network is not None]
-        budget = min(budgets) if budgets and all(b is not None for b in budgets) else NO_BUDGET
+        # One budget for the game, as the GameController has: the agent teams' (the tightest
+        # when both teams are agents and differ).
+        budgets = [sc.teams[t].network.budget for t in self.config.teams]
+        budget = min((b for b in budgets if b is not None), default=NO_BUDGET)
         players = max(len(t.players) for t in sc.teams)
         args = ["--teams", f"{TEAM_NUMBERS[0]},{TEAM_NUMBERS[1]}", "--players", str(players),
                 "--half-seconds", str(max(1, math.ceil(sc.match.seconds))),
