@@ -63,10 +63,17 @@ class _Client:
 
     def __init__(self, url: str) -> None:
         self.url = url.replace("http://", "ws://")
+        # The editor refuses a websocket without its own Origin (web.guard); the URL's
+        # ?token= stands in for the cookie a browser would carry.
+        self.origin = url.split("/?")[0]
 
     async def __aenter__(self):
         self.ws = await websockets.connect(
-            self.url, subprotocols=[f"viser-v{viser.__version__}"], max_size=None, compression=None
+            self.url,
+            subprotocols=[f"viser-v{viser.__version__}"],
+            max_size=None,
+            compression=None,
+            origin=self.origin,
         )
         camera = ViewerCameraMessage(
             wxyz=(1.0, 0.0, 0.0, 0.0), position=(0.0, 0.0, 6.0), fov=0.87, near=0.01, far=100.0,

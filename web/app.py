@@ -17,6 +17,7 @@ import viser
 from web.drag import Dragger
 from web.editor import Change, EditorState, Selection
 from web.field_view import FieldView
+from web.guard import Guard, guarding, new_token, tokened_url
 from web.files import FilesPanel
 from web.model_view import ModelView
 from web.preview import PreviewSettings, PreviewView
@@ -42,7 +43,11 @@ class EditorApp:
         state: EditorState | None = None,
     ) -> None:
         self.state = state or EditorState.open(path)
-        self.server = viser.ViserServer(host=host, port=port, label="playbook edit", verbose=False)
+        self.guard = Guard(host, new_token())
+        with guarding(self.guard):
+            self.server = viser.ViserServer(
+                host=host, port=port, label="playbook edit", verbose=False
+            )
         self.dragger = Dragger()
         pb = self.state.playbook
         self._seen = _Seen(field_name=pb.field.name)
@@ -81,7 +86,8 @@ class EditorApp:
 
     @property
     def url(self) -> str:
-        return f"http://{self.server.get_host()}:{self.server.get_port()}"
+        """The page's address with the token that opens it (``web.guard``)."""
+        return tokened_url(self.server.get_host(), self.server.get_port(), self.guard.token)
 
     def _on_change(self, change: Change) -> None:
         pb = self.state.playbook

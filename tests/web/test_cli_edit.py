@@ -28,7 +28,7 @@ def test_serves_on_loopback_prints_the_url_and_stops_on_ctrl_c(tmp_path):
             if not line:
                 break
             lines.append(line)
-            m = re.search(r"open (http://[\d.]+:\d+) in a browser", line)
+            m = re.search(r"open (http://[\d.]+:\d+/\?token=[\w-]+) in a browser", line)
             url = m.group(1) if m else None
         assert url is not None, "".join(lines)
         assert url.startswith("http://127.0.0.1:")
