@@ -17,8 +17,8 @@ import viser
 from web.drag import Dragger
 from web.editor import Change, EditorState, Selection
 from web.field_view import FieldView
-from web.guard import Guard, guarding, new_token, tokened_url
 from web.files import FilesPanel
+from web.guard import Guard, guarding, new_token, tokened_url
 from web.model_view import ModelView
 from web.preview import PreviewSettings, PreviewView
 from web.tree import TreePanel
