@@ -5,7 +5,10 @@ import signal
 import subprocess
 import sys
 import time
+import urllib.error
 import urllib.request
+
+import pytest
 
 from web.commands import edit
 
@@ -35,6 +38,9 @@ def test_serves_on_loopback_prints_the_url_and_stops_on_ctrl_c(tmp_path):
         assert any("nbites2008.yaml" in line for line in lines)  # the shipped playbook
         with urllib.request.urlopen(url, timeout=10) as page:
             assert page.status == 200 and b"<html" in page.read().lower()
+        with pytest.raises(urllib.error.HTTPError) as refused:
+            urllib.request.urlopen(url.split("?")[0], timeout=10)  # the page without its token
+        assert refused.value.code == 403
         proc.send_signal(signal.SIGINT)
         assert proc.wait(timeout=15) == 0
     finally:
