@@ -27,16 +27,21 @@ def parser() -> argparse.ArgumentParser:
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=whole(1), metavar="N",
                        help="local process pool size (default: all cores)")  # fmt: skip
-    where.add_argument("--scheduler", metavar="tcp://HOST:PORT",
-                       help="run on the Dask cluster of this scheduler")  # fmt: skip
+    where.add_argument("--scheduler", metavar="tls://HOST:PORT",
+                       help="run on the Dask cluster of this scheduler (tcp:// only on a "
+                       "trusted network: Dask unpickles what it is sent)")  # fmt: skip
     where.add_argument("--local-cluster", type=whole(1), metavar="N",
                        help="start a Dask cluster of N local workers for this sweep")  # fmt: skip
+    p.add_argument("--tls-ca-file", metavar="PEM",
+                   help="for a tls:// scheduler: the CA that signed the cluster's certificates")  # fmt: skip
+    p.add_argument(
+        "--tls-cert", metavar="PEM", help="for a tls:// scheduler: this client's certificate"
+    )
+    p.add_argument("--tls-key", metavar="PEM", help="for a tls:// scheduler: this client's key")
     p.add_argument("--retries", type=whole(0), default=None, metavar="N",
                    help="runs again of a point whose worker raised or died (default: 2)")  # fmt: skip
     p.add_argument("--fresh", action="store_true", help="discard earlier results in --out")
-    p.add_argument(
-        "--top", type=whole(1), default=15, metavar="N", help="rows of the ranked table"
-    )
+    p.add_argument("--top", type=whole(1), default=15, metavar="N", help="rows of the ranked table")
     p.add_argument("--target-loss", type=real(0.0, 1.0, what="a loss rate"), metavar="P",
                    help="recommend thresholds for this loss rate (default: the sweep file's)")  # fmt: skip
     p.add_argument("--no-plots", action="store_true", help="write no figures")
@@ -48,10 +53,17 @@ def parser() -> argparse.ArgumentParser:
 
 
 def _backend(args: argparse.Namespace, retries: int):
-    from coordination.sweep.backends import DaskBackend, LocalPool
+    from coordination.sweep.backends import DaskBackend, LocalPool, TlsFiles
 
+    tls = TlsFiles(args.tls_ca_file, args.tls_cert, args.tls_key)
+    if tls.given and not args.scheduler:
+        raise ValueError("--tls-ca-file, --tls-cert and --tls-key are for --scheduler tls://...")
     if args.scheduler:
-        return DaskBackend(args.scheduler, retries=retries)
+        if not args.scheduler.startswith("tls://"):
+            print(f"playbook sweep: warning: {args.scheduler} is not encrypted or authenticated; "
+                  "anyone who can reach it can run code in this process (use tls://, or a "
+                  "trusted network only)", file=sys.stderr)  # fmt: skip
+        return DaskBackend(args.scheduler, retries=retries, tls=tls)
     if args.local_cluster:
         return DaskBackend(local_workers=args.local_cluster, retries=retries)
     return LocalPool(args.workers)

@@ -17,6 +17,12 @@ finishes, with its value or its error; the caller never sees an item twice or lo
 Results do not depend on the backend: every item is computed by the same function from the
 item alone.
 
+Dask moves tasks and results as pickles: whoever can talk to the scheduler or be its worker
+can run code in this process. A ``tls://`` scheduler is reached with certificates
+(``TlsFiles``: the CA that signed the cluster's certificates, and this client's own), the
+local cluster listens on 127.0.0.1 with TLS and certificates made for the run, and a plain
+``tcp://`` scheduler is for a trusted network only (docs/security.md).
+
 Dask is imported only when a Dask backend is made.
 """
 
@@ -179,10 +185,66 @@ class LocalPool:
         self.close()
 
 
+@dataclass(frozen=True)
+class TlsFiles:
+    """PEM files for a ``tls://`` scheduler; all None: Dask's own configuration
+    (``distributed.comm.tls.ca-file``, ``.client.cert``, ``.client.key``)."""
+
+    ca_file: str | None = None
+    cert: str | None = None
+    key: str | None = None
+
+    @property
+    def given(self) -> bool:
+        return any(f is not None for f in (self.ca_file, self.cert, self.key))
+
+
+def remote_security(address: str, tls: TlsFiles) -> Any:
+    """The ``distributed.security.Security`` to reach the scheduler at ``address``; raises
+    ValueError for certificates given to a plain address or missing for a tls:// one."""
+    from distributed.security import Security
+
+    scheme = address.partition("://")[0] if "://" in address else "tcp"
+    if scheme != "tls":
+        if tls.given:
+            raise ValueError(f"certificates are for a tls:// scheduler, not {address}")
+        return None
+    if tls.given:
+        missing = [n for n, f in (("CA", tls.ca_file), ("certificate", tls.cert),
+                                  ("key", tls.key)) if f is None]  # fmt: skip
+        if missing:
+            raise ValueError(f"a tls:// scheduler needs the {', '.join(missing)} file too")
+        for f in (tls.ca_file, tls.cert, tls.key):
+            if not os.path.isfile(f or ""):
+                raise ValueError(f"{f}: no such file")
+        return Security(tls_ca_file=tls.ca_file, tls_client_cert=tls.cert,
+                        tls_client_key=tls.key, require_encryption=True)  # fmt: skip
+    security = Security(require_encryption=True)  # the Dask configuration's files
+    if not (security.tls_ca_file and security.tls_client_cert):
+        raise ValueError("a tls:// scheduler needs --tls-ca-file, --tls-cert and --tls-key "
+                         "(or distributed.comm.tls.* in the Dask configuration)")  # fmt: skip
+    return security
+
+
+def run_security() -> Any:
+    """A self-signed certificate made for this run only, for every member of the local
+    cluster: a process on this machine that does not hold it cannot join or talk to it."""
+    from distributed.security import Security
+
+    try:
+        return Security.temporary()
+    except ImportError:
+        raise ValueError(
+            "the local cluster needs the `cryptography` package for its TLS certificates: "
+            "pip install 'nbplaybook[tls]'"
+        ) from None
+
+
 class DaskBackend:
-    """A Dask distributed cluster: the scheduler at ``address`` (``tcp://HOST:PORT``; every
-    worker needs this project installed and the scenario files at the same paths), or, with
-    ``local_workers``, a cluster of that many single-threaded worker processes started here
+    """A Dask distributed cluster: the scheduler at ``address`` (``tls://HOST:PORT`` with
+    ``tls`` certificates, or ``tcp://`` on a trusted network; every worker needs this project
+    installed and the scenario files at the same paths), or, with ``local_workers``, a
+    cluster of that many single-threaded worker processes started here on 127.0.0.1 with TLS,
     and closed with the backend."""
 
     def __init__(
@@ -191,6 +253,7 @@ class DaskBackend:
         *,
         local_workers: int | None = None,
         retries: int = DEFAULT_RETRIES,
+        tls: TlsFiles = TlsFiles(),
     ) -> None:
         if (address is None) == (local_workers is None):
             raise ValueError("give either a scheduler address or a number of local workers")
@@ -199,7 +262,8 @@ class DaskBackend:
 
         self._cluster = None
         if address is not None:
-            self._client = Client(address, timeout="30s")
+            security = remote_security(address, tls)
+            self._client = Client(address, timeout="30s", security=security)
             self._where = address
         else:
             if local_workers is None or local_workers < 1:
@@ -210,10 +274,12 @@ class DaskBackend:
                 "distributed.scheduler.allowed-failures": retries,
                 "distributed.scheduler.worker-saturation": 1.0,
             }
+            security = run_security()
             with dask.config.set(settings):
                 self._cluster = LocalCluster(
                     n_workers=local_workers, threads_per_worker=1, processes=True,
-                    dashboard_address=None, host="127.0.0.1", silence_logs=logging.ERROR,
+                    dashboard_address=None, host="127.0.0.1", protocol="tls://",
+                    security=security, silence_logs=logging.ERROR,
                 )  # fmt: skip
             try:
                 self._client = Client(self._cluster)
@@ -226,6 +292,11 @@ class DaskBackend:
     def workers(self) -> int:
         info = self._client.scheduler_info()
         return sum(w.get("nthreads", 1) for w in info.get("workers", {}).values()) or 1
+
+    @property
+    def address(self) -> str:
+        """The scheduler's address as the client reached it (scheme, host and port)."""
+        return self._client.scheduler.address
 
     @property
     def description(self) -> str:
