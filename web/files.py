@@ -19,12 +19,13 @@ from playbook.helios import HeliosError, parse, to_sub_roles
 from playbook.positions import Samples
 from web import document as docs
 from web.editor import EditorState
+from web.markup import code, plain
 
 YAML_SUFFIXES = (".yaml", ".yml")
 
 
 def status_markdown(state: EditorState) -> str:
-    name = PurePath(state.path).name
+    name = plain(PurePath(state.path).name)
     if not state.valid:
         head = f"**{name}**: not valid, cannot be saved"
     elif state.dirty:
@@ -33,10 +34,10 @@ def status_markdown(state: EditorState) -> str:
         head = f"**{name}**: saved"
     lines = [head]
     if state.message:
-        lines += ["", *(f"> {line}" for line in state.message.splitlines())]
+        lines += ["", *(f"> {plain(line)}" for line in state.message.splitlines())]
     if state.problems:
         lines += ["", "Problems:", ""]
-        lines += [f"- `{p}`" for p in state.problems[:30]]
+        lines += [f"- {code(p)}" for p in state.problems[:30]]
         if len(state.problems) > 30:
             lines.append(f"- ... and {len(state.problems) - 30} more")
     return "\n".join(lines)

@@ -29,6 +29,7 @@ from web.editor import EditorState
 from web.field_view import FieldView
 from web.live_runner import Frame, LiveRunner
 from web.markers import BallMarker, RobotLook, RobotPool
+from web.markup import code, plain
 
 ROLE_COLOURS: dict[str, tuple[int, int, int]] = {
     "CHASER": (230, 70, 30),
@@ -173,7 +174,8 @@ def roles_markdown(snap: Snapshot) -> str:
     for r in snap.robots:
         if r.team == 0:
             rows.append(
-                f"| home | {r.number} | {r.role} | {r.sub_role} | {'yes' if r.chasing else ''} |"
+                f"| home | {r.number} | {plain(r.role)} | {plain(r.sub_role)} | "
+                f"{'yes' if r.chasing else ''} |"
             )
     return "\n".join(rows)
 
@@ -302,7 +304,7 @@ class LiveView:
             scenario = choice.load()
         except PlaybookError as err:
             self.status.content = "cannot load the scenario:\n\n" + "\n".join(
-                f"- `{p}`" for p in err.problems
+                f"- {code(p)}" for p in err.problems
             )
             return
         self.runner.load(scenario)

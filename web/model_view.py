@@ -30,6 +30,7 @@ from web import document as docs
 from web.drag import Dragger, MoveHandler
 from web.editor import EditorState
 from web.handles import HandleSet
+from web.markup import plain
 from web.preview import PreviewView
 from web.quick import patch_position
 
@@ -439,7 +440,7 @@ def _summary(name: str | None, pos: MutableMapping | None) -> str:
     if name is None:
         return "Select a sub-role to edit its position."
     if pos is None:
-        return f"**{name}** has no position."
+        return f"**{plain(name)}** has no position."
     kind = pos.get("type")
     extra = ""
     if kind == "samples":
@@ -447,5 +448,5 @@ def _summary(name: str | None, pos: MutableMapping | None) -> str:
             ", mirrored in y" if pos.get("mirror_y") else ""
         )
     if kind == "mirror":
-        extra = f" of {pos.get('of')}"
-    return f"**{name}**: {kind}{extra}. {HELP.get(str(kind), '')}"
+        extra = f" of {plain(pos.get('of'))}"
+    return f"**{plain(name)}**: {plain(kind)}{extra}. {HELP.get(str(kind), '')}"

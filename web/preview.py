@@ -20,6 +20,7 @@ from playbook.model import Playbook
 from playbook.situation import GAME_STATES, Situation
 from web.drag import Dragger
 from web.markers import TEAM, BallMarker, RobotLook, RobotPool
+from web.markup import plain
 
 Point = tuple[float, float]
 AUTO = "(as the playbook chooses)"
@@ -78,14 +79,17 @@ def player_numbers(pb: Playbook, plan: Plan, goalie_active: bool) -> list[int]:
 def plan_markdown(plan: Plan, numbers: list[int], ball: Point) -> str:
     """The plan as ``playbook show`` prints it, as a table, under the ball it answers."""
     rows = [
-        f"ball ({ball[0]:.3f}, {ball[1]:.3f}): strategy **{plan.strategy}**, "
-        f"formation **{plan.formation}**",
+        f"ball ({ball[0]:.3f}, {ball[1]:.3f}): strategy **{plain(plan.strategy)}**, "
+        f"formation **{plain(plan.formation)}**",
         "",
         "| # | role | sub-role | x (m) | y (m) | heading |",
         "|---|---|---|---:|---:|---:|",
     ]
     for n, t in zip(numbers, plan.targets, strict=True):
-        rows.append(f"| {n} | {t.role} | {t.sub_role} | {t.x:.3f} | {t.y:.3f} | {t.heading:.3f} |")
+        rows.append(
+            f"| {n} | {plain(t.role)} | {plain(t.sub_role)} | {t.x:.3f} | {t.y:.3f} "
+            f"| {t.heading:.3f} |"
+        )
     return "\n".join(rows)
 
 

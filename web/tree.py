@@ -19,6 +19,7 @@ import viser
 
 from web import document as docs
 from web.editor import EditorState, Selection
+from web.markup import plain
 
 UNLISTED = " (not listed here)"
 LABELS = {"strategy": "Strategy", "formation": "Formation", "role": "Role", "sub_role": "Sub-role"}
@@ -98,7 +99,7 @@ def tree_markdown(doc: Mapping, sel: Selection) -> str:
     """The whole tree as nested lists, the selected path in bold."""
 
     def item(depth: int, name: str, on_path: bool, note: str = "") -> str:
-        text = f"**{name}**" if on_path else name
+        text = f"**{plain(name)}**" if on_path else plain(name)
         return f"{'  ' * depth}- {text}{note}"
 
     lines: list[str] = []

@@ -294,9 +294,7 @@ def test_upload_yaml_playbook_and_helios_file(browser, fresh_app):
     try:
         # A YAML playbook replaces the document (undoably) and is not yet saved.
         _upload(tab, data / "io" / "good" / "minimal.yaml")
-        wait_for(
-            lambda: fresh_app.state.playbook.name == "Minimal", what="the uploaded playbook"
-        )
+        wait_for(lambda: fresh_app.state.playbook.name == "Minimal", what="the uploaded playbook")
         tab.get_by_text("loaded minimal.yaml").first.wait_for(timeout=WAIT_MS)
         assert fresh_app.state.dirty
         fresh_app.state.undo()
@@ -306,12 +304,39 @@ def test_upload_yaml_playbook_and_helios_file(browser, fresh_app):
         )
         # A HELIOS file adds one samples sub-role per player.
         _upload(tab, data / "data" / "helios" / "v2-three.conf")
-        wait_for(
-            lambda: "HELIOS_P2" in fresh_app.state.playbook.sub_roles, what="HELIOS sub-roles"
-        )
+        wait_for(lambda: "HELIOS_P2" in fresh_app.state.playbook.sub_roles, what="HELIOS sub-roles")
         sub = fresh_app.state.playbook.sub_roles["HELIOS_P2"]
         assert sub.position.kind == "samples"
         assert len(sub.position.samples) == 2
         screenshot(tab, "07_upload_helios")
+    finally:
+        tab.close()
+
+
+def test_file_text_in_problems_never_becomes_markup(browser, fresh_app):
+    """An upload whose unknown key is an iframe with a script, under a file name that is an
+    image with an onerror script: the problems quote both, as text, and nothing runs."""
+    from web.commands.edit import default_playbook
+
+    key = '<iframe srcdoc="&lt;script&gt;parent.__pwned=1&lt;/script&gt;">'
+    name = '<img src=x onerror="parent.__pwned=2">.yaml'
+    text = default_playbook().read_text() + f"{key}: 1\n"
+    tab = open_tab(browser, fresh_app)
+    try:
+        show_tab(tab, "Edit")
+        button = tab.get_by_role("button", name="Upload YAML playbook or HELIOS .conf")
+        if not button.is_visible():
+            tap(tab, tab.get_by_text("Upload", exact=True).first)
+        with tab.expect_file_chooser(timeout=WAIT_MS) as chooser:
+            tap(tab, button)
+        chooser.value.set_files(
+            {"name": name, "mimeType": "application/yaml", "buffer": text.encode()}
+        )
+        # The refusal names the key as the file has it, as text.
+        tab.get_by_text(key, exact=False).first.wait_for(timeout=WAIT_MS)
+        tab.get_by_text(name, exact=False).first.wait_for(timeout=WAIT_MS)
+        assert tab.locator("iframe[srcdoc], img[src='x']").count() == 0
+        assert tab.evaluate("window.__pwned === undefined")
+        assert fresh_app.state.playbook.name == "Northern Bites 2008"  # refused, not loaded
     finally:
         tab.close()

@@ -38,7 +38,12 @@ def parser() -> argparse.ArgumentParser:
         "--host", default="127.0.0.1",
         help="address to serve on (default 127.0.0.1: this machine only; 0.0.0.0: every interface)",
     )  # fmt: skip
-    p.add_argument("--port", type=whole(0, 65535, what="a port"), default=8080, help="port (default 8080; 0: any free one)")
+    p.add_argument(
+        "--port",
+        type=whole(0, 65535, what="a port"),
+        default=8080,
+        help="port (default 8080; 0: any free one)",
+    )
     p.add_argument("--no-live", action="store_true", help="leave out the live simulator view")
     return p
 
