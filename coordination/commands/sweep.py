@@ -48,6 +48,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--dry-run", action="store_true", help="check the file, count the points, run nothing"
     )
+    p.add_argument("--max-points", type=whole(1), default=None, metavar="N",
+                   help="refuse a sweep of more points than this (default: 100000)")  # fmt: skip
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     return p
 
@@ -75,10 +77,10 @@ def main(argv: list[str] | None = None) -> int:
 
     from coordination.sweep import plots
     from coordination.sweep.backends import DEFAULT_RETRIES
-    from coordination.sweep.points import expand
+    from coordination.sweep.points import points_of, walk
     from coordination.sweep.recommend import recommend
     from coordination.sweep.runner import check_points, run_sweep
-    from coordination.sweep.spec import load
+    from coordination.sweep.spec import DEFAULT_MAX_POINTS, load
     from coordination.sweep.store import StoreError
     from coordination.sweep.summary import SUMMARY as SUMMARY_FILE
     from coordination.sweep.summary import markdown, print_console
@@ -90,10 +92,11 @@ def main(argv: list[str] | None = None) -> int:
     if not out_console.is_terminal:  # a log file: do not squeeze the table into 80 columns
         out_console = Console(highlight=False, width=160)
     try:
-        spec = load(args.file)
+        spec = load(args.file, max_points=args.max_points or DEFAULT_MAX_POINTS)
         if args.dry_run:
-            points, skipped = expand(spec)
-            good, invalid = check_points(points)
+            skipped: list = []
+            # One point at a time: only the valid ones are kept, to be counted.
+            good, invalid = check_points(points_of(walk(spec), skipped))
     except PlaybookError as exc:
         for problem in exc.problems:
             print(problem, file=sys.stderr)

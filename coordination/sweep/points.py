@@ -19,6 +19,7 @@ import hashlib
 import itertools
 import json
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -110,13 +111,14 @@ def draw(random: RandomSpec, sweep_seed: int) -> list[Params]:
     return out
 
 
-def _combinations(spec: SweepSpec) -> list[Params]:
-    """Grid axes crossed with the random samples (either may be absent)."""
+def _combinations(spec: SweepSpec, samples: list[Params]) -> Iterator[Params]:
+    """Grid axes crossed with the random samples (either may be absent), one at a time: the
+    product is never built (the sweep's size was checked, not its memory)."""
     axes = [[(name, v) for v in values] for name, values in spec.grid]
-    grid = [tuple(c) for c in itertools.product(*axes)]
-    samples = draw(spec.random, spec.seed) if spec.random is not None else [()]
     order = list(PARAMETERS)
-    return [tuple(sorted(g + s, key=lambda kv: order.index(kv[0]))) for g in grid for s in samples]
+    for g in itertools.product(*axes):
+        for s in samples:
+            yield tuple(sorted(g + s, key=lambda kv: order.index(kv[0])))
 
 
 def _resolve(params: Params) -> Params:
@@ -133,25 +135,24 @@ def _resolve(params: Params) -> Params:
     return tuple(out)
 
 
-def expand(spec: SweepSpec) -> tuple[list[Point], list[Skipped]]:
+def walk(spec: SweepSpec) -> Iterator[Point | Skipped]:
     """Every point of the sweep, in a fixed order (scenario, combination, replicate), and
-    the combinations skipped as invalid. Duplicate combinations (a random draw equal to
-    another) collapse into one point."""
-    points: list[Point] = []
-    skipped: list[Skipped] = []
+    each combination skipped as invalid, as they come. Duplicate combinations (a random draw
+    equal to another) collapse into one point."""
     seen: set[str] = set()
+    samples = draw(spec.random, spec.seed) if spec.random is not None else [()]
     for ref in spec.scenarios:
-        for raw in _combinations(spec):
+        for raw in _combinations(spec, samples):
             try:
                 params = _resolve(raw)
             except ValueError as exc:
-                skipped.append(Skipped(ref.name, raw, str(exc)))
+                yield Skipped(ref.name, raw, str(exc))
                 continue
             values = dict(params)
             eps, delta = values.get("epsilon"), values.get("delta")
             if isinstance(eps, float) and isinstance(delta, float) and not eps < delta:
-                skipped.append(Skipped(ref.name, params, f"epsilon={eps} >= delta={delta}: "
-                                       "the seed needs epsilon < delta"))  # fmt: skip
+                yield Skipped(ref.name, params, f"epsilon={eps} >= delta={delta}: "
+                              "the seed needs epsilon < delta")  # fmt: skip
                 continue
             for r in range(spec.seeds):
                 seed = match_seed(spec.seed, ref.name, r)
@@ -159,8 +160,22 @@ def expand(spec: SweepSpec) -> tuple[list[Point], list[Skipped]]:
                 if pid in seen:
                     continue
                 seen.add(pid)
-                points.append(Point(pid, ref.name, ref.path, params, r, seed, spec.minutes))
-    return points, skipped
+                yield Point(pid, ref.name, ref.path, params, r, seed, spec.minutes)
+
+
+def points_of(items: Iterator[Point | Skipped], skipped: list[Skipped]) -> Iterator[Point]:
+    """The points of ``items`` one at a time; the skipped combinations go to ``skipped``."""
+    for item in items:
+        if isinstance(item, Point):
+            yield item
+        else:
+            skipped.append(item)
+
+
+def expand(spec: SweepSpec) -> tuple[list[Point], list[Skipped]]:
+    """``walk`` sorted into the points and the skipped combinations."""
+    skipped: list[Skipped] = []
+    return list(points_of(walk(spec), skipped)), skipped
 
 
 def describe(params: Params) -> str:

@@ -6,7 +6,7 @@ hands in another), so this module knows points and rows, not matches.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -37,7 +37,7 @@ class SweepRun:
     wall_seconds: float  # summed match wall time of those points (over all workers)
 
 
-def check_points(points: list[Point]) -> tuple[list[Point], list[Skipped]]:
+def check_points(points: Iterable[Point]) -> tuple[list[Point], list[Skipped]]:
     """Splits points into those that make a valid configuration and those that do not (a
     threshold that crosses the scenario's own, say), before any worker sees them."""
     good: list[Point] = []

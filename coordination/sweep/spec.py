@@ -45,6 +45,9 @@ PLOTS = ("heatmaps", "headline")
 Value = str | float | int | None
 # Thresholds that another threshold may name as its value ("lambda: [delta]").
 THRESHOLD_NAMES = ("epsilon", "delta", "lambda")
+# Points a sweep may have unless the caller (``playbook sweep --max-points``) allows more:
+# the grid is a product, and a few lines of YAML can name more matches than any cluster plays.
+DEFAULT_MAX_POINTS = 100_000
 
 
 @dataclass(frozen=True)
@@ -182,12 +185,27 @@ class SweepSpec:
     recommend: RecommendSpec = RecommendSpec()
     description: str = ""
 
+    @property
+    def size(self) -> int:
+        """Points before invalid combinations are left out: grid axes x random samples x
+        seeds x scenarios, counted without building any of them."""
+        return (
+            math.prod(len(v) for _, v in self.grid)
+            * _size_of_random(self.random)
+            * (self.seeds * len(self.scenarios))
+        )
+
+
+def _size_of_random(random: RandomSpec | None) -> int:
+    return random.samples if random is not None else 1
+
 
 # -- loading -------------------------------------------------------------------------------------
 
 
-def load(path: str | Path) -> SweepSpec:
-    """Read and check a sweep file; PlaybookError lists every problem, located."""
+def load(path: str | Path, *, max_points: int | None = DEFAULT_MAX_POINTS) -> SweepSpec:
+    """Read and check a sweep file; PlaybookError lists every problem, located. A sweep of
+    more than ``max_points`` points (None: no limit) is refused."""
     path = Path(path)
     try:
         data = path.read_bytes()
@@ -195,7 +213,7 @@ def load(path: str | Path) -> SweepSpec:
         raise PlaybookError(
             [Problem(str(path), 1, 1, "", f"cannot read: {exc.strerror}")]
         ) from None
-    return loads(data, str(path), base=path.parent, default_name=path.stem)
+    return loads(data, str(path), base=path.parent, default_name=path.stem, max_points=max_points)
 
 
 def loads(
@@ -204,6 +222,7 @@ def loads(
     *,
     base: Path | None = None,
     default_name: str = "sweep",
+    max_points: int | None = DEFAULT_MAX_POINTS,
 ) -> SweepSpec:
     """Check sweep text. Scenario paths are relative to ``base`` (default: the current
     directory)."""
@@ -211,6 +230,8 @@ def loads(
     checker = _Checker(file, base or Path("."))
     checker.problems.extend(parsed.problems)
     spec = checker.sweep(parsed.tree, default_name)
+    if spec is not None and max_points is not None:
+        checker.size(parsed.tree, spec, max_points)
     if checker.problems or spec is None:
         raise PlaybookError(checker.problems or [Problem(file, 1, 1, "", "not a sweep file")])
     return spec
@@ -289,6 +310,26 @@ class _Checker(Checker):
             name=name, file=self.file, scenarios=scenarios, grid=grid, random=random, seed=seed,
             seeds=seeds, minutes=minutes, plots=plots, recommend=recommend, description=description,
         )  # fmt: skip
+
+    def size(self, tree: Node | None, spec: SweepSpec, limit: int) -> None:
+        """Refuses a sweep of more than ``limit`` points, located at the key that multiplies
+        it most (the grid, the random samples, the seeds or the scenarios)."""
+        total = spec.size
+        if total <= limit:
+            return
+        factors = {
+            "grid": math.prod(len(v) for _, v in spec.grid),
+            "random": _size_of_random(spec.random),
+            "seeds": spec.seeds,
+            "scenarios": len(spec.scenarios),
+        }
+        where = max(factors, key=lambda k: factors[k])
+        keys = {k.value: k for k, _ in tree.entries} if isinstance(tree, Map) else {}
+        node = keys.get(where)
+        shown = " x ".join(f"{factors[k]:,} {k}" for k in factors)
+        self.bad(node if node is not None else tree, where,
+                 f"the sweep has {total:,} points ({shown}), more than the limit of {limit:,}; "
+                 "shrink it or raise the limit (playbook sweep --max-points N)")  # fmt: skip
 
     def name(self, node: Node) -> str | None:
         text = self.text(node, "name", non_empty=True)
