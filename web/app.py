@@ -22,6 +22,7 @@ from web.guard import Guard, guarding, new_token, tokened_url
 from web.model_view import ModelView
 from web.preview import PreviewSettings, PreviewView
 from web.tree import TreePanel
+from web.uploads import MAX_MESSAGE_BYTES, limit_uploads
 
 VIEWS = ("Editor", "Live simulator")
 
@@ -43,11 +44,12 @@ class EditorApp:
         state: EditorState | None = None,
     ) -> None:
         self.state = state or EditorState.open(path)
-        self.guard = Guard(host, new_token())
+        self.guard = Guard(host, new_token(), max_message=MAX_MESSAGE_BYTES)
         with guarding(self.guard):
             self.server = viser.ViserServer(
                 host=host, port=port, label="playbook edit", verbose=False
             )
+        limit_uploads(self.server.gui, self.state.say)
         self.dragger = Dragger()
         pb = self.state.playbook
         self._seen = _Seen(field_name=pb.field.name)

@@ -93,6 +93,7 @@ class EditorState:
         self._unchecked = False  # the playbook was patched during a drag, not yet re-checked
         self._listeners: list[Listener] = []
         self._disk = _digest(self.path)
+        self._edits = 0  # counts changes of the document, for work prepared off the lock
         self.selection = Selection()
         self.dirty = False
         self.version = 0
@@ -209,6 +210,7 @@ class EditorState:
                 return False
             if before is not None:
                 self._history.record(label, before)
+            self._edits += 1
             self._gesture = gesture
             self.dirty = True
             self.message = ""
@@ -238,23 +240,30 @@ class EditorState:
             self._rebuild()
             self._unchecked = False
 
-    def _rebuild(self) -> None:
+    def _checked(self, document: Document) -> _Model:
+        """``document`` and what it means; reads nothing else of the state, so it may run
+        off the lock."""
         try:
-            pb = storage.parse(self.document, self.path.name)
+            return _Model(document, storage.parse(document, self.path.name))
         except storage.PlaybookError as err:
-            self._model.playbook = None
-            self._model.problems = tuple(str(p) for p in err.problems)
-            return
-        self._model.playbook = pb
-        self._model.problems = ()
-        self._last_valid = pb
+            return _Model(document, None, tuple(str(p) for p in err.problems))
 
-    def _set_document(self, document: Document, *, dirty: bool) -> None:
-        self._model.document = document
+    def _install(self, model: _Model) -> None:
+        self._model = model
+        if model.playbook is not None:
+            self._last_valid = model.playbook
+
+    def _rebuild(self) -> None:
+        self._install(self._checked(self.document))
+
+    def _set_document(
+        self, document: Document, *, dirty: bool, model: _Model | None = None
+    ) -> None:
+        self._edits += 1
         self._gesture = None
         self._unchecked = False
         self.dirty = dirty
-        self._rebuild()
+        self._install(model if model is not None else self._checked(document))
         self._repair_selection()
 
     def undo(self) -> bool:
@@ -281,18 +290,44 @@ class EditorState:
 
     def replace_text(self, text: str, filename: str) -> bool:
         """Loads an uploaded YAML playbook in place of the document (undoable). Refused, with
-        the problems as the message, when it does not parse as a playbook."""
+        the problems as the message, when it does not parse as a playbook. Parsed off the
+        lock: the editor answers while a large file is read."""
+        try:
+            document, playbook = storage.loads_document(text, filename)
+        except storage.PlaybookError as err:
+            self.say("\n".join(str(p) for p in err.problems))
+            return False
+        model = self._checked(document)
         with self._lock:
-            try:
-                document, playbook = storage.loads_document(text, filename)
-            except storage.PlaybookError as err:
-                self.say("\n".join(str(p) for p in err.problems))
-                return False
             self._history.record(f"upload {filename}", self.document)
-            self._set_document(document, dirty=True)
+            self._set_document(document, dirty=True, model=model)
             self._last_valid = playbook
             self.select(default_selection(playbook))
             self.message = f"loaded {filename}; Save writes it to {self.path.name}"
+            self._notify(model=True, message=True)
+            return True
+
+    def edit_off_lock(self, label: str, change: Callable[[Document], Any]) -> bool:
+        """``edit`` for slow changes (an import): ``change`` and the check of its result run
+        on a copy of the document, off the lock, so the editor answers meanwhile (an Undo,
+        another tab's edits). Refused if the document changed in the meantime."""
+        with self._lock:
+            self._finish_check()
+            document = copy.deepcopy(self.document)
+            edits = self._edits
+        try:
+            change(document)
+        except EditError as err:
+            self.say(str(err))
+            return False
+        model = self._checked(document)
+        with self._lock:
+            if self._edits != edits:
+                self.say(f"not done: {label}: the playbook changed meanwhile; try again")
+                return False
+            self._history.record(label, self.document)
+            self._set_document(document, dirty=True, model=model)
+            self.message = ""
             self._notify(model=True, message=True)
             return True
 

@@ -19,7 +19,8 @@ from playbook.helios import HeliosError, parse, to_sub_roles
 from playbook.positions import Samples
 from web import document as docs
 from web.editor import EditorState
-from web.markup import code, plain
+from web.markup import code, plain, shorten
+from web.uploads import MAX_UPLOAD_BYTES, too_large
 
 YAML_SUFFIXES = (".yaml", ".yml")
 
@@ -134,21 +135,26 @@ class FilesPanel:
 
     def _uploaded(self) -> None:
         upload = self.upload.value
+        name = shorten(upload.name)  # as long as its sender liked, and shown in every tab
+        if len(upload.content) > MAX_UPLOAD_BYTES:  # web.uploads refuses it before; kept here
+            self.state.say(f"{name}: {too_large(len(upload.content))}")
+            return
         try:
             text = upload.content.decode("utf-8")
         except UnicodeDecodeError:
-            self.state.say(f"{upload.name}: not UTF-8 text")
+            self.state.say(f"{name}: not UTF-8 text")
             return
         if upload.name.lower().endswith(YAML_SUFFIXES):
-            self.state.replace_text(text, upload.name)
+            self.state.replace_text(text, name)
             return
         try:
             players = _players(self.helios_players.value)
         except docs.EditError as err:
             self.state.say(str(err))
             return
-        self.state.edit(
-            f"import HELIOS {upload.name}", lambda d: import_helios(d, text, upload.name, players)
+        # Off the lock: a large formation takes seconds to convert and check.
+        self.state.edit_off_lock(
+            f"import HELIOS {name}", lambda d: import_helios(d, text, name, players)
         )
 
     def refresh(self) -> None:

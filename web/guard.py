@@ -67,6 +67,7 @@ class Guard:
 
     bound_host: str
     token: str
+    max_message: int | None = None  # bytes of one incoming websocket message; None: viser's
 
     def host_allowed(self, name: str) -> bool:
         """Whether ``name`` (a Host or Origin host name, lower case) is this server's address.
@@ -152,6 +153,8 @@ def guarding(guard: Guard) -> Iterator[None]:
     original = ws_server.serve
 
     def serve(*args: Any, process_request: Handler | None = None, **kwargs: Any) -> Any:
+        if guard.max_message is not None:
+            kwargs["max_size"] = guard.max_message
         return original(*args, process_request=guard.wrap(process_request), **kwargs)
 
     with _hook_lock:
