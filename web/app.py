@@ -42,8 +42,11 @@ class EditorApp:
         port: int = 8080,
         live: bool = True,
         state: EditorState | None = None,
+        backups: int | None = None,
     ) -> None:
         self.state = state or EditorState.open(path)
+        if backups is not None:
+            self.state.backups = backups
         self.guard = Guard(host, new_token(), max_message=MAX_MESSAGE_BYTES)
         with guarding(self.guard):
             self.server = viser.ViserServer(

@@ -99,6 +99,7 @@ class EditorState:
         self.version = 0
         self.message = ""  # the last refusal or notice, shown in the panel
         self.conflict = False  # the last save was refused: the file changed on disk
+        self.backups = storage.DEFAULT_BACKUPS  # earlier contents kept, FILE.bak and on
         self.select(default_selection(playbook))
 
     @classmethod
@@ -348,7 +349,7 @@ class EditorState:
                 self._notify(file=True)
                 return SaveResult(False, conflict=True)
             try:
-                storage.save_document(self.path, self.document)
+                storage.save_document(self.path, self.document, self.backups)
             except storage.PlaybookError as err:
                 problems = tuple(str(p) for p in err.problems)
                 self.say("not saved: the playbook has problems")

@@ -14,9 +14,11 @@ from playbook.io import PlaybookError, dumps_document, loads
 from playbook.io import load_document as _load_document
 from playbook.io import loads_document as _loads_document
 from playbook.io import save_document as _save_document
+from playbook.io.save import DEFAULT_BACKUPS
 from playbook.model import Playbook
 
 __all__ = [
+    "DEFAULT_BACKUPS",
     "PlaybookError",
     "dump",
     "export",
@@ -48,8 +50,8 @@ def parse(doc: Any, filename: str) -> Playbook:
     return loads(dumps_document(doc), filename)
 
 
-def save_document(path: Path, doc: Any) -> None:
-    _save_document(path, doc)
+def save_document(path: Path, doc: Any, backups: int) -> None:
+    _save_document(path, doc, backups=backups)
 
 
 def export(pb: Playbook, source_name: str) -> str:

@@ -45,6 +45,8 @@ def parser() -> argparse.ArgumentParser:
         help="port (default 8080; 0: any free one)",
     )
     p.add_argument("--no-live", action="store_true", help="leave out the live simulator view")
+    p.add_argument("--backups", type=whole(0, 100, what="a number of backups"), default=None,
+                   metavar="N", help="earlier versions Save keeps, FILE.bak and on (default 3)")  # fmt: skip
     return p
 
 
@@ -79,7 +81,9 @@ def main(argv: list[str] | None = None) -> int:
 
     try:
         path = args.file if args.file is not None else str(default_playbook())
-        app = EditorApp(path, host=args.host, port=args.port, live=not args.no_live)
+        app = EditorApp(
+            path, host=args.host, port=args.port, live=not args.no_live, backups=args.backups
+        )
     except PlaybookError as err:
         for problem in err.problems:
             print(problem, file=sys.stderr)

@@ -83,3 +83,42 @@ def test_an_invalid_playbook_is_never_written(target):
     with pytest.raises(Exception, match="unknown strategy 'sNone'"):
         save(target, broken)
     assert target.read_text() == "previous content\n"
+
+
+def test_saves_keep_rotated_backups_and_the_original_survives_two_saves(target):
+    for text in ("second\n", "third\n", "fourth\n"):
+        write_atomic(target, text)
+    assert target.read_text() == "fourth\n"
+    assert target.with_name("win.yaml.bak").read_text() == "third\n"
+    assert target.with_name("win.yaml.bak.1").read_text() == "second\n"
+    assert target.with_name("win.yaml.bak.2").read_text() == "previous content\n"
+    write_atomic(target, "fifth\n")  # three kept: the oldest goes
+    assert listing(target) == ["win.yaml", "win.yaml.bak", "win.yaml.bak.1", "win.yaml.bak.2"]
+    assert target.with_name("win.yaml.bak.2").read_text() == "second\n"
+
+
+def test_the_backup_count_is_configurable_and_an_unchanged_save_rotates_nothing(target):
+    write_atomic(target, "second\n", backups=1)
+    write_atomic(target, "third\n", backups=1)
+    assert listing(target) == ["win.yaml", "win.yaml.bak"]
+    assert target.with_name("win.yaml.bak").read_text() == "second\n"
+    write_atomic(target, "third\n", backups=5)
+    write_atomic(target, "third\n", backups=5)
+    assert target.with_name("win.yaml.bak").read_text() == "third\n"
+    assert target.with_name("win.yaml.bak.1").read_text() == "second\n"
+    write_atomic(target, "fourth\n", backups=0)
+    assert target.with_name("win.yaml.bak").read_text() == "third\n"  # untouched
+
+
+def test_stale_temporary_files_of_a_killed_save_are_removed(target):
+    stale = target.with_name(".win.yaml.k1ll3d.tmp")
+    fresh = target.with_name(".win.yaml.inflight.tmp")  # another save, writing right now
+    other = target.with_name(".other.yaml.k1ll3d.tmp")
+    for p in (stale, fresh, other):
+        p.write_text("half")
+    old = stale.stat().st_mtime - 3600
+    os.utime(stale, (old, old))
+    os.utime(other, (old, old))
+    write_atomic(target, "new content\n")
+    names = listing(target)
+    assert stale.name not in names and fresh.name in names and other.name in names
