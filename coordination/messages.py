@@ -22,7 +22,10 @@ padding between fields beyond the one spare byte shown:
     40      float32   distance to own goal (m), the DEFENDER metric
 
 Decoding is a trust boundary: a ``Decoder`` rejects and counts malformed, truncated, oversized,
-other-team and wrong-version packets and never raises into its caller.
+other-team and wrong-version packets and never raises into its caller. The size is checked
+before anything is copied, and values no robot can have (a pose far off every field, a
+finite chase time or ball age longer than a game) make a packet malformed; an infinite chase
+time or ball age still means "cannot reach" / "never seen".
 """
 
 from __future__ import annotations
@@ -32,6 +35,8 @@ import struct
 from dataclasses import dataclass
 from types import MappingProxyType
 
+from playbook.field import FIELDS
+
 MAGIC = b"NBtm"
 VERSION = 1
 MAX_PACKET_BYTES = 128
@@ -39,6 +44,13 @@ MAX_PACKET_BYTES = 128
 _LAYOUT = struct.Struct("<4sBBBBBBH8f")
 PACKET_BYTES = _LAYOUT.size
 _HEADER = struct.Struct("<4sB")  # enough to know whose format this is
+
+# Physical limits of a decoded packet: twice the largest field's half extent with its border
+# for a pose, twice that for a distance (ball, own goal), a day for a finite time.
+POSITION_LIMIT_M = 2 * max(f.half_length + f.border_strip for f in FIELDS.values())
+DISTANCE_LIMIT_M = 2 * POSITION_LIMIT_M
+HEADING_LIMIT_RAD = 2 * math.pi
+TIME_LIMIT_S = 86_400.0  # a day: longer than any match
 
 FLAG_CALLING = 0x01
 FLAG_FALLEN = 0x02
@@ -169,12 +181,23 @@ class Decoder:
         return msg
 
 
+def _physical(*v: float) -> bool:
+    """Whether the packet's numbers are ones a robot on a field can send."""
+    px, py, pt, bx, by, age, chase, dist = v
+    if max(abs(px), abs(py)) > POSITION_LIMIT_M or abs(pt) > HEADING_LIMIT_RAD:
+        return False
+    if max(abs(bx), abs(by), dist) > DISTANCE_LIMIT_M:
+        return False
+    return all(t == math.inf or t <= TIME_LIMIT_S for t in (age, chase))
+
+
 def _parse(data: bytes, team: int) -> tuple[str, TeamMessage | None]:
     if not isinstance(data, bytes | bytearray | memoryview):
         return "malformed", None
-    data = bytes(data)
-    if len(data) > MAX_PACKET_BYTES:
+    size = data.nbytes if isinstance(data, memoryview) else len(data)
+    if size > MAX_PACKET_BYTES:  # before any copy: a huge buffer costs nothing
         return "oversized", None
+    data = bytes(data)
     if len(data) < _HEADER.size:
         # A short prefix of our own header is a cut packet; anything else is noise.
         return ("truncated" if (MAGIC + bytes([VERSION])).startswith(data) else "malformed"), None
@@ -195,6 +218,8 @@ def _parse(data: bytes, team: int) -> tuple[str, TeamMessage | None]:
     if flags & ~_KNOWN_FLAGS or spare != 0 or code not in _ROLE_NAMES or player == 0:
         return "malformed", None
     if any(math.isnan(v) for v in (px, py, pt, bx, by, age, chase, dist)):
+        return "malformed", None
+    if not _physical(px, py, pt, bx, by, age, chase, dist):
         return "malformed", None
     try:
         msg = TeamMessage(
