@@ -314,12 +314,16 @@ class EditorState:
         another tab's edits). Refused if the document changed in the meantime."""
         with self._lock:
             self._finish_check()
-            document = copy.deepcopy(self.document)
+            text = storage.dump(self.document)
             edits = self._edits
         try:
+            document = storage.reread(text, self.path.name)
             change(document)
         except EditError as err:
             self.say(str(err))
+            return False
+        except storage.PlaybookError as err:
+            self.say("\n".join(str(p) for p in err.problems))
             return False
         model = self._checked(document)
         with self._lock:

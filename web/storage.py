@@ -15,6 +15,8 @@ from playbook.io import load_document as _load_document
 from playbook.io import loads_document as _loads_document
 from playbook.io import save_document as _save_document
 from playbook.io.save import DEFAULT_BACKUPS
+from playbook.io.yamlsafe import parse as parse_yaml
+from playbook.io.yamlsafe import round_trip_document
 from playbook.model import Playbook
 
 __all__ = [
@@ -25,6 +27,7 @@ __all__ = [
     "load_document",
     "loads_document",
     "parse",
+    "reread",
     "save_document",
 ]
 
@@ -43,6 +46,12 @@ def loads_document(text: str | bytes, filename: str) -> tuple[Any, Playbook]:
 
 def dump(doc: Any) -> str:
     return dumps_document(doc)
+
+
+def reread(text: str, filename: str) -> Any:
+    """A new round-trip document of ``dump``'s ``text``: a copy to change on another thread
+    (``copy.deepcopy`` of a ruamel document can lose where its comments go)."""
+    return round_trip_document(parse_yaml(text, filename))
 
 
 def parse(doc: Any, filename: str) -> Playbook:
