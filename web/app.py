@@ -14,14 +14,14 @@ from typing import Any
 
 import viser
 
-from web.drag import Dragger
-from web.editor import Change, EditorState, Selection
+from web.editor.drag import Dragger
+from web.editor.files import FilesPanel
+from web.editor.model_view import ModelView
+from web.editor.preview import PreviewSettings, PreviewView
+from web.editor.state import Change, EditorState, Selection
+from web.editor.tree import TreePanel
 from web.field_view import FieldView
-from web.files import FilesPanel
 from web.guard import Guard, guarding, new_token, tokened_url
-from web.model_view import ModelView
-from web.preview import PreviewSettings, PreviewView
-from web.tree import TreePanel
 from web.uploads import MAX_MESSAGE_BYTES, limit_uploads
 
 VIEWS = ("Editor", "Live simulator")
@@ -151,6 +151,6 @@ def _make_live(
     on_play: Callable[[], None],
 ) -> Any:
     # Imported here: the simulator (pymunk) loads only when the live view is wanted.
-    from web.live import LiveView
+    from web.live.view import LiveView
 
     return LiveView(server, gui, state, field_view, on_play=on_play)

@@ -5,8 +5,8 @@ import shutil
 import pytest
 
 from web.commands.edit import default_playbook
-from web.editor import EditorState
-from web.files import status_markdown
+from web.editor.files import status_markdown
+from web.editor.state import EditorState
 from web.markup import code, plain, shorten
 
 

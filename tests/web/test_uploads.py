@@ -19,10 +19,10 @@ from viser._messages import FileTransferPart, FileTransferStartUpload, ViewerCam
 from websockets.exceptions import ConnectionClosed
 from websockets.sync.client import connect
 
-from web import files as files_module
 from web.app import EditorApp
 from web.commands.edit import default_playbook
-from web.editor import EditorState
+from web.editor import files as files_module
+from web.editor.state import EditorState
 from web.uploads import MAX_MESSAGE_BYTES, MAX_UPLOAD_BYTES, PART_BYTES
 
 HELIOS = Path(__file__).resolve().parents[1] / "playbook" / "data" / "helios" / "v2-three.conf"
