@@ -206,9 +206,9 @@ def loads(
 
 
 def _default_playbook_loader(path: Path) -> Playbook:
-    from playbook.io import load as load_playbook
+    from playbook.io.named import load_named_playbook
 
-    return load_playbook(path)
+    return load_named_playbook(path)
 
 
 def shipped_strategy(name: str) -> Path | None:
@@ -373,6 +373,9 @@ class _Checker(Checker):
         except PlaybookError as exc:
             self.bad(node, path, f"playbook {ref!r} is not valid ({len(exc.problems)} problems)")
             self.problems.extend(exc.problems)
+            return None, ""
+        except OSError as exc:
+            self.bad(node, path, f"cannot read playbook {ref!r}: {exc.strerror or exc}")
             return None, ""
 
     def players(

@@ -36,6 +36,7 @@ from pathlib import Path
 from coordination.deciders import DECIDERS
 from playbook.io.checker import Checker, describe, span, unknown
 from playbook.io.errors import PlaybookError, Problem
+from playbook.io.named import parse_named
 from playbook.io.yamlsafe import Map, Node, Scalar, parse
 from playbook.shipped import shipped_file
 
@@ -369,6 +370,15 @@ class _Checker(Checker):
                              f"nor a file relative to {self.base}")  # fmt: skip
                     continue
                 candidate = shipped
+            try:
+                parse_named(candidate, "scenario")
+            except PlaybookError as exc:
+                self.bad(item, where, f"scenario {ref!r} is not a scenario file")
+                self.problems.extend(exc.problems)
+                continue
+            except OSError as exc:
+                self.bad(item, where, f"cannot read scenario {ref!r}: {exc.strerror or exc}")
+                continue
             out.append(ScenarioRef(ref, str(candidate.resolve())))
         return tuple(out) if len(out) == len(items) else None
 
