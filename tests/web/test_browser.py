@@ -283,7 +283,8 @@ def _upload(page, path) -> None:
         tap(page, page.get_by_text("Upload", exact=True).first)
     with page.expect_file_chooser(timeout=WAIT_MS) as chooser:
         tap(page, button)
-    chooser.value.set_files(str(path))
+    # A path, or a payload dict (a name no file system would hold, made-up content).
+    chooser.value.set_files(path if isinstance(path, dict) else str(path))
 
 
 def test_upload_yaml_playbook_and_helios_file(browser, fresh_app):
@@ -323,15 +324,7 @@ def test_file_text_in_problems_never_becomes_markup(browser, fresh_app):
     text = default_playbook().read_text() + f"{key}: 1\n"
     tab = open_tab(browser, fresh_app)
     try:
-        show_tab(tab, "Edit")
-        button = tab.get_by_role("button", name="Upload YAML playbook or HELIOS .conf")
-        if not button.is_visible():
-            tap(tab, tab.get_by_text("Upload", exact=True).first)
-        with tab.expect_file_chooser(timeout=WAIT_MS) as chooser:
-            tap(tab, button)
-        chooser.value.set_files(
-            {"name": name, "mimeType": "application/yaml", "buffer": text.encode()}
-        )
+        _upload(tab, {"name": name, "mimeType": "application/yaml", "buffer": text.encode()})
         # The refusal names the key as the file has it, as text.
         tab.get_by_text(key, exact=False).first.wait_for(timeout=WAIT_MS)
         tab.get_by_text(name, exact=False).first.wait_for(timeout=WAIT_MS)
