@@ -182,3 +182,26 @@ def test_an_import_is_refused_if_the_document_changed_meanwhile(tmp_path):
     assert "changed meanwhile" in state.message
     assert "HELIOS_P2" not in state.playbook.sub_roles
     assert state.playbook.name == "Changed meanwhile"
+
+
+def _formation(samples: int) -> str:
+    """A HELIOS v3 formation of 5 players and ``samples`` sample positions."""
+    lines = ["Formation DelaunayTriangulation 3", "Begin Roles", "1 G Goalie 0 x x"]
+    lines += [f"{i} DF P{i} 0 marker setplay_marker" for i in range(2, 6)]
+    lines += ["End Roles", f"Begin Samples 2 {samples}"]
+    for k in range(samples):
+        bx, by = -50 + (k * 7919 % 10000) / 100, -30 + (k * 104729 % 6000) / 100
+        lines += [f"----- {k} -----", f"Ball {bx:.3f} {by:.3f}"]
+        lines += [f"{i} {bx / 2 + i:.3f} {by / 2 - i:.3f}" for i in range(1, 6)]
+    return "\n".join([*lines, "End Samples", "End", ""])
+
+
+def test_an_import_too_large_for_a_playbook_is_refused_before_it_is_written(tmp_path):
+    path = tmp_path / "pb.yaml"
+    shutil.copy(default_playbook(), path)
+    state = EditorState.open(path)
+    text = _formation(3000)  # 4 players x 3000 samples: more values than a file may hold
+    change = lambda d: files_module.import_helios(d, text, "big.conf", None)  # noqa: E731
+    assert not state.edit_off_lock("import HELIOS big.conf", change)
+    assert "12000 samples" in state.message and "larger than a file may be" in state.message
+    assert state.valid and not state.dirty and "HELIOS_P2" not in state.playbook.sub_roles

@@ -16,6 +16,7 @@ import viser
 from ruamel.yaml.comments import CommentedMap, CommentedSeq
 
 from playbook.io.helios import HeliosError, parse, to_sub_roles
+from playbook.io.yamlsafe import MAX_NODES
 from playbook.positions import Samples
 from web.editor import document as docs
 from web.editor.state import EditorState
@@ -23,6 +24,16 @@ from web.markup import code, plain, shorten
 from web.uploads import MAX_UPLOAD_BYTES, too_large
 
 YAML_SUFFIXES = (".yaml", ".yml")
+# A sample `{ball: [x, y], at: [x, y]}` is 9 values to the loader: the mapping, its 2 keys,
+# 2 lists and 4 numbers.
+VALUES_PER_SAMPLE = 9
+
+
+def _samples_bytes(model: Samples) -> int:
+    """About what the samples take in the saved file: one flow line per sample, floats as
+    ``repr`` writes them."""
+    line = len("        - {ball: [, ], at: [, ]}\n")
+    return sum(line + sum(len(repr(v)) for v in (*s.ball, *s.target)) for s in model.samples)
 
 
 def status_markdown(state: EditorState) -> str:
@@ -72,6 +83,14 @@ def import_helios(
         subs = to_sub_roles(formation, docs.field_of(doc), chosen)
     except ValueError as err:
         raise docs.EditError(str(err)) from None
+    # Refused at once when the samples alone pass the loader's limits: writing and checking
+    # such a playbook takes many seconds, and the loader then refuses it.
+    count = sum(len(sub.position.samples) for sub in subs.values())  # type: ignore[attr-defined]
+    size = sum(_samples_bytes(sub.position) for sub in subs.values())  # type: ignore[arg-type]
+    if size > MAX_UPLOAD_BYTES or count * VALUES_PER_SAMPLE > MAX_NODES:
+        raise docs.EditError(f"{filename}: {count} samples (about {size} bytes) make a playbook "
+                             f"larger than a file may be ({MAX_UPLOAD_BYTES} bytes, "
+                             f"{MAX_NODES} values)")  # fmt: skip
     table = docs.table(doc, "sub_role")
     for name, sub in subs.items():
         assert isinstance(sub.position, Samples)
