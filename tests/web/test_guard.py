@@ -4,7 +4,6 @@ websocket handshake; the tokened URL sets the cookie that lets the page's websoc
 
 from __future__ import annotations
 
-import asyncio
 import base64
 import http.client
 import os
@@ -13,7 +12,7 @@ from urllib.parse import urlsplit
 
 import pytest
 import viser
-import websockets
+from websockets.sync.client import connect
 
 from web.app import EditorApp
 from web.commands.edit import default_playbook
@@ -118,18 +117,14 @@ def test_the_page_needs_the_token_and_its_own_host(app):
 
 
 def test_a_websocket_client_with_the_tokened_url_gets_the_playbook(app):
-    port, token = _parts(app)
-
-    async def first_frame() -> bytes:
-        async with websockets.connect(
-            app.url.replace("http://", "ws://"),
-            subprotocols=[f"viser-v{viser.__version__}"],
-            origin=f"http://127.0.0.1:{port}",
-            open_timeout=10,
-        ) as ws:
-            return await asyncio.wait_for(ws.recv(), 10)
-
-    assert len(asyncio.run(first_frame())) > 0
+    port, _ = _parts(app)
+    with connect(
+        app.url.replace("http://", "ws://"),
+        subprotocols=[f"viser-v{viser.__version__}"],
+        origin=f"http://127.0.0.1:{port}",
+        open_timeout=10,
+    ) as ws:
+        assert len(ws.recv(timeout=10)) > 0
 
 
 class _Req:
