@@ -166,6 +166,13 @@ def guarding(guard: Guard) -> Iterator[None]:
 
 
 def tokened_url(host: str, port: int, token: str) -> str:
+    """The URL to open. On every interface (0.0.0.0), this machine's own address: browsers
+    refuse to open 0.0.0.0 itself, or soon will.
+
+    >>> tokened_url("0.0.0.0", 8080, "t")
+    'http://127.0.0.1:8080/?token=t'
+    """
+    host = "127.0.0.1" if host in WILDCARDS else host
     shown = f"[{host}]" if ":" in host else host
     return f"http://{shown}:{port}/?{TOKEN_PARAM}={token}"
 

@@ -16,7 +16,7 @@ from websockets.sync.client import connect
 
 from web.app import EditorApp
 from web.commands.edit import default_playbook
-from web.guard import Guard, cookie_name
+from web.guard import Guard, cookie_name, tokened_url
 
 
 @pytest.fixture(scope="module")
@@ -151,3 +151,18 @@ class _Req:
 )
 def test_which_host_names_the_editor(bound, host, served):
     assert (Guard(bound, "t").refusal(_Req(host), 80) is None) is served
+
+
+def test_the_printed_url_names_an_address_a_browser_opens():
+    assert tokened_url("127.0.0.1", 8080, "t") == "http://127.0.0.1:8080/?token=t"
+    assert tokened_url("0.0.0.0", 8080, "t") == "http://127.0.0.1:8080/?token=t"
+    assert tokened_url("::1", 8080, "t") == "http://[::1]:8080/?token=t"
+
+
+def test_markup_helpers_doctests():
+    import doctest
+
+    from web import guard, markup
+
+    for module in (guard, markup):
+        assert doctest.testmod(module).failed == 0
