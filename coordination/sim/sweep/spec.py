@@ -28,6 +28,7 @@ A parameter a point does not set keeps the scenario's value.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
