@@ -129,7 +129,9 @@ def test_against_brute_force(robots, slots):
 @given(
     st.integers(min_value=1, max_value=5).flatmap(
         lambda n: st.tuples(
-            st.lists(st.tuples(st.integers(-3, 3), st.integers(-2, 2)), min_size=n, max_size=n),
+            st.lists(
+                st.tuples(st.integers(-3, 3), st.integers(-2, 2)), min_size=n, max_size=n
+            ),
             st.lists(st.tuples(st.integers(-3, 3), st.integers(-2, 2)), min_size=1, max_size=6),
         )
     )
