@@ -75,16 +75,11 @@ def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     from rich.console import Console
 
-    from coordination.sim.sweep import plots
     from coordination.sim.sweep.backends import DEFAULT_RETRIES
     from coordination.sim.sweep.points import points_of, walk
-    from coordination.sim.sweep.recommend import recommend
     from coordination.sim.sweep.runner import check_points, run_sweep
     from coordination.sim.sweep.spec import DEFAULT_MAX_POINTS, load
     from coordination.sim.sweep.store import StoreError
-    from coordination.sim.sweep.summary import SUMMARY as SUMMARY_FILE
-    from coordination.sim.sweep.summary import markdown, print_console
-    from playbook.io import write_atomic
     from playbook.io.errors import PlaybookError
 
     err = Console(stderr=True, highlight=False)
@@ -131,7 +126,17 @@ def main(argv: list[str] | None = None) -> int:
         return 130
     finally:
         backend.close()
-    wall = time.perf_counter() - started
+    return _report(args, spec, run, out, time.perf_counter() - started, out_console)
+
+
+def _report(args, spec, run, out: Path, wall: float, out_console) -> int:
+    """After the run: the figures, the summary file, the console table and the failures."""
+    from coordination.sim.sweep import plots
+    from coordination.sim.sweep.recommend import recommend
+    from coordination.sim.sweep.summary import SUMMARY as SUMMARY_FILE
+    from coordination.sim.sweep.summary import markdown, print_console
+    from playbook.io import write_atomic
+
     figures: list[Path] = []
     title = spec.name
     target = args.target_loss if args.target_loss is not None else spec.recommend.target_loss
