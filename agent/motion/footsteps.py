@@ -20,7 +20,8 @@ import numpy as np
 
 from agent.motion.nao import HIP_OFFSET_Y, WALK_COM_HEIGHT
 from agent.platform.base import Pose2D, Velocity
-from coordination.sim.walk import NAO_WALK, WalkLimits, limit_command, wrap
+from coordination.sim.walk import NAO_WALK, WalkLimits, limit_command
+from playbook.runtime import wrap_angle
 
 Foot = str  # "left" or "right"
 WALK_LIMITS = replace(NAO_WALK, sideways_mps=0.15)
@@ -81,14 +82,18 @@ def compose(pose: Pose2D, delta: Pose2D) -> Pose2D:
     """``delta`` (in ``pose``'s frame) applied to ``pose``."""
     x, y, th = pose
     c, s = math.cos(th), math.sin(th)
-    return (x + c * delta[0] - s * delta[1], y + s * delta[0] + c * delta[1], wrap(th + delta[2]))
+    return (
+        x + c * delta[0] - s * delta[1],
+        y + s * delta[0] + c * delta[1],
+        wrap_angle(th + delta[2]),
+    )
 
 
 def relative(origin: Pose2D, pose: Pose2D) -> Pose2D:
     """``pose`` seen from ``origin``."""
     dx, dy = pose[0] - origin[0], pose[1] - origin[1]
     c, s = math.cos(origin[2]), math.sin(origin[2])
-    return (c * dx + s * dy, -s * dx + c * dy, wrap(pose[2] - origin[2]))
+    return (c * dx + s * dy, -s * dx + c * dy, wrap_angle(pose[2] - origin[2]))
 
 
 def side(foot: Foot) -> float:
@@ -186,7 +191,7 @@ class Step:
             a[0] + k * (b[0] - a[0]),
             a[1] + k * (b[1] - a[1]),
             height * 0.5 * (1 - math.cos(2 * math.pi * s)),
-            wrap(a[2] + k * wrap(b[2] - a[2])),
+            wrap_angle(a[2] + k * wrap_angle(b[2] - a[2])),
         )
         return (moving, right) if self.swing == "left" else (left, moving)
 

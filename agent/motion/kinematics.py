@@ -30,6 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from agent.motion import nao
+from playbook.runtime import wrap_angle
 
 _PI = math.pi
 
@@ -269,10 +270,6 @@ def _yaw_pitch_frame(side: float) -> float:
     return -_PI / 2 - side * _PI / 4
 
 
-def _wrap(a: float) -> float:
-    return (a + _PI) % (2 * _PI) - _PI
-
-
 def _clamped(c: Chain, angles: Sequence[float]) -> tuple[tuple[float, ...], bool]:
     """Angles inside the limits, and whether they already were (to 1e-9 rad)."""
     out, inside = [], True
@@ -311,7 +308,7 @@ def _leg_inverse(c: Chain, sole: np.ndarray) -> tuple[tuple[float, ...], bool]:
     best: tuple[tuple[float, ...], bool] | None = None
     for up in (1.0, -1.0):  # the hip above or (folded legs) below the ankle's x-y plane
         roll = math.atan2(up * q[1], up * q[2])
-        pitch = _wrap(shank - math.atan2(q[0], up * math.hypot(q[1], q[2])))
+        pitch = wrap_angle(shank - math.atan2(q[0], up * math.hypot(q[1], q[2])))
         hip = r @ rot_x(-roll)[:3, :3] @ rot_y(-(knee + pitch))[:3, :3]
         for angles in _hip_angles(c, hip):
             clamped, inside = _clamped(c, (*angles, knee, pitch, roll))
@@ -335,7 +332,7 @@ def _hip_angles(c: Chain, hip: np.ndarray) -> list[tuple[float, float, float]]:
         cb = cb if abs(cb) > 1e-9 else 1e-9
         a = math.atan2(-g[0, 1] / cb, g[1, 1] / cb)
         cc = math.atan2(-g[2, 0] / cb, g[2, 2] / cb)
-        out.append((_wrap(a), _wrap(b + beta), _wrap(cc)))
+        out.append((wrap_angle(a), wrap_angle(b + beta), wrap_angle(cc)))
     return out
 
 
@@ -356,7 +353,7 @@ def leg_inverse_with_yaw_pitch(
     roll = math.atan2(p[1], -p[2])
     down = math.hypot(p[1], p[2])
     l1, l2 = nao.THIGH_LENGTH, nao.TIBIA_LENGTH
-    pitch = _wrap(
+    pitch = wrap_angle(
         math.atan2(p[0], -down) - math.atan2(-l2 * math.sin(knee), -l1 - l2 * math.cos(knee))
     )
     upper = yaw @ rot_x(roll)[:3, :3] @ rot_y(pitch + knee)[:3, :3]

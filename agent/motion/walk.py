@@ -33,7 +33,8 @@ from agent.motion.footsteps import FootPose, Stance, Step, WalkParams
 from agent.motion.kinematics import inverse_legs
 from agent.motion.preview import GRAVITY, CartTable, PreviewController
 from agent.platform.base import Pose2D, Velocity
-from coordination.sim.walk import walk_command, wrap
+from coordination.sim.walk import walk_command
+from playbook.runtime import wrap_angle
 
 
 @dataclass(frozen=True)
@@ -198,7 +199,7 @@ class WalkGenerator:
         zmp = com - p.com_height / GRAVITY * acc
         frame = t / p.dt
         left, right, support, command = self._feet(frame)
-        yaw = wrap(right[3] + 0.5 * wrap(left[3] - right[3]))
+        yaw = wrap_angle(right[3] + 0.5 * wrap_angle(left[3] - right[3]))
         torso = (float(com[0]), float(com[1]), yaw)
         left_leg, right_leg, ok = (
             inverse_legs(
