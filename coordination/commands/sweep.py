@@ -27,10 +27,17 @@ def parser() -> argparse.ArgumentParser:
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=whole(1), metavar="N",
                        help="local process pool size (default: all cores)")  # fmt: skip
-    where.add_argument("--scheduler", metavar="tcp://HOST:PORT",
-                       help="run on the Dask cluster of this scheduler")  # fmt: skip
+    where.add_argument("--scheduler", metavar="tls://HOST:PORT",
+                       help="run on the Dask cluster of this scheduler (tcp:// only on a "
+                       "trusted network: Dask unpickles what it is sent)")  # fmt: skip
     where.add_argument("--local-cluster", type=whole(1), metavar="N",
                        help="start a Dask cluster of N local workers for this sweep")  # fmt: skip
+    p.add_argument("--tls-ca-file", metavar="PEM",
+                   help="for a tls:// scheduler: the CA that signed the cluster's certificates")  # fmt: skip
+    p.add_argument(
+        "--tls-cert", metavar="PEM", help="for a tls:// scheduler: this client's certificate"
+    )
+    p.add_argument("--tls-key", metavar="PEM", help="for a tls:// scheduler: this client's key")
     p.add_argument("--retries", type=whole(0), default=None, metavar="N",
                    help="runs again of a point whose worker raised or died (default: 2)")  # fmt: skip
     p.add_argument("--fresh", action="store_true", help="discard earlier results in --out")
@@ -41,15 +48,24 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--dry-run", action="store_true", help="check the file, count the points, run nothing"
     )
+    p.add_argument("--max-points", type=whole(1), default=None, metavar="N",
+                   help="refuse a sweep of more points than this (default: 100000)")  # fmt: skip
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     return p
 
 
 def _backend(args: argparse.Namespace, retries: int):
-    from coordination.sim.sweep.backends import DaskBackend, LocalPool
+    from coordination.sim.sweep.backends import DaskBackend, LocalPool, TlsFiles
 
+    tls = TlsFiles(args.tls_ca_file, args.tls_cert, args.tls_key)
+    if tls.given and not args.scheduler:
+        raise ValueError("--tls-ca-file, --tls-cert and --tls-key are for --scheduler tls://...")
     if args.scheduler:
-        return DaskBackend(args.scheduler, retries=retries)
+        if not args.scheduler.startswith("tls://"):
+            print(f"playbook sweep: warning: {args.scheduler} is not encrypted or authenticated; "
+                  "anyone who can reach it can run code in this process (use tls://, or a "
+                  "trusted network only)", file=sys.stderr)  # fmt: skip
+        return DaskBackend(args.scheduler, retries=retries, tls=tls)
     if args.local_cluster:
         return DaskBackend(local_workers=args.local_cluster, retries=retries)
     return LocalPool(args.workers)
@@ -60,9 +76,9 @@ def main(argv: list[str] | None = None) -> int:
     from rich.console import Console
 
     from coordination.sim.sweep.backends import DEFAULT_RETRIES
-    from coordination.sim.sweep.points import expand
+    from coordination.sim.sweep.points import points_of, walk
     from coordination.sim.sweep.runner import check_points, run_sweep
-    from coordination.sim.sweep.spec import load
+    from coordination.sim.sweep.spec import DEFAULT_MAX_POINTS, load
     from coordination.sim.sweep.store import StoreError
     from playbook.io.errors import PlaybookError
 
@@ -71,10 +87,11 @@ def main(argv: list[str] | None = None) -> int:
     if not out_console.is_terminal:  # a log file: do not squeeze the table into 80 columns
         out_console = Console(highlight=False, width=160)
     try:
-        spec = load(args.file)
+        spec = load(args.file, max_points=args.max_points or DEFAULT_MAX_POINTS)
         if args.dry_run:
-            points, skipped = expand(spec)
-            good, invalid = check_points(points)
+            skipped: list = []
+            # One point at a time: only the valid ones are kept, to be counted.
+            good, invalid = check_points(points_of(walk(spec), skipped))
     except PlaybookError as exc:
         for problem in exc.problems:
             print(problem, file=sys.stderr)

@@ -32,6 +32,7 @@ from web.editor.handles import HandleSet
 from web.editor.preview import PreviewView
 from web.editor.quick import patch_position
 from web.editor.state import EditorState
+from web.markup import plain
 
 Point = tuple[float, float]
 EDIT = (225, 30, 200)  # magenta: what a drag changes
@@ -453,7 +454,7 @@ def _summary(name: str | None, pos: MutableMapping | None) -> str:
     if name is None:
         return "Select a sub-role to edit its position."
     if pos is None:
-        return f"**{name}** has no position."
+        return f"**{plain(name)}** has no position."
     kind = pos.get("type")
     extra = ""
     if kind == "samples":
@@ -461,8 +462,8 @@ def _summary(name: str | None, pos: MutableMapping | None) -> str:
             ", mirrored in y" if pos.get("mirror_y") else ""
         )
     if kind == "mirror":
-        extra = f" of {pos.get('of')}"
-    return f"**{name}**: {kind}{extra}. {HELP.get(str(kind), '')}"
+        extra = f" of {plain(pos.get('of'))}"
+    return f"**{plain(name)}**: {plain(kind)}{extra}. {HELP.get(str(kind), '')}"
 
 
 # One drawer per position type (the sub-role's ``type``).

@@ -14,15 +14,20 @@ from playbook.io import PlaybookError, dumps_document, loads
 from playbook.io import load_document as _load_document
 from playbook.io import loads_document as _loads_document
 from playbook.io import save_document as _save_document
+from playbook.io.save import DEFAULT_BACKUPS
+from playbook.io.yamlsafe import parse as parse_yaml
+from playbook.io.yamlsafe import round_trip_document
 from playbook.model import Playbook
 
 __all__ = [
+    "DEFAULT_BACKUPS",
     "PlaybookError",
     "dump",
     "export",
     "load_document",
     "loads_document",
     "parse",
+    "reread",
     "save_document",
 ]
 
@@ -43,13 +48,19 @@ def dump(doc: Any) -> str:
     return dumps_document(doc)
 
 
+def reread(text: str, filename: str) -> Any:
+    """A new round-trip document of ``dump``'s ``text``: a copy to change on another thread
+    (``copy.deepcopy`` of a ruamel document can lose where its comments go)."""
+    return round_trip_document(parse_yaml(text, filename))
+
+
 def parse(doc: Any, filename: str) -> Playbook:
     """The playbook of an edited document; raises PlaybookError with located problems."""
     return loads(dumps_document(doc), filename)
 
 
-def save_document(path: Path, doc: Any) -> None:
-    _save_document(path, doc)
+def save_document(path: Path, doc: Any, backups: int) -> None:
+    _save_document(path, doc, backups=backups)
 
 
 def export(pb: Playbook, source_name: str) -> str:
