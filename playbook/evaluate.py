@@ -6,7 +6,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, replace
 
 from playbook import runtime
-from playbook.model import Formation, Playbook, Role, Slot, Strategy, SubRole
+from playbook.model import Formation, Playbook, Role, Slot, Strategy, SubRole, first_holding
 from playbook.positions import (
     GOAL_BOX_CLEARANCE,
     BallOffset,
@@ -41,17 +41,11 @@ def choose_strategy(pb: Playbook, situation: Situation) -> Strategy:
 
 
 def choose_formation(pb: Playbook, strategy: Strategy, situation: Situation) -> Formation:
-    for choice in strategy.formations:
-        if choice.when.holds(situation, pb.field):
-            return pb.formations[choice.formation]
-    return pb.formations[strategy.formations[-1].formation]
+    return pb.formations[first_holding(strategy.formations, situation, pb.field).formation]
 
 
 def choose_sub_role(pb: Playbook, role: Role, situation: Situation) -> SubRole:
-    for choice in role.sub_roles:
-        if choice.when.holds(situation, pb.field):
-            return pb.sub_roles[choice.sub_role]
-    return pb.sub_roles[role.sub_roles[-1].sub_role]
+    return pb.sub_roles[first_holding(role.sub_roles, situation, pb.field).sub_role]
 
 
 def resolve_situation(pb: Playbook, situation: Situation) -> Situation:
@@ -66,9 +60,7 @@ _CONTEXT_FREE = frozenset((FixedPoint, BallOffset, Samples))
 _NO_CONTEXT: PositionContext = None  # type: ignore[assignment]
 
 
-def target_for(
-    pb: Playbook, slot: Slot, situation: Situation, *, on_ball: bool = False
-) -> Target:
+def target_for(pb: Playbook, slot: Slot, situation: Situation, *, on_ball: bool = False) -> Target:
     """The target of one slot. ``on_ball``: the slot chases, so its target is the ball."""
     sub = (
         pb.sub_roles[slot.sub_role]
@@ -112,10 +104,7 @@ def evaluate(
         else choose_formation(pb, strat, situation)
     )
     slots = form.slots_for(situation.field_players)
-    targets = [
-        target_for(pb, s, situation, on_ball=(i == 0 and form.assign == "chase_time"))
-        for i, s in enumerate(slots)
-    ]
+    targets = [target_for(pb, s, situation, on_ball=form.on_ball(i)) for i, s in enumerate(slots)]
     goalie = form.goalie or pb.goalie
     if goalie is not None and situation.goalie_active:
         targets.append(target_for(pb, goalie, situation))

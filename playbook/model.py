@@ -8,21 +8,64 @@ reference; code that builds a Playbook by hand should call ``Playbook.check_refe
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+import re
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from types import MappingProxyType
+from typing import TYPE_CHECKING, ClassVar, TypeVar
 
+from playbook import runtime
 from playbook.conditions import ALWAYS, Condition
 from playbook.field import FieldGeometry
 from playbook.positions import BallOffset, FaceBall, HeadingModel, PositionModel
 
 FORMAT_VERSION = 1
 
+# A name of the playbook's tables (and of anything else named like them): a letter or _, then
+# letters, digits or _, at most 64 characters. The JSON Schema, the readers, the exporter and
+# the editor all use this one pattern.
+NAME_PATTERN = r"[A-Za-z_][A-Za-z0-9_]{0,63}"
+_NAME = re.compile(NAME_PATTERN)
+
+
+def is_name(text: object) -> bool:
+    """Whether ``text`` is a str that is a whole name (see ``NAME_PATTERN``)."""
+    return isinstance(text, str) and _NAME.fullmatch(text) is not None
+
+
 ASSIGNMENTS: dict[str, str] = {
     "chase_time": "first slot by chase time (its target is the ball), second by distance to "
     "own goal, the rest by least total distance",
     "min_distance": "least total distance from the robots to the slots' positions",
 }
+
+
+if TYPE_CHECKING:
+    from playbook.situation import Situation
+
+
+class Choice:
+    """An entry of an ordered choice list (a strategy's formations, a role's sub-roles): the
+    name it chooses, under ``KEY``, and the condition ``when`` it is chosen under. Every such
+    list follows one rule, ``first_holding``."""
+
+    KEY: ClassVar[str]
+    when: Condition
+
+    @property
+    def chosen(self) -> str:
+        return getattr(self, self.KEY)
+
+
+C = TypeVar("C", bound=Choice)
+
+
+def first_holding(choices: Sequence[C], situation: Situation, field: FieldGeometry) -> C:
+    """The first of ``choices`` whose condition holds in ``situation``, else the last."""
+    for choice in choices:
+        if choice.when.holds(situation, field):
+            return choice
+    return choices[-1]
 
 
 def _frozen(m: Mapping) -> Mapping:
@@ -40,7 +83,8 @@ class SubRole:
 
 
 @dataclass(frozen=True)
-class SubRoleChoice:
+class SubRoleChoice(Choice):
+    KEY: ClassVar[str] = "sub_role"
     sub_role: str
     when: Condition = ALWAYS
 
@@ -79,6 +123,10 @@ class Formation:
     def __post_init__(self) -> None:
         object.__setattr__(self, "roles_by_players", _frozen(self.roles_by_players))
 
+    def on_ball(self, index: int) -> bool:
+        """Whether slot ``index`` plays the ball (see ``runtime.on_ball``)."""
+        return runtime.on_ball(index, self.assign == "chase_time")
+
     def slots_for(self, field_players: int) -> tuple[Slot, ...]:
         if field_players in self.roles_by_players:
             return self.roles_by_players[field_players]
@@ -86,7 +134,8 @@ class Formation:
 
 
 @dataclass(frozen=True)
-class FormationChoice:
+class FormationChoice(Choice):
+    KEY: ClassVar[str] = "formation"
     formation: str
     when: Condition = ALWAYS
 
@@ -159,7 +208,9 @@ class Playbook:
         for r in self.roles.values():
             for i, c in enumerate(r.sub_roles):
                 if c.sub_role not in self.sub_roles:
-                    problems.append(f"roles.{r.name}.sub_roles[{i}]: unknown sub-role {c.sub_role!r}")
+                    problems.append(
+                        f"roles.{r.name}.sub_roles[{i}]: unknown sub-role {c.sub_role!r}"
+                    )
         if self.goalie is not None:
             slot("goalie", self.goalie)
         return problems

@@ -16,6 +16,12 @@ def wrap_angle(a):
     return (a + math.pi) % (2.0 * math.pi) - math.pi
 
 
+def on_ball(index, chase_time):
+    """Whether slot ``index`` of a formation plays the ball (its target is the ball): the
+    first slot of a chase_time formation, and no other."""
+    return chase_time and index == 0
+
+
 def clip(v, lo, hi):
     """v limited to [lo, hi]."""
     if v < lo:

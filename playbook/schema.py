@@ -25,7 +25,6 @@ from playbook.io.build import (
     HEADING_KEYS,
     MAX_PLAYER_NUMBER,
     MAX_TEAM_SIZE,
-    NAME_PATTERN,
     PLAYBOOK_KEYS,
     POSITION_KEYS,
     RANGE_KEYS,
@@ -38,7 +37,7 @@ from playbook.io.build import (
     SUB_ROLE_CHOICE_KEYS,
     SUB_ROLE_KEYS,
 )
-from playbook.model import ASSIGNMENTS, FORMAT_VERSION
+from playbook.model import ASSIGNMENTS, FORMAT_VERSION, NAME_PATTERN
 from playbook.positions import FLAGS, HEADING_TYPES, POSITION_TYPES
 from playbook.situation import GAME_STATES
 

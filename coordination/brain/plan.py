@@ -89,8 +89,9 @@ class PlanView:
         """Field slot ``i``'s target (the chaser's is the ball in a chase_time formation)."""
         t = self._targets.get(i)
         if t is None:
-            on_ball = i == 0 and self.assign == "chase_time"
-            t = target_for(self._pb, self.slots[i], self.situation, on_ball=on_ball)
+            t = target_for(
+                self._pb, self.slots[i], self.situation, on_ball=self.formation.on_ball(i)
+            )
             self._targets[i] = t
         return t
 

@@ -34,7 +34,7 @@ from playbook.export.positions_code import (
     sub_role_function,
 )
 from playbook.field import REGION_NAMES
-from playbook.model import ASSIGNMENTS, Formation, Playbook, Role, Slot, Strategy
+from playbook.model import ASSIGNMENTS, Choice, Formation, Playbook, Role, Slot, Strategy
 from playbook.positions import FLAGS, GOAL_BOX_CLEARANCE
 from playbook.situation import GAME_STATES
 
@@ -184,12 +184,7 @@ def _roles(pb: Playbook) -> list[str]:
 
 
 def _role(pb: Playbook, key: str, role: Role) -> list[str]:
-    if not role.sub_roles:
-        raise ValueError(f"roles.{key}: at least one sub-role is needed")
-    choices = [
-        (ch.when, name_literal(ch.sub_role, f"roles.{key}.sub_roles")) for ch in role.sub_roles
-    ]
-    return [_situation_signature(f"role_{key}"), *_first_holding(choices, pb.field)]
+    return _chooser(pb, f"role_{key}", role.sub_roles, f"roles.{key}", "sub_roles", "sub-role")
 
 
 def _formations(pb: Playbook) -> list[str]:
@@ -237,13 +232,19 @@ def _strategies(pb: Playbook) -> list[str]:
 
 
 def _strategy(pb: Playbook, key: str, strat: Strategy) -> list[str]:
-    if not strat.formations:
-        raise ValueError(f"strategies.{key}: at least one formation is needed")
-    choices = [
-        (ch.when, name_literal(ch.formation, f"strategies.{key}.formations"))
-        for ch in strat.formations
-    ]
-    return [_situation_signature(f"strategy_{key}"), *_first_holding(choices, pb.field)]
+    return _chooser(
+        pb, f"strategy_{key}", strat.formations, f"strategies.{key}", "formations", "formation"
+    )
+
+
+def _chooser(
+    pb: Playbook, fn: str, choices: tuple[Choice, ...], where: str, field: str, noun: str
+) -> list[str]:
+    """The function ``fn`` of the situation returning the name ``first_holding`` chooses."""
+    if not choices:
+        raise ValueError(f"{where}: at least one {noun} is needed")
+    pairs = [(ch.when, name_literal(ch.chosen, f"{where}.{field}")) for ch in choices]
+    return [_situation_signature(fn), *_first_holding(pairs, pb.field)]
 
 
 def _top_level_names(source: str) -> set[str]:

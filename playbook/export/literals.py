@@ -11,12 +11,12 @@ from __future__ import annotations
 
 import keyword
 import math
-import re
 from collections.abc import Iterable
+
+from playbook.model import is_name
 
 # The format's rule for names (docs/playbook-format.md), ASCII only so that no two names can
 # meet under Python's NFKC normalisation of identifiers.
-_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]{0,63}")
 
 
 def _plain_str(value: object, what: str) -> str:
@@ -30,7 +30,7 @@ def name(value: object, what: str) -> str:
     """``value`` checked to be a playbook name: an ASCII identifier of at most 64
     characters that is not a Python keyword. Returned as an exact ``str``."""
     plain = _plain_str(value, what)
-    if not _NAME.fullmatch(plain) or keyword.iskeyword(plain):
+    if not is_name(plain) or keyword.iskeyword(plain):
         shown = ascii(plain[:80])
         raise ValueError(
             f"{what}: {shown} is not a name (a letter or '_', then letters, digits or '_', "

@@ -76,8 +76,7 @@ def decide(ball_x, ball_y, *, strategy=None, formation=None, field_players=None,
     for i, (role, sub_role) in enumerate(slots(field_players)):
         if sub_role is None:
             sub_role = _ROLES[role](*q)
-        # In a chase_time formation the first slot chases: its target is the ball.
-        targets.append(_target(role, sub_role, ball_x, ball_y, game_time, chase_time and i == 0))
+        targets.append(_target(role, sub_role, ball_x, ball_y, game_time, on_ball(i, chase_time)))
     if goalie is not None and goalie_active:
         role, sub_role = goalie
         if sub_role is None:

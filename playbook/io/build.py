@@ -10,7 +10,6 @@ The key tables below are the one statement of which keys each mapping of the for
 from __future__ import annotations
 
 import math
-import re
 from collections.abc import Callable, Mapping
 from typing import TypeVar
 
@@ -46,6 +45,7 @@ from playbook.model import (
     Strategy,
     SubRole,
     SubRoleChoice,
+    is_name,
 )
 from playbook.positions import (
     FLAGS,
@@ -65,8 +65,6 @@ from playbook.positions import (
 from playbook.situation import GAME_STATES
 
 # Names become Python identifiers in the exported module.
-NAME_PATTERN = r"[A-Za-z_][A-Za-z0-9_]{0,63}"
-_NAME = re.compile(NAME_PATTERN)
 
 MAX_TEAM_SIZE = 11
 MAX_PLAYER_NUMBER = 20  # the GameController has 20 player slots per team
@@ -244,7 +242,7 @@ class _Builder(Checker):
             return None
         names: dict[str, Scalar] = {}
         for k, _ in node.entries:
-            if isinstance(k.value, str) and _NAME.fullmatch(k.value):
+            if is_name(k.value):
                 names[k.value] = k
         return names
 
@@ -696,7 +694,7 @@ class _Builder(Checker):
         if not isinstance(node, Scalar) or not isinstance(node.value, str):
             self.bad(node, path, f"expected a name, got {describe(node)}")
             return None
-        if not _NAME.fullmatch(node.value):
+        if not is_name(node.value):
             self.bad(
                 node, path,
                 f"{node.value!r} is not a name: a letter or _, then letters, digits or _, "

@@ -33,7 +33,7 @@ from playbook.conditions import (
 from playbook.conditions import Any as AnyOf
 from playbook.io.build import DEFAULT_ASSIGN, DEFAULT_PATH_SPEED, MAX_TEAM_SIZE
 from playbook.io.yamlsafe import round_trip_yaml
-from playbook.model import Formation, Playbook, Role, Slot, Strategy, SubRole
+from playbook.model import Choice, Formation, Playbook, Role, Slot, Strategy, SubRole
 from playbook.positions import (
     BallOffset,
     FaceBall,
@@ -132,14 +132,19 @@ def _slots(slots: tuple[Slot, ...], *, flow: bool) -> CommentedSeq:
     return _flow(items) if flow else _block(items)
 
 
-def _strategy(s: Strategy) -> CommentedMap:
-    choices = []
-    for c in s.formations:
-        m = CommentedMap(formation=c.formation)
+def _choices(choices: tuple[Choice, ...]) -> CommentedSeq:
+    """An ordered choice list: each entry's name under its key, and its condition if any."""
+    items = []
+    for c in choices:
+        m = CommentedMap({c.KEY: c.chosen})
         if not isinstance(c.when, Always):
             m["when"] = when_data(c.when)
-        choices.append(m)
-    return CommentedMap(formations=_block(choices))
+        items.append(m)
+    return _block(items)
+
+
+def _strategy(s: Strategy) -> CommentedMap:
+    return CommentedMap(formations=_choices(s.formations))
 
 
 def _formation(f: Formation) -> CommentedMap:
@@ -159,13 +164,7 @@ def _formation(f: Formation) -> CommentedMap:
 
 
 def _role(r: Role) -> CommentedMap:
-    choices = []
-    for c in r.sub_roles:
-        m = CommentedMap(sub_role=c.sub_role)
-        if not isinstance(c.when, Always):
-            m["when"] = when_data(c.when)
-        choices.append(m)
-    return CommentedMap(sub_roles=_block(choices))
+    return CommentedMap(sub_roles=_choices(r.sub_roles))
 
 
 def _sub_role(s: SubRole) -> CommentedMap:

@@ -64,7 +64,7 @@ from pathlib import Path
 
 from playbook.field import FieldGeometry
 from playbook.io.errors import PlaybookError, Problem
-from playbook.model import SubRole
+from playbook.model import SubRole, is_name
 from playbook.positions import Sample, Samples
 
 Point = tuple[float, float]
@@ -74,8 +74,6 @@ PITCH_LENGTH = 105.0
 PITCH_WIDTH = 68.0
 # Players in a sample when the file does not say.
 DEFAULT_PLAYERS = 11
-
-_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]{0,63}\Z")
 
 
 class HeliosError(PlaybookError):
@@ -244,7 +242,7 @@ def _csv_header(reader: _Reader) -> tuple[str, tuple[str, ...], int]:
                         raise reader.error(line, col, f"RoleNumber: expected {i + 1}, got {v}")
             else:
                 role_names = tuple(v for v, _ in values)
-        elif not _NAME.match(key):
+        elif not is_name(key):
             raise reader.error(line, 1, f"expected a header record 'Key,values...', got {head!r}")
         # Other keys (RoleType, SymmetryNumber, Marker, SetplayMarker, ...) are not needed.
     return method, role_names, declared or DEFAULT_PLAYERS
@@ -494,7 +492,7 @@ def check_selection(
         if len(names) != len(players):
             problems.append(f"{len(names)} names for {len(players)} players")
         for n in names:
-            if not _NAME.match(n):
+            if not is_name(n):
                 problems.append(
                     f"{n!r} is not a name (a letter or '_', then letters, digits or '_', "
                     "at most 64 characters)"

@@ -13,13 +13,13 @@ of float noise in a hand-edited file would be noise to its readers.
 
 from __future__ import annotations
 
-import re
 from collections.abc import Iterator, MutableMapping, MutableSequence
 from typing import Any
 
 from ruamel.yaml.comments import CommentedMap, CommentedSeq
 
 from playbook.field import FIELDS, FieldGeometry, Rect
+from playbook.model import is_name
 
 Point = tuple[float, float]
 
@@ -30,7 +30,6 @@ TABLES: dict[str, str] = {
     "role": "roles",
     "sub_role": "sub_roles",
 }
-NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]{0,63}\Z")
 DECIMALS = 3
 
 
@@ -291,7 +290,7 @@ def set_position_type(doc: MutableMapping, sub_role: str, kind: str, at: Point) 
 
 
 def _check_new_name(doc: MutableMapping, kind: str, name: str) -> None:
-    if not NAME.match(name):
+    if not is_name(name):
         raise EditError(
             f"{name!r} is not a name: a letter or _, then letters, digits or _ (at most 64)"
         )
