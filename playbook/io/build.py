@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
-from typing import TypeVar
+from typing import Any, TypeVar
 
 from playbook.conditions import (
     ALWAYS,
@@ -33,7 +33,7 @@ from playbook.conditions import Any as AnyOf
 from playbook.field import FIELDS, REGION_NAMES, FieldGeometry
 from playbook.io.checker import Checker, describe, join, unknown
 from playbook.io.errors import PlaybookError
-from playbook.io.yamlsafe import Map, Node, Parsed, Scalar, Seq
+from playbook.io.yamlsafe import Map, Node, Parsed, Scalar, Seq, located
 from playbook.model import (
     ASSIGNMENTS,
     FORMAT_VERSION,
@@ -139,6 +139,17 @@ def build(parsed: Parsed) -> Playbook:
     if problems or pb is None:
         raise PlaybookError(problems)
     return pb
+
+
+def read_position(data: Any, field: FieldGeometry) -> PositionModel | None:
+    """A sub-role's position from plain data (an editor's document rather than a file), read
+    and checked by the same reader as a file's; None when it has any problem or is a mirror
+    (which needs the whole playbook)."""
+    b = _Builder("<position>")
+    b.field = field
+    b.names["sub_roles"] = None  # no table to check a mirror's reference against
+    model = b.position(located(data), "position", "")
+    return None if b.problems or isinstance(model, Mirror) else model
 
 
 def _count(n: int, noun: str) -> str:

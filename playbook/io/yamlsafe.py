@@ -24,6 +24,7 @@ from __future__ import annotations
 import codecs
 import os
 import re
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -183,6 +184,19 @@ def round_trip_document(parsed: Parsed) -> Any:
     if parsed.raw is None:
         return None
     return parsed.yaml.constructor.construct_document(parsed.raw)
+
+
+def located(value: Any, line: int = 1, column: int = 1) -> Node:
+    """Plain (or round-trip) data as a located tree, every node at ``line``:``column``: so
+    that data not read from a file (an editor's document) is checked by the same readers."""
+    if isinstance(value, Mapping):
+        return Map(
+            tuple((Scalar(k, line, column), located(v, line, column)) for k, v in value.items()),
+            line, column,
+        )  # fmt: skip
+    if isinstance(value, list | tuple):
+        return Seq(tuple(located(v, line, column) for v in value), line, column)
+    return Scalar(value, line, column)
 
 
 def plain(node: Node | None) -> Any:

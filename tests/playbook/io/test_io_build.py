@@ -194,3 +194,17 @@ def test_team_size_one_with_a_goalie_needs_no_field_slots():
     text = text.replace("team_size: 1\n", "team_size: 1\ngoalie: {role: CHASER}\n")
     pb = loads(text)
     assert pb.max_field_players == 0 and math.isclose(pb.team_size, 1)
+
+
+def test_a_position_from_plain_data_is_read_by_the_file_reader():
+    from playbook.field import SPL
+    from playbook.io.build import read_position
+    from playbook.positions import BallOffset, FixedPoint
+
+    assert read_position({"type": "point", "at": [1, -0.5]}, SPL) == FixedPoint((1.0, -0.5))
+    off = read_position({"type": "ball_offset", "offset": [-0.5, 0], "max": [0, 3]}, SPL)
+    assert off == BallOffset((-0.5, 0.0), (-SPL.bounds.x_max, -SPL.bounds.y_max), (0.0, 3.0))
+    assert read_position({"type": "point", "at": [99, 0]}, SPL) is None  # off the field
+    assert read_position({"type": "ball_offset", "offset": [0, 0], "min": [1, 1], "max": [0, 0]}, SPL) is None
+    assert read_position({"type": "mirror", "of": "X"}, SPL) is None  # needs the playbook
+    assert read_position({"type": "warp"}, SPL) is None
