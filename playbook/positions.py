@@ -57,6 +57,13 @@ class BallOffset:
     minimum: Point
     maximum: Point
     kind: ClassVar[str] = "ball_offset"
+    VARIANTS: ClassVar[tuple[str, ...]] = ("box", "x_line", "y_line", "point")
+
+    @staticmethod
+    def default_limits(field: FieldGeometry) -> tuple[Point, Point]:
+        """(min, max) where a file gives none: the field's outer lines."""
+        b = field.bounds
+        return (b.x_min, b.y_min), (b.x_max, b.y_max)
 
     @property
     def variant(self) -> str:
@@ -195,7 +202,9 @@ def model_type(name: str) -> type:
     try:
         return POSITION_TYPES[name]
     except KeyError:
-        raise KeyError(f"unknown position type {name!r}; known: {', '.join(POSITION_TYPES)}") from None
+        raise KeyError(
+            f"unknown position type {name!r}; known: {', '.join(POSITION_TYPES)}"
+        ) from None
 
 
 class HeadingModel(Protocol):
@@ -231,9 +240,7 @@ class FaceOpponentGoal:
         return runtime.heading_to(target[0], target[1], field.half_length, 0.0, 0.0)
 
 
-HEADING_TYPES: dict[str, type] = {
-    h.kind: h for h in (FaceBall, FixedHeading, FaceOpponentGoal)
-}
+HEADING_TYPES: dict[str, type] = {h.kind: h for h in (FaceBall, FixedHeading, FaceOpponentGoal)}
 
 # Sub-role flags the evaluator understands. Loading rejects any other name.
 FLAGS: dict[str, str] = {
@@ -252,4 +259,3 @@ def normalise_angle(a: float) -> float:
     elif a > math.pi:
         a -= 2.0 * math.pi
     return a
-

@@ -487,9 +487,9 @@ class _Builder(Checker):
             offset = self.point(m["offset"], join(path, "offset"), on_field=False)
         if self.field is None:  # already a problem; the default corners are unknown
             return None
-        b = self.field.bounds
-        lo = self.point(m["min"], join(path, "min")) if "min" in m else (b.x_min, b.y_min)
-        hi = self.point(m["max"], join(path, "max")) if "max" in m else (b.x_max, b.y_max)
+        lo, hi = BallOffset.default_limits(self.field)
+        lo = self.point(m["min"], join(path, "min")) if "min" in m else lo
+        hi = self.point(m["max"], join(path, "max")) if "max" in m else hi
         if lo is None or hi is None:
             return None
         given = m.get("max") or m.get("min")

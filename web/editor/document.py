@@ -20,6 +20,7 @@ from ruamel.yaml.comments import CommentedMap, CommentedSeq
 
 from playbook.field import FIELDS, FieldGeometry, Rect
 from playbook.model import is_name
+from playbook.positions import BallOffset
 
 Point = tuple[float, float]
 
@@ -124,11 +125,9 @@ def set_offset(doc: MutableMapping, sub_role: str, offset: Point) -> None:
 
 def limits(doc: MutableMapping, sub_role: str) -> tuple[Point, Point]:
     """min and max of a ball_offset; absent ones are the field's outer lines."""
-    b = field_of(doc).bounds
+    lo, hi = BallOffset.default_limits(field_of(doc))
     pos = position(doc, sub_role, "ball_offset")
-    lo = pair(pos["min"]) if "min" in pos else (b.x_min, b.y_min)
-    hi = pair(pos["max"]) if "max" in pos else (b.x_max, b.y_max)
-    return lo, hi
+    return (pair(pos["min"]) if "min" in pos else lo), (pair(pos["max"]) if "max" in pos else hi)
 
 
 def _write_limits(doc: MutableMapping, sub_role: str, lo: Point, hi: Point) -> None:
@@ -159,7 +158,7 @@ def set_limit(doc: MutableMapping, sub_role: str, which: str, p: Point) -> None:
     _write_limits(doc, sub_role, lo, hi)
 
 
-BALL_OFFSET_VARIANTS = ("box", "x_line", "y_line", "point")
+BALL_OFFSET_VARIANTS = BallOffset.VARIANTS
 
 
 def set_variant(doc: MutableMapping, sub_role: str, variant: str) -> None:

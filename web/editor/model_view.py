@@ -25,7 +25,7 @@ import viser
 
 from playbook.evaluate import target_for
 from playbook.model import Playbook, Slot
-from playbook.positions import Sample, Samples, triangulate
+from playbook.positions import POSITION_TYPES, Sample, Samples, triangulate
 from web.editor import document as docs
 from web.editor.drag import Dragger, MoveHandler
 from web.editor.handles import HandleSet
@@ -39,7 +39,7 @@ CORNER = (0, 190, 230)
 SAMPLE_BALL = (255, 150, 30)
 GUIDE = (250, 250, 250)
 Z_GUIDE = 0.012
-TYPES = ("point", "ball_offset", "samples", "path", "mirror")
+TYPES = tuple(POSITION_TYPES)  # the library's table, in its order
 
 
 def _segments(pairs: list[tuple[Point, Point]], z: float = Z_GUIDE) -> np.ndarray:
