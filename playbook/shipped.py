@@ -37,6 +37,15 @@ def shipped_file(package: str, name: str) -> Path | None:
     return None
 
 
+def file_or_shipped(ref: str, base: Path, package: str) -> Path | None:
+    """What a file names by ``ref``: the file ``base/ref`` if there is one, else the shipped
+    ``PACKAGE/REF.yaml`` (a plain name only); None when neither exists."""
+    candidate = base / ref
+    if candidate.is_file():
+        return candidate
+    return shipped_file(package, ref)
+
+
 def shipped_files(package: str) -> list[Path]:
     """Every ``PACKAGE/*.yaml``, by file name; the first location wins a name."""
     seen: dict[str, Path] = {}

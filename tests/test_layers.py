@@ -54,14 +54,21 @@ def test_pure_coordination_does_not_import_pymunk():
     assert bad == []
 
 
-def test_importing_playbook_and_its_cli_loads_no_upper_layer():
+def loaded_by(modules: str, tops: tuple[str, ...], prefixes: tuple[str, ...] = ()) -> list[str]:
+    """The modules a fresh interpreter holds after importing ``modules`` whose top level is one
+    of ``tops`` or whose name starts with one of ``prefixes``."""
     code = (
-        "import sys, playbook, playbook.cli, playbook.evaluate;"
-        "print(sorted(m for m in sys.modules if m.split('.')[0] in "
-        "('coordination', 'agent', 'web', 'viser', 'pymunk')))"
+        f"import sys, {modules};"
+        f"print(sorted(m for m in sys.modules if m.split('.')[0] in {tops!r} "
+        f"or m.startswith({prefixes!r})))"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "[]"
+    return ast.literal_eval(out.stdout)
+
+
+def test_importing_playbook_and_its_cli_loads_no_upper_layer():
+    tops = ("coordination", "agent", "web", "viser", "pymunk")
+    assert loaded_by("playbook, playbook.cli, playbook.evaluate", tops) == []
 
 
 def imported_modules(path: Path) -> set[str]:
@@ -107,10 +114,5 @@ def test_the_simulator_never_imports_agent_or_web():
 
 
 def test_importing_the_brain_loads_no_simulator_agent_or_web():
-    code = (
-        "import sys, coordination.brain;"
-        "print(sorted(m for m in sys.modules if m.split('.')[0] in ('agent', 'web', 'viser', "
-        "'pymunk') or m == 'coordination.sim' or m.startswith('coordination.sim.')))"
-    )
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "[]"
+    tops = ("agent", "web", "viser", "pymunk")
+    assert loaded_by("coordination.brain", tops, ("coordination.sim",)) == []

@@ -58,7 +58,7 @@ from playbook.io.checker import Checker
 from playbook.io.errors import PlaybookError, Problem
 from playbook.io.yamlsafe import Node, Scalar, parse, read_limited
 from playbook.model import Playbook
-from playbook.shipped import shipped_file
+from playbook.shipped import file_or_shipped, shipped_file
 
 SCENARIO_FORMAT = 1
 POLICIES = ("playbook", "simple")
@@ -334,14 +334,11 @@ class _Checker(Checker):
         ref = self.text(node, path)
         if ref is None:
             return None, ""
-        candidate = self.base / ref
-        if not candidate.is_file():
-            shipped = shipped_strategy(ref) if "/" not in ref and "\\" not in ref else None
-            if shipped is None:
-                self.bad(node, path, f"no playbook {ref!r}: neither a shipped strategy name nor a "
-                         f"file relative to {self.base}")  # fmt: skip
-                return None, ""
-            candidate = shipped
+        candidate = file_or_shipped(ref, self.base, "strategies")
+        if candidate is None:
+            self.bad(node, path, f"no playbook {ref!r}: neither a shipped strategy name nor a "
+                     f"file relative to {self.base}")  # fmt: skip
+            return None, ""
         try:
             return self.load_playbook(candidate), ref
         except PlaybookError as exc:

@@ -36,7 +36,7 @@ from coordination.params import RETIRED, Param, sweepable
 from playbook.io.checker import Checker, describe
 from playbook.io.errors import PlaybookError, Problem
 from playbook.io.yamlsafe import Map, Node, Scalar, parse
-from playbook.shipped import shipped_file
+from playbook.shipped import file_or_shipped, shipped_file
 
 SWEEP_FORMAT = 1
 PLOTS = ("heatmaps", "headline")
@@ -276,14 +276,11 @@ class _Checker(Checker):
             if ref in (s.name for s in out):
                 self.bad(item, where, f"scenario {ref!r} is listed twice")
                 continue
-            candidate = self.base / ref
-            if not candidate.is_file():
-                shipped = shipped_scenario(ref) if "/" not in ref and "\\" not in ref else None
-                if shipped is None:
-                    self.bad(item, where, f"no scenario {ref!r}: neither a shipped scenario name "
-                             f"nor a file relative to {self.base}")  # fmt: skip
-                    continue
-                candidate = shipped
+            candidate = file_or_shipped(ref, self.base, "scenarios")
+            if candidate is None:
+                self.bad(item, where, f"no scenario {ref!r}: neither a shipped scenario name "
+                         f"nor a file relative to {self.base}")  # fmt: skip
+                continue
             out.append(ScenarioRef(ref, str(candidate.resolve())))
         return tuple(out) if len(out) == len(items) else None
 
