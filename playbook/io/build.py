@@ -10,9 +10,8 @@ The key tables below are the one statement of which keys each mapping of the for
 from __future__ import annotations
 
 import math
-import re
 from collections.abc import Callable, Mapping
-from typing import TypeVar
+from typing import Any, TypeVar
 
 from playbook.conditions import (
     ALWAYS,
@@ -34,7 +33,7 @@ from playbook.conditions import Any as AnyOf
 from playbook.field import FIELDS, REGION_NAMES, FieldGeometry
 from playbook.io.checker import Checker, describe, join, unknown
 from playbook.io.errors import PlaybookError
-from playbook.io.yamlsafe import Map, Node, Parsed, Scalar, Seq
+from playbook.io.yamlsafe import Map, Node, Parsed, Scalar, Seq, located
 from playbook.model import (
     ASSIGNMENTS,
     FORMAT_VERSION,
@@ -46,6 +45,7 @@ from playbook.model import (
     Strategy,
     SubRole,
     SubRoleChoice,
+    is_name,
 )
 from playbook.positions import (
     FLAGS,
@@ -65,8 +65,6 @@ from playbook.positions import (
 from playbook.situation import GAME_STATES
 
 # Names become Python identifiers in the exported module.
-NAME_PATTERN = r"[A-Za-z_][A-Za-z0-9_]{0,63}"
-_NAME = re.compile(NAME_PATTERN)
 
 MAX_TEAM_SIZE = 11
 MAX_PLAYER_NUMBER = 20  # the GameController has 20 player slots per team
@@ -141,6 +139,17 @@ def build(parsed: Parsed) -> Playbook:
     if problems or pb is None:
         raise PlaybookError(problems)
     return pb
+
+
+def read_position(data: Any, field: FieldGeometry) -> PositionModel | None:
+    """A sub-role's position from plain data (an editor's document rather than a file), read
+    and checked by the same reader as a file's; None when it has any problem or is a mirror
+    (which needs the whole playbook)."""
+    b = _Builder("<position>")
+    b.field = field
+    b.names["sub_roles"] = None  # no table to check a mirror's reference against
+    model = b.position(located(data), "position", "")
+    return None if b.problems or isinstance(model, Mirror) else model
 
 
 def _count(n: int, noun: str) -> str:
@@ -244,7 +253,7 @@ class _Builder(Checker):
             return None
         names: dict[str, Scalar] = {}
         for k, _ in node.entries:
-            if isinstance(k.value, str) and _NAME.fullmatch(k.value):
+            if is_name(k.value):
                 names[k.value] = k
         return names
 
@@ -478,9 +487,9 @@ class _Builder(Checker):
             offset = self.point(m["offset"], join(path, "offset"), on_field=False)
         if self.field is None:  # already a problem; the default corners are unknown
             return None
-        b = self.field.bounds
-        lo = self.point(m["min"], join(path, "min")) if "min" in m else (b.x_min, b.y_min)
-        hi = self.point(m["max"], join(path, "max")) if "max" in m else (b.x_max, b.y_max)
+        lo, hi = BallOffset.default_limits(self.field)
+        lo = self.point(m["min"], join(path, "min")) if "min" in m else lo
+        hi = self.point(m["max"], join(path, "max")) if "max" in m else hi
         if lo is None or hi is None:
             return None
         given = m.get("max") or m.get("min")
@@ -696,7 +705,7 @@ class _Builder(Checker):
         if not isinstance(node, Scalar) or not isinstance(node.value, str):
             self.bad(node, path, f"expected a name, got {describe(node)}")
             return None
-        if not _NAME.fullmatch(node.value):
+        if not is_name(node.value):
             self.bad(
                 node, path,
                 f"{node.value!r} is not a name: a letter or _, then letters, digits or _, "
