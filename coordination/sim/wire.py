@@ -8,12 +8,11 @@ import select
 import socket
 import struct
 import time
-from dataclasses import fields
+from dataclasses import asdict, fields, is_dataclass
 
 import msgpack
 
 from coordination.brain import BrainConfig
-from coordination.roles import Thresholds
 
 _LENGTH = struct.Struct("<I")
 MAX_MESSAGE_BYTES = 1 << 20
@@ -74,28 +73,28 @@ def _exactly(sock: socket.socket, n: int, deadline: float | None) -> bytes | Non
     return bytes(buf)
 
 
-_STRUCTURED = ("chaser_thresholds", "defender_thresholds", "robot", "chase")
-
-
 def brain_to_wire(b: BrainConfig) -> dict:
-    """A team's ``BrainConfig`` as plain values: the parameter table's fields as they are,
-    the two threshold triples as lists. (The chase-time model's settings are not parameters
-    of a scenario and keep their defaults.)"""
-    out = {f.name: getattr(b, f.name) for f in fields(b) if f.name not in _STRUCTURED}
-    for name in ("chaser_thresholds", "defender_thresholds"):
-        t = getattr(b, name)
-        out[name] = [t.epsilon, t.delta, t.lambda_]
+    """A team's ``BrainConfig`` as plain values: each field as it is, a field that is itself
+    a dataclass (thresholds, the chase-time model, ...) as a map of its fields."""
+    out = {}
+    for f in fields(b):
+        v = getattr(b, f.name)
+        out[f.name] = asdict(v) if is_dataclass(v) else v
     return out
 
 
 def brain_from_wire(d: dict) -> BrainConfig:
     """The ``BrainConfig`` of ``brain_to_wire``'s output; ValueError for what it cannot be."""
-    known = {f.name for f in fields(BrainConfig)} - set(_STRUCTURED)
-    unknown = set(d) - known - {"chaser_thresholds", "defender_thresholds"}
+    default = BrainConfig()
+    names = {f.name for f in fields(BrainConfig)}
+    unknown = set(d) - names
     if unknown:
         raise ValueError(f"unknown brain settings: {', '.join(sorted(unknown))}")
-    kw = {k: v for k, v in d.items() if k in known}
-    for name in ("chaser_thresholds", "defender_thresholds"):
-        if name in d:
-            kw[name] = Thresholds(*d[name])
+    kw = {}
+    for name, v in d.items():
+        proto = getattr(default, name)
+        if is_dataclass(proto):
+            # Sequences come back from msgpack as lists: give the field's tuples back.
+            v = type(proto)(**{k: tuple(x) if isinstance(x, list) else x for k, x in v.items()})
+        kw[name] = v
     return BrainConfig(**kw)

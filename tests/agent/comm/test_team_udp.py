@@ -5,7 +5,7 @@ import socket
 import pytest
 
 from agent.comm.team_udp import TeamUdp, TeamUdpConfig, team_port
-from coordination.messages import TeamMessage, encode
+from coordination.messages import Decoder, TeamMessage, encode
 
 
 def _msg(player=2, team=5):
@@ -30,7 +30,8 @@ def test_messages_travel_and_garbage_is_counted_not_raised():
             raw.close()
             packets = rx.wait_packets(4, timeout_s=5.0)
             assert len(packets) == 4
-            assert rx.decode(packets) == [_msg()]
+            # What a decoder makes of the message's packet (the wire's own precision).
+            assert rx.decode(packets) == [Decoder().decode(encode(_msg()), team=5)]
             st = rx.decoder.stats
             assert (st.ok, st.malformed, st.oversized, st.other_team) == (1, 1, 1, 1)
             with pytest.raises(ValueError, match="at most 128 bytes"):
