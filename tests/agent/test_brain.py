@@ -130,13 +130,16 @@ def test_goalie_positions_then_clears_a_ball_in_its_box(exported_nbites):
 
 
 def test_positioned_players_look_around_for_landmarks_now_and_then(exported_nbites):
-    b = make_brain(exported_nbites, player=3)
+    b = make_brain(exported_nbites, player=2)
     gc = GC()
     seen = set()
     packets = gc.to("ready", "set", "play")
     for k in range(200):
-        out = b.step(frame(0.1 * k, pose=(-2.0, -1.0, 0.0), ball=(1.5, 1.0),
-                           gc=packets if k == 0 else (), team=[_slow_mate(k)]))  # fmt: skip
+        # Player 3 stands at the ball and calls it: player 2 takes a position.
+        chaser = encode(TeamMessage(3, 17, (-1.2, 1.5, 0.0), (0.2, 0.0), 0.0, True, 0.05, 1.9,
+                                    "CHASER", True, False, k % 65536))  # fmt: skip
+        out = b.step(frame(0.1 * k, pose=(-2.0, -1.0, 0.0), ball=(-1.0, 1.5),
+                           gc=packets if k == 0 else (), team=[chaser]))  # fmt: skip
         seen.add((out.states[0], out.states[1]))
     assert ("positionForRole", "lookAround") in seen
     assert ("positionForRole", "trackBall") in seen
