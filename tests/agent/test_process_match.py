@@ -95,3 +95,19 @@ def test_slow_agents_are_waited_for_then_counted_late():
     assert pm.crashed == []
     assert sum(pm.late.values()) > 0
     assert _gone(pm.pids) == []
+
+
+def test_simulate_command_with_agent_processes(tmp_path, capsys):
+    import json
+
+    from coordination.commands import simulate
+
+    out = tmp_path / "report.json"
+    code = simulate.main(["scenarios/loss-30.yaml", "--minutes", "0.3", "--agents", "processes",
+                          "-q", "--json", str(out)])  # fmt: skip
+    assert code == 0
+    assert json.loads(out.read_text())["sim_seconds"] >= 18.0
+    code = simulate.main(["scenarios/perfect-comm.yaml", "--minutes", "0.1", "--agents",
+                          "processes", "--agents-team", "both", "-q"])  # fmt: skip
+    assert code == 1
+    assert "plays the simple policy" in capsys.readouterr().err
