@@ -172,7 +172,11 @@ def _with_agents(sc, args, to_stderr: bool) -> int:
     except ValueError as exc:
         print(f"{args.scenario}: {exc}", file=sys.stderr)
         return 1
-    report = pm.run() if args.quiet else _run_with_progress(pm, sc.name, to_stderr)
+    try:
+        report = pm.run() if args.quiet else _run_with_progress(pm, sc.name, to_stderr)
+    except (RuntimeError, OSError) as exc:  # the GameController or a socket failed
+        print(f"{args.scenario}: the match of agent processes stopped: {exc}", file=sys.stderr)
+        return 1
     for team, number, why in pm.crashed:
         print(f"agent of {('home', 'away')[team]} player {number} crashed: {why}",
               file=sys.stderr)  # fmt: skip

@@ -262,7 +262,10 @@ class ProcessMatch:
             if not ready:
                 continue
             conn, _ = self._listen.accept()
-            hello = wire.receive(conn, 10.0)
+            try:
+                hello = wire.receive(conn, 10.0)
+            except wire.ChannelClosed:
+                hello = None  # not an agent of this match
             key = (hello.get("team"), hello.get("player")) if hello else None
             if key not in waiting:
                 conn.close()
