@@ -87,6 +87,67 @@ def target_for(pb: Playbook, slot: Slot, situation: Situation, *, on_ball: bool 
     return Target(slot.role, sub.name, float(x), float(y), float(heading))
 
 
+class LazyPlan:
+    """The playbook's answer to one situation, each slot's target worked out only when asked
+    (a robot needs its own slot's, not all of them, every frame). ``strategy`` / ``formation``
+    force a choice by name (KeyError for an unknown one); otherwise the playbook's conditions
+    choose. ``chosen`` is the formation the conditions chose, forced or not."""
+
+    def __init__(
+        self,
+        pb: Playbook,
+        situation: Situation,
+        *,
+        strategy: str | None = None,
+        formation: str | None = None,
+    ) -> None:
+        s = resolve_situation(pb, situation)
+        self._pb = pb
+        self.situation = s
+        strat = pb.strategies[strategy] if strategy is not None else choose_strategy(pb, s)
+        self.strategy = strat.name
+        chosen = choose_formation(pb, strat, s) if formation is None else None
+        self.formation: Formation = chosen if chosen is not None else pb.formations[formation]
+        self._chosen = chosen
+        self._strategy = strat
+        self.name = self.formation.name
+        self.assign = self.formation.assign
+        self.hold = self.formation.hold
+        self.slots: tuple[Slot, ...] = self.formation.slots_for(s.field_players)
+        self.roles = tuple(slot.role for slot in self.slots)
+        goalie = self.formation.goalie or pb.goalie
+        self.goalie_slot: Slot | None = goalie if s.goalie_active else None
+        self._targets: dict[int, Target] = {}
+
+    @property
+    def chosen(self) -> str:
+        if self._chosen is None:
+            self._chosen = choose_formation(self._pb, self._strategy, self.situation)
+        return self._chosen.name
+
+    def target(self, i: int) -> Target:
+        """Field slot ``i``'s target (the chaser's is the ball in a chase_time formation)."""
+        t = self._targets.get(i)
+        if t is None:
+            on_ball = self.formation.on_ball(i)
+            t = target_for(self._pb, self.slots[i], self.situation, on_ball=on_ball)
+            self._targets[i] = t
+        return t
+
+    def goalie_target(self) -> Target | None:
+        if self.goalie_slot is None:
+            return None
+        return target_for(self._pb, self.goalie_slot, self.situation)
+
+    def answer(self) -> Plan:
+        """Every target: the field slots in priority order, then the goalie if active."""
+        targets = [self.target(i) for i in range(len(self.slots))]
+        goalie = self.goalie_target()
+        if goalie is not None:
+            targets.append(goalie)
+        return Plan(self.strategy, self.name, tuple(targets))
+
+
 def evaluate(
     pb: Playbook,
     situation: Situation,
@@ -96,16 +157,4 @@ def evaluate(
 ) -> Plan:
     """Answer one situation. ``strategy`` / ``formation`` force a choice by name (KeyError for
     an unknown one); otherwise the playbook's conditions choose."""
-    situation = resolve_situation(pb, situation)
-    strat = pb.strategies[strategy] if strategy is not None else choose_strategy(pb, situation)
-    form = (
-        pb.formations[formation]
-        if formation is not None
-        else choose_formation(pb, strat, situation)
-    )
-    slots = form.slots_for(situation.field_players)
-    targets = [target_for(pb, s, situation, on_ball=form.on_ball(i)) for i, s in enumerate(slots)]
-    goalie = form.goalie or pb.goalie
-    if goalie is not None and situation.goalie_active:
-        targets.append(target_for(pb, goalie, situation))
-    return Plan(strat.name, form.name, tuple(targets))
+    return LazyPlan(pb, situation, strategy=strategy, formation=formation).answer()

@@ -5,7 +5,7 @@ Pure team play: it imports ``coordination``'s decision modules and ``playbook``,
 simulator, ``agent`` or ``web``, so the simulator and a real robot run the same decisions.
 Modules, one job each: ``frame`` (what goes in and out each frame), ``config``
 (``BrainConfig``), ``plan`` (what the brain asks of its playbook, ``PlaybookSource``, and the
-library's answer, ``PlanView``), ``mates`` (the model of the
+library's answer), ``mates`` (the model of the
 teammates heard), ``skills`` (the ball skills a body supplies), ``playbook_brain``
 (``PlaybookBrain``).
 
@@ -22,7 +22,6 @@ from coordination.brain.mates import Heard, Teammates
 from coordination.brain.plan import (
     LibraryPlaybook,
     PlanAnswer,
-    PlanView,
     PlaybookSource,
     SlotTarget,
 )
@@ -41,7 +40,6 @@ __all__ = [
     "LibraryPlaybook",
     "Perceived",
     "PlanAnswer",
-    "PlanView",
     "PlaybookSource",
     "PlaybookBrain",
     "Point",

@@ -7,8 +7,8 @@ Per decision frame a ``PlaybookBrain``:
 1. takes the messages delivered to it through its ``Decoder`` (the trust boundary);
 2. chooses the ball it believes in: its own estimate while it is fresh, else the freshest
    teammate report; "ball lost" counts its own and reported sightings (seed 4.2.2, Finder);
-3. asks the playbook for the formation and its slots (``PlanView``: the functions of
-   ``playbook.evaluate``, each slot's target worked out only when it is needed);
+3. asks the playbook for the formation and its slots (``PlaybookSource.plan``; from the
+   library, ``playbook.evaluate.LazyPlan``: each slot's target worked out only when needed);
 4. decides its slot: in a ``chase_time`` formation CHASER by the configured decider on chase
    times, then DEFENDER by distance to own goal (seed 4.2.5), the rest by least distance; in
    other formations every slot by least distance; the goalie by the Goalbox rule; during Kickoff

@@ -7,11 +7,10 @@ from pathlib import Path
 
 import pytest
 
-from coordination.brain import PlanView
 from coordination.sim import scenario as scenarios
 from coordination.sim.match import Match, report_json
 from coordination.situational import backup_position
-from playbook.evaluate import evaluate
+from playbook.evaluate import LazyPlan, evaluate
 from playbook.io import load as load_playbook
 from playbook.situation import Situation
 
@@ -178,7 +177,7 @@ def test_scheduled_penalty_takes_a_robot_off_for_its_time():
 def test_plan_view_answers_as_evaluate_does(situation):
     pb = load_playbook(ROOT / "strategies" / "nbites2008.yaml")
     plan = evaluate(pb, situation)
-    view = PlanView(pb, situation)
+    view = LazyPlan(pb, situation)
     assert view.name == plan.formation and view.strategy == plan.strategy
     targets = [view.target(i) for i in range(len(view.slots))]
     if view.goalie_target() is not None:
