@@ -17,17 +17,18 @@ importing ``agent``. The interface is small on purpose; it grows where later wor
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
-from typing import Protocol
+from typing import NamedTuple, Protocol
 
 from coordination.brain import Decision, GameInfo, Perceived, Pose
 from coordination.messages import Decoder, TeamMessage, encode
 
 Velocity = tuple[float, float, float]  # (forward m/s, left m/s, turn rad/s), robot frame
 
+# Inputs and Output are named tuples, not dataclasses: one of each is made per robot per
+# frame, and a tuple is the cheapest immutable record to make.
 
-@dataclass(frozen=True, slots=True)
-class Inputs:
+
+class Inputs(NamedTuple):
     """One robot's view of one decision frame. ``heard``: the packets delivered to it since
     the last frame; ``may_send``: a packet returned now goes out (else it is not sent)."""
 
@@ -37,8 +38,7 @@ class Inputs:
     may_send: bool
 
 
-@dataclass(frozen=True, slots=True)
-class Output:
+class Output(NamedTuple):
     """What the robot does this frame. ``target``: walk target, team frame; or ``velocity``:
     the walk command itself (the body still enforces the walk's limits); neither: stand.
     ``message``: the packet to broadcast. ``decision``: what it decided, when it can say, for
