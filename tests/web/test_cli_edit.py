@@ -5,7 +5,10 @@ import signal
 import subprocess
 import sys
 import time
+import urllib.error
 import urllib.request
+
+import pytest
 
 from web.commands import edit
 
@@ -28,13 +31,16 @@ def test_serves_on_loopback_prints_the_url_and_stops_on_ctrl_c(tmp_path):
             if not line:
                 break
             lines.append(line)
-            m = re.search(r"open (http://[\d.]+:\d+) in a browser", line)
+            m = re.search(r"open (http://[\d.]+:\d+/\?token=[\w-]+) in a browser", line)
             url = m.group(1) if m else None
         assert url is not None, "".join(lines)
         assert url.startswith("http://127.0.0.1:")
         assert any("nbites2008.yaml" in line for line in lines)  # the shipped playbook
         with urllib.request.urlopen(url, timeout=10) as page:
             assert page.status == 200 and b"<html" in page.read().lower()
+        with pytest.raises(urllib.error.HTTPError) as refused:
+            urllib.request.urlopen(url.split("?")[0], timeout=10)  # the page without its token
+        assert refused.value.code == 403
         proc.send_signal(signal.SIGINT)
         assert proc.wait(timeout=15) == 0
     finally:

@@ -38,8 +38,15 @@ def parser() -> argparse.ArgumentParser:
         "--host", default="127.0.0.1",
         help="address to serve on (default 127.0.0.1: this machine only; 0.0.0.0: every interface)",
     )  # fmt: skip
-    p.add_argument("--port", type=whole(0, 65535, what="a port"), default=8080, help="port (default 8080; 0: any free one)")
+    p.add_argument(
+        "--port",
+        type=whole(0, 65535, what="a port"),
+        default=8080,
+        help="port (default 8080; 0: any free one)",
+    )
     p.add_argument("--no-live", action="store_true", help="leave out the live simulator view")
+    p.add_argument("--backups", type=whole(0, 100, what="a number of backups"), default=None,
+                   metavar="N", help="earlier versions Save keeps, FILE.bak and on (default 3)")  # fmt: skip
     return p
 
 
@@ -74,7 +81,9 @@ def main(argv: list[str] | None = None) -> int:
 
     try:
         path = args.file if args.file is not None else str(default_playbook())
-        app = EditorApp(path, host=args.host, port=args.port, live=not args.no_live)
+        app = EditorApp(
+            path, host=args.host, port=args.port, live=not args.no_live, backups=args.backups
+        )
     except PlaybookError as err:
         for problem in err.problems:
             print(problem, file=sys.stderr)
