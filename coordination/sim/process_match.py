@@ -103,7 +103,7 @@ class RemoteController:
             msg = self._out.decode(data, team=seat.team_number)
             if msg is not None:
                 message = encode(replace(msg, team=seat.team))
-        return replace(out, message=message)
+        return out._replace(message=message)
 
 
 @dataclass(frozen=True)
