@@ -1,12 +1,10 @@
 """Undo and redo as snapshots of the document.
 
-A snapshot is a whole round-trip document, comments included. Playbooks are small (a few
-hundred lines), so keeping whole documents is simpler to get right than recording inverse
-edits, and it undoes every kind of edit the same way.
-
-The stacks own what they are given: a state handed to ``record``, ``undo`` or ``redo`` must
-not be changed afterwards. The editor keeps that by editing a fresh copy, or by switching to
-another document object on undo, redo and reload, so nothing here needs copying.
+A snapshot is a whole document; the editor keeps its YAML text, comments included, and reads
+it again on undo. Playbooks are small (a few hundred lines), so keeping whole documents is
+simpler to get right than recording inverse edits, and it undoes every kind of edit the same
+way. The stacks keep what they are given as it is, so a state must not change afterwards
+(text cannot).
 """
 
 from __future__ import annotations

@@ -13,7 +13,6 @@ Save refuses.
 
 from __future__ import annotations
 
-import copy
 import hashlib
 import threading
 from collections.abc import Callable, MutableMapping
@@ -88,7 +87,9 @@ class EditorState:
         self._lock = threading.RLock()
         self._model = _Model(document, playbook)
         self._last_valid: Playbook = playbook
-        self._history: History[Document] = History()
+        # Snapshots as YAML text: copy.deepcopy of a ruamel document misplaces its comments
+        # (a second undo then dumped unparseable YAML), and text is a third of the memory.
+        self._history: History[str] = History()
         self._gesture: str | None = None
         self._unchecked = False  # the playbook was patched during a drag, not yet re-checked
         self._listeners: list[Listener] = []
@@ -201,12 +202,12 @@ class EditorState:
             fresh = gesture is None or gesture != self._gesture
             if fresh:
                 self._finish_check()
-            before = copy.deepcopy(self.document) if fresh else None
+            before = storage.dump(self.document) if fresh else None
             try:
                 change(self.document)
             except EditError as err:
                 if before is not None:
-                    self._model.document = before
+                    self._model.document = self._reread(before)
                 self.say(str(err))
                 return False
             if before is not None:
@@ -267,24 +268,29 @@ class EditorState:
         self._install(model if model is not None else self._checked(document))
         self._repair_selection()
 
+    def _reread(self, text: str) -> Document:
+        return storage.reread(text, self.path.name)
+
     def undo(self) -> bool:
         with self._lock:
-            previous = self._history.undo(self.document)
+            self._finish_check()
+            previous = self._history.undo(storage.dump(self.document))
             if previous is None:
                 self.say("nothing to undo")
                 return False
-            self._set_document(previous, dirty=True)
+            self._set_document(self._reread(previous), dirty=True)
             self.message = ""
             self._notify(model=True, message=True)
             return True
 
     def redo(self) -> bool:
         with self._lock:
-            following = self._history.redo(self.document)
+            self._finish_check()
+            following = self._history.redo(storage.dump(self.document))
             if following is None:
                 self.say("nothing to redo")
                 return False
-            self._set_document(following, dirty=True)
+            self._set_document(self._reread(following), dirty=True)
             self.message = ""
             self._notify(model=True, message=True)
             return True
@@ -300,7 +306,7 @@ class EditorState:
             return False
         model = self._checked(document)
         with self._lock:
-            self._history.record(f"upload {filename}", self.document)
+            self._history.record(f"upload {filename}", storage.dump(self.document))
             self._set_document(document, dirty=True, model=model)
             self._last_valid = playbook
             self.select(default_selection(playbook))
@@ -330,7 +336,7 @@ class EditorState:
             if self._edits != edits:
                 self.say(f"not done: {label}: the playbook changed meanwhile; try again")
                 return False
-            self._history.record(label, self.document)
+            self._history.record(label, text)
             self._set_document(document, dirty=True, model=model)
             self.message = ""
             self._notify(model=True, message=True)
@@ -379,7 +385,7 @@ class EditorState:
             except OSError as err:
                 self.say(f"cannot read {self.path}: {err.strerror or err}")
                 return False
-            self._history.record("reload", self.document)
+            self._history.record("reload", storage.dump(self.document))
             self._set_document(document, dirty=False)
             self._last_valid = playbook
             self._disk = _digest(self.path)

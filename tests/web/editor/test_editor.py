@@ -188,3 +188,26 @@ def test_undoing_an_upload_of_another_playbook_selects_a_whole_path(state):
     assert state.playbook.name == before.name
     assert state.selection == default_selection(before)
     assert None not in (state.selection.strategy, state.selection.formation)
+
+
+def test_undo_after_two_edits_of_the_shipped_playbook_keeps_it_valid(tmp_path):
+    # deepcopy of a ruamel document misplaced the comments: the undone document then dumped
+    # as "formations:   -" and no longer parsed.
+    from web.commands.edit import default_playbook
+
+    p = tmp_path / "shipped.yaml"
+    shutil.copy(default_playbook(), p)
+    state = EditorState.open(p)
+    original = state.yaml_text()
+    name = next(n for n, s in state.document["sub_roles"].items() if s["position"]["type"] == "point")
+    assert state.edit("one", lambda d: docs.set_point(d, name, (0.5, 0.5)))
+    assert state.edit("two", lambda d: docs.set_point(d, name, (1.0, 0.5)))
+    assert state.edit("three", lambda d: docs.set_point(d, name, (1.5, 0.5)))
+    for _ in range(3):
+        assert state.undo()
+        assert state.valid, state.problems
+    assert state.yaml_text() == original
+    for _ in range(3):
+        assert state.redo()
+        assert state.valid, state.problems
+    assert at(state, name) == (1.5, 0.5)
