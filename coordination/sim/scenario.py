@@ -169,9 +169,12 @@ def loads(
     load_playbook: Callable[[Path], Playbook] | None = None,
 ) -> Scenario:
     """Validate scenario text. Playbook paths are relative to ``base`` (default: the current
-    directory); ``load_playbook`` reads one (default: ``playbook.io.load``)."""
+    directory); ``load_playbook`` reads one (default: ``playbook.io.load``). An injected
+    ``load_playbook`` is handed the path as written, whether or not a file is there (the
+    editor's playbook, unsaved, is no file)."""
     parsed = parse(data, file)
     c = _Checker(file, base or Path("."), load_playbook or _default_playbook_loader)
+    c.injected = load_playbook is not None
     c.problems.extend(parsed.problems)
     scenario = c.scenario(parsed.tree)
     if c.problems or scenario is None:
@@ -203,6 +206,7 @@ class _Checker(Checker):
         super().__init__(file)
         self.base = base
         self.load_playbook = load_playbook
+        self.injected = False  # the loader resolves names itself: no file check here
 
     # - the document -
 
@@ -335,7 +339,7 @@ class _Checker(Checker):
         if ref is None:
             return None, ""
         candidate = self.base / ref
-        if not candidate.is_file():
+        if not self.injected and not candidate.is_file():
             shipped = shipped_strategy(ref) if "/" not in ref and "\\" not in ref else None
             if shipped is None:
                 self.bad(node, path, f"no playbook {ref!r}: neither a shipped strategy name nor a "

@@ -9,6 +9,7 @@ import pytest
 
 from playbook.positions import Samples
 from web.app import EditorApp
+from web.editor import document as docs
 from web.editor.state import Selection
 
 DATA = Path(__file__).parent / "data" / "edit_me.yaml"
@@ -137,5 +138,49 @@ def test_live_switch_hides_the_editor(tmp_path):
         assert a.live.robots.markers  # the live robots are drawn
         a.show("Editor")
         assert not a.live.visible and a.model_view.handles.node("offset") is not None
+    finally:
+        a.stop()
+
+
+def test_live_scenario_of_the_playbook_being_edited_loads_and_plays_it(tmp_path):
+    # The scenario checker looked for a file 'edited.yaml' before calling the injected loader.
+    from web.live.view import EDITED
+
+    path = tmp_path / "pb.yaml"
+    shutil.copy(DATA, path)
+    a = EditorApp(str(path), port=0)
+    try:
+        a.state.edit("move", lambda d: docs.set_point(d, "WAIT", (1.25, 0.5)))
+        a.live.select(EDITED)
+        assert "cannot load" not in a.live.status.content
+        assert a.live.runner.scenario.home.playbook is a.state.playbook
+        assert a.live.runner.scenario.home.playbook.sub_roles["WAIT"].position.at == (1.25, 0.5)
+    finally:
+        a.stop()
+
+
+def test_play_after_a_scenario_that_failed_to_load_runs_nothing_and_keeps_the_error(tmp_path):
+    from playbook.io import PlaybookError, Problem
+    from web.live.view import ScenarioChoice
+
+    path = tmp_path / "pb.yaml"
+    shutil.copy(DATA, path)
+    a = EditorApp(str(path), port=0)
+
+    def broken():
+        raise PlaybookError([Problem("bad.yaml", 3, 4, "teams", "no such team")])
+
+    try:
+        a.live.choices.append(ScenarioChoice("broken", broken))
+        a.live.scenario.options = tuple(c.label for c in a.live.choices)
+        before = a.live.runner.frame().snapshot.frame
+        a.live.select("broken")
+        assert "bad.yaml:3:4" in a.live.status.content
+        a.live._control("Play")
+        a.live._control("Step")
+        assert not a.live.runner.playing
+        assert a.live.runner.frame().snapshot.frame == before
+        assert "bad.yaml:3:4" in a.live.status.content
+        assert "no scenario is loaded" in a.live.status.content
     finally:
         a.stop()

@@ -245,6 +245,7 @@ class LiveView:
         self._last_metrics = 0.0
         self.updates_sent = 0  # frames drawn to the scene, for the benchmark
         self._roles_text = ""
+        self._load_error: str | None = None  # the chosen scenario did not load: nothing runs
 
         labels = tuple(c.label for c in self.choices)
         self.scenario = gui.add_dropdown("Scenario", labels, initial_value=labels[0])
@@ -303,10 +304,15 @@ class LiveView:
         try:
             scenario = choice.load()
         except PlaybookError as err:
-            self.status.content = "cannot load the scenario:\n\n" + "\n".join(
+            # The match of the scenario before stays on the field, stopped; Play must not
+            # quietly run it as if it were the one chosen.
+            self._load_error = "cannot load the scenario:\n\n" + "\n".join(
                 f"- {code(p)}" for p in err.problems
             )
+            self.runner.pause()
+            self.status.content = self._load_error
             return
+        self._load_error = None
         self.runner.load(scenario)
         self._after_load()
 
@@ -327,6 +333,12 @@ class LiveView:
         self.mute.value = n in self.runner.mute
 
     def _control(self, action: str) -> None:
+        if self._load_error is not None and action in ("Play", "Step", "Reset"):
+            self.status.content = (
+                f"{self._load_error}\n\n{action} refused: no scenario is loaded; "
+                "choose one that loads"
+            )
+            return
         if action == "Play":
             if self.on_play is not None:
                 self.on_play()
@@ -374,7 +386,8 @@ class LiveView:
                 if now - self._last_plot >= 1.0 / PLOT_HZ or not frame.playing:
                     self._last_plot = now
                     self.plot.publish()
-                if now - self._last_metrics >= 1.0 / METRICS_HZ or not frame.playing:
+                due = now - self._last_metrics >= 1.0 / METRICS_HZ or not frame.playing
+                if due and self._load_error is None:
                     self._last_metrics = now
                     self.metrics.content = metrics_markdown(self.runner.report(), snap)
                     self.status.content = (

@@ -199,7 +199,9 @@ def test_undo_after_two_edits_of_the_shipped_playbook_keeps_it_valid(tmp_path):
     shutil.copy(default_playbook(), p)
     state = EditorState.open(p)
     original = state.yaml_text()
-    name = next(n for n, s in state.document["sub_roles"].items() if s["position"]["type"] == "point")
+    name = next(
+        n for n, s in state.document["sub_roles"].items() if s["position"]["type"] == "point"
+    )
     assert state.edit("one", lambda d: docs.set_point(d, name, (0.5, 0.5)))
     assert state.edit("two", lambda d: docs.set_point(d, name, (1.0, 0.5)))
     assert state.edit("three", lambda d: docs.set_point(d, name, (1.5, 0.5)))
