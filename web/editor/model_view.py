@@ -33,6 +33,7 @@ from web.editor.preview import PreviewView
 from web.editor.quick import patch_position
 from web.editor.state import EditorState
 from web.markup import plain
+from web.typed import Bound, PairBox
 
 Point = tuple[float, float]
 EDIT = (225, 30, 200)  # magenta: what a drag changes
@@ -96,8 +97,7 @@ class ModelView:
             "Box variant", docs.BALL_OFFSET_VARIANTS, initial_value="box"
         )
         self.variant.on_update(lambda e: e.client is not None and self._change_variant())
-        self.value = gui.add_vector2("Point / offset (m)", initial_value=(0.0, 0.0), step=0.01)
-        self.value.on_update(lambda e: e.client is not None and self._typed_value())
+        self.value = PairBox(gui, "Point / offset (m)", self._value_bounds, self._typed_value)
         self.sample = gui.add_dropdown("Sample", ("",), initial_value="")
         self.sample_actions = gui.add_button_group(
             "Samples", ("Record", "Replace", "Delete", "Go to")
@@ -177,15 +177,28 @@ class ModelView:
         if name is not None:
             self.state.edit(f"{name}: make {variant}", lambda d: docs.set_variant(d, name, variant))
 
-    def _typed_value(self) -> None:
+    def _value_bounds(self) -> tuple[Bound, Bound]:
+        """A point stays on the field; an offset reaches at most a field's length or width
+        from the ball (as far as a drag takes it)."""
+        f = self.state.playbook.field
+        pos = self._position()
+        if pos is not None and pos.get("type") == "ball_offset":
+            return Bound(-f.length, f.length), Bound(-f.width, f.width)
+        b = f.bounds
+        return Bound(b.x_min, b.x_max), Bound(b.y_min, b.y_max)
+
+    def _typed_value(self, xy: Point) -> None:
         name, pos = self.sub_role, self._position()
         if name is None or pos is None:
-            return
-        xy = (float(self.value.value[0]), float(self.value.value[1]))
+            raise ValueError("no point or offset is selected")
         if pos.get("type") == "point":
-            self.state.edit(f"{name}: move", lambda d: docs.set_point(d, name, xy))
+            done = self.state.edit(f"{name}: move", lambda d: docs.set_point(d, name, xy))
         elif pos.get("type") == "ball_offset":
-            self.state.edit(f"{name}: offset", lambda d: docs.set_offset(d, name, xy))
+            done = self.state.edit(f"{name}: offset", lambda d: docs.set_offset(d, name, xy))
+        else:
+            raise ValueError(f"{name} is a {pos.get('type')} position: drag its handles")
+        if not done:
+            raise ValueError(self.state.message)
 
     def _toggle_mirror(self) -> None:
         name, on = self.sub_role, bool(self.mirror.value)
@@ -424,8 +437,7 @@ class ModelView:
             }.get((fixed_x, fixed_y), "box")
         if kind in ("point", "ball_offset"):
             value = docs.pair(pos["at"] if kind == "point" else pos.get("offset", (0.0, 0.0)))
-            if tuple(float(v) for v in self.value.value) != value:
-                self.value.value = value
+            self.value.show(value)
         if sampled and name is not None:
             labels = tuple(
                 f"{i}: ball ({b[0]:.2f}, {b[1]:.2f}) -> ({a[0]:.2f}, {a[1]:.2f})"

@@ -21,6 +21,7 @@ from playbook.situation import GAME_STATES, Situation
 from web.editor.drag import Dragger
 from web.markers import TEAM, BallMarker, RobotLook, RobotPool
 from web.markup import plain
+from web.typed import Bound, PairBox
 
 Point = tuple[float, float]
 AUTO = "(as the playbook chooses)"
@@ -144,14 +145,13 @@ class PreviewView:
         )  # fmt: skip
         self.state = gui.add_dropdown("Game state", GAME_STATES, initial_value="PLAYING")
         self.goalie = gui.add_checkbox("Goalie on the field", initial_value=True)
-        self.ball_input = gui.add_vector2("Ball (m)", initial_value=(0.0, 0.0), step=0.01)
+        self.ball_input = PairBox(gui, "Ball (m)", self._ball_bounds, self._from_ball_input)
         self.table = gui.add_markdown("")
 
         # Callbacks see client=None for the values this view sets itself; only a person's
         # changes are acted on.
         for handle in (self.strategy, self.formation, self.players, self.state, self.goalie):
             handle.on_update(lambda e: e.client is not None and self._from_controls())
-        self.ball_input.on_update(lambda e: e.client is not None and self._from_ball_input())
         self.refresh()
 
     # --- settings --------------------------------------------------------------------------
@@ -172,9 +172,13 @@ class PreviewView:
             goalie_active=bool(self.goalie.value),
         )
 
-    def _from_ball_input(self) -> None:
-        x, y = self.ball_input.value
-        self.update(ball=(float(x), float(y)))
+    def _ball_bounds(self) -> tuple[Bound, Bound]:
+        """The carpet: the field and its border strip, where a dragged ball may go too."""
+        c = self._playbook().field.carpet
+        return Bound(c.x_min, c.x_max), Bound(c.y_min, c.y_max)
+
+    def _from_ball_input(self, xy: Point) -> None:
+        self.update(ball=xy)
 
     def _on_ball_drag(self, phase: str, xy: Point) -> None:
         self.update(ball=(round(xy[0], 3), round(xy[1], 3)))
@@ -210,8 +214,7 @@ class PreviewView:
         self.players.value = s.players or top
         self.state.value = s.game_state
         self.goalie.value = s.goalie_active
-        if tuple(float(v) for v in self.ball_input.value) != s.ball:
-            self.ball_input.value = s.ball
+        self.ball_input.show(s.ball)
 
     def hide(self) -> None:
         self.ball.hide()

@@ -30,6 +30,7 @@ from web.field_view import FieldView
 from web.live.runner import Frame, LiveRunner
 from web.markers import BallMarker, RobotLook, RobotPool
 from web.markup import code, plain
+from web.typed import checked_slider
 
 ROLE_COLOURS: dict[str, tuple[int, int, int]] = {
     "CHASER": (230, 70, 30),
@@ -255,14 +256,14 @@ class LiveView:
         self.speed = gui.add_slider(
             "Speed (x real time)", min=0.25, max=8.0, step=0.25, initial_value=1.0
         )
-        self.speed.on_update(lambda _e: self.runner.set_speed(self.speed.value))
+        self.speed_note = gui.add_markdown("")
+        checked_slider(self.speed, self.speed_note, lambda: self.runner.speed, self.runner_speed)
         with gui.add_folder("Network"):
             self.loss = gui.add_slider(
                 "Packet loss", min=0.0, max=1.0, step=0.05, initial_value=0.0
             )
-            self.loss.on_update(
-                lambda e: e.client is not None and self.runner.set_loss(self.loss.value)
-            )
+            self.loss_note = gui.add_markdown("")
+            checked_slider(self.loss, self.loss_note, lambda: self.runner.loss, self.runner_loss)
             self.breakdown = gui.add_checkbox("Total breakdown", initial_value=False)
             self.breakdown.on_update(
                 lambda e: e.client is not None and self.runner.set_breakdown(self.breakdown.value)
@@ -326,6 +327,13 @@ class LiveView:
         self.breakdown.value = False
         self._sync_robot()
         self.runner.set_speed(self.speed.value)
+
+    # Named methods rather than lambdas of self.runner: the runner is made after the panel.
+    def runner_speed(self, value: float) -> None:
+        self.runner.set_speed(value)
+
+    def runner_loss(self, value: float) -> None:
+        self.runner.set_loss(value)
 
     def _sync_robot(self) -> None:
         n = int(self.robot.value)

@@ -1,0 +1,101 @@
+"""Issue #15 in headless Chromium: numbers typed into the panel are read strictly, refused
+next to the box they were typed in, and the box then shows the value in use."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+from browser_kit import WAIT_MS, screenshot, wait_for
+from test_browser import row, show_editor, show_tab, tap
+
+from web.editor.state import Selection
+
+pytestmark = pytest.mark.browser
+
+
+def type_into(page, label: str, text: str, set_button: str | None = None, handle=None) -> None:
+    """Types ``text`` key by key into the box of row ``label``; then presses Enter, or waits
+    for the server to hold the whole text (``handle``) and clicks ``set_button``."""
+    box = row(page, label).locator("input").last
+    box.click()
+    box.press("Control+a")
+    box.press_sequentially(text, delay=10)
+    if set_button is None:
+        box.press("Enter")
+        box.blur()
+        return
+    if handle is not None:
+        wait_for(lambda: handle.value == text, what=f"{label} to reach the server")
+    page.get_by_role("button", name=set_button, exact=True).click()
+
+
+def box_value(page, label: str) -> str:
+    return row(page, label).locator("input").last.input_value()
+
+
+def test_typed_point_is_refused_unless_one_number_in_range(app, page):
+    show_editor(app, page)
+    show_tab(page, "Edit")
+    app.state.select(Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
+
+    def at():
+        return app.state.playbook.sub_roles["MIDFIELD_WAIT"].position.at
+
+    wait_for(lambda: box_value(page, "Point / offset") == "-0.200, 0.000", what="the box")
+    box = app.model_view.value.text
+    for text, why in [
+        ("0.3.4, 0", "is not a number"),
+        ("abc, 1", "is not a number"),
+        ("nan, 0", "is not a number"),
+        ("1e9, 0", "is outside"),
+        ("-100, 0", "is outside"),
+    ]:
+        type_into(page, "Point / offset", text, "Set point / offset", box)
+        note = page.get_by_text(why).first
+        note.wait_for(timeout=WAIT_MS)
+        assert "still -0.200, 0.000" in note.inner_text()
+        wait_for(lambda: box_value(page, "Point / offset") == "-0.200, 0.000", what="in use")
+        assert at() == (-0.2, 0.0)
+    screenshot(page, "15_typed_value_refused")
+    type_into(page, "Point / offset", "0.5, 0.25", "Set point / offset", box)
+    wait_for(lambda: at() == (0.5, 0.25), what="the typed point")
+    page.get_by_text("is outside").first.wait_for(state="detached", timeout=WAIT_MS)
+    assert box_value(page, "Point / offset") == "0.500, 0.250"
+    app.state.undo()
+
+
+def test_typed_ball_off_the_carpet_is_refused(app, page):
+    show_editor(app, page)
+    show_tab(page, "Preview")
+    before = app.preview.settings.ball
+    type_into(page, "Ball (m)", "999, 0", "Set ball", app.preview.ball_input.text)
+    page.get_by_text("Ball (m) x: 999 is outside -3.675 .. 3.675").first.wait_for(timeout=WAIT_MS)
+    assert app.preview.settings.ball == before
+    type_into(page, "Ball (m)", "1.5, -0.5", "Set ball", app.preview.ball_input.text)
+    wait_for(lambda: app.preview.settings.ball == (1.5, -0.5), what="the typed ball")
+    screenshot(page, "15_typed_ball")
+
+
+def test_speed_and_loss_past_their_sliders_are_refused(app, page):
+    show_tab(page, "Live")
+    page.get_by_text("Speed (x real time)").first.wait_for(timeout=WAIT_MS)
+    speed = app.live.runner.speed
+    type_into(page, "Speed (x real time)", "100")
+    # The box sends keystrokes as they come: "10" may be refused (and the box put back)
+    # before the last "0" arrives.
+    refused = re.compile(r"Speed \(x real time\): 10+ is outside 0\.25 \.\. 8; still 1")
+    page.get_by_text(refused).first.wait_for(timeout=WAIT_MS)
+    assert app.live.runner.speed == speed == app.live.speed.value
+    wait_for(lambda: box_value(page, "Speed (x real time)") == f"{speed:g}", what="speed in use")
+    assert "at 100x" not in page.locator("body").inner_text()
+    if not row(page, "Packet loss").is_visible():
+        tap(page, page.get_by_text("Network", exact=True).first)
+    loss = app.live.runner.loss
+    type_into(page, "Packet loss", "5")
+    page.get_by_text("5 is outside 0 .. 1").first.wait_for(timeout=WAIT_MS)
+    assert app.live.runner.loss == loss
+    wait_for(lambda: box_value(page, "Packet loss") == f"{loss:g}", what="loss in use")
+    type_into(page, "Packet loss", "0.3")
+    wait_for(lambda: app.live.runner.loss == 0.3, what="the typed loss")
+    screenshot(page, "15_typed_live_knobs")

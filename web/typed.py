@@ -1,0 +1,148 @@
+"""Numbers typed into the panel, read strictly, with the refusal shown next to the box.
+
+The browser's own number boxes read "0.3.4" as 0.34 and blank "abc", and a slider's box
+accepts any value past its ends; so every typed value comes to the server as text (or is
+checked there) and is refused unless it is one plain decimal number inside its range. After
+a refusal the box shows the value still in use, and the note under it says why.
+
+>>> parse_number("0.25", -1.0, 1.0, "x")
+0.25
+>>> parse_number("0.3.4", -1.0, 1.0, "x")
+Traceback (most recent call last):
+...
+ValueError: x: '0.3.4' is not a number
+>>> parse_pair("1.5, -2", Bound(-3, 3), Bound(-2, 2), "point")
+(1.5, -2.0)
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import viser
+
+from web.markup import plain
+
+# One decimal number: digits with at most one point, an optional exponent. No "nan", "inf",
+# hex, underscores or a second point, which float() would take or the browser would merge.
+NUMBER = re.compile(r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?\Z")
+WARN = "\u26a0"
+
+
+@dataclass(frozen=True)
+class Bound:
+    lo: float
+    hi: float
+
+
+def parse_number(text: str, lo: float, hi: float, what: str) -> float:
+    t = str(text).strip()
+    if not NUMBER.match(t):
+        raise ValueError(f"{what}: {t!r} is not a number")
+    value = float(t)
+    if not math.isfinite(value) or not lo <= value <= hi:
+        raise ValueError(f"{what}: {t} is outside {lo:g} .. {hi:g}")
+    return value
+
+
+def parse_pair(text: str, bx: Bound, by: Bound, what: str) -> tuple[float, float]:
+    """Two numbers "x, y" (a comma, spaces or both between them)."""
+    parts = [p for p in re.split(r"[,\s]+", str(text).strip()) if p]
+    if len(parts) != 2:
+        raise ValueError(f"{what}: expected two numbers 'x, y', got {str(text).strip()!r}")
+    return (
+        parse_number(parts[0], bx.lo, bx.hi, f"{what} x"),
+        parse_number(parts[1], by.lo, by.hi, f"{what} y"),
+    )
+
+
+def show_pair(p: tuple[float, float]) -> str:
+    return f"{p[0]:.3f}, {p[1]:.3f}"
+
+
+def refusal(message: str, in_use: str) -> str:
+    return f"{WARN} {plain(message)}; still {plain(in_use)}"
+
+
+class PairBox:
+    """A text box for "x, y", a Set button and a note under them. The box sends every
+    keystroke, so nothing is read until Set. ``apply`` takes the parsed pair (or raises
+    ValueError with what to say); ``bounds`` gives the ranges when Set is pressed, since
+    they follow the field. The box is rewritten only when the pair in use changes, so an
+    edit elsewhere does not wipe what is being typed."""
+
+    def __init__(
+        self,
+        gui: viser.GuiApi,
+        label: str,
+        bounds: Callable[[], tuple[Bound, Bound]],
+        apply: Callable[[tuple[float, float]], None],
+        *,
+        hint: str = "x, y in metres; press Set",
+    ) -> None:
+        self.label = label
+        self._bounds = bounds
+        self._apply = apply
+        self.in_use: tuple[float, float] | None = None
+        self.text = gui.add_text(label, initial_value=show_pair((0.0, 0.0)), hint=hint)
+        self.set = gui.add_button(f"Set {label.split(' (')[0].lower()}")
+        self.set.on_click(lambda e: e.client is not None and self.typed(self.text.value))
+        self.note = gui.add_markdown("")
+
+    @property
+    def visible(self) -> bool:
+        return self.text.visible
+
+    @visible.setter
+    def visible(self, on: bool) -> None:
+        self.text.visible = self.set.visible = self.note.visible = on
+
+    def typed(self, text: str) -> bool:
+        try:
+            value = parse_pair(text, *self._bounds(), self.label)
+            self._apply(value)
+        except ValueError as err:
+            self.note.content = refusal(str(err), show_pair(self.in_use or (0.0, 0.0)))
+            self.text.value = show_pair(self.in_use or (0.0, 0.0))
+            return False
+        self.note.content = ""
+        return True
+
+    def show(self, p: tuple[float, float]) -> None:
+        """The pair in use (after an edit, a drag, an undo), written into the box if it
+        changed."""
+        pair = (float(p[0]), float(p[1]))
+        if pair != self.in_use:
+            self.in_use = pair
+            self.text.value = show_pair(pair)
+
+
+def checked_slider(
+    handle: viser.GuiSliderHandle,
+    note: viser.GuiMarkdownHandle,
+    in_use: Callable[[], float],
+    apply: Callable[[float], None],
+) -> None:
+    """Wires a slider so that a value typed past its ends (its box takes any) is refused
+    with a note, and the slider shows the value in use."""
+
+    def on_update(event: viser.GuiEvent) -> None:
+        if event.client is None:
+            return
+        value = handle.value
+        lo, hi = handle.min, handle.max
+        if not isinstance(value, int | float):
+            value = math.nan
+        if not (math.isfinite(value) and lo <= value <= hi):
+            note.content = refusal(
+                f"{handle.label}: {value:g} is outside {lo:g} .. {hi:g}", f"{in_use():g}"
+            )
+            handle.value = in_use()
+            return
+        note.content = ""
+        apply(float(value))
+
+    handle.on_update(on_update)
