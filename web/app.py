@@ -17,6 +17,7 @@ import viser
 from web.editor.drag import Dragger
 from web.editor.files import FilesPanel
 from web.editor.model_view import ModelView
+from web.editor.notes import Notes
 from web.editor.preview import PreviewSettings, PreviewView
 from web.editor.state import Change, EditorState, Selection
 from web.editor.tree import TreePanel
@@ -52,7 +53,7 @@ class EditorApp:
             self.server = viser.ViserServer(
                 host=host, port=port, label="playbook edit", verbose=False
             )
-        limit_uploads(self.server.gui, self.state.say)
+        limit_uploads(self.server.gui, lambda text: self.state.say(text, "upload"))
         self.dragger = Dragger()
         pb = self.state.playbook
         self._seen = _Seen(field_name=pb.field.name)
@@ -68,16 +69,19 @@ class EditorApp:
         self.view.on_click(lambda e: self.show(e.target.value))
         tabs = gui.add_tab_group()
         with tabs.add_tab("Edit", viser.Icon.PENCIL):
-            self.files = FilesPanel(gui, self.state)
+            self.notes = Notes(self.state)
+            self.files = FilesPanel(gui, self.state, self.notes)
             with gui.add_folder("Tree"):
-                self.tree = TreePanel(gui, self.state)
+                self.tree = TreePanel(gui, self.state, self.notes)
             with gui.add_folder("Sub-role"):
                 # The model view needs the preview's ball, the preview sits in its own tab.
                 model_box = gui.add_folder("Position", expand_by_default=True)
         with tabs.add_tab("Preview", viser.Icon.PLAYER_PLAY):
             self.preview = PreviewView(server, gui, self.dragger, lambda: self.state.playbook)
         with model_box:
-            self.model_view = ModelView(server, gui, self.state, self.preview, self.dragger)
+            self.model_view = ModelView(
+                server, gui, self.state, self.preview, self.dragger, self.notes
+            )
         self.live: Any = None
         if live:
             with tabs.add_tab("Live", viser.Icon.BALL_FOOTBALL):
@@ -116,6 +120,7 @@ class EditorApp:
             if self.mode == "Editor":
                 self.model_view.refresh()
         self.files.refresh()
+        self.notes.refresh()
 
     def show(self, view: str) -> None:
         """Switches the field between the editor (preview and handles) and the live match."""

@@ -99,3 +99,32 @@ def test_speed_and_loss_past_their_sliders_are_refused(app, page):
     type_into(page, "Packet loss", "0.3")
     wait_for(lambda: app.live.runner.loss == 0.3, what="the typed loss")
     screenshot(page, "15_typed_live_knobs")
+
+
+def test_a_refusal_shows_where_it_was_caused_and_goes_when_done(app, page):
+    show_editor(app, page)
+    show_tab(page, "Edit")
+    create = page.get_by_role("button", name="Create", exact=True)
+    if not create.is_visible():
+        page.get_by_text("Create, rename, delete").click()
+    type_into(page, "New name", "9 bad name")
+    wait_for(lambda: app.tree.name.value == "9 bad name", what="the name to reach the server")
+    create.click()
+    wait_for(lambda: app.state.message, what="the refusal")
+    first_line = app.state.message.splitlines()[0]
+    note = page.get_by_text(first_line[:40]).first
+    note.wait_for(timeout=WAIT_MS)
+    # Under the button that was pressed, not at the top of the panel.
+    button_y = create.bounding_box()["y"]
+    note_y = note.bounding_box()["y"]
+    assert 0 < note_y - button_y < 200, (button_y, note_y)
+    status = page.get_by_text("nbites2008.yaml").first
+    assert first_line[:40] not in status.inner_text()
+    screenshot(page, "15_message_where_taken")
+    # The next action that succeeds takes the note away.
+    type_into(page, "New name", "GOOD_NAME")
+    wait_for(lambda: app.tree.name.value == "GOOD_NAME", what="the name to reach the server")
+    create.click()
+    wait_for(lambda: "GOOD_NAME" in app.state.playbook.sub_roles, what="the create")
+    note.wait_for(state="detached", timeout=WAIT_MS)
+    app.state.undo()

@@ -19,6 +19,7 @@ from playbook.io.helios import HeliosError, parse, to_sub_roles
 from playbook.io.yamlsafe import MAX_NODES
 from playbook.positions import Samples
 from web.editor import document as docs
+from web.editor.notes import Notes
 from web.editor.state import EditorState
 from web.markup import code, plain, shorten
 from web.uploads import MAX_UPLOAD_BYTES, too_large
@@ -45,7 +46,7 @@ def status_markdown(state: EditorState) -> str:
     else:
         head = f"**{name}**: saved"
     lines = [head]
-    if state.message:
+    if state.message and state.message_place == "file":
         lines += ["", *(f"> {plain(line)}" for line in state.message.splitlines())]
     if state.problems:
         lines += ["", "Problems:", ""]
@@ -109,7 +110,7 @@ def _players(text: str) -> list[int] | None:
 
 
 class FilesPanel:
-    def __init__(self, gui: viser.GuiApi, state: EditorState) -> None:
+    def __init__(self, gui: viser.GuiApi, state: EditorState, notes: Notes | None = None) -> None:
         self.state = state
         self.status = gui.add_markdown("")
         history = gui.add_button_group("History", ("Undo", "Redo"))
@@ -136,6 +137,8 @@ class FilesPanel:
                 "Upload YAML playbook or HELIOS .conf", icon=viser.Icon.UPLOAD
             )
             self.upload.on_upload(lambda _e: self._uploaded())
+            if notes is not None:
+                notes.add(gui, "upload")
         self.refresh()
 
     def _export(self, event: viser.GuiEvent) -> None:
@@ -156,12 +159,12 @@ class FilesPanel:
         upload = self.upload.value
         name = shorten(upload.name)  # as long as its sender liked, and shown in every tab
         if len(upload.content) > MAX_UPLOAD_BYTES:  # web.uploads refuses it before; kept here
-            self.state.say(f"{name}: {too_large(len(upload.content))}")
+            self.state.say(f"{name}: {too_large(len(upload.content))}", "upload")
             return
         try:
             text = upload.content.decode("utf-8")
         except UnicodeDecodeError:
-            self.state.say(f"{name}: not UTF-8 text")
+            self.state.say(f"{name}: not UTF-8 text", "upload")
             return
         if upload.name.lower().endswith(YAML_SUFFIXES):
             self.state.replace_text(text, name)
@@ -169,7 +172,7 @@ class FilesPanel:
         try:
             players = _players(self.helios_players.value)
         except docs.EditError as err:
-            self.state.say(str(err))
+            self.state.say(str(err), "upload")
             return
         # Off the lock: a large formation takes seconds to convert and check.
         self.state.edit_off_lock(

@@ -29,6 +29,7 @@ from playbook.positions import Sample, Samples, triangulate
 from web.editor import document as docs
 from web.editor.drag import Dragger, MoveHandler
 from web.editor.handles import HandleSet
+from web.editor.notes import Notes
 from web.editor.preview import PreviewView
 from web.editor.quick import patch_position
 from web.editor.state import EditorState
@@ -79,6 +80,7 @@ class ModelView:
         state: EditorState,
         preview: PreviewView,
         dragger: Dragger,
+        notes: Notes | None = None,
     ) -> None:
         self._server = server
         self._scene = server.scene
@@ -105,7 +107,13 @@ class ModelView:
         self.sample_actions.on_click(lambda e: self._sample_action(e.target.value))
         self.mirror = gui.add_checkbox("Mirror in y", initial_value=False)
         self.mirror.on_update(lambda e: e.client is not None and self._toggle_mirror())
+        if notes is not None:
+            notes.add(gui, "position")
         self.refresh()
+
+    def _edit(self, label: str, change: Callable[[Any], Any], **how: Any) -> bool:
+        """An edit whose refusal is shown under this part of the panel."""
+        return self.state.edit(label, change, place="position", **how)
 
     # --- the model being edited ------------------------------------------------------------
 
@@ -143,7 +151,7 @@ class ModelView:
                 if phase == "start":
                     self._drags += 1
                 gesture = f"drag#{self._drags}"
-            self.state.edit(
+            self._edit(
                 label, lambda d: apply(d, xy), gesture=gesture,
                 quick=lambda pb, d: patch_position(pb, d, name),
             )  # fmt: skip
@@ -163,19 +171,21 @@ class ModelView:
     def _change_type(self) -> None:
         name, kind = self.sub_role, self.kind.value
         if name is None or kind not in docs.NEW_POSITION_TYPES:
-            self.state.say(f"a sub-role can be made a {', '.join(docs.NEW_POSITION_TYPES)} here")
+            self.state.say(
+                f"a sub-role can be made a {', '.join(docs.NEW_POSITION_TYPES)} here", "position"
+            )
             self.refresh()
             return
         at = self._target(self.state.playbook, name) or (0.0, 0.0)
         if kind == "ball_offset":
             ball = self._ball()
             at = (at[0] - ball[0], at[1] - ball[1])
-        self.state.edit(f"{name}: make {kind}", lambda d: docs.set_position_type(d, name, kind, at))
+        self._edit(f"{name}: make {kind}", lambda d: docs.set_position_type(d, name, kind, at))
 
     def _change_variant(self) -> None:
         name, variant = self.sub_role, self.variant.value
         if name is not None:
-            self.state.edit(f"{name}: make {variant}", lambda d: docs.set_variant(d, name, variant))
+            self._edit(f"{name}: make {variant}", lambda d: docs.set_variant(d, name, variant))
 
     def _value_bounds(self) -> tuple[Bound, Bound]:
         """A point stays on the field; an offset reaches at most a field's length or width
@@ -192,9 +202,9 @@ class ModelView:
         if name is None or pos is None:
             raise ValueError("no point or offset is selected")
         if pos.get("type") == "point":
-            done = self.state.edit(f"{name}: move", lambda d: docs.set_point(d, name, xy))
+            done = self._edit(f"{name}: move", lambda d: docs.set_point(d, name, xy))
         elif pos.get("type") == "ball_offset":
-            done = self.state.edit(f"{name}: offset", lambda d: docs.set_offset(d, name, xy))
+            done = self._edit(f"{name}: offset", lambda d: docs.set_offset(d, name, xy))
         else:
             raise ValueError(f"{name} is a {pos.get('type')} position: drag its handles")
         if not done:
@@ -203,7 +213,7 @@ class ModelView:
     def _toggle_mirror(self) -> None:
         name, on = self.sub_role, bool(self.mirror.value)
         if name is not None:
-            self.state.edit(
+            self._edit(
                 f"{name}: mirror {'on' if on else 'off'}", lambda d: docs.set_mirror_y(d, name, on)
             )
 
@@ -225,19 +235,19 @@ class ModelView:
             where = self._target(pb, name) or ball
         index = self._selected_sample()
         if action == "Record":
-            ok = self.state.edit(
+            ok = self._edit(
                 f"{name}: record sample", lambda d: docs.record_sample(d, name, ball, where)
             )
         elif index is None:
-            self.state.say("pick a sample first")
+            self.state.say("pick a sample first", "position")
             return
         elif action == "Replace":
-            ok = self.state.edit(
+            ok = self._edit(
                 f"{name}: replace sample {index}",
                 lambda d: docs.replace_sample(d, name, index, ball, where),
             )
         elif action == "Delete":
-            ok = self.state.edit(
+            ok = self._edit(
                 f"{name}: delete sample {index}", lambda d: docs.delete_sample(d, name, index)
             )
         else:  # Go to: put the preview ball on the sample's ball

@@ -99,6 +99,7 @@ class EditorState:
         self.dirty = False
         self.version = 0
         self.message = ""  # the last refusal or notice, shown in the panel
+        self.message_place = "file"  # the part of the panel it belongs to (web.editor.notes)
         self.conflict = False  # the last save was refused: the file changed on disk
         self.backups = storage.DEFAULT_BACKUPS  # earlier contents kept, FILE.bak and on
         self.select(default_selection(playbook))
@@ -177,10 +178,12 @@ class EditorState:
         for listener in list(self._listeners):
             listener(change)
 
-    def say(self, text: str) -> None:
-        """Shows a notice (a refused action) without changing anything."""
+    def say(self, text: str, place: str = "file") -> None:
+        """Shows a notice (a refused action) without changing anything, in ``place`` of the
+        panel (where the action was taken)."""
         with self._lock:
             self.message = text
+            self.message_place = place
             self._notify(message=True)
 
     # --- editing -----------------------------------------------------------------------------
@@ -192,6 +195,7 @@ class EditorState:
         *,
         gesture: str | None = None,
         quick: Callable[[Playbook, Document], Playbook | None] | None = None,
+        place: str = "file",
     ) -> bool:
         """Applies ``change`` to the document. Edits sharing a ``gesture`` id (the updates of
         one drag) make one undo step. Within a gesture, ``quick`` may patch the playbook
@@ -208,7 +212,7 @@ class EditorState:
             except EditError as err:
                 if before is not None:
                     self._model.document = self._reread(before)
-                self.say(str(err))
+                self.say(str(err), place)
                 return False
             if before is not None:
                 self._history.record(label, before)
@@ -295,14 +299,14 @@ class EditorState:
             self._notify(model=True, message=True)
             return True
 
-    def replace_text(self, text: str, filename: str) -> bool:
+    def replace_text(self, text: str, filename: str, place: str = "upload") -> bool:
         """Loads an uploaded YAML playbook in place of the document (undoable). Refused, with
         the problems as the message, when it does not parse as a playbook. Parsed off the
         lock: the editor answers while a large file is read."""
         try:
             document, playbook = storage.loads_document(text, filename)
         except storage.PlaybookError as err:
-            self.say("\n".join(str(p) for p in err.problems))
+            self.say("\n".join(str(p) for p in err.problems), place)
             return False
         model = self._checked(document)
         with self._lock:
@@ -311,10 +315,13 @@ class EditorState:
             self._last_valid = playbook
             self.select(default_selection(playbook))
             self.message = f"loaded {filename}; Save writes it to {self.path.name}"
+            self.message_place = place
             self._notify(model=True, message=True)
             return True
 
-    def edit_off_lock(self, label: str, change: Callable[[Document], Any]) -> bool:
+    def edit_off_lock(
+        self, label: str, change: Callable[[Document], Any], place: str = "upload"
+    ) -> bool:
         """``edit`` for slow changes (an import): ``change`` and the check of its result run
         on a copy of the document, off the lock, so the editor answers meanwhile (an Undo,
         another tab's edits). Refused if the document changed in the meantime."""
@@ -326,15 +333,15 @@ class EditorState:
             document = storage.reread(text, self.path.name)
             change(document)
         except EditError as err:
-            self.say(str(err))
+            self.say(str(err), place)
             return False
         except storage.PlaybookError as err:
-            self.say("\n".join(str(p) for p in err.problems))
+            self.say("\n".join(str(p) for p in err.problems), place)
             return False
         model = self._checked(document)
         with self._lock:
             if self._edits != edits:
-                self.say(f"not done: {label}: the playbook changed meanwhile; try again")
+                self.say(f"not done: {label}: the playbook changed meanwhile; try again", place)
                 return False
             self._history.record(label, text)
             self._set_document(document, dirty=True, model=model)
@@ -397,10 +404,13 @@ class EditorState:
     # --- selection ---------------------------------------------------------------------------
 
     def select(self, selection: Selection) -> None:
+        """Selecting is an action of its own: the message of the one before is done with."""
         with self._lock:
             self.selection = selection
             self._repair_selection()
-            self._notify(selection=True)
+            cleared = bool(self.message)
+            self.message = ""
+            self._notify(selection=True, message=cleared)
 
     def _repair_selection(self) -> None:
         """Drops selected names that no longer exist (after a delete, rename or undo)."""

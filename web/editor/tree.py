@@ -11,13 +11,14 @@ Names no parent lists are offered too, after the listed ones, so nothing is out 
 
 from __future__ import annotations
 
-from collections.abc import Mapping, MutableMapping
+from collections.abc import Callable, Mapping, MutableMapping
 from dataclasses import replace
 from typing import Any
 
 import viser
 
 from web.editor import document as docs
+from web.editor.notes import Notes
 from web.editor.state import EditorState, Selection
 from web.markup import plain
 
@@ -129,7 +130,7 @@ def _name(label: str) -> str:
 class TreePanel:
     """The tree's outline, four dropdowns to walk it and the create / rename / delete row."""
 
-    def __init__(self, gui: viser.GuiApi, state: EditorState) -> None:
+    def __init__(self, gui: viser.GuiApi, state: EditorState, notes: Notes | None = None) -> None:
         self.state = state
         self.outline = gui.add_markdown("")
         self.dropdowns: dict[str, viser.GuiDropdownHandle] = {}
@@ -144,7 +145,13 @@ class TreePanel:
             self.name = gui.add_text("New name", initial_value="")
             row = gui.add_button_group("Action", ("Create", "Rename", "Delete"))
             row.on_click(lambda e: self._act(e.target.value))
+            if notes is not None:
+                notes.add(gui, "tree")
         self.refresh()
+
+    def _edit(self, label: str, change: Callable[[Any], Any], **how: Any) -> bool:
+        """An edit whose refusal is shown under this part of the panel."""
+        return self.state.edit(label, change, place="tree", **how)
 
     def _picked(self, kind: str) -> None:
         value = _name(self.dropdowns[kind].value) or None
@@ -170,19 +177,17 @@ class TreePanel:
         new = self.name.value.strip()
         if action == "Create":
             parent = getattr(sel, PARENT[kind]) if kind in PARENT else None
-            if self.state.edit(
-                f"create {label} {new}", lambda d: docs.create(d, kind, new, parent)
-            ):
+            if self._edit(f"create {label} {new}", lambda d: docs.create(d, kind, new, parent)):
                 self.state.select(replace(sel, **{kind: new}))
         elif current is None:
-            self.state.say(f"select a {label} first")
+            self.state.say(f"select a {label} first", "tree")
         elif action == "Rename":
-            if self.state.edit(
+            if self._edit(
                 f"rename {current} to {new}", lambda d: docs.rename(d, kind, current, new)
             ):
                 self.state.select(replace(sel, **{kind: new}))
         elif action == "Delete":
-            self.state.edit(f"delete {label} {current}", lambda d: docs.delete(d, kind, current))
+            self._edit(f"delete {label} {current}", lambda d: docs.delete(d, kind, current))
 
     def refresh(self) -> None:
         with self.state.lock:

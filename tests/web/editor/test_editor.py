@@ -213,3 +213,12 @@ def test_undo_after_two_edits_of_the_shipped_playbook_keeps_it_valid(tmp_path):
         assert state.redo()
         assert state.valid, state.problems
     assert at(state, name) == (1.5, 0.5)
+
+
+def test_a_message_belongs_where_it_was_caused_and_a_selection_clears_it(state):
+    assert not state.edit("bad", lambda d: docs.set_point(d, "DEFEND", (0.0, 0.0)), place="tree")
+    assert state.message_place == "tree" and "not point" in state.message
+    state.select(Selection("sMain", "Normal", "ATTACKER", "WAIT"))
+    assert state.message == ""
+    state.say("nothing to undo")
+    assert state.message_place == "file"
