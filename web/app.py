@@ -21,6 +21,7 @@ from web.editor.notes import Notes
 from web.editor.preview import PreviewSettings, PreviewView
 from web.editor.state import Change, EditorState, Selection
 from web.editor.tree import TreePanel
+from web.editor.watch import FileWatcher
 from web.field_view import FieldView
 from web.guard import Guard, guarding, new_token, tokened_url
 from web.uploads import MAX_MESSAGE_BYTES, limit_uploads
@@ -91,6 +92,7 @@ class EditorApp:
         self.mode = "Editor"
         self.preview.listeners.append(lambda _s: self.model_view.refresh())
         self.state.subscribe(self._on_change)
+        self.watcher = FileWatcher(self.state.path, self.state.check_disk)
         self._on_change(Change(self.state.version, model=True, selection=True))
 
     @property
@@ -144,6 +146,7 @@ class EditorApp:
     def stop(self) -> None:
         if self.live is not None:
             self.live.stop()
+        self.watcher.stop()
         self.dragger.stop()
         self.server.stop()
 

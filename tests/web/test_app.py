@@ -184,3 +184,18 @@ def test_play_after_a_scenario_that_failed_to_load_runs_nothing_and_keeps_the_er
         assert "no scenario is loaded" in a.live.status.content
     finally:
         a.stop()
+
+
+def test_a_change_on_disk_is_said_at_once_not_at_save(app):
+    from browser_kit import wait_for
+
+    from web.editor.files import status_markdown
+
+    assert "changed on disk" not in status_markdown(app.state)
+    app.state.path.write_text(app.state.path.read_text() + "# edited elsewhere\n")
+    wait_for(lambda: app.state.changed_on_disk, timeout=5, what="the watcher")
+    assert "pb.yaml changed on disk** since it was read" in app.files.status.content
+    assert app.files.save_anyway.visible
+    assert app.state.reload()
+    assert not app.state.changed_on_disk and not app.files.save_anyway.visible
+    assert "changed on disk" not in app.files.status.content

@@ -46,6 +46,9 @@ def status_markdown(state: EditorState) -> str:
     else:
         head = f"**{name}**: saved"
     lines = [head]
+    if state.changed_on_disk:
+        lines += ["", f"**{name} changed on disk** since it was read: *Reload from disk* "
+                  "takes the file's version, *Save anyway* overwrites it"]  # fmt: skip
     if state.message and state.message_place == "file":
         lines += ["", *(f"> {plain(line)}" for line in state.message.splitlines())]
     if state.problems:
@@ -182,4 +185,4 @@ class FilesPanel:
     def refresh(self) -> None:
         self.status.content = status_markdown(self.state)
         self.save.disabled = not self.state.valid
-        self.save_anyway.visible = self.state.conflict
+        self.save_anyway.visible = self.state.conflict or self.state.changed_on_disk

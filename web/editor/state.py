@@ -101,6 +101,7 @@ class EditorState:
         self.message = ""  # the last refusal or notice, shown in the panel
         self.message_place = "file"  # the part of the panel it belongs to (web.editor.notes)
         self.conflict = False  # the last save was refused: the file changed on disk
+        self.changed_on_disk = False  # the file differs from what was read or last saved
         self.backups = storage.DEFAULT_BACKUPS  # earlier contents kept, FILE.bak and on
         self.select(default_selection(playbook))
 
@@ -158,6 +159,16 @@ class EditorState:
 
     def disk_changed(self) -> bool:
         return _digest(self.path) != self._disk
+
+    def check_disk(self) -> bool:
+        """Looks at the file again (``web.editor.watch`` calls this when it may have
+        changed) and tells the views when that answer changes. Returns it."""
+        with self._lock:
+            changed = self.disk_changed()
+            if changed != self.changed_on_disk:
+                self.changed_on_disk = changed
+                self._notify(file=True)
+            return changed
 
     # --- listening ---------------------------------------------------------------------------
 
@@ -376,7 +387,7 @@ class EditorState:
                 return SaveResult(False, (f"{self.path}: {err.strerror or err}",))
             self._disk = _digest(self.path)
             self.dirty = False
-            self.conflict = False
+            self.conflict = self.changed_on_disk = False
             self.message = f"saved {self.path.name}"
             self._notify(file=True, message=True)
             return SaveResult(True)
@@ -396,7 +407,7 @@ class EditorState:
             self._set_document(document, dirty=False)
             self._last_valid = playbook
             self._disk = _digest(self.path)
-            self.conflict = False
+            self.conflict = self.changed_on_disk = False
             self.message = f"reloaded {self.path.name}"
             self._notify(model=True, file=True, message=True)
             return True
