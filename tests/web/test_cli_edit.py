@@ -7,6 +7,7 @@ import sys
 import time
 import urllib.error
 import urllib.request
+from pathlib import Path
 
 import pytest
 
@@ -18,6 +19,7 @@ RUN = [sys.executable, "-c", "from playbook.cli import run; run()", "edit"]
 def test_serves_on_loopback_prints_the_url_and_stops_on_ctrl_c(tmp_path):
     proc = subprocess.Popen(
         [*RUN, "--port", "0", "--no-live"],
+        cwd=tmp_path,
         stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT,
         text=True,
@@ -35,7 +37,13 @@ def test_serves_on_loopback_prints_the_url_and_stops_on_ctrl_c(tmp_path):
             url = m.group(1) if m else None
         assert url is not None, "".join(lines)
         assert url.startswith("http://127.0.0.1:")
-        assert any("nbites2008.yaml" in line for line in lines)  # the shipped playbook
+        # No FILE: the user's own copy of the shipped playbook, where they run it from.
+        own = tmp_path / "my-playbook.yaml"
+        assert any(f"{own} (made from the shipped nbites2008.yaml" in x for x in lines), lines
+        assert (
+            own.read_text().splitlines()[1:]
+            == (edit.default_playbook().read_text().splitlines()[1:])
+        )
         with urllib.request.urlopen(url, timeout=10) as page:
             assert page.status == 200 and b"<html" in page.read().lower()
         with pytest.raises(urllib.error.HTTPError) as refused:
@@ -66,6 +74,31 @@ def test_default_is_the_shipped_playbook_and_loopback():
     args = edit.parser().parse_args([])
     assert args.host == "127.0.0.1" and args.file is None
     assert edit.default_playbook().name == "nbites2008.yaml"
+
+
+def test_no_file_makes_the_users_own_copy_once_and_never_touches_the_shipped_one(tmp_path):
+    from playbook.io import load
+
+    shipped = edit.default_playbook()
+    before = shipped.read_bytes()
+    path, made = edit.own_playbook(tmp_path)
+    assert made and path == tmp_path / "my-playbook.yaml"
+    # The copy's modeline names the schema by its full path; the rest is the shipped file.
+    first = path.read_text().splitlines()[0]
+    schema = first.split("$schema=", 1)[1]
+    assert schema.startswith("/") and schema.endswith("playbook.schema.json")
+    assert Path(schema).is_file()
+    assert load(path) == load(shipped)
+    path.write_text(path.read_text() + "# mine\n")
+    again, made = edit.own_playbook(tmp_path)
+    assert again == path and not made and path.read_text().endswith("# mine\n")
+    assert shipped.read_bytes() == before
+
+
+def test_the_users_copy_is_git_ignored():
+    root = Path(__file__).resolve().parents[2]
+    ignored = (root / ".gitignore").read_text().splitlines()
+    assert "my-playbook.yaml" in ignored
 
 
 def test_an_address_it_cannot_listen_on_exits_1_at_once(capsys):

@@ -1,7 +1,9 @@
 """`playbook edit [FILE]`: the playbook editor and live simulator in the browser.
 
 Serves the page on 127.0.0.1 (other machines cannot reach it unless ``--host`` says so) and
-prints its URL; runs until Ctrl-C. Without FILE it opens the shipped playbook. Exit status:
+prints its URL; runs until Ctrl-C. Without FILE it opens ``my-playbook.yaml`` in the current
+directory, made first as a copy of the shipped playbook if there is none, so the shipped
+data is never written to. Exit status:
 0 stopped by Ctrl-C, 1 the file cannot be opened (problems as ``file:line:col: path:
 message``), 2 bad options.
 """
@@ -19,6 +21,8 @@ SUMMARY = "edit a playbook in the browser: field, tree, preview and live simulat
 
 
 DEFAULT = "nbites2008"
+OWN = "my-playbook.yaml"  # the user's own copy, git-ignored
+MODELINE = "# yaml-language-server: $schema="
 
 
 def default_playbook() -> Path:
@@ -31,9 +35,29 @@ def default_playbook() -> Path:
     return path
 
 
+def own_playbook(folder: Path) -> tuple[Path, bool]:
+    """``folder/my-playbook.yaml`` and whether it was made now, from the shipped playbook.
+    The copy's schema modeline names the installed schema by its full path, since the
+    shipped one is relative to the strategies folder."""
+    path = folder / OWN
+    if path.exists():
+        return path, False
+    from playbook.io.save import write_atomic
+
+    shipped = default_playbook()
+    lines = shipped.read_text(encoding="utf-8").splitlines(keepends=True)
+    if lines and lines[0].startswith(MODELINE):
+        schema = (shipped.parent / lines[0][len(MODELINE) :].strip()).resolve()
+        lines[0] = f"{MODELINE}{schema}\n" if schema.is_file() else "#\n"
+    write_atomic(path, "".join(lines), backup=False)
+    return path, True
+
+
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="playbook edit", description=SUMMARY)
-    p.add_argument("file", nargs="?", help="playbook YAML file (default: the shipped playbook)")
+    p.add_argument("file", nargs="?",
+                   help=f"playbook YAML file (default: ./{OWN}, copied from the shipped "
+                   f"{DEFAULT}.yaml when it is not there yet)")  # fmt: skip
     p.add_argument(
         "--host", default="127.0.0.1",
         help="address to serve on (default 127.0.0.1: this machine only; 0.0.0.0: every interface)",
@@ -80,7 +104,13 @@ def main(argv: list[str] | None = None) -> int:
         return 1
 
     try:
-        path = args.file if args.file is not None else str(default_playbook())
+        if args.file is not None:
+            path = args.file
+        else:
+            own, made = own_playbook(Path.cwd())
+            path = str(own)
+            how = f"made from the shipped {DEFAULT}.yaml" if made else "your own copy"
+            print(f"playbook edit: {own.resolve()} ({how}; Save writes there)")
         app = EditorApp(
             path, host=args.host, port=args.port, live=not args.no_live, backups=args.backups
         )
@@ -89,9 +119,10 @@ def main(argv: list[str] | None = None) -> int:
             print(problem, file=sys.stderr)
         return 1
     except OSError as err:
-        print(f"{args.file or DEFAULT}: cannot open: {err.strerror or err}", file=sys.stderr)
+        print(f"{args.file or OWN}: cannot open: {err.strerror or err}", file=sys.stderr)
         return 1
-    print(f"playbook edit: {path}")
+    if args.file is not None:
+        print(f"playbook edit: {path}")
     print(f"open {app.url} in a browser; Ctrl-C stops", flush=True)
     try:
         while True:
