@@ -91,6 +91,9 @@ class EditorApp:
                 )
         self.mode = "Editor"
         self.preview.listeners.append(lambda _s: self.model_view.refresh())
+        self.preview.on_pick = lambda strategy, formation, t: self.state.select(
+            Selection(strategy, formation, t.role, t.sub_role)
+        )
         self.state.subscribe(self._on_change)
         self.watcher = FileWatcher(self.state.path, self.state.check_disk)
         self._on_change(Change(self.state.version, model=True, selection=True))

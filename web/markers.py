@@ -8,6 +8,7 @@ view can call ``set`` every frame and the browser receives only the moves.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -40,7 +41,13 @@ def _yaw(theta: float) -> tuple[float, float, float, float]:
 
 
 class RobotMarker:
-    def __init__(self, scene: viser.SceneApi, name: str, colour: Colour = TEAM) -> None:
+    def __init__(
+        self,
+        scene: viser.SceneApi,
+        name: str,
+        colour: Colour = TEAM,
+        on_click: Callable[[], None] | None = None,
+    ) -> None:
         self.name = name
         self._scene = scene
         self._look: RobotLook | None = None
@@ -49,6 +56,8 @@ class RobotMarker:
             f"{name}/disc", radius=ROBOT_RADIUS, height=0.04, color=colour,
             wxyz=_yaw(0.0), position=(0.0, 0.0, Z_ROBOT), cast_shadow=False,
         )  # fmt: skip
+        if on_click is not None:
+            self.disc.on_click(lambda _e: on_click())
         self.tick = scene.add_box(
             f"{name}/disc/tick", color=(255, 255, 255), dimensions=(ROBOT_RADIUS, 0.035, 0.01),
             position=(ROBOT_RADIUS / 2.0, 0.0, 0.025), cast_shadow=False,
@@ -111,14 +120,22 @@ def _ring(r_in: float, r_out: float, n: int = 40) -> tuple[np.ndarray, np.ndarra
 class RobotPool:
     """As many markers as there are robots to draw, made on demand and hidden when unused."""
 
-    def __init__(self, scene: viser.SceneApi, prefix: str) -> None:
+    def __init__(
+        self,
+        scene: viser.SceneApi,
+        prefix: str,
+        on_click: Callable[[int], None] | None = None,
+    ) -> None:
         self._scene = scene
         self._prefix = prefix
+        self._on_click = on_click  # told which robot (its place in ``show``'s list) was clicked
         self.markers: list[RobotMarker] = []
 
     def show(self, looks: list[RobotLook]) -> None:
         while len(self.markers) < len(looks):
-            self.markers.append(RobotMarker(self._scene, f"{self._prefix}/r{len(self.markers)}"))
+            i = len(self.markers)
+            click = None if self._on_click is None else (lambda i=i: self._on_click(i))
+            self.markers.append(RobotMarker(self._scene, f"{self._prefix}/r{i}", on_click=click))
         for marker, look in zip(self.markers, looks, strict=False):
             marker.set(look)
         for marker in self.markers[len(looks) :]:

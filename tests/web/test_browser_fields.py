@@ -128,3 +128,57 @@ def test_a_refusal_shows_where_it_was_caused_and_goes_when_done(app, page):
     wait_for(lambda: "GOOD_NAME" in app.state.playbook.sub_roles, what="the create")
     note.wait_for(state="detached", timeout=WAIT_MS)
     app.state.undo()
+
+
+def test_clicking_a_robot_selects_its_sub_role(app, page):
+    from test_browser import to_screen
+
+    from web.markers import ROBOT_RADIUS, Z_ROBOT
+
+    show_editor(app, page)
+    show_tab(page, "Edit")
+    app.state.select(Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
+    wait_for(lambda: app.state.selection.sub_role == "MIDFIELD_WAIT", what="the selection")
+    plan = app.preview.plan
+    other = next(t for t in plan.targets if t.sub_role != "MIDFIELD_WAIT" and t.role != "ATTACKER")
+    # Off the middle, where the number label sits over the disc.
+    spot = (other.x + ROBOT_RADIUS * 0.6, other.y - ROBOT_RADIUS * 0.3)
+    x, y = to_screen(app, page, spot, Z_ROBOT)
+    page.mouse.click(x, y)
+    wait_for(
+        lambda: (
+            (app.state.selection.role, app.state.selection.sub_role) == (other.role, other.sub_role)
+        ),
+        what="the click to select the robot's sub-role",
+    )
+    assert (app.state.selection.strategy, app.state.selection.formation) == (
+        plan.strategy,
+        plan.formation,
+    )
+    # The tree and the handles follow.
+    page.get_by_text(other.sub_role).first.wait_for(timeout=WAIT_MS)
+    screenshot(page, "15_click_robot_selects")
+
+
+def test_clicking_a_node_of_the_tree_selects_it(app, page):
+    from web.editor.tree import INDENT
+
+    show_editor(app, page)
+    show_tab(page, "Edit")
+    app.state.select(Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
+    formation = page.get_by_role("button", name=f"{INDENT}Formation: Normal", exact=True)
+    formation.click()
+    wait_for(lambda: app.state.selection.formation == "Normal", what="the formation click")
+    assert app.state.selection.strategy == "sWin" and app.state.selection.role is not None
+    role = next(
+        r
+        for r in app.state.playbook.formations["Normal"].roles
+        if r.role != app.state.selection.role
+    ).role
+    page.get_by_role("button", name=f"{INDENT * 2}Role: {role}", exact=True).click()
+    wait_for(lambda: app.state.selection.role == role, what="the role click")
+    sub = app.state.selection.sub_role
+    page.get_by_role("button", name=f"{INDENT * 3}Sub-role: {sub}", exact=True).wait_for(
+        timeout=WAIT_MS
+    )
+    screenshot(page, "15_click_tree_selects")

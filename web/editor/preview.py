@@ -15,7 +15,7 @@ from dataclasses import dataclass, replace
 
 import viser
 
-from playbook.evaluate import Plan, evaluate
+from playbook.evaluate import Plan, Target, evaluate
 from playbook.model import Playbook
 from playbook.situation import GAME_STATES, Situation
 from web.editor.drag import Dragger
@@ -134,7 +134,9 @@ class PreviewView:
 
         pb = playbook()
         self.ball = BallMarker(server.scene, "/preview/ball", pb.field.ball_diameter)
-        self.robots = RobotPool(server.scene, "/preview/robots")
+        # Clicking a robot selects what it stands for (``on_pick`` is the app's).
+        self.on_pick: Callable[[str, str, Target], None] | None = None
+        self.robots = RobotPool(server.scene, "/preview/robots", self._clicked)
         dragger.attach(self.ball.handle, "ball", self._on_ball_drag)
 
         self.strategy = gui.add_dropdown("Strategy", (AUTO,), initial_value=AUTO)
@@ -179,6 +181,13 @@ class PreviewView:
 
     def _from_ball_input(self, xy: Point) -> None:
         self.update(ball=xy)
+
+    def _clicked(self, index: int) -> None:
+        with self._lock:
+            plan = self.plan
+        if plan is None or index >= len(plan.targets) or self.on_pick is None:
+            return
+        self.on_pick(plan.strategy, plan.formation, plan.targets[index])
 
     def _on_ball_drag(self, phase: str, xy: Point) -> None:
         self.update(ball=(round(xy[0], 3), round(xy[1], 3)))

@@ -12,7 +12,7 @@ Names no parent lists are offered too, after the listed ones, so nothing is out 
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, MutableMapping
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from typing import Any
 
 import viser
@@ -20,7 +20,6 @@ import viser
 from web.editor import document as docs
 from web.editor.notes import Notes
 from web.editor.state import EditorState, Selection
-from web.markup import plain
 
 UNLISTED = " (not listed here)"
 LABELS = {"strategy": "Strategy", "formation": "Formation", "role": "Role", "sub_role": "Sub-role"}
@@ -96,27 +95,44 @@ def options(doc: Mapping, kind: str, sel: Selection) -> tuple[list[str], list[st
     return listed, [n for n in every if n not in listed]
 
 
-def tree_markdown(doc: Mapping, sel: Selection) -> str:
-    """The whole tree as nested lists, the selected path in bold."""
+@dataclass(frozen=True)
+class Node:
+    """One line of the outline: a strategy, formation, role or sub-role, how deep it sits,
+    whether it is on the selected path, and what clicking it selects."""
 
-    def item(depth: int, name: str, on_path: bool, note: str = "") -> str:
-        text = f"**{plain(name)}**" if on_path else plain(name)
-        return f"{'  ' * depth}- {text}{note}"
+    depth: int
+    kind: str
+    name: str
+    on_path: bool
+    selection: Selection
 
-    lines: list[str] = []
+
+def tree_nodes(doc: Mapping, sel: Selection) -> list[Node]:
+    """The tree as the outline shows it: every strategy and formation, the roles of the
+    selected formation and the sub-roles of the selected role."""
+    nodes: list[Node] = []
     for s in _table(doc, "strategy"):
-        lines.append(item(0, s, s == sel.strategy))
+        nodes.append(Node(0, "strategy", s, s == sel.strategy, Selection(s)))
         for f in children(doc, "formation", s):
-            lines.append(item(1, f, s == sel.strategy and f == sel.formation))
-            if s != sel.strategy or f != sel.formation:
+            here = s == sel.strategy and f == sel.formation
+            nodes.append(Node(1, "formation", f, here, Selection(s, f)))
+            if not here:
                 continue
             for r in children(doc, "role", f):
                 on = r == sel.role
-                lines.append(item(2, r, on))
+                nodes.append(Node(2, "role", r, on, Selection(s, f, r)))
                 if on:
                     for sr in children(doc, "sub_role", r, f):
-                        lines.append(item(3, sr, sr == sel.sub_role))
-    return "\n".join(lines) or "(empty)"
+                        nodes.append(Node(3, "sub_role", sr, sr == sel.sub_role,
+                                          Selection(s, f, r, sr)))  # fmt: skip
+    return nodes
+
+
+INDENT = "\u2003\u2003"  # em spaces: a button's label keeps them
+
+
+def node_label(node: Node) -> str:
+    return f"{INDENT * node.depth}{LABELS[node.kind]}: {node.name}"
 
 
 def _label(name: str, listed: bool) -> str:
@@ -132,7 +148,11 @@ class TreePanel:
 
     def __init__(self, gui: viser.GuiApi, state: EditorState, notes: Notes | None = None) -> None:
         self.state = state
-        self.outline = gui.add_markdown("")
+        self._gui = gui
+        # The outline is a column of buttons, one per node: click one to select it.
+        self.outline = gui.add_folder("Outline (click to select)")
+        self._shown: list[Node] = []
+        self.buttons: list[viser.GuiButtonHandle] = []
         self.dropdowns: dict[str, viser.GuiDropdownHandle] = {}
         for kind in docs.KINDS:
             dd = gui.add_dropdown(LABELS[kind], ("",), initial_value="")
@@ -154,8 +174,10 @@ class TreePanel:
         return self.state.edit(label, change, place="tree", **how)
 
     def _picked(self, kind: str) -> None:
-        value = _name(self.dropdowns[kind].value) or None
-        sel = replace(self.state.selection, **{kind: value})
+        self._pick(kind, _name(self.dropdowns[kind].value) or None, self.state.selection)
+
+    def _pick(self, kind: str, value: str | None, sel: Selection) -> None:
+        sel = replace(sel, **{kind: value})
         # Picking a parent picks its first child, so the field always shows something.
         order = docs.KINDS.index(kind)
         for child in docs.KINDS[order + 1 :]:
@@ -189,6 +211,26 @@ class TreePanel:
         elif action == "Delete":
             self._edit(f"delete {label} {current}", lambda d: docs.delete(d, kind, current))
 
+    def _show_outline(self, nodes: list[Node]) -> None:
+        """Remakes the buttons only when the outline changed (a selection, a rename), not on
+        every drag."""
+        if nodes == self._shown:
+            return
+        for b in self.buttons:
+            b.remove()
+        self.buttons = []
+        with self.outline:
+            for node in nodes:
+                b = self._gui.add_button(
+                    node_label(node), color="yellow" if node.on_path else "gray"
+                )
+                b.on_click(lambda e, n=node: e.client is not None and self._clicked(n))
+                self.buttons.append(b)
+        self._shown = nodes
+
+    def _clicked(self, node: Node) -> None:
+        self._pick(node.kind, node.name, node.selection)
+
     def refresh(self) -> None:
         with self.state.lock:
             self._refresh()
@@ -196,7 +238,7 @@ class TreePanel:
     def _refresh(self) -> None:
         doc: MutableMapping = self.state.document
         sel = self.state.selection
-        self.outline.content = tree_markdown(doc, sel)
+        self._show_outline(tree_nodes(doc, sel))
         for kind, dd in self.dropdowns.items():
             listed, rest = options(doc, kind, sel)
             labels = tuple([_label(n, True) for n in listed] + [_label(n, False) for n in rest])
