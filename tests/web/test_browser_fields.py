@@ -160,23 +160,44 @@ def test_clicking_a_robot_selects_its_sub_role(app, page):
     screenshot(page, "15_click_robot_selects")
 
 
+def click_node(page, app, label: str, done) -> None:
+    """Clicks the outline's button ``label`` once the outline is drawn and still; the
+    outline is remade after each selection, so a click may land on a button on its way
+    out, and is then given again."""
+    shown = [None]
+
+    def still():
+        now = app.tree._shown
+        same, shown[0] = now is shown[0], now
+        return same
+
+    for _ in range(3):
+        wait_for(still, what="the outline to settle")
+        page.get_by_role("button", name=label, exact=True).click()
+        try:
+            wait_for(done, timeout=4, what=f"the click on {label.strip()}")
+            return
+        except AssertionError:
+            continue
+    raise AssertionError(f"clicking {label.strip()} did not select it")
+
+
 def test_clicking_a_node_of_the_tree_selects_it(app, page):
     from web.editor.tree import INDENT
 
     show_editor(app, page)
     show_tab(page, "Edit")
     app.state.select(Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
-    formation = page.get_by_role("button", name=f"{INDENT}Formation: Normal", exact=True)
-    formation.click()
-    wait_for(lambda: app.state.selection.formation == "Normal", what="the formation click")
+    click_node(
+        page, app, f"{INDENT}Formation: Normal", lambda: app.state.selection.formation == "Normal"
+    )
     assert app.state.selection.strategy == "sWin" and app.state.selection.role is not None
     role = next(
         r
         for r in app.state.playbook.formations["Normal"].roles
         if r.role != app.state.selection.role
     ).role
-    page.get_by_role("button", name=f"{INDENT * 2}Role: {role}", exact=True).click()
-    wait_for(lambda: app.state.selection.role == role, what="the role click")
+    click_node(page, app, f"{INDENT * 2}Role: {role}", lambda: app.state.selection.role == role)
     sub = app.state.selection.sub_role
     page.get_by_role("button", name=f"{INDENT * 3}Sub-role: {sub}", exact=True).wait_for(
         timeout=WAIT_MS

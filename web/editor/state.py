@@ -75,6 +75,7 @@ class _Model:
     document: Document
     playbook: Playbook | None
     problems: tuple[str, ...] = ()
+    text: str | None = None  # the document as it was checked (None: not dumped yet)
 
 
 class EditorState:
@@ -217,7 +218,7 @@ class EditorState:
             fresh = gesture is None or gesture != self._gesture
             if fresh:
                 self._finish_check()
-            before = storage.dump(self.document) if fresh else None
+            before = self._text() if fresh else None
             try:
                 change(self.document)
             except EditError as err:
@@ -260,10 +261,11 @@ class EditorState:
     def _checked(self, document: Document) -> _Model:
         """``document`` and what it means; reads nothing else of the state, so it may run
         off the lock."""
+        text = storage.dump(document)
         try:
-            return _Model(document, storage.parse(document, self.path.name))
+            return _Model(document, storage.check(text, self.path.name), text=text)
         except storage.PlaybookError as err:
-            return _Model(document, None, tuple(str(p) for p in err.problems))
+            return _Model(document, None, tuple(str(p) for p in err.problems), text)
 
     def _install(self, model: _Model) -> None:
         self._model = model
@@ -283,13 +285,20 @@ class EditorState:
         self._install(model if model is not None else self._checked(document))
         self._repair_selection()
 
+    def _text(self) -> str:
+        """The document's YAML: the text of its last full check when nothing changed since
+        (a drag's first update then costs no dump), else dumped now."""
+        if self._unchecked or self._model.text is None:
+            return storage.dump(self.document)
+        return self._model.text
+
     def _reread(self, text: str) -> Document:
         return storage.reread(text, self.path.name)
 
     def undo(self) -> bool:
         with self._lock:
             self._finish_check()
-            previous = self._history.undo(storage.dump(self.document))
+            previous = self._history.undo(self._text())
             if previous is None:
                 self.say("nothing to undo")
                 return False
@@ -301,7 +310,7 @@ class EditorState:
     def redo(self) -> bool:
         with self._lock:
             self._finish_check()
-            following = self._history.redo(storage.dump(self.document))
+            following = self._history.redo(self._text())
             if following is None:
                 self.say("nothing to redo")
                 return False

@@ -22,6 +22,7 @@ from playbook.model import Playbook
 __all__ = [
     "DEFAULT_BACKUPS",
     "PlaybookError",
+    "check",
     "dump",
     "export",
     "load_document",
@@ -56,7 +57,12 @@ def reread(text: str, filename: str) -> Any:
 
 def parse(doc: Any, filename: str) -> Playbook:
     """The playbook of an edited document; raises PlaybookError with located problems."""
-    return loads(dumps_document(doc), filename)
+    return check(dumps_document(doc), filename)
+
+
+def check(text: str, filename: str) -> Playbook:
+    """The playbook of ``dump``'s text of a document, as ``parse`` gives it."""
+    return loads(text, filename)
 
 
 def save_document(path: Path, doc: Any, backups: int) -> None:
