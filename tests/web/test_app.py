@@ -142,48 +142,47 @@ def test_live_switch_hides_the_editor(tmp_path):
         a.stop()
 
 
-def test_live_scenario_of_the_playbook_being_edited_loads_and_plays_it(tmp_path):
+@pytest.fixture
+def live_app(tmp_path):
+    path = tmp_path / "pb.yaml"
+    shutil.copy(DATA, path)
+    a = EditorApp(str(path), port=0)
+    yield a
+    a.stop()
+
+
+def test_live_scenario_of_the_playbook_being_edited_loads_and_plays_it(live_app):
     # The scenario checker looked for a file 'edited.yaml' before calling the injected loader.
     from web.live.view import EDITED
 
-    path = tmp_path / "pb.yaml"
-    shutil.copy(DATA, path)
-    a = EditorApp(str(path), port=0)
-    try:
-        a.state.edit("move", lambda d: docs.set_point(d, "WAIT", (1.25, 0.5)))
-        a.live.select(EDITED)
-        assert "cannot load" not in a.live.status.content
-        assert a.live.runner.scenario.home.playbook is a.state.playbook
-        assert a.live.runner.scenario.home.playbook.sub_roles["WAIT"].position.at == (1.25, 0.5)
-    finally:
-        a.stop()
+    a = live_app
+    a.state.edit("move", lambda d: docs.set_point(d, "WAIT", (1.25, 0.5)))
+    a.live.select(EDITED)
+    assert "cannot load" not in a.live.status.content
+    assert a.live.runner.scenario.home.playbook is a.state.playbook
+    assert a.live.runner.scenario.home.playbook.sub_roles["WAIT"].position.at == (1.25, 0.5)
 
 
-def test_play_after_a_scenario_that_failed_to_load_runs_nothing_and_keeps_the_error(tmp_path):
+def test_play_after_a_scenario_that_failed_to_load_runs_nothing_and_keeps_the_error(live_app):
     from playbook.io import PlaybookError, Problem
     from web.live.view import ScenarioChoice
 
-    path = tmp_path / "pb.yaml"
-    shutil.copy(DATA, path)
-    a = EditorApp(str(path), port=0)
+    a = live_app
 
     def broken():
         raise PlaybookError([Problem("bad.yaml", 3, 4, "teams", "no such team")])
 
-    try:
-        a.live.choices.append(ScenarioChoice("broken", broken))
-        a.live.scenario.options = tuple(c.label for c in a.live.choices)
-        before = a.live.runner.frame().snapshot.frame
-        a.live.select("broken")
-        assert "bad.yaml:3:4" in a.live.status.content
-        a.live._control("Play")
-        a.live._control("Step")
-        assert not a.live.runner.playing
-        assert a.live.runner.frame().snapshot.frame == before
-        assert "bad.yaml:3:4" in a.live.status.content
-        assert "no scenario is loaded" in a.live.status.content
-    finally:
-        a.stop()
+    a.live.choices.append(ScenarioChoice("broken", broken))
+    a.live.scenario.options = tuple(c.label for c in a.live.choices)
+    before = a.live.runner.frame().snapshot.frame
+    a.live.select("broken")
+    assert "bad.yaml:3:4" in a.live.status.content
+    a.live._control("Play")
+    a.live._control("Step")
+    assert not a.live.runner.playing
+    assert a.live.runner.frame().snapshot.frame == before
+    assert "bad.yaml:3:4" in a.live.status.content
+    assert "no scenario is loaded" in a.live.status.content
 
 
 def test_a_change_on_disk_is_said_at_once_not_at_save(app):

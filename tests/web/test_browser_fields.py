@@ -203,3 +203,36 @@ def test_clicking_a_node_of_the_tree_selects_it(app, page):
         timeout=WAIT_MS
     )
     screenshot(page, "15_click_tree_selects")
+
+
+def test_samples_flow_with_the_mouse(app, page):
+    """The walkthrough's samples flow: ball typed, robot dragged on the canvas, Record."""
+    from test_browser import mouse_drag, to_screen
+
+    show_editor(app, page)
+    app.state.select(Selection("sWin", "Normal", "DEFENDER", "DEFEND_NORMAL"))
+    show_tab(page, "Preview")
+    type_into(page, "Ball (m)", "1.2, -0.8", "Set ball", app.preview.ball_input.text)
+    wait_for(lambda: app.preview.settings.ball == (1.2, -0.8), what="the typed ball")
+    show_tab(page, "Edit")
+    robot = wait_for(lambda: app.model_view.handles.node("robot"), what="the robot to place")
+    start = (float(robot.position[0]), float(robot.position[1]))
+    goal = (start[0] - 0.4, start[1] + 0.3)
+    mouse_drag(page, to_screen(app, page, start), to_screen(app, page, goal))
+    wait_for(
+        lambda: (
+            app.model_view.pending is not None
+            and abs(app.model_view.pending[2][0] - goal[0]) < 0.05
+        ),
+        what="the robot to be placed",
+    )
+    count = len(app.state.playbook.sub_roles["DEFEND_NORMAL"].position.samples)
+    page.get_by_role("button", name="Record", exact=True).click()
+    wait_for(
+        lambda: len(app.state.playbook.sub_roles["DEFEND_NORMAL"].position.samples) == count + 1,
+        what="the recorded sample",
+    )
+    last = app.state.playbook.sub_roles["DEFEND_NORMAL"].position.samples[-1]
+    assert last.ball == (1.2, -0.8) and abs(last.target[0] - goal[0]) < 0.05
+    screenshot(page, "15_samples_recorded")
+    app.state.undo()
