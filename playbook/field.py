@@ -35,6 +35,41 @@ class Rect:
 
 
 @dataclass(frozen=True)
+class GoalPost:
+    """One goal post centre. side: -1 own goal, +1 opponent goal."""
+
+    name: str
+    side: int
+    x: float
+    y: float
+
+
+@dataclass(frozen=True)
+class ConcreteCorner:
+    """A line intersection on the field. kind: "L" or "T"."""
+
+    name: str
+    kind: str
+    x: float
+    y: float
+
+
+@dataclass(frozen=True)
+class ConcreteLine:
+    """A straight field line from (x1, y1) to (x2, y2), along its centre."""
+
+    name: str
+    x1: float
+    y1: float
+    x2: float
+    y2: float
+
+
+_END = {-1: "own", 1: "opponent"}
+_SIDES = (("plus_y", 1.0), ("minus_y", -1.0))
+
+
+@dataclass(frozen=True)
 class FieldGeometry:
     """Dimensions of one SPL field, metres. ``length`` runs along x, ``width`` along y."""
 
@@ -90,6 +125,28 @@ class FieldGeometry:
         y = self.goal_width / 2.0 + self.goal_post_diameter / 2.0
         return ((x, y), (x, -y))
 
+    @cached_property
+    def goal_posts(self) -> tuple[GoalPost, ...]:
+        """The four posts, own goal first; on each goal the +y post first."""
+        return tuple(
+            GoalPost(f"{_END[side]}_{'plus' if y > 0 else 'minus'}_y", side, x, y)
+            for side in (-1, 1)
+            for x, y in self.goal_post_centres(side)
+        )
+
+    @cached_property
+    def concrete_corners(self) -> tuple[ConcreteCorner, ...]:
+        """The line intersections localization can use (the seed's ConcreteCorners): an L at
+        each field corner and at each front corner of a box, a T where a box meets the goal
+        line and where the centre line meets the side lines. The centre circle is left out,
+        as the seed's vision left it out."""
+        return _corners(self)
+
+    @cached_property
+    def concrete_lines(self) -> tuple[ConcreteLine, ...]:
+        """The straight field lines (the seed's ConcreteLines), centre circle excluded."""
+        return _lines(self)
+
     def region(self, name: str) -> Rect:
         """A named region (see ``REGION_NAMES``); raises KeyError for an unknown name."""
         return self._region_table[name]
@@ -125,6 +182,48 @@ def _regions(field: FieldGeometry) -> MappingProxyType[str, Rect]:
         "opponent_goal_box": _box(field, 1, field.goal_area_depth, field.goal_area_width),
         "opponent_penalty_area": _box(field, 1, field.penalty_area_depth, field.penalty_area_width),
     })
+
+
+def _boxes(field: FieldGeometry) -> tuple[tuple[str, float, float], ...]:
+    """(name, depth, width) of the boxes drawn in front of each goal; one when the goal area
+    and the penalty area are the same rectangle (the 2008 field)."""
+    boxes = [("goal_area", field.goal_area_depth, field.goal_area_width)]
+    if (field.penalty_area_depth, field.penalty_area_width) != boxes[0][1:]:
+        boxes.append(("penalty_area", field.penalty_area_depth, field.penalty_area_width))
+    return tuple(boxes)
+
+
+def _corners(field: FieldGeometry) -> tuple[ConcreteCorner, ...]:
+    hl, hw = field.half_length, field.half_width
+    out = []
+    for side, end in _END.items():
+        x = side * hl
+        out += [ConcreteCorner(f"{end}_field_{s}", "L", x, k * hw) for s, k in _SIDES]
+        for box, depth, width in _boxes(field):
+            for s, k in _SIDES:
+                y = k * width / 2.0
+                out.append(ConcreteCorner(f"{end}_{box}_goal_line_{s}", "T", x, y))
+                out.append(ConcreteCorner(f"{end}_{box}_front_{s}", "L", x - side * depth, y))
+    out += [ConcreteCorner(f"centre_line_{s}", "T", 0.0, k * hw) for s, k in _SIDES]
+    return tuple(out)
+
+
+def _lines(field: FieldGeometry) -> tuple[ConcreteLine, ...]:
+    hl, hw = field.half_length, field.half_width
+    out = [
+        ConcreteLine("side_line_plus_y", -hl, hw, hl, hw),
+        ConcreteLine("side_line_minus_y", -hl, -hw, hl, -hw),
+        ConcreteLine("centre_line", 0.0, -hw, 0.0, hw),
+    ]
+    for side, end in _END.items():
+        x = side * hl
+        out.append(ConcreteLine(f"{end}_goal_line", x, -hw, x, hw))
+        for box, depth, width in _boxes(field):
+            front, w = x - side * depth, width / 2.0
+            out.append(ConcreteLine(f"{end}_{box}_front", front, -w, front, w))
+            for s, k in _SIDES:
+                out.append(ConcreteLine(f"{end}_{box}_side_{s}", x, k * w, front, k * w))
+    return tuple(out)
 
 
 REGION_NAMES: tuple[str, ...] = (

@@ -36,3 +36,29 @@ def test_contains_with_margin():
     assert box.contains(-3.86, 0.0, margin=0.05)
     assert not box.contains(-3.84, 0.0, margin=0.05)
     assert not box.contains(-3.94, 0.0, margin=-0.05)
+
+
+def test_nao2008_landmarks_from_the_6x4_layout():
+    """The 2008 field: posts 0.7 + 0.05 m off the axis on x = +-3; one 0.6 x 3.0 m box per
+    goal. Six T corners (the seed: "if the corner is a T, then there are 6 possible corners")."""
+    from playbook.field import NAO2008
+
+    posts = {(p.side, p.x, p.y) for p in NAO2008.goal_posts}
+    assert posts == {(-1, -3.0, 0.75), (-1, -3.0, -0.75), (1, 3.0, 0.75), (1, 3.0, -0.75)}
+    corners = {(c.kind, c.x, c.y) for c in NAO2008.concrete_corners}
+    t = {(x, y) for k, x, y in corners if k == "T"}
+    ls = {(x, y) for k, x, y in corners if k == "L"}
+    assert t == {(-3.0, 1.5), (-3.0, -1.5), (3.0, 1.5), (3.0, -1.5), (0.0, 2.0), (0.0, -2.0)}
+    assert ls == {(sx * 3.0, sy * 2.0) for sx in (-1, 1) for sy in (-1, 1)} | {
+        (sx * 2.4, sy * 1.5) for sx in (-1, 1) for sy in (-1, 1)
+    }
+    # 2 side lines, 2 goal lines, the centre line, 3 lines per box.
+    assert len(NAO2008.concrete_lines) == 11
+
+
+def test_spl_has_goal_area_and_penalty_area_corners():
+    from playbook.field import SPL
+
+    kinds = [c.kind for c in SPL.concrete_corners]
+    assert kinds.count("T") == 2 + 2 * 2 * 2 and kinds.count("L") == 4 + 2 * 2 * 2
+    assert ("L", 4.5 - 1.65, 2.0) in {(c.kind, c.x, c.y) for c in SPL.concrete_corners}
