@@ -1,0 +1,45 @@
+"""The world model: one place that turns a frame of percepts into the robot's belief, from a
+localization filter (the particle filter or the EKF, any ``Localizer``), the ball filter and
+the opponent tracker, in that order (the ball and the opponents are placed with this frame's
+pose)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from agent.localization.interface import Localizer
+from agent.localization.observations import PoseEstimate
+from agent.world.ball import BallEstimate, BallFilter
+from agent.world.opponents import OpponentTrack, OpponentTracker
+from agent.world.percepts import Percepts
+
+
+@dataclass(frozen=True)
+class WorldBelief:
+    """The robot's belief after one frame, field frame. ball None: never seen."""
+
+    pose: PoseEstimate
+    ball: BallEstimate | None
+    opponents: tuple[OpponentTrack, ...]
+
+
+class WorldModel:
+    def __init__(
+        self,
+        localizer: Localizer,
+        ball: BallFilter | None = None,
+        opponents: OpponentTracker | None = None,
+    ) -> None:
+        self.localizer = localizer
+        self.ball = ball if ball is not None else BallFilter()
+        self.opponents = opponents if opponents is not None else OpponentTracker()
+
+    def step(self, percepts: Percepts) -> WorldBelief:
+        self.localizer.predict(percepts.odometry)
+        self.localizer.update(percepts.landmarks)
+        pose = self.localizer.estimate()
+        self.ball.predict(percepts.dt)
+        self.ball.update(pose, percepts.ball)
+        self.opponents.predict(percepts.dt)
+        self.opponents.update(pose, percepts.robots, percepts.landmarks.view)
+        return WorldBelief(pose, self.ball.estimate(), self.opponents.tracks())
