@@ -59,26 +59,29 @@ class _Timed:
 
     def __init__(self, inner: MonteCarloLocalizer | ExtendedKalmanLocalizer) -> None:
         self.inner = inner
-        self.seconds: list[float] = []
-        self._t = 0.0
+        self.seconds: list[float] = []  # CPU time per frame
+        self.wall: list[float] = []
+        self._t = self._w = 0.0
 
     def reset(self, pose: Pose | None = None) -> None:
         self.inner.reset(pose)
 
     def predict(self, odometry: Odometry) -> None:
-        t0 = time.perf_counter()
+        t0, w0 = time.process_time(), time.perf_counter()
         self.inner.predict(odometry)
-        self._t = time.perf_counter() - t0
+        self._t, self._w = time.process_time() - t0, time.perf_counter() - w0
 
     def update(self, frame: LandmarkFrame) -> None:
-        t0 = time.perf_counter()
+        t0, w0 = time.process_time(), time.perf_counter()
         self.inner.update(frame)
-        self._t += time.perf_counter() - t0
+        self._t += time.process_time() - t0
+        self._w += time.perf_counter() - w0
 
     def estimate(self) -> PoseEstimate:
-        t0 = time.perf_counter()
+        t0, w0 = time.process_time(), time.perf_counter()
         e = self.inner.estimate()
-        self.seconds.append(self._t + time.perf_counter() - t0)
+        self.seconds.append(self._t + time.process_time() - t0)
+        self.wall.append(self._w + time.perf_counter() - w0)
         return e
 
 
@@ -161,7 +164,8 @@ def run_trial(
     start = tuple(float(v) for v in world.state().poses[0])
     mcl = _Timed(MonteCarloLocalizer(field, rng_mcl, MCLConfig(particles=config.particles), start))
     ekf = _Timed(ExtendedKalmanLocalizer(field, start=start))
-    models = {"mcl": WorldModel(mcl), "ekf": WorldModel(ekf)}
+    timers = {"mcl": mcl, "ekf": ekf}
+    models = {name: WorldModel(t) for name, t in timers.items()}
     vision = SyntheticVision(field, rng_vision)
     scale = 1.0 + config.odometry_bias_sigma * rng_odo.standard_normal(2)
     logs = {name: _new_log() for name in models}
@@ -188,7 +192,7 @@ def run_trial(
             if name == "mcl":
                 track_err.extend(_track_errors(belief, state.poses[1:]))
                 ball_err.extend(_ball_error(belief, state.ball))
-    report = {name: _summary(logs[name], models[name].localizer.seconds, config) for name in models}
+    report = {name: _summary(logs[name], timers[name], config) for name in models}
     report["opponents"] = {
         "mean_error_m": _mean(track_err),
         "confirmed_tracks_per_frame": len(track_err) / frames,
@@ -267,7 +271,7 @@ def recovery_time(log_t: list[float], xy: list[float], rad: list[float], since: 
     return None
 
 
-def _summary(log: _Log, seconds: list[float], config: TrialConfig) -> dict:
+def _summary(log: _Log, timer: _Timed, config: TrialConfig) -> dict:
     """Error figures over every frame but those between the kidnapping and the recovery (all
     frames after it when the filter never recovers); mean_error_all_m counts every frame."""
     recovery = recovery_time(log.t, log.xy, log.rad, config.kidnap_at_s, config)
@@ -275,7 +279,7 @@ def _summary(log: _Log, seconds: list[float], config: TrialConfig) -> dict:
     end = config.kidnap_at_s + (recovery if recovery is not None else math.inf)
     keep = (t <= config.kidnap_at_s) | (t > end)
     xy, rad = np.asarray(log.xy), np.asarray(log.rad)
-    ms = np.asarray(seconds) * 1000.0
+    ms, wall = np.asarray(timer.seconds) * 1000.0, np.asarray(timer.wall) * 1000.0
     return {
         "mean_error_m": float(xy[keep].mean()),
         "p95_error_m": float(np.percentile(xy[keep], 95)),
@@ -283,6 +287,7 @@ def _summary(log: _Log, seconds: list[float], config: TrialConfig) -> dict:
         "kidnap_recovery_s": recovery,
         "update_ms": float(ms.mean()),
         "update_ms_p95": float(np.percentile(ms, 95)),
+        "update_wall_ms": float(wall.mean()),
         "mean_error_all_m": float(xy.mean()),
         "lost_fraction": float(np.mean(log.lost)),
     }

@@ -6,7 +6,7 @@ every post, corner and line seen (ambiguous ones by their best candidate) and by
 expects to see that vision did not report; the set is resampled with low variance when its
 effective size falls under half. Sensor resetting after Augmented MCL: a fast and a slow
 average of how well the particles explain what is seen; when the fast one drops below the slow
-one (the robot was carried away), a share of the particles is replaced by poses drawn from the
+one by a margin (the robot was carried away), a share of the particles is replaced by poses drawn from the
 current sightings. The estimate is the weighted mean of the heaviest cluster, with that
 cluster's covariance; ``lost`` when the cluster is light or wide, or the sightings fit badly.
 
@@ -44,6 +44,10 @@ class MCLConfig:
     negative_miss: the chance vision misses a post that is in view (negative information).
     resample_below: resample when the effective size drops below this share of the set.
     alpha_slow / alpha_fast: smoothing of the long- and short-term fit averages.
+    expected_fit: where both averages start (the per-sighting fit of a well-placed filter), so
+        a filter started at the wrong pose notices it too.
+    reset_ratio: sensor resetting starts when the fast average falls below this share of the
+        slow one (ordinary frame-to-frame scatter must not trigger it).
     max_inject: at most this share of the particles is replaced by sensor resetting per frame.
     cluster_xy_m / cluster_rad: how close to a seed a particle must be to share its cluster.
     lost_*: the thresholds of the lost flag.
@@ -58,12 +62,14 @@ class MCLConfig:
     negative_miss: float = 0.3
     resample_below: float = 0.5
     alpha_slow: float = 0.01
-    alpha_fast: float = 0.2
+    alpha_fast: float = 0.1
+    reset_ratio: float = 0.5
+    expected_fit: float = 0.3
     max_inject: float = 0.25
     cluster_xy_m: float = 0.5
     cluster_rad: float = 0.5
     lost_sigma_xy_m: float = 0.5
-    lost_cluster_mass: float = 0.5
+    lost_cluster_mass: float = 0.6
     lost_fit_ratio: float = 0.3
 
 
@@ -156,11 +162,10 @@ class MonteCarloLocalizer:
         c = self.config
         w_avg = float(np.dot(self.weights, fit ** (1.0 / count)))
         if self._w_slow is None or self._w_fast is None:
-            self._w_slow = self._w_fast = w_avg
-            return 0
+            self._w_slow = self._w_fast = c.expected_fit
         self._w_slow += c.alpha_slow * (w_avg - self._w_slow)
         self._w_fast += c.alpha_fast * (w_avg - self._w_fast)
-        share = min(c.max_inject, max(0.0, 1.0 - self._w_fast / self._w_slow))
+        share = min(c.max_inject, max(0.0, 1.0 - self._w_fast / (c.reset_ratio * self._w_slow)))
         return int(share * len(fit))
 
     # -- resampling and resetting ------------------------------------------------------------
