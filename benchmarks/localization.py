@@ -13,7 +13,9 @@ to OUT as ``{"mcl": {...}, "ekf": {...}, "opponents": {...}, "ball": {...}, "run
 - ``kidnap_recovery_s``: until the error stays under 0.3 m and 0.3 rad for 2 s (null: never);
 - ``update_ms``: CPU milliseconds per frame of predict + update + estimate (``update_wall_ms``
   beside it; on a shared machine CPU time is the steadier figure);
-- ``opponents.mean_error_m``: each confirmed track's distance to the nearest true opponent.
+- ``opponents.mean_error_m``: each confirmed track's distance to the nearest true opponent;
+  ``opponents.coverage``: the share of (frame, opponent) pairs with a confirmed track within
+  0.5 m (the robot looks where its head scans, so most opponents are out of sight at a time).
 
 ``--observations model``: percepts come from the ground truth through the seeded noise and miss
 model of ``agent.world.synthetic`` (the only source so far; rendered vision is to join it).
@@ -69,6 +71,7 @@ def _table(report: dict) -> str:
         lines.append(f"{k:24}{text[0]:>10}{text[1]:>10}")
     opp, ball = report["opponents"]["mean_error_m"], report["ball"]["mean_error_m"]
     lines.append(f"opponents mean_error_m  {'-' if opp is None else f'{opp:.3f}'}")
+    lines.append(f"opponents coverage      {report['opponents']['coverage']:.3f}")
     lines.append(f"ball mean_error_m       {'-' if ball is None else f'{ball:.3f}'}")
     return "\n".join(lines)
 

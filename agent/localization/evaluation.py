@@ -170,6 +170,7 @@ def run_trial(
     scale = 1.0 + config.odometry_bias_sigma * rng_odo.standard_normal(2)
     logs = {name: _new_log() for name in models}
     track_err: list[float] = []
+    covered: list[bool] = []
     ball_err: list[float] = []
     dt = 1.0 / config.fps
     frames = int(round(config.seconds * config.fps))
@@ -191,11 +192,13 @@ def run_trial(
             _record(logs[name], (k + 1) * dt, truth, belief.pose)
             if name == "mcl":
                 track_err.extend(_track_errors(belief, state.poses[1:]))
+                covered.extend(_covered(belief, state.poses[1:]))
                 ball_err.extend(_ball_error(belief, state.ball))
     report = {name: _summary(logs[name], timers[name], config) for name in models}
     report["opponents"] = {
         "mean_error_m": _mean(track_err),
         "confirmed_tracks_per_frame": len(track_err) / frames,
+        "coverage": float(np.mean(covered)) if covered else 0.0,
     }
     report["ball"] = {"mean_error_m": _mean(ball_err)}
     report["run"] = {
@@ -239,6 +242,17 @@ def _track_errors(belief: WorldBelief, opponents: np.ndarray) -> list[float]:
         float(np.min(np.hypot(opponents[:, 0] - t.position[0], opponents[:, 1] - t.position[1])))
         for t in belief.opponents
     ]
+
+
+def _covered(belief: WorldBelief, opponents: np.ndarray, within: float = 0.5) -> list[bool]:
+    """For each true opponent, whether a confirmed track lies within ``within`` of it."""
+    if not belief.opponents:
+        return [False] * len(opponents)
+    tracks = np.array([t.position for t in belief.opponents])
+    d = np.hypot(
+        opponents[:, None, 0] - tracks[None, :, 0], opponents[:, None, 1] - tracks[None, :, 1]
+    )
+    return [bool(v) for v in d.min(axis=1) < within]
 
 
 def _ball_error(belief: WorldBelief, ball: np.ndarray) -> list[float]:

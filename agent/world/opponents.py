@@ -27,15 +27,15 @@ _GATE = 13.8  # chi-square, 2 degrees of freedom, 99.9 %
 @dataclass(frozen=True)
 class OpponentConfig:
     max_tracks: int = 6
-    accel_sigma: float = 0.5  # m/s^2: a walking robot changes speed slowly
+    accel_sigma: float = 1.0  # m/s^2: walking robots start, stop and turn
     damping_s: float = 2.0
     start_velocity_sigma: float = 0.3
     start_existence: float = 0.4
     hit: float = 0.3  # share of the way to 1 an assigned track's existence moves
-    miss: float = 0.8  # factor on the existence of a track in view but not seen
+    miss: float = 0.6  # factor on the existence of a track in view but not seen
     confirmed: float = 0.6
     drop_below: float = 0.1
-    drop_sigma_m: float = 1.5
+    drop_sigma_m: float = 0.7
     view_range_m: float = 4.0
 
 
