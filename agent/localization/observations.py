@@ -70,7 +70,7 @@ class LineObservation:
         """The observation of the segment from ``a`` to ``b`` (robot frame).
 
         >>> o = LineObservation.from_segment((1.0, -1.0), (1.0, 1.0), 0.05, 0.05)
-        >>> round(o.distance, 6), round(o.normal, 6), o.midpoint
+        >>> round(o.distance, 6), abs(round(o.normal, 6)), o.midpoint
         (1.0, 0.0, (1.0, 0.0))
         """
         dx, dy = b[0] - a[0], b[1] - a[1]
