@@ -4,8 +4,9 @@ observation types vision's adapter does.
 
 What it models: a camera of about 61 degrees looking where the head points; posts up to 5 m,
 missed more often far away, a lone post identified only half of the time (else both of its
-goal's posts are candidates); corners with their kind and a candidate list that is sometimes the
-true corner, sometimes a few, sometimes every corner of the kind (the seed's fallback); the
+goal's posts are candidates), now and then identified as the wrong post; corners with their
+kind and a candidate list that is sometimes the true corner, sometimes a few, sometimes every
+corner of the kind (the seed's fallback), and sometimes wrong (the true corner left out); the
 visible part of each field line as a noisy segment; the ball and robots with range-dependent
 noise; now and then a false post. What it does not model: occlusion by robots, motion blur,
 a wrong goal colour.
@@ -42,6 +43,7 @@ class SyntheticVisionConfig:
     post_sigma_d: tuple[float, float] = (0.05, 0.06)
     post_sigma_b: float = 0.03
     lone_post_identified: float = 0.5
+    post_wrong_side: float = 0.03
     false_post: float = 0.02
     corner_range: tuple[float, float] = (0.4, 3.0)
     corner_miss: float = 0.35
@@ -49,6 +51,7 @@ class SyntheticVisionConfig:
     corner_sigma_b: float = 0.04
     corner_identified: float = 0.3
     corner_some: float = 0.3
+    corner_wrong: float = 0.05
     line_range: tuple[float, float] = (0.3, 3.0)
     line_miss: float = 0.25
     line_sigma: tuple[float, float] = (0.02, 0.03)
@@ -113,6 +116,8 @@ class SyntheticVision:
                 sd, sb = _grow(c.post_sigma_d, d), c.post_sigma_b
                 dn, bn = self._noisy(d, b, sd, sb)
                 cand = ((p.x, p.y),) if lone_known else both
+                if lone_known and rng.random() < c.post_wrong_side:
+                    cand = tuple(q for q in both if q != (p.x, p.y))
                 out.append(LandmarkObservation("post", dn, bn, cand, sd, sb, goal))
         if rng.random() < c.false_post:
             goal = int(rng.choice((-1, 1)))
@@ -132,9 +137,11 @@ class SyntheticVision:
                 continue
             same = [k for k in self.field.concrete_corners if k.kind == corner.kind]
             u = rng.random()
-            if u < c.corner_identified:
+            if u < c.corner_wrong:
+                names = [k.name for k in same if k.name != corner.name][: int(rng.integers(1, 4))]
+            elif u < c.corner_wrong + c.corner_identified:
                 names = [corner.name]
-            elif u < c.corner_identified + c.corner_some:
+            elif u < c.corner_wrong + c.corner_identified + c.corner_some:
                 others = [k.name for k in same if k.name != corner.name]
                 pick = rng.choice(len(others), size=min(2, len(others)), replace=False)
                 names = [corner.name] + [others[int(i)] for i in pick]
