@@ -70,7 +70,7 @@ class MCLConfig:
     cluster_rad: float = 0.5
     lost_sigma_xy_m: float = 0.5
     lost_cluster_mass: float = 0.6
-    lost_fit_ratio: float = 0.3
+    lost_fit_ratio: float = 0.5
 
 
 class MonteCarloLocalizer:
