@@ -44,8 +44,8 @@ def _save_text(path: str | os.PathLike, text: str) -> None:
     write_atomic(path, text)
 
 
-def write_atomic(path: str | os.PathLike, text: str, *, backup: bool = True) -> None:
-    """Replace the file's content with ``text`` (UTF-8) so that a crash at any moment leaves
+def write_atomic(path: str | os.PathLike, text: str | bytes, *, backup: bool = True) -> None:
+    """Replace the file's content with ``text`` (UTF-8, or bytes as they are) so that a crash at any moment leaves
     either the old file or the new one, never a mix. With ``backup``, the old content is kept
     beside it as FILE.bak. A symbolic link is written through, not replaced."""
     target = Path(os.path.realpath(path))
@@ -59,7 +59,7 @@ def write_atomic(path: str | os.PathLike, text: str, *, backup: bool = True) -> 
         pass
     if previous is not None:
         _replace(target.with_name(target.name + BACKUP_SUFFIX), previous, mode)
-    _replace(target, text.encode("utf-8"), mode)
+    _replace(target, text.encode("utf-8") if isinstance(text, str) else bytes(text), mode)
 
 
 def _replace(target: Path, data: bytes, mode: int) -> None:
