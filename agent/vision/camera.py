@@ -121,8 +121,9 @@ class Camera:
         return np.arctan2(y, x)
 
 
-def look_pose(height: float, pitch: float, yaw: float = 0.0, roll: float = 0.0,
-              x: float = 0.0, y: float = 0.0) -> np.ndarray:
+def look_pose(
+    height: float, pitch: float, yaw: float = 0.0, roll: float = 0.0, x: float = 0.0, y: float = 0.0
+) -> np.ndarray:
     """A camera pose (camera -> ground, 4x4) at ``height`` above (x, y), turned by ``yaw``
     (left positive), then pitched down by ``pitch``, then rolled. For tests, data sets and the
     benchmark; on a robot the kinematics give the pose.

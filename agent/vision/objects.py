@@ -43,8 +43,8 @@ class ConcreteLine:
 
 @dataclass(frozen=True)
 class ConcreteCorner:
-    """Where two field lines meet. For an L, ``arms`` are unit directions along both lines
-    away from the corner; for a T, the first arm is the stem."""
+    """Where two field lines meet. ``arms`` are unit directions along both lines away from
+    the corner; for a T, the stem's line and arm come first."""
 
     name: str
     shape: CornerShape
@@ -133,13 +133,14 @@ def concrete_corners(field: FieldGeometry) -> tuple[ConcreteCorner, ...]:
             if len(arms_a) == 1 and len(arms_b) == 1:
                 shape, arms = CornerShape.L, (arms_a[0], arms_b[0])
             elif len(arms_a) + len(arms_b) == 3:
-                stem = arms_a[0] if len(arms_a) == 1 else arms_b[0]
-                bar = arms_b[0] if len(arms_a) == 1 else arms_a[0]
+                stem_a = len(arms_a) == 1
+                stem, bar = (arms_a[0], arms_b[0]) if stem_a else (arms_b[0], arms_a[0])
                 shape, arms = CornerShape.T, (stem, bar)
             else:
                 continue  # a crossing: none on a field's straight lines
+            names = (a.name, b.name) if shape is CornerShape.L or stem_a else (b.name, a.name)
             pos = (round(p[0], 9) + 0.0, round(p[1], 9) + 0.0)
-            out.append(ConcreteCorner(f"{a.name}/{b.name}", shape, pos, (a.name, b.name), arms))
+            out.append(ConcreteCorner(f"{names[0]}/{names[1]}", shape, pos, names, arms))
     return tuple(out)
 
 

@@ -217,7 +217,9 @@ def _objects(h: _Hits, cam_f: Camera, o, d, scene: Scene, w: int, hgt: int) -> N
     for side in (-1, 1):
         mat = _M[GOAL_MATERIAL[scene.goals[side]]]
         for k, (px, py) in enumerate(f.goal_post_centres(side)):
-            box = _screen_box(cam_f, _box_corners(px - pr, px + pr, py - pr, py + pr, 0, GOAL_HEIGHT), w, hgt)
+            box = _screen_box(
+                cam_f, _box_corners(px - pr, px + pr, py - pr, py + pr, 0, GOAL_HEIGHT), w, hgt
+            )
             if box:
                 _cylinder(h, _rays_in(cam_f, box, w), o, d, px, py, pr, 0.0, GOAL_HEIGHT,
                           lambda z, m=mat: m, ID_POST0 + 2 * (side > 0) + k)  # fmt: skip
@@ -231,8 +233,14 @@ def _objects(h: _Hits, cam_f: Camera, o, d, scene: Scene, w: int, hgt: int) -> N
     for i, robot in enumerate(scene.robots):
         team = _M[TEAM_MATERIAL[robot.team]]
         rr = ROBOT_RADIUS
-        box = _screen_box(cam_f, _box_corners(robot.x - rr, robot.x + rr, robot.y - rr, robot.y + rr, 0, ROBOT_HEIGHT), w, hgt)
+        box = _screen_box(
+            cam_f,
+            _box_corners(robot.x - rr, robot.x + rr, robot.y - rr, robot.y + rr, 0, ROBOT_HEIGHT),
+            w,
+            hgt,
+        )
         if box:
+
             def mat_of_z(z, team=team):
                 m = np.full(z.shape, _M["robot"], dtype=np.int16)
                 m[z < 0.06] = _M["robot_dark"]
@@ -248,7 +256,11 @@ def _effects(rgb: np.ndarray, fx: Effects, rng: np.random.Generator) -> np.ndarr
     if fx.light > 0:
         gx, gy, vig = rng.uniform(-1, 1, 3)
         yy, xx = np.mgrid[-1 : 1 : h * 1j, -1 : 1 : w * 1j]
-        gain = 1.0 + fx.light * (gx * xx + gy * yy) / 2.0 - fx.light * (0.5 + 0.5 * vig) * (xx**2 + yy**2) / 2.0
+        gain = (
+            1.0
+            + fx.light * (gx * xx + gy * yy) / 2.0
+            - fx.light * (0.5 + 0.5 * vig) * (xx**2 + yy**2) / 2.0
+        )
         rgb = rgb * gain[..., None].astype(np.float32)
     if fx.blur:
         rgb = rgb.copy()

@@ -115,7 +115,7 @@ def _segment_distance(points: np.ndarray, rgb) -> np.ndarray:
 
 def default_table() -> ColorTable:
     """The table for the renderer's palette (deterministic: no randomness involved)."""
-    centres = (np.arange(SIZE, dtype=np.float32) * 2 + 0.5)
+    centres = np.arange(SIZE, dtype=np.float32) * 2 + 0.5
     grid = np.stack(np.meshgrid(centres, centres, centres, indexing="ij"), axis=-1).reshape(-1, 3)
     classes = [MATERIALS[m][1] for m in MATERIALS]
     dist = np.stack([_segment_distance(grid, MATERIALS[m][0]) for m in MATERIALS], axis=1)

@@ -1,0 +1,331 @@
+"""Field lines (section 2.6.2 - 2.6.6): line points between an uphill and a downhill Y edge
+on vertical and horizontal scanlines, lines made from them greedily with a regression
+(``VisualLine``), segments joined, unused points fitted, and, for the goalie, lines extended.
+
+The regression is total least squares (the principal axis of the points), so lines that are
+upright in the image fit as well as flat ones.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from agent.vision.camera import Camera
+from agent.vision.colors import Color, lut, scan_classes
+from agent.vision.params import VisionParams
+from agent.vision.scan import Scan, classify_points
+from agent.vision.table import ColorTable
+
+_GREEN = lut(scan_classes(Color.GREEN))
+_WHITE = lut(scan_classes(Color.WHITE))
+_MAX_WIDTH_M = 0.3  # ground length of a line crossing a scanline, at most (oblique lines)
+
+
+@dataclass(frozen=True, eq=False)
+class VisualLine:
+    """A field line as it appears on the screen: its points and their regression."""
+
+    xs: np.ndarray
+    ys: np.ndarray
+    centre: tuple[float, float]
+    direction: tuple[float, float]  # unit, pixels
+    t0: float  # extent of the points along ``direction`` from ``centre``
+    t1: float
+    ground: tuple[tuple[float, float], tuple[float, float]] | None  # endpoints, robot ground frame
+    candidates: tuple[str, ...] = ()  # ConcreteLine names it may be (from its corners)
+
+    @property
+    def ends(self) -> tuple[tuple[float, float], tuple[float, float]]:
+        (cx, cy), (dx, dy) = self.centre, self.direction
+        return (cx + self.t0 * dx, cy + self.t0 * dy), (cx + self.t1 * dx, cy + self.t1 * dy)
+
+    @property
+    def length(self) -> float:
+        return self.t1 - self.t0
+
+    def distance(self, x, y):
+        """Perpendicular pixel distance of points from the line."""
+        (cx, cy), (dx, dy) = self.centre, self.direction
+        return np.abs((np.asarray(x) - cx) * dy - (np.asarray(y) - cy) * dx)
+
+    def along(self, x, y):
+        (cx, cy), (dx, dy) = self.centre, self.direction
+        return (np.asarray(x) - cx) * dx + (np.asarray(y) - cy) * dy
+
+
+def make_line(xs, ys, camera: Camera | None = None) -> VisualLine:
+    xs = np.asarray(xs, dtype=np.float64)
+    ys = np.asarray(ys, dtype=np.float64)
+    cx, cy = float(xs.mean()), float(ys.mean())
+    cov = np.cov(np.stack([xs - cx, ys - cy])) if len(xs) > 1 else np.eye(2)
+    evals, evecs = np.linalg.eigh(cov)
+    dx, dy = evecs[:, int(np.argmax(evals))]
+    if dx < 0 or (abs(dx) < 1e-12 and dy < 0):
+        dx, dy = -dx, -dy
+    t = (xs - cx) * dx + (ys - cy) * dy
+    t0, t1 = float(t.min()), float(t.max())
+    ground = None
+    if camera is not None:
+        u = np.array([cx + t0 * dx, cx + t1 * dx])
+        v = np.array([cy + t0 * dy, cy + t1 * dy])
+        gx, gy = camera.ground_point(u, v)
+        if np.all(np.isfinite(gx)):
+            ground = ((float(gx[0]), float(gy[0])), (float(gx[1]), float(gy[1])))
+    return VisualLine(xs, ys, (cx, cy), (float(dx), float(dy)), t0, t1, ground)
+
+
+# -- line points ---------------------------------------------------------------------------
+
+
+def _pairs(up: np.ndarray, down: np.ndarray, max_len: int) -> list[tuple[int, int]]:
+    """(start, end) positions along one scanline, in scan order: the first uphill edge, then
+    the downhill edge after it - the last of a few adjacent ones, so a soft edge of two or
+    three pixels does not shorten the line (section 2.6.2)."""
+    out = []
+    i = j = 0
+    while i < len(up):
+        s = up[i]
+        while j < len(down) and down[j] <= s:
+            j += 1
+        if j >= len(down):
+            break
+        e = down[j]
+        while j + 1 < len(down) and down[j + 1] - down[j] <= 2:
+            j += 1
+            e = down[j]
+        if e - s <= max_len:
+            out.append((int(s), int(e)))
+        while i < len(up) and up[i] <= e:
+            i += 1
+    return out
+
+
+def _vertical_points(scan: Scan, p: VisionParams, max_len: int):
+    step = max(1, p.line_column_step // p.column_step)
+    luma = scan.luma[:, ::step]
+    classes = scan.classes[:, ::step]
+    cols = scan.cols[::step]
+    edge = scan.field_edge[::step]
+    h = luma.shape[0]
+    # Scanning up: position k is row h-1-k; delta[k] is the step from position k to k+1.
+    d = luma[-2::-1] - luma[:0:-1]
+    out_x, out_y = [], []
+    for j in range(len(cols)):
+        limit = h - 1 - int(edge[j])
+        col = d[:limit, j]
+        up = np.flatnonzero(col > p.edge_threshold) + 1
+        down = np.flatnonzero(col < -p.edge_threshold)
+        for s, e in _pairs(up, down, max_len):
+            r_low, r_high = h - 1 - s, h - 1 - e  # rows of the first and last white pixel
+            if not _good(classes[:, j], r_low, r_high, +1):
+                continue
+            out_x.append(float(cols[j]) + 0.5)
+            out_y.append((r_low + r_high) / 2.0 + 0.5)
+    return out_x, out_y
+
+
+def _good(profile: np.ndarray, a: int, b: int, outward: int) -> bool:
+    """White between positions a and b of a scanline's classes and green beyond both ends."""
+    lo, hi = min(a, b), max(a, b)
+    n = len(profile)
+    if lo - 2 < 0 or hi + 2 >= n:
+        return False
+    inner = profile[lo : hi + 1]
+    if _WHITE[inner].mean() < 0.6:
+        return False
+    return bool(_GREEN[profile[lo - 2]] or _GREEN[profile[lo - 3 if lo >= 3 else lo - 2]]) and bool(
+        _GREEN[profile[hi + 2]] or _GREEN[profile[min(n - 1, hi + 3)]]
+    )
+
+
+def _horizontal_points(frame, table, scan: Scan, p: VisionParams, max_len: int):
+    h, w, _ = frame.shape
+    top = int(max(scan.field_edge.min(), 0))
+    rows = np.arange(h - 1 - p.line_row_step // 2, top, -p.line_row_step)
+    out_x, out_y = [], []
+    if len(rows) == 0:
+        return out_x, out_y
+    luma = frame[rows, :, 0].astype(np.int16)
+    d = luma[:, 1:] - luma[:, :-1]
+    for i, row in enumerate(rows):
+        up = np.flatnonzero(d[i] > p.edge_threshold) + 1
+        down = np.flatnonzero(d[i] < -p.edge_threshold)
+        pairs = _pairs(up, down, max_len)
+        if not pairs:
+            continue
+        cls = classify_points(frame, table, np.full(w, row), np.arange(w))
+        for s, e in pairs:
+            if _good(cls, s, e, +1):
+                out_x.append((s + e) / 2.0 + 0.5)
+                out_y.append(float(row) + 0.5)
+    return out_x, out_y
+
+
+def line_points(frame, camera: Camera, table: ColorTable, scan: Scan, p: VisionParams):
+    """(xs, ys) of points in the middle of white tape on green, both scan directions."""
+    max_len = int(p.scaled(frame.shape[1], 60))
+    vx, vy = _vertical_points(scan, p, max_len)
+    hx, hy = _horizontal_points(frame, table, scan, p, max_len)
+    xs = np.array(vx + hx)
+    ys = np.array(vy + hy)
+    if len(xs) == 0:
+        return xs, ys
+    order = np.lexsort((ys, xs))  # by x, then y (section 2.6.3)
+    return xs[order], ys[order]
+
+
+# -- lines ---------------------------------------------------------------------------------
+
+
+class _Fit:
+    """Running sums for a total-least-squares line through points."""
+
+    def __init__(self, x: float, y: float):
+        self.n, self.sx, self.sy = 1, x, y
+        self.sxx, self.syy, self.sxy = x * x, y * y, x * y
+
+    def add(self, x: float, y: float) -> None:
+        self.n += 1
+        self.sx += x
+        self.sy += y
+        self.sxx += x * x
+        self.syy += y * y
+        self.sxy += x * y
+
+    def distance(self, x: float, y: float) -> float:
+        n = self.n
+        mx, my = self.sx / n, self.sy / n
+        a = self.sxx / n - mx * mx
+        b = self.sxy / n - mx * my
+        c = self.syy / n - my * my
+        theta = 0.5 * math.atan2(2 * b, a - c)
+        dx, dy = math.cos(theta), math.sin(theta)
+        return abs((x - mx) * dy - (y - my) * dx)
+
+
+def create_lines(xs, ys, p: VisionParams, width: int):
+    """Greedy line building (section 2.6.3). Returns (lists of point indices, unused mask)."""
+    n = len(xs)
+    used = np.zeros(n, dtype=bool)
+    gap = p.scaled(width, 3 * max(p.line_column_step, p.line_row_step))
+    tol = p.scaled(width, p.line_fit_px)
+    groups = []
+    for i in range(n):
+        if used[i]:
+            continue
+        members = [i]
+        fit = _Fit(xs[i], ys[i])
+        last = i
+        for j in range(i + 1, n):
+            if used[j]:
+                continue
+            if xs[j] - xs[last] > gap:
+                break
+            if math.hypot(xs[j] - xs[last], ys[j] - ys[last]) > gap:
+                continue
+            if fit.n >= 2 and fit.distance(xs[j], ys[j]) > tol:
+                continue
+            members.append(j)
+            fit.add(xs[j], ys[j])
+            last = j
+        if len(members) >= p.line_min_points:
+            used[members] = True
+            groups.append(members)
+    return groups, ~used
+
+
+def join_lines(lines: list[VisualLine], p: VisionParams, width: int, camera) -> list[VisualLine]:
+    """Merge segments that lie on one line (section 2.6.4)."""
+    tol = 2 * p.scaled(width, p.line_fit_px)
+    merged = True
+    while merged:
+        merged = False
+        for a in range(len(lines)):
+            for b in range(a + 1, len(lines)):
+                la, lb = lines[a], lines[b]
+                cos = abs(la.direction[0] * lb.direction[0] + la.direction[1] * lb.direction[1])
+                if cos < math.cos(math.radians(6)):
+                    continue
+                ea, eb = np.array(la.ends), np.array(lb.ends)
+                if la.distance(eb[:, 0], eb[:, 1]).max() > tol:
+                    continue
+                if lb.distance(ea[:, 0], ea[:, 1]).max() > tol:
+                    continue
+                new = make_line(np.r_[la.xs, lb.xs], np.r_[la.ys, lb.ys], camera)
+                lines = [ln for k, ln in enumerate(lines) if k not in (a, b)] + [new]
+                merged = True
+                break
+            if merged:
+                break
+    return lines
+
+
+def fit_unused(lines, xs, ys, unused, p: VisionParams, width: int, camera):
+    """Add points no line took to the line they lie on, if any (section 2.6.5)."""
+    tol = p.scaled(width, p.line_fit_px)
+    gap = p.scaled(width, 3 * max(p.line_column_step, p.line_row_step))
+    idx = np.flatnonzero(unused)
+    for k, line in enumerate(lines):
+        if len(idx) == 0:
+            break
+        d = line.distance(xs[idx], ys[idx])
+        t = line.along(xs[idx], ys[idx])
+        take = (d <= tol) & (t >= line.t0 - gap) & (t <= line.t1 + gap)
+        if take.any():
+            lines[k] = make_line(
+                np.r_[line.xs, xs[idx[take]]], np.r_[line.ys, ys[idx[take]]], camera
+            )
+            idx = idx[~take]
+    return lines
+
+
+def extend_lines(frame, table, lines, p: VisionParams, camera):
+    """For the goalie: trace somewhat upright lines beyond their ends while the line's pixel
+    is white with green on one side, adding those points (section 2.6.6)."""
+    h, w, _ = frame.shape
+    step = p.scaled(w, 4)
+    side = p.scaled(w, 5)
+    out = []
+    for line in lines:
+        dx, dy = line.direction
+        if abs(dy) < 0.7:
+            out.append(line)
+            continue
+        new_x, new_y = [], []
+        for sign, t_end in ((-1, line.t0), (1, line.t1)):
+            t = t_end
+            for _ in range(int(p.scaled(w, 120) / step)):
+                t += sign * step
+                x, y = line.centre[0] + t * dx, line.centre[1] + t * dy
+                xi, yi = int(x), int(y)
+                sx = [int(x - side * dy), int(x + side * dy)]
+                sy = [int(y + side * dx), int(y - side * dx)]
+                if not (all(0 <= a < w for a in [xi, *sx]) and all(0 <= b < h for b in [yi, *sy])):
+                    break
+                c = classify_points(frame, table, np.array([yi, *sy]), np.array([xi, *sx]))
+                if not (_WHITE[c[0]] and (_GREEN[c[1]] or _GREEN[c[2]])):
+                    break
+                new_x.append(x)
+                new_y.append(y)
+        out.append(
+            make_line(np.r_[line.xs, new_x], np.r_[line.ys, new_y], camera) if new_x else line
+        )
+    return out
+
+
+def find_lines(frame, camera: Camera, table: ColorTable, scan: Scan, p: VisionParams):
+    """(VisualLines, line points xs, ys) of one frame."""
+    w = frame.shape[1]
+    xs, ys = line_points(frame, camera, table, scan, p)
+    if len(xs) < p.line_min_points:
+        return [], xs, ys
+    groups, unused = create_lines(xs, ys, p, w)
+    lines = [make_line(xs[g], ys[g], camera) for g in groups]
+    lines = join_lines(lines, p, w, camera)
+    lines = fit_unused(lines, xs, ys, unused, p, w, camera)
+    if p.goalie:
+        lines = extend_lines(frame, table, lines, p, camera)
+    return lines, xs, ys

@@ -1,0 +1,159 @@
+"""Vision benchmark: renders a fixed, seeded set of frames with ground truth, runs the vision
+pipeline on each, and prints (and with --json writes) detection quality and speed.
+
+    python benchmarks/vision.py --seed 1 --frames 300 --json vision.json
+
+Definitions (issue #13): ball recall over frames with at least 20 visible ball pixels;
+precision over all ball detections (a detection is right when its centre lies within the
+ball's true image radius + 3 px of the true centre); distance error |estimated - true| / true
+over the true positives; post side accuracy over detected posts matched to a true post (by the
+pixels inside the detected rectangle) that were given a side; corner id accuracy over
+detected corners matched to a visible concrete corner of the same shape (within 12 px), right
+when the candidate list is that one corner alone. Time: the pipeline alone, one core,
+median over frames (rendering excluded).
+"""
+
+from __future__ import annotations
+
+import os
+
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")  # one core, as the issue asks
+
+import argparse  # noqa: E402
+import json  # noqa: E402
+import math  # noqa: E402
+import sys  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from agent.vision.camera import Intrinsics  # noqa: E402
+from agent.vision.dataset import truth_of  # noqa: E402
+from agent.vision.params import VisionParams  # noqa: E402
+from agent.vision.process import process  # noqa: E402
+from agent.vision.render import Effects, render  # noqa: E402
+from agent.vision.scenes import random_view  # noqa: E402
+from agent.vision.table import shipped_table  # noqa: E402
+
+
+def _ball_match(res, truth) -> bool:
+    if res.ball is None or truth.ball is None:
+        return False
+    du = res.ball.centre[0] - truth.ball.centre[0]
+    dv = res.ball.centre[1] - truth.ball.centre[1]
+    return math.hypot(du, dv) <= truth.ball.radius + 3.0
+
+
+def _post_of(rect, ids, posts):
+    l, t, r, b = rect
+    patch = ids[t : b + 1, l : r + 1]
+    best, best_n = None, 0
+    for p in posts:
+        n = int((patch == p.obj).sum())
+        if n > best_n:
+            best, best_n = p, n
+    return best if best_n >= 0.3 * patch.size else None
+
+
+def evaluate(seed: int, frames: int, width: int, height: int, fault: str | None = None) -> dict:
+    rng = np.random.default_rng(seed)
+    table = shipped_table()
+    params = VisionParams()
+    intr = Intrinsics(width, height)
+    fx = Effects(fault=fault)
+    times, dist_err = [], []
+    recall_n = recall_hit = det_n = det_hit = 0
+    post_n = post_ok = post_unknown = post_false = 0
+    corner_n = corner_ok = corner_contains = corner_false = 0
+    process(render(random_view(rng).scene, (0, 0, 0), random_view(rng).camera_pose, intr).frame,
+            random_view(rng).camera_pose)  # warm-up, not counted  # fmt: skip
+    for _ in range(frames):
+        view = random_view(rng)
+        rendered = render(view.scene, view.robot_pose, view.camera_pose, intr, fx, rng)
+        truth = truth_of(view.scene, view.robot_pose, rendered)
+        t0 = time.perf_counter()
+        res = process(rendered.frame, rendered.camera, table, params)
+        times.append(time.perf_counter() - t0)
+        hit = _ball_match(res, truth)
+        if truth.ball is not None and truth.ball.pixels >= 20:
+            recall_n += 1
+            recall_hit += hit
+        if res.ball is not None:
+            det_n += 1
+            det_hit += hit
+            if hit:
+                dist_err.append(abs(res.ball.distance - truth.ball.distance) / truth.ball.distance)
+        for post in res.posts:
+            match = _post_of(post.rect, rendered.ids, truth.posts)
+            if match is None:
+                post_false += 1
+                continue
+            if post.side == "unknown":
+                post_unknown += 1
+                continue
+            post_n += 1
+            post_ok += post.side == match.side
+        for vc in res.corners:
+            near = [c for c in truth.corners if c.shape == vc.shape.value
+                    and math.dist(c.pixel, vc.pixel) <= 12.0 * width / 640]  # fmt: skip
+            if not near:
+                corner_false += 1
+                continue
+            corner_n += 1
+            true = min(near, key=lambda c: math.dist(c.pixel, vc.pixel))
+            corner_ok += vc.candidates == (true.name,)
+            corner_contains += true.name in vc.candidates
+
+    def ratio(a, b):
+        return round(a / b, 4) if b else None
+
+    err = np.array(dist_err) if dist_err else np.array([np.nan])
+    return {
+        "seed": seed,
+        "frames": frames,
+        "resolution": f"{width}x{height}",
+        "ball_recall": ratio(recall_hit, recall_n),
+        "ball_precision": ratio(det_hit, det_n),
+        "ball_distance_error_median": round(float(np.median(err)), 4),
+        "ball_distance_error_p90": round(float(np.percentile(err, 90)), 4),
+        "post_side_accuracy": ratio(post_ok, post_n),
+        "corner_id_accuracy": ratio(corner_ok, corner_n),
+        "ms_per_frame_median": round(1e3 * float(np.median(times)), 3),
+        "ms_per_frame_p90": round(1e3 * float(np.percentile(times, 90)), 3),
+        "ball_frames_20px": recall_n,
+        "ball_detections": det_n,
+        "posts_with_side": post_n,
+        "posts_side_unknown": post_unknown,
+        "posts_false": post_false,
+        "corners_matched": corner_n,
+        "corners_false": corner_false,
+        "corner_candidates_contain_truth": ratio(corner_contains, corner_n),
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--frames", type=int, default=200)
+    ap.add_argument("--width", type=int, default=640)
+    ap.add_argument("--height", type=int, default=480)
+    ap.add_argument("--json", help="write the figures to this file")
+    args = ap.parse_args(argv)
+    if args.frames < 1:
+        ap.error("--frames must be at least 1")
+    out = evaluate(args.seed, args.frames, args.width, args.height)
+    for k, v in out.items():
+        print(f"{k:34s} {v}")
+    if args.json:
+        from playbook.io import write_atomic
+
+        write_atomic(args.json, json.dumps(out, indent=2) + "\n", backup=False)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
