@@ -49,8 +49,8 @@ def _ball_match(res, truth) -> bool:
 
 
 def _post_of(rect, ids, posts):
-    l, t, r, b = rect
-    patch = ids[t : b + 1, l : r + 1]
+    left, top, right, bottom = rect
+    patch = ids[top : bottom + 1, left : right + 1]
     best, best_n = None, 0
     for p in posts:
         n = int((patch == p.obj).sum())

@@ -276,13 +276,15 @@ def render(
     scene: Scene,
     robot_pose: tuple[float, float, float],
     camera_pose: np.ndarray,
-    intrinsics: Intrinsics = Intrinsics(),
-    effects: Effects = Effects(),
+    intrinsics: Intrinsics | None = None,
+    effects: Effects | None = None,
     rng: np.random.Generator | None = None,
 ) -> Rendered:
     """One frame of the camera at ``camera_pose`` (camera -> robot ground frame, 4x4, from the
     kinematics) on the robot standing at ``robot_pose`` (x, y, heading in the field)."""
     rng = rng if rng is not None else np.random.default_rng(0)
+    intrinsics = intrinsics if intrinsics is not None else Intrinsics()
+    effects = effects if effects is not None else Effects()
     w, hgt = intrinsics.width, intrinsics.height
     cam_field = planar_pose(*robot_pose) @ np.asarray(camera_pose, dtype=float)
     cam_f = Camera(intrinsics, cam_field)
