@@ -1,7 +1,7 @@
 """Localization, measured: the particle filter against the seed's EKF on one seeded route.
 
-    python benchmarks/localization.py --seed S [--json OUT] [--observations model]
-                                      [--seconds T] [--particles N]
+    python benchmarks/localization.py --seed S [--json OUT] [--observations model|rendered]
+                                      [--seconds T] [--particles N] [--vision-hz H]
 
 A robot walks a seeded 2-minute route on the 2008 field (6 x 4 m) in the simulator's world
 among three walking opponents; at 60 s it is carried to a random spot. Both filters get the
@@ -17,8 +17,11 @@ to OUT as ``{"mcl": {...}, "ekf": {...}, "opponents": {...}, "ball": {...}, "run
   ``opponents.coverage``: the share of (frame, opponent) pairs with a confirmed track within
   0.5 m (the robot looks where its head scans, so most opponents are out of sight at a time).
 
-``--observations model``: percepts come from the ground truth through the seeded noise and miss
-model of ``agent.world.synthetic`` (the only source so far; rendered vision is to join it).
+``--observations rendered``: the camera image of the true scene is rendered (320 x 240, the
+2008 colours) and vision's pipeline reads it, ``--vision-hz`` times a second (default 10;
+rendering costs about 70 ms a frame, so a 2-minute route takes a few minutes).
+``--observations model`` (the default, fast): percepts come from the ground truth through the
+seeded noise and miss model of ``agent.world.synthetic``.
 """
 
 from __future__ import annotations
@@ -40,12 +43,16 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--observations", choices=OBSERVATION_SOURCES, default="model")
     p.add_argument("--seconds", type=real(10.0, 3600.0, what="seconds"), default=120.0)
     p.add_argument("--particles", type=whole(10, 100_000, what="particles"), default=200)
+    p.add_argument("--vision-hz", type=real(0.5, 30.0, what="vision rate"), default=10.0)
     args = p.parse_args(argv)
     if args.json and (why := writable(args.json)):
         print(f"{args.json}: cannot write: {why}", file=sys.stderr)
         return 1
     config = TrialConfig(
-        seconds=args.seconds, kidnap_at_s=args.seconds / 2.0, particles=args.particles
+        seconds=args.seconds,
+        kidnap_at_s=args.seconds / 2.0,
+        particles=args.particles,
+        vision_hz=args.vision_hz,
     )
     report = run_trial(args.seed, config, observations=args.observations)
     print(_table(report))

@@ -5,7 +5,10 @@ feed two world models, one on the particle filter and one on the EKF, so the two
 on identical input.
 
 Where the percepts come from is named by ``observations``: "model" is the seeded noise and miss
-model of ``agent.world.synthetic`` (the stand-in until rendered vision drives it).
+model of ``agent.world.synthetic``; "rendered" renders the camera image of the scene (the 2008
+field colours: blue and yellow goals, orange ball, red and blue robot markings) with
+``agent.vision.render`` and runs vision's whole pipeline (``agent.vision.process``) on it, at
+``vision_hz`` (the filters predict with odometry in the frames between).
 
 Seeds: one ``numpy.random.SeedSequence`` from the seed, spawned into the world, the route, the
 odometry noise, the percepts and the particle filter, so a seed fixes every figure but the
@@ -31,7 +34,7 @@ from coordination.sim.walk import walk_command
 from coordination.sim.world import RobotSpec, World
 from playbook.field import NAO2008, FieldGeometry
 
-OBSERVATION_SOURCES = ("model",)
+OBSERVATION_SOURCES = ("model", "rendered")
 
 
 @dataclass(frozen=True)
@@ -52,6 +55,9 @@ class TrialConfig:
     recovery_xy_m: float = 0.3
     recovery_rad: float = 0.3
     recovery_hold_s: float = 2.0
+    vision_hz: float = 10.0
+    resolution: tuple[int, int] = (320, 240)
+    camera_pitch_rad: float = 0.25
 
 
 class _Timed:
@@ -166,7 +172,7 @@ def run_trial(
     ekf = _Timed(ExtendedKalmanLocalizer(field, start=start))
     timers = {"mcl": mcl, "ekf": ekf}
     models = {name: WorldModel(t) for name, t in timers.items()}
-    vision = SyntheticVision(field, rng_vision)
+    vision = _source(observations, field, rng_vision, config)
     scale = 1.0 + config.odometry_bias_sigma * rng_odo.standard_normal(2)
     logs = {name: _new_log() for name in models}
     track_err: list[float] = []
@@ -186,7 +192,7 @@ def run_trial(
         odo = _odometry(world.command[0], dt, scale, rng_odo, config.odometry_noise)
         if k == kidnap_frame:
             odo = Odometry()  # carried: the walk reports nothing
-        percepts = _percepts(vision, k * dt, config, truth, state, dt, odo)
+        percepts = vision(k, k * dt, truth, state, dt, odo)
         for name, model in models.items():
             belief = model.step(percepts)
             _record(logs[name], (k + 1) * dt, truth, belief.pose)
@@ -221,19 +227,64 @@ def _kidnap_spot(field: FieldGeometry, now: np.ndarray, rng: np.random.Generator
             return p
 
 
-def _percepts(
-    vision: SyntheticVision, t: float, config: TrialConfig, truth: Pose, state, dt: float,
-    odo: Odometry,
-) -> Percepts:  # fmt: skip
-    yaw = config.head_yaw_rad * math.sin(2.0 * math.pi * t / config.head_period_s)
-    others = [(float(p[0]), float(p[1]), True) for p in state.poses[1:]]
-    return Percepts(
-        dt=dt,
-        odometry=odo,
-        landmarks=vision.landmarks(truth, yaw),
-        ball=vision.ball(truth, yaw, (float(state.ball[0]), float(state.ball[1]))),
-        robots=vision.robots(truth, yaw, others),
-    )
+def _head_yaw(t: float, config: TrialConfig) -> float:
+    return config.head_yaw_rad * math.sin(2.0 * math.pi * t / config.head_period_s)
+
+
+def _source(name: str, field: FieldGeometry, rng: np.random.Generator, config: TrialConfig):
+    """A callable (frame index, t, truth, world state, dt, odometry) -> Percepts."""
+    if name == "rendered":
+        return _RenderedVision(field, rng, config)
+    vision = SyntheticVision(field, rng)
+
+    def model(k: int, t: float, truth: Pose, state, dt: float, odo: Odometry) -> Percepts:
+        yaw = _head_yaw(t, config)
+        others = [(float(p[0]), float(p[1]), True) for p in state.poses[1:]]
+        return Percepts(
+            dt=dt,
+            odometry=odo,
+            landmarks=vision.landmarks(truth, yaw),
+            ball=vision.ball(truth, yaw, (float(state.ball[0]), float(state.ball[1]))),
+            robots=vision.robots(truth, yaw, others),
+        )
+
+    return model
+
+
+class _RenderedVision:
+    """Camera images of the true scene through vision's pipeline, every few frames."""
+
+    OWN, OPPONENT = "blue", "red"
+
+    def __init__(self, field: FieldGeometry, rng: np.random.Generator, config: TrialConfig):
+        from agent.vision.camera import Intrinsics
+        from agent.vision.objects import goal_colours
+
+        self.field, self.rng, self.config = field, rng, config
+        self.intrinsics = Intrinsics(*config.resolution)
+        self.goals = goal_colours()
+        self.stride = max(1, int(round(config.fps / config.vision_hz)))
+
+    def __call__(self, k: int, t: float, truth: Pose, state, dt: float, odo: Odometry):
+        from agent.vision.camera import look_pose
+        from agent.vision.process import process
+        from agent.vision.render import Scene, SceneRobot, render
+        from agent.vision.scenes import STANDING_CAMERA_HEIGHT
+        from agent.world.vision_adapter import percepts_from_vision
+
+        if k % self.stride:
+            return Percepts(dt, odo, LandmarkFrame())
+        cam = look_pose(
+            STANDING_CAMERA_HEIGHT, self.config.camera_pitch_rad, _head_yaw(t, self.config)
+        )
+        robots = tuple(SceneRobot(float(p[0]), float(p[1]), self.OPPONENT) for p in state.poses[1:])
+        scene = Scene(self.field, (float(state.ball[0]), float(state.ball[1])), robots, self.goals)
+        shot = render(scene, truth, cam, self.intrinsics, rng=self.rng)
+        result = process(shot.frame, shot.camera)
+        return percepts_from_vision(
+            result, shot.camera, dt=dt, odometry=odo, field=self.field, goals=self.goals,
+            own_colour=self.OWN,
+        )  # fmt: skip
 
 
 def _track_errors(belief: WorldBelief, opponents: np.ndarray) -> list[float]:
