@@ -125,3 +125,16 @@ class PoseEstimate:
     def sigma_xy(self) -> float:
         """The root of the summed x and y variances, metres."""
         return math.sqrt(max(0.0, self.covariance[0][0] + self.covariance[1][1]))
+
+    def ellipse(self, k: float = 2.0) -> tuple[float, float, float]:
+        """The position's k-sigma ellipse for drawing: semi-axes (major, minor) in metres and
+        the major axis's angle in the field frame.
+
+        >>> PoseEstimate((0, 0, 0), ((0.04, 0, 0), (0, 0.01, 0), (0, 0, 0))).ellipse()
+        (0.4, 0.2, 0.0)
+        """
+        (a, b), c = (self.covariance[0][0], self.covariance[0][1]), self.covariance[1][1]
+        mean, half = (a + c) / 2.0, math.hypot((a - c) / 2.0, b)
+        major, minor = math.sqrt(max(0.0, mean + half)), math.sqrt(max(0.0, mean - half))
+        angle = 0.5 * math.atan2(2.0 * b, a - c)
+        return (round(k * major, 12), round(k * minor, 12), angle)
