@@ -16,14 +16,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from agent.localization.observations import LandmarkObservation, LineObservation, Odometry, View
+from coordination.chase_time import wrap_angle
 from playbook.field import ConcreteLine
 
-_TWO_PI = 2.0 * math.pi
-
-
-def wrap(a: np.ndarray | float) -> np.ndarray | float:
-    """Angles in [-pi, pi)."""
-    return (a + math.pi) % _TWO_PI - math.pi
+# The project's one angle wrap; its arithmetic works elementwise on numpy arrays as well.
+wrap = wrap_angle
 
 
 @dataclass(frozen=True)
