@@ -126,3 +126,26 @@ def test_a_seed_fixes_the_particles():
 
     assert np.array_equal(run(4), run(4))
     assert not np.array_equal(run(4), run(5))
+
+
+def test_the_estimate_is_the_heaviest_clusters_mean_and_covariance():
+    f = MonteCarloLocalizer(NAO2008, np.random.default_rng(0), MCLConfig(particles=5))
+    # Four particles around the origin and one far away, all of equal weight.
+    f.particles = np.array(
+        [[0.1, 0.0, 0.0], [-0.1, 0.0, 0.0], [0.0, 0.1, 0.0], [0.0, -0.1, 0.0], [2.5, 1.5, 3.0]]
+    )
+    f.weights = np.full(5, 0.2)
+    e = f._make_estimate()
+    assert e.pose == pytest.approx((0.0, 0.0, 0.0), abs=1e-12)
+    # Each axis: two of four particles 0.1 off: variance 0.005.
+    assert np.array(e.covariance) == pytest.approx(np.diag([0.005, 0.005, 0.0]), abs=1e-12)
+    assert not e.lost  # the cluster holds 0.8 of the weight
+
+
+def test_sensor_reset_proposals_explain_the_sighting():
+    f = MonteCarloLocalizer(NAO2008, np.random.default_rng(1), start=(0.0, 0.0, 0.0))
+    obs = LandmarkObservation("post", 2.0, 0.3, (PLUS,), 1e-9, 1e-9, goal=1)
+    p = f._proposals(LandmarkFrame((obs,)), 50)
+    dx, dy = PLUS[0] - p[:, 0], PLUS[1] - p[:, 1]
+    assert np.hypot(dx, dy) == pytest.approx(np.full(50, 2.0))
+    assert wrap(np.arctan2(dy, dx) - p[:, 2]) == pytest.approx(np.full(50, 0.3))
