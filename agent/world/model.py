@@ -5,6 +5,7 @@ pose)."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from agent.localization.interface import Localizer
@@ -12,6 +13,7 @@ from agent.localization.observations import PoseEstimate
 from agent.world.ball import BallEstimate, BallFilter
 from agent.world.opponents import OpponentTrack, OpponentTracker
 from agent.world.percepts import Percepts
+from coordination.brain import Perceived
 
 
 @dataclass(frozen=True)
@@ -21,6 +23,13 @@ class WorldBelief:
     pose: PoseEstimate
     ball: BallEstimate | None
     opponents: tuple[OpponentTrack, ...]
+
+    def perceived(self, fallen: bool) -> Perceived:
+        """The team brain's input (``coordination.brain.Perceived``) from this belief."""
+        if self.ball is None:
+            return Perceived(self.pose.pose, (0.0, 0.0), math.inf, 0, fallen)
+        b = self.ball
+        return Perceived(self.pose.pose, b.position, b.age, b.frames, fallen)
 
 
 class WorldModel:

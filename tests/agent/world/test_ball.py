@@ -67,3 +67,15 @@ def test_age_and_relative_position():
     assert e.position == pytest.approx((1.0, 3.0), abs=1e-6)
     assert e.age == pytest.approx(0.5) and e.frames == 0
     assert e.relative((1.0, 1.0, math.pi / 2)) == pytest.approx((2.0, 0.0), abs=1e-6)
+
+
+def test_the_belief_feeds_the_team_brain():
+    from agent.world.model import WorldBelief
+
+    f = BallFilter()
+    f.update(AT_ORIGIN, seen_at(1.0, 0.5))
+    p = WorldBelief(AT_ORIGIN, f.estimate(), ()).perceived(fallen=False)
+    assert p.pose == (0.0, 0.0, 0.0) and p.ball == pytest.approx((1.0, 0.5))
+    assert (p.ball_age, p.ball_frames, p.fallen) == (0.0, 1, False)
+    never = WorldBelief(AT_ORIGIN, None, ()).perceived(fallen=True)
+    assert never.ball_age == math.inf and never.fallen
