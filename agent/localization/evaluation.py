@@ -340,6 +340,8 @@ def _summary(log: _Log, timer: _Timed, config: TrialConfig) -> dict:
     """Error figures over every frame but those between the kidnapping and the recovery (all
     frames after it when the filter never recovers); mean_error_all_m counts every frame."""
     recovery = recovery_time(log.t, log.xy, log.rad, config.kidnap_at_s, config)
+    if recovery is not None:
+        recovery = round(recovery, 3)  # whole frames: 1 / fps
     t = np.asarray(log.t)
     end = config.kidnap_at_s + (recovery if recovery is not None else math.inf)
     keep = (t <= config.kidnap_at_s) | (t > end)
