@@ -9,8 +9,10 @@ ball's true image radius + 3 px of the true centre); distance error |estimated -
 over the true positives; post side accuracy over detected posts matched to a true post (by the
 pixels inside the detected rectangle) that were given a side; corner id accuracy over
 detected corners matched to a visible concrete corner of the same shape (within 12 px), right
-when the candidate list is that one corner alone. Time: the pipeline alone, one core,
-median over frames (rendering excluded).
+when the candidate list is that one corner alone. Time: the pipeline alone (rendering
+excluded), median over frames, as CPU time of the one thread that runs it (numpy limited to
+one thread), so other work on a shared machine does not count; the wall-clock median is
+printed beside it.
 """
 
 from __future__ import annotations
@@ -65,7 +67,7 @@ def evaluate(seed: int, frames: int, width: int, height: int, fault: str | None 
     params = VisionParams()
     intr = Intrinsics(width, height)
     fx = Effects(fault=fault)
-    times, dist_err = [], []
+    times, walls, dist_err = [], [], []
     recall_n = recall_hit = det_n = det_hit = 0
     post_n = post_ok = post_unknown = post_false = 0
     corner_n = corner_ok = corner_contains = corner_false = 0
@@ -75,9 +77,10 @@ def evaluate(seed: int, frames: int, width: int, height: int, fault: str | None 
         view = random_view(rng)
         rendered = render(view.scene, view.robot_pose, view.camera_pose, intr, fx, rng)
         truth = truth_of(view.scene, view.robot_pose, rendered)
-        t0 = time.perf_counter()
+        c0, t0 = time.thread_time(), time.perf_counter()
         res = process(rendered.frame, rendered.camera, table, params)
-        times.append(time.perf_counter() - t0)
+        walls.append(time.perf_counter() - t0)
+        times.append(time.thread_time() - c0)
         hit = _ball_match(res, truth)
         if truth.ball is not None and truth.ball.pixels >= 20:
             recall_n += 1
@@ -124,6 +127,7 @@ def evaluate(seed: int, frames: int, width: int, height: int, fault: str | None 
         "corner_id_accuracy": ratio(corner_ok, corner_n),
         "ms_per_frame_median": round(1e3 * float(np.median(times)), 3),
         "ms_per_frame_p90": round(1e3 * float(np.percentile(times, 90)), 3),
+        "wall_ms_per_frame_median": round(1e3 * float(np.median(walls)), 3),
         "ball_frames_20px": recall_n,
         "ball_detections": det_n,
         "posts_with_side": post_n,

@@ -51,6 +51,8 @@ class Blob:
 def find_ball(frame, camera: Camera, table: ColorTable, scan: Scan, p: VisionParams):
     """(BallPercept or None, the candidate blobs examined)."""
     mask = _ORANGEISH[scan.classes]
+    if not mask.any():
+        return None, ()
     labels, n = ndimage.label(mask, structure=_EIGHT)
     if n == 0:
         return None, ()

@@ -12,6 +12,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from scipy import ndimage
 
 from agent.vision.camera import Camera
 from agent.vision.colors import SOFT, Color, lut, scan_classes
@@ -44,6 +45,7 @@ class PostPercept:
     position: tuple[float, float]  # robot ground frame
     rect: tuple[int, int, int, int]  # left, top, right, bottom (px, inclusive)
     distance_from: str  # "foot", "top" or "width"
+    axis: tuple[float, float] | None = None  # centre column = a * row + b, when fitted
 
 
 def _last_good(good: np.ndarray, bad_limit: int) -> int:
@@ -87,13 +89,17 @@ def _posts_of(frame, camera, table, scan, p, colour):
     if colour == "white":  # white posts stand above the field; white below it is lines
         rows = np.arange(scan.height)[:, None]
         mask &= rows < scan.field_edge[None, :]
+    if not mask.any():
+        return []
     r = runs(mask, min_length=max(3, int(p.post_min_height) // 2))
     if len(r) == 0:
         return []
-    first = _post_from_runs(frame, camera, table, scan, p, colour, member, r, None)
+    blobs, _ = ndimage.label(mask, structure=np.ones((3, 3), dtype=bool))
+    ctx = _Colour(colour, member, mask, blobs, r)
+    first = _post_from_runs(frame, camera, table, scan, p, ctx, None)
     if first is None:
         return []
-    second = _post_from_runs(frame, camera, table, scan, p, colour, member, r, first)
+    second = _post_from_runs(frame, camera, table, scan, p, ctx, first)
     if second is None:
         return [first]
     return _pair(first, second)
@@ -115,25 +121,54 @@ def _replace(post: PostPercept, **kw) -> PostPercept:
     return replace(post, **kw)
 
 
-def _post_from_runs(frame, camera, table, scan, p, colour, member, r, first):
+@dataclass(frozen=True, eq=False)
+class _Colour:
+    """One goal colour's scanline evidence: its mask, 8-connected blobs of it and its runs."""
+
+    name: str
+    member: np.ndarray
+    mask: np.ndarray
+    blobs: np.ndarray
+    runs: object
+
+
+def _post_from_runs(frame, camera, table, scan, p, ctx: _Colour, first):
     """The post seeded by the longest run left (for the second post: runs beside the first,
     on the side its identification allows)."""
-    order = np.argsort(-r.length, kind="stable")
+    r = ctx.runs
     xs = scan.cols[r.col]
+    allowed = np.ones(len(r), dtype=bool)
+    if first is not None:
+        l0, _, r0, _ = first.rect
+        margin = max(2, (r0 - l0 + 1))
+        allowed &= (xs < l0 - margin) | (xs > r0 + margin)
+        if first.side == "left":
+            allowed &= xs > r0
+        elif first.side == "right":
+            allowed &= xs < l0
+    idx = np.flatnonzero(allowed)
+    order = idx[np.argsort(-r.length[idx], kind="stable")]
     for k in order[:4]:
         x = int(xs[k])
-        if first is not None:
-            l0, _, r0, _ = first.rect
-            margin = max(2, (r0 - l0 + 1))
-            if l0 - margin <= x <= r0 + margin:
-                continue
-            if first.side == "left" and x < l0 or first.side == "right" and x > r0:
-                continue
         y = int((r.top[k] + r.bottom[k]) // 2)
-        post = _build(frame, camera, table, scan, p, colour, member, x, y, r, first)
-        if post is not None:
+        blob = int(ctx.blobs[y, r.col[k]])
+        post = _build(frame, camera, table, scan, p, ctx, x, y, blob, first)
+        if post is not None and (first is None or not _same_post(first, post)):
             return post
     return None
+
+
+def _same_post(a: PostPercept, b: PostPercept) -> bool:
+    """Whether b's rectangle is another core of (leaning) post a rather than the goal's other
+    post: a's axis, carried to b's middle row, runs through b."""
+    wa, wb = a.rect[2] - a.rect[0] + 1, b.rect[2] - b.rect[0] + 1
+    mid_b = (b.rect[1] + b.rect[3]) / 2.0
+    if a.axis is not None:
+        ca = a.axis[0] * mid_b + a.axis[1]
+    else:
+        ca = (a.rect[0] + a.rect[2]) / 2.0
+    cb = (b.rect[0] + b.rect[2]) / 2.0
+    return abs(ca - cb) < 1.5 * max(wa, wb)
 
 
 def _rectangle(frame, table, member, x, y, bad, core):
@@ -162,14 +197,15 @@ def _rectangle(frame, table, member, x, y, bad, core):
     return left, top + int(keep[0]), right, top + int(keep[-1]), cls
 
 
-def _build(frame, camera, table, scan, p, colour, member, x, y, r, first):
+def _build(frame, camera, table, scan, p, ctx: _Colour, x, y, blob, first):
     h, w, _ = frame.shape
+    member = ctx.member
     rect = _rectangle(frame, table, member, x, y, p.post_bad_pixels, p.post_core_fraction)
     if rect is None:
         return None
     left, top, right, bottom, cls = rect
     width, height = right - left + 1, bottom - top + 1
-    cut_top, cut_bottom = top <= 1, bottom >= h - 2
+    cut_top, cut_bottom = top <= 3, bottom >= h - 2
     horizon = float(camera.horizon_rows(np.array([(left + right) / 2.0]))[0])
     soft = float(_SOFT[cls].mean())
     # Filters: big enough, tall and thin, standing on the field and reaching above the horizon.
@@ -185,7 +221,7 @@ def _build(frame, camera, table, scan, p, colour, member, x, y, r, first):
         return None
     if first is not None and not (0.25 <= height / (first.rect[3] - first.rect[1] + 1) <= 4.0):
         return None
-    side, id_cert = _identify(frame, table, scan, member, left, top, right, bottom, r, cut_top)
+    side, id_cert, axis = _identify(scan, ctx, blob, (left, top, right, bottom), cut_top)
     small = height < 3 * p.scaled(w, p.post_min_height)
     if id_cert == Certainty.NONE and small and first is None:
         return None  # the seed throws small unidentified posts away
@@ -194,45 +230,118 @@ def _build(frame, camera, table, scan, p, colour, member, x, y, r, first):
         return None
     cert = Certainty.SURE if not (cut_top or cut_bottom) else Certainty.LIKELY
     return PostPercept(
-        colour, side, id_cert, cert, math.hypot(*pos), math.atan2(pos[1], pos[0]), pos,
-        (left, top, right, bottom), how,
+        ctx.name, side, id_cert, cert, math.hypot(*pos), math.atan2(pos[1], pos[0]), pos,
+        (left, top, right, bottom), how, axis,
     )  # fmt: skip
 
 
-def _identify(frame, table, scan, member, left, top, right, bottom, r, cut_top):
-    """(side, certainty) of a post by the methods of section 2.4.2, most reliable first."""
-    h, w, _ = frame.shape
+def _identify(scan: Scan, ctx: _Colour, blob: int, rect, cut_top: bool):
+    """(side, certainty) of a post by the methods of section 2.4.2, most reliable first.
+
+    The post's blob of colour on the scanlines shows the crossbar: the blob reaching out from
+    the top of the post to one side only. The post's own edges are fitted down its lower part,
+    since a post that stands upright in the world leans in a pitched and turned camera's image.
+    """
+    left, top, right, bottom = rect
     pw = right - left + 1
-    # The crossbar: colour in a box beside the top of the post.
-    if not cut_top:
-        band = (top, min(h, top + max(3, pw)))
-        reach = max(3 * pw, 6)
-        lbox = _fraction(frame, table, member, band, (max(0, left - reach), left))
-        rbox = _fraction(frame, table, member, band, (right + 1, min(w, right + 1 + reach)))
-        if rbox >= 0.5 and lbox < 0.2:
-            return "left", Certainty.SURE
-        if lbox >= 0.5 and rbox < 0.2:
-            return "right", Certainty.SURE
+    step = int(scan.cols[1] - scan.cols[0]) if len(scan.cols) > 1 else 1
+    comp = ctx.blobs == blob if blob > 0 else ctx.mask
+    axis = post_axis(comp, scan.cols, rect, pw, step)
+    ext = None if axis is None else _reach_beyond_post(comp, scan.cols, rect, axis)
+    centre = None
+    if axis is not None:
+        centre = (float(axis[0][0] + axis[1][0]) / 2.0, float(axis[0][1] + axis[1][1]) / 2.0)
+    span = (left - pw, right + pw)
+    _, cols = np.nonzero(comp)
+    if len(cols):
+        span = (int(scan.cols[cols].min()) - pw, int(scan.cols[cols].max()) + pw)
+    if ext is not None and not cut_top:
+        ext_l, ext_r, edge_l, edge_r = ext
+        # A crossbar running out of the image counts however much of it shows.
+        need_l = 2 * step if edge_l else max(3 * pw, 3 * step)
+        need_r = 2 * step if edge_r else max(3 * pw, 3 * step)
+        if ext_r >= need_r and ext_l <= 1.5 * step:
+            return "left", Certainty.SURE, centre
+        if ext_l >= need_l and ext_r <= 1.5 * step:
+            return "right", Certainty.SURE, centre
     # 1. A run on one side big enough to be another post?
-    xs = scan.cols[r.col]
+    r = ctx.runs
+    xr = scan.cols[r.col]
     tall = r.length >= 0.5 * (bottom - top + 1)
-    on_left = bool(np.any(tall & (xs < left - pw)))
-    on_right = bool(np.any(tall & (xs > right + pw)))
+    on_left = bool(np.any(tall & (xr < span[0])))
+    on_right = bool(np.any(tall & (xr > span[1])))
     if on_left != on_right:
-        return ("left" if on_right else "right"), Certainty.LIKELY
-    # 2. Can we scan out significantly farther on one side than the other (under the top)?
-    row = min(h - 1, top + max(1, pw // 2))
-    far_l = left - horizontal_scan(frame, table, member, left, row, -1, 3)
-    far_r = horizontal_scan(frame, table, member, right, row, +1, 3) - right
-    if max(far_l, far_r) >= 2 * pw and max(far_l, far_r) >= 3 * max(1, min(far_l, far_r)):
-        return ("left" if far_r > far_l else "right"), Certainty.LIKELY
+        return ("left" if on_right else "right"), Certainty.LIKELY, centre
+    # 2. Can we scan out significantly farther on one side than the other (at the top)?
+    if ext is not None and not cut_top:
+        ext_l, ext_r = ext[:2]
+        if max(ext_l, ext_r) >= 2 * max(pw, step) and max(ext_l, ext_r) >= 3 * max(
+            step, min(ext_l, ext_r)
+        ):
+            return ("left" if ext_r > ext_l else "right"), Certainty.LIKELY, centre
     # 3. A preponderance of colour on one side or the other?
-    colour = member[scan.classes]
-    cl = int(colour[:, scan.cols < left].sum())
-    cr = int(colour[:, scan.cols > right].sum())
-    if max(cl, cr) >= 2 * max(1, min(cl, cr)) and max(cl, cr) >= 10:
-        return ("left" if cr > cl else "right"), Certainty.UNSURE
-    return "unknown", Certainty.NONE
+    cl = int(ctx.mask[:, scan.cols < span[0]].sum())
+    cr = int(ctx.mask[:, scan.cols > span[1]].sum())
+    if max(cl, cr) >= 3 * max(1, min(cl, cr)) and max(cl, cr) >= 20:
+        return ("left" if cr > cl else "right"), Certainty.UNSURE, centre
+    return "unknown", Certainty.NONE, centre
+
+
+def _segment_at(row: np.ndarray, cols: np.ndarray, lo: float, hi: float):
+    """(left, right) pixel columns of the run of True in ``row`` (one row of scanline
+    classes) that overlaps [lo, hi], widest overlap first; None if none does."""
+    padded = np.r_[False, row, False].astype(np.int8)
+    d = np.diff(padded)
+    starts, ends = np.flatnonzero(d == 1), np.flatnonzero(d == -1) - 1
+    best = None
+    for s0, e0 in zip(starts.tolist(), ends.tolist(), strict=True):
+        a, b = int(cols[s0]), int(cols[e0])
+        overlap = min(b, hi) - max(a, lo)
+        if overlap >= -4 and (best is None or overlap > best[0]):
+            best = (overlap, a, b)
+    return None if best is None else (best[1], best[2])
+
+
+def scan_width(scan: Scan) -> int:
+    return int(scan.cols[-1]) + int(scan.cols[0]) + 1
+
+
+def post_axis(comp: np.ndarray, cols: np.ndarray, rect, pw: int, step: int):
+    """Fits of the post's left and right edge columns against the row, from rows of the lower
+    part of the post (``np.polyfit`` coefficients), or None."""
+    left, top, right, bottom = rect
+    height = bottom - top + 1
+    fit_rows = np.linspace(top + 0.45 * height, bottom - 1, 8).astype(int)
+    centre = (left + right) / 2.0
+    pts = []
+    for r in fit_rows:
+        seg = _segment_at(comp[r], cols, centre - pw, centre + pw)
+        if seg is not None and seg[1] - seg[0] <= 3 * pw + 2 * step:
+            pts.append((r, seg[0], seg[1]))
+    if len(pts) < 3:
+        return None
+    pr = np.array(pts, dtype=float)
+    return np.polyfit(pr[:, 0], pr[:, 1], 1), np.polyfit(pr[:, 0], pr[:, 2], 1)
+
+
+def _reach_beyond_post(comp: np.ndarray, cols: np.ndarray, rect, axis):
+    """How far the post's blob reaches left and right of the post's own edges near its top,
+    and whether that reach runs out of the image on each side."""
+    left, top, right, bottom = rect
+    pw = right - left + 1
+    a_l, a_r = axis
+    ext_l = ext_r = 0.0
+    edge_l = edge_r = False
+    for r in range(top, min(bottom, top + max(4, 2 * pw)) + 1, 2):
+        lo, hi = float(np.polyval(a_l, r)), float(np.polyval(a_r, r))
+        seg = _segment_at(comp[r], cols, lo, hi)
+        if seg is None:
+            continue
+        if lo - seg[0] > ext_l:
+            ext_l, edge_l = lo - seg[0], seg[0] <= cols[0]
+        if seg[1] - hi > ext_r:
+            ext_r, edge_r = seg[1] - hi, seg[1] >= cols[-1]
+    return ext_l, ext_r, edge_l, edge_r
 
 
 def _fraction(frame, table, member, rows, cols) -> float:

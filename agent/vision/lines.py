@@ -80,88 +80,95 @@ def make_line(xs, ys, camera: Camera | None = None) -> VisualLine:
 # -- line points ---------------------------------------------------------------------------
 
 
-def _pairs(up: np.ndarray, down: np.ndarray, max_len: int) -> list[tuple[int, int]]:
-    """(start, end) positions along one scanline, in scan order: the first uphill edge, then
-    the downhill edge after it - the last of a few adjacent ones, so a soft edge of two or
-    three pixels does not shorten the line (section 2.6.2)."""
-    out = []
-    i = j = 0
-    while i < len(up):
-        s = up[i]
-        while j < len(down) and down[j] <= s:
-            j += 1
-        if j >= len(down):
-            break
-        e = down[j]
-        while j + 1 < len(down) and down[j + 1] - down[j] <= 2:
-            j += 1
-            e = down[j]
-        if e - s <= max_len:
-            out.append((int(s), int(e)))
-        while i < len(up) and up[i] <= e:
-            i += 1
-    return out
+def pairs(dd: np.ndarray, limit: np.ndarray, threshold: int, max_len: int):
+    """Line crossings on many scanlines at once. ``dd[i, k]`` is the luma step from position k
+    to k+1 of scanline i, in scan order; positions from ``limit[i]`` on are not looked at.
+
+    Returns (scanline, s, e): the first white position after an uphill edge and the last one
+    before the downhill edge that follows. Of a few downhill edges close together the last is
+    taken, so a soft edge of two or three pixels does not shorten the line (section 2.6.2);
+    of several uphill edges before one downhill edge, the first.
+    """
+    n, length = dd.shape
+    valid = np.arange(length)[None, :] < (limit[:, None] - 1)
+    ui, uk = np.nonzero((dd > threshold) & valid)
+    di, dk = np.nonzero((dd < -threshold) & valid)
+    if len(ui) == 0 or len(di) == 0:
+        empty = np.zeros(0, dtype=np.int64)
+        return empty, empty, empty
+    span = length + 8
+    up_key = ui * span + uk + 1  # first white position
+    down_key = di * span + dk  # last white position
+    # Runs of downhill edges at most two apart on one scanline; each run ends at its last.
+    new_run = np.r_[True, (np.diff(down_key) > 2)]
+    run_id = np.cumsum(new_run) - 1
+    run_last = down_key[np.r_[np.flatnonzero(new_run)[1:] - 1, len(down_key) - 1]]
+    nxt = np.searchsorted(down_key, up_key, side="left")
+    ok = nxt < len(down_key)
+    up_key, nxt = up_key[ok], nxt[ok]
+    same_line = (down_key[nxt] // span) == (up_key // span)
+    up_key, nxt = up_key[same_line], nxt[same_line]
+    if len(up_key) == 0:
+        empty = np.zeros(0, dtype=np.int64)
+        return empty, empty, empty
+    runs = run_id[nxt]
+    first = np.r_[True, runs[1:] != runs[:-1]]  # ups are sorted: keep the first per run
+    up_key, runs = up_key[first], runs[first]
+    end = run_last[runs]
+    keep = (end - up_key) <= max_len
+    line = up_key[keep] // span
+    return line, up_key[keep] - line * span, end[keep] - line * span
+
+
+def _checked(classes: np.ndarray, line, s, e) -> np.ndarray:
+    """Mask of crossings (scanline, s, e) that are mostly white inside with green beyond both
+    ends; ``classes[i, k]``: class at position k of scanline i in scan order."""
+    n, length = classes.shape
+    ok = (s - 3 >= 0) & (e + 3 < length)
+    line, s, e = line[ok], s[ok], e[ok]
+    white = _WHITE[classes]
+    cw = np.zeros((n, length + 1), dtype=np.int32)
+    np.cumsum(white, axis=1, out=cw[:, 1:])
+    frac = (cw[line, e + 1] - cw[line, s]) / (e - s + 1)
+    green = _GREEN[classes]
+    before = green[line, s - 2] | green[line, s - 3]
+    after = green[line, e + 2] | green[line, e + 3]
+    good = np.zeros(len(ok), dtype=bool)
+    good[np.flatnonzero(ok)] = (frac >= 0.6) & before & after
+    return good
 
 
 def _vertical_points(scan: Scan, p: VisionParams, max_len: int):
     step = max(1, p.line_column_step // p.column_step)
-    luma = scan.luma[:, ::step]
-    classes = scan.classes[:, ::step]
+    luma = scan.luma[::-1, ::step].T  # scanline i = column, position k = row h-1-k
+    classes = scan.classes[::-1, ::step].T
     cols = scan.cols[::step]
-    edge = scan.field_edge[::step]
-    h = luma.shape[0]
-    # Scanning up: position k is row h-1-k; delta[k] is the step from position k to k+1.
-    d = luma[-2::-1] - luma[:0:-1]
-    out_x, out_y = [], []
-    for j in range(len(cols)):
-        limit = h - 1 - int(edge[j])
-        col = d[:limit, j]
-        up = np.flatnonzero(col > p.edge_threshold) + 1
-        down = np.flatnonzero(col < -p.edge_threshold)
-        for s, e in _pairs(up, down, max_len):
-            r_low, r_high = h - 1 - s, h - 1 - e  # rows of the first and last white pixel
-            if not _good(classes[:, j], r_low, r_high, +1):
-                continue
-            out_x.append(float(cols[j]) + 0.5)
-            out_y.append((r_low + r_high) / 2.0 + 0.5)
-    return out_x, out_y
-
-
-def _good(profile: np.ndarray, a: int, b: int, outward: int) -> bool:
-    """White between positions a and b of a scanline's classes and green beyond both ends."""
-    lo, hi = min(a, b), max(a, b)
-    n = len(profile)
-    if lo - 2 < 0 or hi + 2 >= n:
-        return False
-    inner = profile[lo : hi + 1]
-    if _WHITE[inner].mean() < 0.6:
-        return False
-    return bool(_GREEN[profile[lo - 2]] or _GREEN[profile[lo - 3 if lo >= 3 else lo - 2]]) and bool(
-        _GREEN[profile[hi + 2]] or _GREEN[profile[min(n - 1, hi + 3)]]
-    )
+    h = luma.shape[1]
+    limit = h - scan.field_edge[::step]
+    line, s, e = pairs(luma[:, 1:] - luma[:, :-1], limit, p.edge_threshold, max_len)
+    good = _checked(classes, line, s, e)
+    line, s, e = line[good], s[good], e[good]
+    return cols[line] + 0.5, (h - 1) - (s + e) / 2.0 + 0.5
 
 
 def _horizontal_points(frame, table, scan: Scan, p: VisionParams, max_len: int):
     h, w, _ = frame.shape
     top = int(max(scan.field_edge.min(), 0))
     rows = np.arange(h - 1 - p.line_row_step // 2, top, -p.line_row_step)
-    out_x, out_y = [], []
     if len(rows) == 0:
-        return out_x, out_y
+        return np.zeros(0), np.zeros(0)
     luma = frame[rows, :, 0].astype(np.int16)
-    d = luma[:, 1:] - luma[:, :-1]
-    for i, row in enumerate(rows):
-        up = np.flatnonzero(d[i] > p.edge_threshold) + 1
-        down = np.flatnonzero(d[i] < -p.edge_threshold)
-        pairs = _pairs(up, down, max_len)
-        if not pairs:
-            continue
-        cls = classify_points(frame, table, np.full(w, row), np.arange(w))
-        for s, e in pairs:
-            if _good(cls, s, e, +1):
-                out_x.append((s + e) / 2.0 + 0.5)
-                out_y.append(float(row) + 0.5)
-    return out_x, out_y
+    line, s, e = pairs(luma[:, 1:] - luma[:, :-1], np.full(len(rows), w), p.edge_threshold, max_len)
+    if len(line) == 0:
+        return np.zeros(0), np.zeros(0)
+    used = np.unique(line)
+    classes = np.zeros((len(rows), w), dtype=np.uint8)
+    rr = np.repeat(rows[used], w)
+    cc = np.tile(np.arange(w), len(used))
+    classes[used] = classify_points(frame, table, rr, cc).reshape(len(used), w)
+    good = _checked(classes, line, s, e)
+    line, s, e = line[good], s[good], e[good]
+    return (s + e) / 2.0 + 0.5, rows[line] + 0.5
 
 
 def line_points(frame, camera: Camera, table: ColorTable, scan: Scan, p: VisionParams):
@@ -169,8 +176,8 @@ def line_points(frame, camera: Camera, table: ColorTable, scan: Scan, p: VisionP
     max_len = int(p.scaled(frame.shape[1], 60))
     vx, vy = _vertical_points(scan, p, max_len)
     hx, hy = _horizontal_points(frame, table, scan, p, max_len)
-    xs = np.array(vx + hx)
-    ys = np.array(vy + hy)
+    xs = np.r_[vx, hx].astype(np.float64)
+    ys = np.r_[vy, hy].astype(np.float64)
     if len(xs) == 0:
         return xs, ys
     order = np.lexsort((ys, xs))  # by x, then y (section 2.6.3)

@@ -38,6 +38,8 @@ def find_robots(frame, camera: Camera, table: ColorTable, scan: Scan, p: VisionP
     h = frame.shape[0]
     for team, colour in TEAMS.items():
         mask = scan.classes == colour
+        if not mask.any():
+            continue
         labels, n = ndimage.label(mask, structure=_EIGHT)
         if n == 0:
             continue
