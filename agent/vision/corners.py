@@ -157,8 +157,9 @@ def at_centre_circle(lines: list[VisualLine], corners: list[VisualCorner]) -> bo
 
 @lru_cache(maxsize=16)
 def _inner_outer_possible(field: FieldGeometry) -> dict[str, tuple[bool, bool]]:
-    """For each concrete L: can a robot on the carpet see it as inner, as outer?"""
-    c = field.carpet
+    """For each concrete L: can a robot on the field see it as inner, as outer? (Robots play
+    inside the outer lines; seen from there the field's own corners are always inner.)"""
+    c = field.bounds.grown(-0.01)  # inside the lines, not on them
     xs = np.linspace(c.x_min, c.x_max, 41)
     ys = np.linspace(c.y_min, c.y_max, 29)
     out = {}
@@ -170,27 +171,28 @@ def _inner_outer_possible(field: FieldGeometry) -> dict[str, tuple[bool, bool]]:
     return out
 
 
-def _post_position(field: FieldGeometry, goals: dict[int, str], post: PostPercept):
-    """Field position of a post identified by colour and side, or None."""
+def _post_positions(field: FieldGeometry, goals: dict[int, str], post: PostPercept):
+    """Field positions the post may stand at: one when its colour and side are known, both
+    posts of its goal when the side is not (a goal colour at one end only)."""
     sides = [s for s, colour in goals.items() if colour == post.colour]
-    if len(sides) != 1 or post.side not in ("left", "right"):
-        return None
+    if len(sides) != 1:
+        return ()
     s = sides[0]
     a, b = field.goal_post_centres(s)  # (+y, -y)
+    if post.side not in ("left", "right") or post.id_certainty < Certainty.LIKELY:
+        return (a, b)
     # Facing the goal at +x, left is +y; facing the goal at -x, left is -y.
-    return a if (post.side == "left") == (s > 0) else b
+    return (a,) if (post.side == "left") == (s > 0) else (b,)
 
 
 def identify(corners: list[VisualCorner], posts, p: VisionParams) -> list[VisualCorner]:
-    """Each VisualCorner with the ConcreteCorners it may be (section 2.6.9)."""
+    """Each VisualCorner with the ConcreteCorners it may be (section 2.6.9): those of its
+    shape whose distance to every visible post is about the distance measured on the
+    ground; all of its shape again when none is left."""
     field = p.field
     possible = _inner_outer_possible(field)
-    known = [
-        (post, _post_position(field, p.goals, post))
-        for post in posts
-        if post.id_certainty >= Certainty.LIKELY
-    ]
-    known = [(post, at) for post, at in known if at is not None]
+    known = [(post, _post_positions(field, p.goals, post)) for post in posts]
+    known = [(post, at) for post, at in known if at]
     out = []
     for vc in corners:
         pool: list[ConcreteCorner] = [
@@ -204,10 +206,13 @@ def identify(corners: list[VisualCorner], posts, p: VisionParams) -> list[Visual
 
 
 def _fits_posts(vc: VisualCorner, c: ConcreteCorner, known, p: VisionParams) -> bool:
-    for post, at in known:
+    for post, places in known:
         est = math.dist(vc.position, post.position)
-        actual = math.dist(c.position, at)
-        if abs(est - actual) > max(p.corner_post_tolerance, 0.25 * actual):
+        if not any(
+            abs(est - math.dist(c.position, at))
+            <= max(p.corner_post_tolerance, 0.25 * math.dist(c.position, at))
+            for at in places
+        ):
             return False
     return True
 
