@@ -37,9 +37,10 @@ class FrameResult:
     robots: tuple[RobotPercept, ...]
     at_centre_circle: bool
     # For the debug overlay:
-    scan: Scan
+    scan: Scan | None
     blobs: tuple[Blob, ...]
     line_points: tuple[np.ndarray, np.ndarray]
+    camera_fault: str | None = None  # "black": the camera gave no image (section 2.7.2)
 
 
 def as_camera(camera, frame_shape) -> Camera:
@@ -48,6 +49,12 @@ def as_camera(camera, frame_shape) -> Camera:
         return camera
     h, w = frame_shape[:2]
     return Camera(Intrinsics(w, h), np.asarray(camera, dtype=float))
+
+
+def is_black(frame: np.ndarray, threshold: float = 12.0) -> bool:
+    """A frame with next to no light anywhere (the second camera fault of section 2.7.2),
+    judged on a sparse grid of pixels."""
+    return float(frame[::16, ::16, 0].mean()) < threshold
 
 
 def process(
@@ -68,6 +75,9 @@ def process(
         raise ValueError("the camera's intrinsics and the frame differ in size")
     table = table if table is not None else shipped_table()
     p = params if params is not None else VisionParams()
+    if is_black(frame):
+        empty = np.zeros(0)
+        return FrameResult(None, (), (), (), (), False, None, (), (empty, empty), "black")
     step = max(2, int(round(p.scaled(frame.shape[1], p.column_step))) & ~1)
     s = scan(frame, cam, table, step)
     posts = find_posts(frame, cam, table, s, p)
@@ -83,3 +93,28 @@ def process(
     return FrameResult(
         ball, posts, tuple(lines), tuple(corners), robots, centre, s, blobs, (xs, ys)
     )
+
+
+class Vision:
+    """The pipeline as a robot runs it: the colour table, the U/V order found at start, and
+    ``process`` per frame. ``start`` runs the ball test of section 2.7.2 until it decides."""
+
+    def __init__(self, table: ColorTable | None = None, params: VisionParams | None = None):
+        self.table = table if table is not None else shipped_table()
+        self.params = params if params is not None else VisionParams()
+        self.uv_swapped: bool | None = None
+        self._active = self.table
+
+    def start(self, image: np.ndarray, camera: Camera | np.ndarray) -> bool | None:
+        """Decide the U/V order from a frame that shows the ball; None while undecided."""
+        from agent.vision.uvswap import uv_swapped
+
+        frame = as_frame(image)
+        swapped = uv_swapped(frame, as_camera(camera, frame.shape), self.table, self.params)
+        if swapped is not None:
+            self.uv_swapped = swapped
+            self._active = self.table.swapped() if swapped else self.table
+        return swapped
+
+    def process(self, image: np.ndarray, camera: Camera | np.ndarray) -> FrameResult:
+        return process(image, camera, self._active, self.params)
