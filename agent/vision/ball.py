@@ -190,7 +190,7 @@ def _filters(camera, p, cls, comp, centre_w, u, v, radius, count, soft, occluded
     if at is None:
         return "no ground there"
     expected = expected_radius_px(camera, at[0], at[1], ball_r, ball_r)
-    lo, hi = (0.55, 1.7) if small else (0.45, 2.2)
+    lo, hi = (0.55, 1.7) if small else (0.5, 1.7)
     if not (lo * expected <= radius <= hi * expected):
         return f"radius {radius:.1f} px where a ball would be {expected:.1f} px"
     if soft > (0.2 if small else p.ball_max_soft):

@@ -34,12 +34,16 @@ def fit_circle(x: np.ndarray, y: np.ndarray) -> tuple[float, float, float] | Non
 
 def sphere_from_size(camera: Camera, u: float, v: float, radius_px: float, radius_m: float):
     """Ground-frame (x, y) of a sphere of ``radius_m`` whose image is a circle of ``radius_px``
-    centred on (u, v): the range follows from the angle the circle subtends."""
-    f = 0.5 * (camera.intrinsics.fx + camera.intrinsics.fy)
-    alpha = math.atan2(radius_px, f)
-    rng = radius_m / math.sin(alpha)
-    d = camera.rays(np.array([u]), np.array([v]))[0]
-    d = d / np.linalg.norm(d)
+    centred on (u, v): the range follows from the angle the circle subtends, measured across
+    the tangential direction (off the optical axis a sphere's image stretches radially)."""
+    k = camera.intrinsics
+    ru, rv = u - k.cx, v - k.cy
+    norm = math.hypot(ru, rv)
+    tu, tv = (-rv / norm, ru / norm) if norm > 1e-6 else (1.0, 0.0)
+    rays = camera.rays(np.array([u, u + radius_px * tu]), np.array([v, v + radius_px * tv]))
+    d, e = rays[0] / np.linalg.norm(rays[0]), rays[1] / np.linalg.norm(rays[1])
+    alpha = math.acos(float(np.clip(d @ e, -1.0, 1.0)))
+    rng = radius_m / math.sin(max(alpha, 1e-9))
     p = camera.position + rng * d
     return float(p[0]), float(p[1])
 

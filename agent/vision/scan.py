@@ -90,7 +90,7 @@ def _field_edge(classes: np.ndarray, window: int = 8, need: int = 5) -> np.ndarr
     np.cumsum(green, axis=0, out=c[1:])
     rows = np.arange(h - window + 1)
     count = c[rows + window] - c[rows]
-    ok = count >= need
+    ok = (count >= need) & (green[rows] > 0)
     first = np.argmax(ok, axis=0)
     return np.where(ok.any(axis=0), first, h)
 
