@@ -37,3 +37,11 @@ def test_recovery_time_needs_the_hold():
     xy2 = [1.0] * 6 + [0.1] * 3 + [1.0] + [0.1] * 10  # a relapse at 4.5 s
     assert recovery_time(t, xy2, rad, since=1.0, config=cfg) == 4.0
     assert recovery_time(t, [1.0] * 20, rad, since=1.0, config=cfg) is None
+
+
+def test_the_trial_runs_on_rendered_vision():
+    cfg = TrialConfig(seconds=3.0, kidnap_at_s=1.5, vision_hz=10.0)
+    r = run_trial(2, cfg, observations="rendered")
+    assert r["run"]["observations"] == "rendered"
+    # Before the kidnapping the filter starts at the true pose and vision keeps it there.
+    assert r["mcl"]["mean_error_m"] < 0.3
