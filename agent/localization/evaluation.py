@@ -40,8 +40,10 @@ OBSERVATION_SOURCES = ("model", "rendered")
 @dataclass(frozen=True)
 class TrialConfig:
     """seconds: route length; fps: camera frames per second; kidnap_at_s: when the robot is
-    carried away; opponents: how many walk about; head_period_s / head_yaw_rad: the head's
-    scan; odometry_*: the walk odometry's error (a per-run scale bias and per-frame noise)."""
+    carried away; opponents: how many walk about; kick_every_s: how often the ball is sent
+    rolling; head_period_s / head_yaw_rad: the head's scan; odometry_*: the walk odometry's
+    error (a per-run scale bias and per-frame noise); vision_hz, resolution, camera_pitch_rad:
+    the rendered camera's."""
 
     seconds: float = 120.0
     fps: float = 30.0
@@ -55,6 +57,7 @@ class TrialConfig:
     recovery_xy_m: float = 0.3
     recovery_rad: float = 0.3
     recovery_hold_s: float = 2.0
+    kick_every_s: float = 15.0
     vision_hz: float = 10.0
     resolution: tuple[int, int] = (320, 240)
     camera_pitch_rad: float = 0.25
@@ -181,9 +184,12 @@ def run_trial(
     dt = 1.0 / config.fps
     frames = int(round(config.seconds * config.fps))
     kidnap_frame = int(round(config.kidnap_at_s * config.fps))
+    kick_every = int(round(config.kick_every_s * config.fps))
     for k in range(frames):
         if k == kidnap_frame:
             world.place_robot(0, *_kidnap_spot(field, world.state().poses[0], rng_route))
+        if k and k % kick_every == 0:
+            _kick_ball(world, rng_route)
         poses = world.state().poses
         world.drive(route.commands(poses), dt, [float(h) for h in poses[:, 2]])
         world.step(dt)
@@ -217,6 +223,12 @@ def run_trial(
         "kidnap_at_s": config.kidnap_at_s,
     }
     return report
+
+
+def _kick_ball(world: World, rng: np.random.Generator) -> None:
+    """Somebody kicked it: the ball rolls off at 0.5 to 1.5 m/s in a random direction."""
+    speed, direction = rng.uniform(0.5, 1.5), rng.uniform(-math.pi, math.pi)
+    world.ball_body.velocity = (speed * math.cos(direction), speed * math.sin(direction))
 
 
 def _kidnap_spot(field: FieldGeometry, now: np.ndarray, rng: np.random.Generator) -> Pose:
