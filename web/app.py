@@ -21,6 +21,8 @@ from web.editor.preview import PreviewSettings, PreviewView
 from web.editor.state import Change, EditorState, Selection
 from web.editor.tree import TreePanel
 from web.field_view import FieldView
+from web.guard import Guard, guarding, new_token, tokened_url
+from web.uploads import MAX_MESSAGE_BYTES, limit_uploads
 
 VIEWS = ("Editor", "Live simulator")
 
@@ -40,9 +42,17 @@ class EditorApp:
         port: int = 8080,
         live: bool = True,
         state: EditorState | None = None,
+        backups: int | None = None,
     ) -> None:
         self.state = state or EditorState.open(path)
-        self.server = viser.ViserServer(host=host, port=port, label="playbook edit", verbose=False)
+        if backups is not None:
+            self.state.backups = backups
+        self.guard = Guard(host, new_token(), max_message=MAX_MESSAGE_BYTES)
+        with guarding(self.guard):
+            self.server = viser.ViserServer(
+                host=host, port=port, label="playbook edit", verbose=False
+            )
+        limit_uploads(self.server.gui, self.state.say)
         self.dragger = Dragger()
         pb = self.state.playbook
         self._seen = _Seen(field_name=pb.field.name)
@@ -81,7 +91,8 @@ class EditorApp:
 
     @property
     def url(self) -> str:
-        return f"http://{self.server.get_host()}:{self.server.get_port()}"
+        """The page's address with the token that opens it (``web.guard``)."""
+        return tokened_url(self.server.get_host(), self.server.get_port(), self.guard.token)
 
     def _on_change(self, change: Change) -> None:
         pb = self.state.playbook
