@@ -25,6 +25,8 @@ class CalibrateApp:
         server, gui = self.server, self.server.gui
         server.scene.world_axes.visible = False
         server.scene.configure_environment_map(None)
+        # The frame must show its own colours: no scene light may shade it.
+        server.scene.configure_default_lights(enabled=False)
         gui.configure_theme(control_width="large", show_logo=False, show_share_button=False)
         gui.set_panel_label("playbook calibrate")
         w, h = session.size
@@ -106,9 +108,10 @@ class CalibrateApp:
     def refresh(self) -> None:
         img = self.session.image()
         h, w, _ = img.shape
+        # viser lays an image's first row at -y; the frame's top belongs at the screen's top.
         handle = self.server.scene.add_image(
             "/frame",
-            img,
+            np.ascontiguousarray(img[::-1]),
             w / SCALE,
             h / SCALE,
             format="png",
@@ -122,8 +125,8 @@ class CalibrateApp:
         pixel = self.pixel_of(event.ray_origin, event.ray_direction)
         if pixel is None:
             return
-        self.clicks += 1
         self._do(self.session.click, *pixel)
+        self.clicks += 1  # after the click is handled, so a waiter sees its result
 
     def pixel_of(self, origin, direction) -> tuple[int, int] | None:
         """The frame pixel (col, row) a click ray meets; the image lies in the plane z = 0,
