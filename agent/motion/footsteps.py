@@ -20,7 +20,8 @@ import numpy as np
 
 from agent.motion.nao import HIP_OFFSET_Y, WALK_COM_HEIGHT
 from agent.platform.base import Pose2D, Velocity
-from coordination.sim.walk import NAO_WALK, WalkLimits, limit_command, wrap
+from coordination.sim.walk import NAO_WALK, WalkLimits, limit_command
+from playbook.runtime import wrap_angle as wrap
 
 Foot = str  # "left" or "right"
 WALK_LIMITS = replace(NAO_WALK, sideways_mps=0.15)

@@ -33,7 +33,8 @@ from agent.motion.footsteps import FootPose, Stance, Step, WalkParams
 from agent.motion.kinematics import inverse_legs
 from agent.motion.preview import GRAVITY, CartTable, PreviewController
 from agent.platform.base import Pose2D, Velocity
-from coordination.sim.walk import walk_command, wrap
+from coordination.sim.walk import walk_command
+from playbook.runtime import wrap_angle as wrap
 
 
 @dataclass(frozen=True)

@@ -1,5 +1,5 @@
 """Seeded random scenes and camera views for data sets, tests and the benchmark: a robot
-somewhere on the carpet, its head turned and pitched, the ball often in view, a few robots
+somewhere on the field, its head turned and pitched, the ball often in view, a few robots
 of both teams about. Every random number comes from the generator passed in."""
 
 from __future__ import annotations
@@ -9,12 +9,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from agent.vision.camera import look_pose
+from agent.motion.cameras import camera_pose_ground
 from agent.vision.render import Scene, SceneRobot
 from playbook.field import NAO2008, FieldGeometry
-
-#: Height of the top camera of a standing Nao, metres, until poses come from the kinematics.
-STANDING_CAMERA_HEIGHT = 0.51
 
 
 @dataclass(frozen=True, eq=False)
@@ -25,7 +22,9 @@ class View:
 
 
 def random_view(rng: np.random.Generator, field: FieldGeometry = NAO2008,
-                goals: dict[int, str] | None = None) -> View:  # fmt: skip
+                goals: dict[int, str] | None = None, camera: str = "top") -> View:  # fmt: skip
+    """A standing robot's view through ``camera`` ("top" or "bottom"), the camera's pose from
+    the head kinematics (``agent.motion.cameras``)."""
     hl, hw = field.half_length, field.half_width
     x = float(rng.uniform(-hl, hl))
     y = float(rng.uniform(-hw, hw))
@@ -48,4 +47,4 @@ def random_view(rng: np.random.Generator, field: FieldGeometry = NAO2008,
         robots.append(SceneRobot(rx, ry, "red" if rng.uniform() < 0.5 else "blue"))
     kw = {"goals": goals} if goals is not None else {}
     scene = Scene(field=field, ball=ball, robots=tuple(robots), **kw)
-    return View(scene, (x, y, heading), look_pose(STANDING_CAMERA_HEIGHT, pitch, yaw))
+    return View(scene, (x, y, heading), camera_pose_ground(camera, yaw, pitch))
