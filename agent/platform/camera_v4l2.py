@@ -31,7 +31,9 @@ V4L2_CAP_STREAMING = 0x04000000
 
 
 def fourcc(code: str) -> int:
-    """>>> hex(fourcc("YUYV"))
+    """The little-endian code of a four-letter pixel format name.
+
+    >>> hex(fourcc("YUYV"))
     '0x56595559'
     """
     a, b, c, d = (ord(ch) for ch in code)

@@ -24,6 +24,7 @@ from agent.vision.table import ColorTable
 
 GOAL_CLASS = {"yellow": Color.YELLOW, "blue": Color.BLUE, "white": Color.WHITE}
 _SOFT = lut(set(SOFT))
+_MEMBER = {name: lut(scan_classes(c)) for name, c in GOAL_CLASS.items()}
 _GROUND = lut({Color.GREEN, Color.WHITE, Color.BLUE_GREEN, Color.YELLOW_WHITE})
 
 
@@ -83,8 +84,7 @@ def find_posts(frame, camera: Camera, table: ColorTable, scan: Scan, p: VisionPa
 
 
 def _posts_of(frame, camera, table, scan, p, colour):
-    target = GOAL_CLASS[colour]
-    member = lut(scan_classes(target))
+    member = _MEMBER[colour]
     mask = member[scan.classes]
     if colour == "white":  # white posts stand above the field; white below it is lines
         rows = np.arange(scan.height)[:, None]
@@ -290,8 +290,7 @@ def _identify(scan: Scan, ctx: _Colour, blob: int, rect, cut_top: bool):
 def _segment_at(row: np.ndarray, cols: np.ndarray, lo: float, hi: float):
     """(left, right) pixel columns of the run of True in ``row`` (one row of scanline
     classes) that overlaps [lo, hi], widest overlap first; None if none does."""
-    padded = np.r_[False, row, False].astype(np.int8)
-    d = np.diff(padded)
+    d = np.diff(row.view(np.int8), prepend=np.int8(0), append=np.int8(0))
     starts, ends = np.flatnonzero(d == 1), np.flatnonzero(d == -1) - 1
     best = None
     for s0, e0 in zip(starts.tolist(), ends.tolist(), strict=True):
@@ -332,8 +331,9 @@ def _reach_beyond_post(comp: np.ndarray, cols: np.ndarray, rect, axis):
     a_l, a_r = axis
     ext_l = ext_r = 0.0
     edge_l = edge_r = False
-    for r in range(top, min(bottom, top + max(4, 2 * pw)) + 1, 2):
-        lo, hi = float(np.polyval(a_l, r)), float(np.polyval(a_r, r))
+    last = min(bottom, top + max(4, 2 * pw))
+    for r in np.unique(np.linspace(top, last, min(12, last - top + 1)).astype(int)).tolist():
+        lo, hi = a_l[0] * r + a_l[1], a_r[0] * r + a_r[1]
         seg = _segment_at(comp[r], cols, lo, hi)
         if seg is None:
             continue

@@ -53,10 +53,10 @@ def classify_points(frame: np.ndarray, table: ColorTable, rows, cols) -> np.ndar
     rows = np.asarray(rows)
     cols = np.asarray(cols)
     even = cols & ~1
-    y = frame[rows, cols, 0]
-    u = frame[rows, even, 1]
-    v = frame[rows, even + 1, 1]
-    return table.classify(y, u, v)
+    y = frame[rows, cols, 0].astype(np.uint16)
+    words = _words(frame)
+    yu = (words[rows, even] & 0xFF00) | y
+    return table.classify_words(yu, words[rows, even + 1])
 
 
 def classify_box(frame: np.ndarray, table: ColorTable, r0: int, r1: int, c0: int, c1: int):
@@ -73,13 +73,19 @@ def classify_box(frame: np.ndarray, table: ColorTable, r0: int, r1: int, c0: int
 def scan(frame: np.ndarray, camera: Camera, table: ColorTable, step: int) -> Scan:
     h, w, _ = frame.shape
     cols = np.arange(step // 2 & ~1, w, step)
-    block = frame[:, cols]
-    y = block[..., 0]
-    u = block[..., 1]
-    v = frame[:, cols + 1, 1]
-    classes = table.classify(y, u, v)
+    words = _words(frame)
+    yu = words[:, cols]
+    classes = table.classify_words(yu, words[:, cols + 1])
     horizon = camera.horizon_rows(cols + 0.5)
-    return Scan(cols, classes, y.astype(np.int16), horizon, _field_edge(classes))
+    return Scan(cols, classes, (yu & 0xFF).astype(np.int16), horizon, _field_edge(classes))
+
+
+def _words(frame: np.ndarray) -> np.ndarray:
+    """The frame as (H, W) little-endian 16-bit words: Y | U << 8 at even columns,
+    Y | V << 8 at odd ones."""
+    f = np.ascontiguousarray(frame)
+    words = f.view("<u2").reshape(f.shape[0], f.shape[1])
+    return words
 
 
 def _field_edge(classes: np.ndarray, window: int = 8, need: int = 5) -> np.ndarray:

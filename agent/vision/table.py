@@ -51,6 +51,11 @@ class ColorTable:
         """Class numbers of pixel values (integer arrays of one shape, 0..255)."""
         return self._flat[index(y, u, v)]
 
+    def classify_words(self, yu: np.ndarray, yv: np.ndarray) -> np.ndarray:
+        """Classes from a YUYV frame read as little-endian 16-bit words: ``yu`` the words at
+        even columns (Y | U << 8), ``yv`` those at the odd column after (Y' | V << 8)."""
+        return self._flat[_YU_INDEX[yu] | (yv >> 9)]
+
     def swapped(self) -> ColorTable:
         """The table for a camera that delivers V where U belongs (section 2.7.2): reading the
         swapped frame through it gives what the true frame gives through this one."""
@@ -84,6 +89,11 @@ class ColorTable:
         except OSError as err:
             raise ValueError(f"{path}: cannot read ({err.strerror})") from None
         return cls.from_bytes(data, os.fspath(path))
+
+
+# Table index of (Y, U) from the word Y | U << 8: one gather instead of shifts per pixel.
+_WORDS = np.arange(1 << 16, dtype=np.int32)
+_YU_INDEX = (((_WORDS & 0xFF) >> SHIFT) << 14) | ((_WORDS >> (8 + SHIFT)) << 7)
 
 
 def index(y, u, v) -> np.ndarray:
