@@ -9,7 +9,8 @@ ball's true image radius + 3 px of the true centre); distance error |estimated -
 over the true positives; post side accuracy over detected posts matched to a true post (by the
 pixels inside the detected rectangle) that were given a side; corner id accuracy over
 detected corners matched to a visible concrete corner of the same shape (within 12 px), right
-when the candidate list is that one corner alone. Time: the pipeline alone (rendering
+when the candidate list is that one corner alone (also given over the corners seen with an
+identified post, which is what the seed's identification works from). Time: the pipeline alone (rendering
 excluded), median over frames, as CPU time of the one thread that runs it (numpy limited to
 one thread), so other work on a shared machine does not count; the wall-clock median is
 printed beside it.
@@ -33,7 +34,7 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from agent.vision.camera import Intrinsics  # noqa: E402
+from agent.vision.camera import Camera, Intrinsics  # noqa: E402
 from agent.vision.dataset import truth_of  # noqa: E402
 from agent.vision.params import VisionParams  # noqa: E402
 from agent.vision.process import process  # noqa: E402
@@ -61,24 +62,38 @@ def _post_of(rect, ids, posts):
     return best if best_n >= 0.3 * patch.size else None
 
 
-def evaluate(seed: int, frames: int, width: int, height: int, fault: str | None = None) -> dict:
+def _pitched(pose: np.ndarray, error: float) -> np.ndarray:
+    """The camera pose pitched down by ``error`` rad more than it is: a kinematics error."""
+    c, s = math.cos(error), math.sin(error)
+    r = np.eye(4)
+    r[:3, :3] = [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]]
+    return pose @ r
+
+
+def evaluate(seed: int, frames: int, width: int, height: int, fault: str | None = None,
+             camera: str = "top", pitch_error: float = 0.0) -> dict:  # fmt: skip
     rng = np.random.default_rng(seed)
     table = shipped_table()
     params = VisionParams()
     intr = Intrinsics(width, height)
     fx = Effects(fault=fault)
-    times, walls, dist_err = [], [], []
+    times, walls, renders, dist_err = [], [], [], []
+    with_post_n = with_post_ok = 0
     recall_n = recall_hit = det_n = det_hit = 0
     post_n = post_ok = post_unknown = post_false = 0
     corner_n = corner_ok = corner_contains = corner_false = 0
-    process(render(random_view(rng).scene, (0, 0, 0), random_view(rng).camera_pose, intr).frame,
-            random_view(rng).camera_pose)  # warm-up, not counted  # fmt: skip
+    warm = random_view(np.random.default_rng(seed + 10_000))
+    process(render(warm.scene, warm.robot_pose, warm.camera_pose, intr).frame,
+            warm.camera_pose)  # warm-up (imports, first calls), not counted  # fmt: skip
     for _ in range(frames):
-        view = random_view(rng)
+        view = random_view(rng, camera=camera)
+        r0 = time.thread_time()
         rendered = render(view.scene, view.robot_pose, view.camera_pose, intr, fx, rng)
+        renders.append(time.thread_time() - r0)
         truth = truth_of(view.scene, view.robot_pose, rendered)
+        seen = Camera(intr, _pitched(rendered.camera.pose, pitch_error))
         c0, t0 = time.thread_time(), time.perf_counter()
-        res = process(rendered.frame, rendered.camera, table, params)
+        res = process(rendered.frame, seen, table, params)
         walls.append(time.perf_counter() - t0)
         times.append(time.thread_time() - c0)
         hit = _ball_match(res, truth)
@@ -110,6 +125,9 @@ def evaluate(seed: int, frames: int, width: int, height: int, fault: str | None 
             true = min(near, key=lambda c: math.dist(c.pixel, vc.pixel))
             corner_ok += vc.candidates == (true.name,)
             corner_contains += true.name in vc.candidates
+            if any(p.side != "unknown" for p in res.posts):
+                with_post_n += 1
+                with_post_ok += vc.candidates == (true.name,)
 
     def ratio(a, b):
         return round(a / b, 4) if b else None
@@ -136,6 +154,11 @@ def evaluate(seed: int, frames: int, width: int, height: int, fault: str | None 
         "corners_matched": corner_n,
         "corners_false": corner_false,
         "corner_candidates_contain_truth": ratio(corner_contains, corner_n),
+        "corners_matched_with_identified_post": with_post_n,
+        "corner_id_accuracy_with_identified_post": ratio(with_post_ok, with_post_n),
+        "render_ms_per_frame_median": round(1e3 * float(np.median(renders)), 1),
+        "camera": camera,
+        "pitch_error_deg": round(math.degrees(pitch_error), 3),
     }
 
 
@@ -145,11 +168,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--frames", type=int, default=200)
     ap.add_argument("--width", type=int, default=640)
     ap.add_argument("--height", type=int, default=480)
+    ap.add_argument("--camera", choices=("top", "bottom"), default="top")
+    ap.add_argument("--pitch-error", type=float, default=0.0, metavar="DEG",
+                    help="hand the vision a camera pose pitched this much off the truth")  # fmt: skip
     ap.add_argument("--json", help="write the figures to this file")
     args = ap.parse_args(argv)
     if args.frames < 1:
         ap.error("--frames must be at least 1")
-    out = evaluate(args.seed, args.frames, args.width, args.height)
+    out = evaluate(args.seed, args.frames, args.width, args.height, camera=args.camera,
+                   pitch_error=math.radians(args.pitch_error))  # fmt: skip
     for k, v in out.items():
         print(f"{k:34s} {v}")
     if args.json:
