@@ -63,7 +63,11 @@ def backup_paths(path: str | os.PathLike, count: int) -> list[Path]:
 
 
 def write_atomic(
-    path: str | os.PathLike, text: str | bytes, *, backup: bool = True, backups: int = DEFAULT_BACKUPS
+    path: str | os.PathLike,
+    text: str | bytes,
+    *,
+    backup: bool = True,
+    backups: int = DEFAULT_BACKUPS,
 ) -> None:
     """Replace the file's content with ``text`` (UTF-8, or bytes as they are) so that a crash at any moment leaves
     either the old file or the new one, never a mix. With ``backup``, the old content is kept
