@@ -121,3 +121,19 @@ def test_clicking_the_frame_in_the_browser_labels_it(browser):
     finally:
         page.close()
         app.stop()
+
+
+def test_a_saved_320x240_frame_is_clicked_in_its_own_pixels(tmp_path):
+    from agent.commands.vision_frames import main as vision_frames
+
+    assert vision_frames(["--out", str(tmp_path), "--frames", "1", "--size", "320x240"]) == 0
+    s = CalibrationSession(ColorTable.empty())
+    s.load_frame(tmp_path / "frame-00000.npz")
+    app = CalibrateApp(s, port=0)
+    try:
+        assert s.size == (320, 240)
+        assert app.pixel_of((0.0, 0.0, 5.0), (0.0, 0.0, -1.0)) == (160, 120)
+        s.click(160, 230)
+        assert s.last_region.shape == (240, 320)
+    finally:
+        app.stop()

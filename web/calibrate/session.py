@@ -36,7 +36,7 @@ class CalibrationSession:
     def __init__(self, table: ColorTable | None = None, width: int = 640, height: int = 480):
         self.calibrator = Calibrator(table if table is not None else shipped_table())
         self.settings = Settings()
-        self.size = (width, height)
+        self.render_size = (width, height)
         self.rendered: Rendered | None = None
         self.truth = None
         self.frame = np.zeros((height, width, 2), dtype=np.uint8)
@@ -51,7 +51,7 @@ class CalibrationSession:
         """A seeded rendered view (the same seed gives the same frame)."""
         rng = np.random.default_rng(seed)
         view = random_view(rng)
-        w, h = self.size
+        w, h = self.render_size
         self.rendered = render(view.scene, view.robot_pose, view.camera_pose, Intrinsics(w, h),
                                Effects(fault=fault), rng)  # fmt: skip
         self.truth = truth_of(view.scene, view.robot_pose, self.rendered)
@@ -76,6 +76,11 @@ class CalibrationSession:
         self.camera = camera
         self.yuv = unpack_yuyv(frame)
         self.last_region = None
+
+    @property
+    def size(self) -> tuple[int, int]:
+        """(width, height) of the frame shown."""
+        return int(self.frame.shape[1]), int(self.frame.shape[0])
 
     # -- calibration ------------------------------------------------------------------------
 
