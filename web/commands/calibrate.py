@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import argparse
 import sys
-import time
 
 from playbook.argtypes import whole
 
@@ -38,7 +37,7 @@ def main(argv: list[str] | None = None) -> int:
     from agent.vision.table import ColorTable
     from web.calibrate.app import CalibrateApp
     from web.calibrate.session import CalibrationSession
-    from web.commands.edit import address_problem
+    from web.commands.edit import address_problem, serve_until_interrupted
 
     problem = address_problem(args.host)
     if problem is not None:
@@ -54,12 +53,4 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError as err:
         print(f"playbook calibrate: {err}", file=sys.stderr)
         return 1
-    app = CalibrateApp(session, host=args.host, port=args.port)
-    print(f"open {app.url} in a browser; Ctrl-C stops", flush=True)
-    try:
-        while True:
-            time.sleep(3600)
-    except KeyboardInterrupt:
-        return 0
-    finally:
-        app.stop()
+    return serve_until_interrupted(CalibrateApp(session, host=args.host, port=args.port))

@@ -92,6 +92,11 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{args.file or DEFAULT}: cannot open: {err.strerror or err}", file=sys.stderr)
         return 1
     print(f"playbook edit: {path}")
+    return serve_until_interrupted(app)
+
+
+def serve_until_interrupted(app) -> int:
+    """Print the page's URL and serve until Ctrl-C (exit status 0), then stop the app."""
     print(f"open {app.url} in a browser; Ctrl-C stops", flush=True)
     try:
         while True:
