@@ -69,8 +69,7 @@ def write_atomic(
     backup: bool = True,
     backups: int = DEFAULT_BACKUPS,
 ) -> None:
-    """Replace the file's content with ``text`` (UTF-8, or bytes as they are) so that a crash
-    at any moment leaves
+    """Replace the file's content with ``text`` (UTF-8, or bytes as they are) so that a crash at any moment leaves
     either the old file or the new one, never a mix. With ``backup``, the old content is kept
     beside it as FILE.bak, the backups before it moved along to FILE.bak.1 and on, ``backups``
     in all (the oldest dropped). A symbolic link is written through, not replaced."""
