@@ -278,17 +278,15 @@ class _RenderedVision:
         self.stride = max(1, int(round(config.fps / config.vision_hz)))
 
     def __call__(self, k: int, t: float, truth: Pose, state, dt: float, odo: Odometry):
-        from agent.vision.camera import look_pose
+        from agent.motion.cameras import camera_pose_ground
         from agent.vision.process import process
         from agent.vision.render import Scene, SceneRobot, render
-        from agent.vision.scenes import STANDING_CAMERA_HEIGHT
         from agent.world.vision_adapter import percepts_from_vision
 
         if k % self.stride:
             return Percepts(dt, odo, LandmarkFrame())
-        cam = look_pose(
-            STANDING_CAMERA_HEIGHT, self.config.camera_pitch_rad, _head_yaw(t, self.config)
-        )
+        # The top camera, placed by the head kinematics for these head angles.
+        cam = camera_pose_ground("top", _head_yaw(t, self.config), self.config.camera_pitch_rad)
         robots = tuple(SceneRobot(float(p[0]), float(p[1]), self.OPPONENT) for p in state.poses[1:])
         scene = Scene(self.field, (float(state.ball[0]), float(state.ball[1])), robots, self.goals)
         shot = render(scene, truth, cam, self.intrinsics, rng=self.rng)

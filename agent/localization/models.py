@@ -16,8 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from agent.localization.observations import LandmarkObservation, LineObservation, Odometry, View
-from coordination.chase_time import wrap_angle
 from playbook.field import ConcreteLine
+from playbook.runtime import wrap_angle
 
 # The project's one angle wrap; its arithmetic works elementwise on numpy arrays as well.
 wrap = wrap_angle
