@@ -70,18 +70,98 @@ def _pitched(pose: np.ndarray, error: float) -> np.ndarray:
     return pose @ r
 
 
+def _ratio(a, b):
+    return round(a / b, 4) if b else None
+
+
+class _Tally:
+    """Counts over the frames, one method per kind of object."""
+
+    def __init__(self, width: int):
+        self.width = width
+        self.n = dict.fromkeys(
+            ("recall_n", "recall_hit", "det_n", "det_hit", "post_n", "post_ok", "post_unknown",
+             "post_false", "corner_n", "corner_ok", "corner_contains", "corner_false",
+             "with_post_n", "with_post_ok"), 0)  # fmt: skip
+        self.dist_err: list[float] = []
+
+    def ball(self, res, truth) -> None:
+        n, hit = self.n, _ball_match(res, truth)
+        if truth.ball is not None and truth.ball.pixels >= 20:
+            n["recall_n"] += 1
+            n["recall_hit"] += hit
+        if res.ball is not None:
+            n["det_n"] += 1
+            n["det_hit"] += hit
+            if hit:
+                self.dist_err.append(
+                    abs(res.ball.distance - truth.ball.distance) / truth.ball.distance
+                )
+
+    def posts(self, res, truth, ids) -> None:
+        n = self.n
+        for post in res.posts:
+            match = _post_of(post.rect, ids, truth.posts)
+            if match is None:
+                n["post_false"] += 1
+            elif post.side == "unknown":
+                n["post_unknown"] += 1
+            else:
+                n["post_n"] += 1
+                n["post_ok"] += post.side == match.side
+
+    def corners(self, res, truth) -> None:
+        n = self.n
+        for vc in res.corners:
+            near = [c for c in truth.corners if c.shape == vc.shape.value
+                    and math.dist(c.pixel, vc.pixel) <= 12.0 * self.width / 640]  # fmt: skip
+            if not near:
+                n["corner_false"] += 1
+                continue
+            n["corner_n"] += 1
+            true = min(near, key=lambda c: math.dist(c.pixel, vc.pixel))
+            unique = vc.candidates == (true.name,)
+            n["corner_ok"] += unique
+            n["corner_contains"] += true.name in vc.candidates
+            if any(p.side != "unknown" for p in res.posts):
+                n["with_post_n"] += 1
+                n["with_post_ok"] += unique
+
+    def figures(self) -> dict:
+        n = self.n
+        err = np.array(self.dist_err) if self.dist_err else np.array([np.nan])
+        return {
+            "ball_recall": _ratio(n["recall_hit"], n["recall_n"]),
+            "ball_precision": _ratio(n["det_hit"], n["det_n"]),
+            "ball_distance_error_median": round(float(np.median(err)), 4),
+            "ball_distance_error_p90": round(float(np.percentile(err, 90)), 4),
+            "post_side_accuracy": _ratio(n["post_ok"], n["post_n"]),
+            "corner_id_accuracy": _ratio(n["corner_ok"], n["corner_n"]),
+            "ball_frames_20px": n["recall_n"],
+            "ball_detections": n["det_n"],
+            "posts_with_side": n["post_n"],
+            "posts_side_unknown": n["post_unknown"],
+            "posts_false": n["post_false"],
+            "corners_matched": n["corner_n"],
+            "corners_false": n["corner_false"],
+            "corner_candidates_contain_truth": _ratio(n["corner_contains"], n["corner_n"]),
+            "corners_matched_with_identified_post": n["with_post_n"],
+            "corner_id_accuracy_with_identified_post": _ratio(n["with_post_ok"], n["with_post_n"]),
+        }
+
+
+def _ms(values, q: float = 50.0, digits: int = 3) -> float:
+    return round(1e3 * float(np.percentile(values, q)), digits)
+
+
 def evaluate(seed: int, frames: int, width: int, height: int, fault: str | None = None,
              camera: str = "top", pitch_error: float = 0.0) -> dict:  # fmt: skip
     rng = np.random.default_rng(seed)
-    table = shipped_table()
-    params = VisionParams()
+    table, params = shipped_table(), VisionParams()
     intr = Intrinsics(width, height)
     fx = Effects(fault=fault)
-    times, walls, renders, dist_err = [], [], [], []
-    with_post_n = with_post_ok = 0
-    recall_n = recall_hit = det_n = det_hit = 0
-    post_n = post_ok = post_unknown = post_false = 0
-    corner_n = corner_ok = corner_contains = corner_false = 0
+    times, walls, renders = [], [], []
+    tally = _Tally(width)
     warm = random_view(np.random.default_rng(seed + 10_000))
     process(render(warm.scene, warm.robot_pose, warm.camera_pose, intr).frame,
             warm.camera_pose)  # warm-up (imports, first calls), not counted  # fmt: skip
@@ -96,67 +176,30 @@ def evaluate(seed: int, frames: int, width: int, height: int, fault: str | None 
         res = process(rendered.frame, seen, table, params)
         walls.append(time.perf_counter() - t0)
         times.append(time.thread_time() - c0)
-        hit = _ball_match(res, truth)
-        if truth.ball is not None and truth.ball.pixels >= 20:
-            recall_n += 1
-            recall_hit += hit
-        if res.ball is not None:
-            det_n += 1
-            det_hit += hit
-            if hit:
-                dist_err.append(abs(res.ball.distance - truth.ball.distance) / truth.ball.distance)
-        for post in res.posts:
-            match = _post_of(post.rect, rendered.ids, truth.posts)
-            if match is None:
-                post_false += 1
-                continue
-            if post.side == "unknown":
-                post_unknown += 1
-                continue
-            post_n += 1
-            post_ok += post.side == match.side
-        for vc in res.corners:
-            near = [c for c in truth.corners if c.shape == vc.shape.value
-                    and math.dist(c.pixel, vc.pixel) <= 12.0 * width / 640]  # fmt: skip
-            if not near:
-                corner_false += 1
-                continue
-            corner_n += 1
-            true = min(near, key=lambda c: math.dist(c.pixel, vc.pixel))
-            corner_ok += vc.candidates == (true.name,)
-            corner_contains += true.name in vc.candidates
-            if any(p.side != "unknown" for p in res.posts):
-                with_post_n += 1
-                with_post_ok += vc.candidates == (true.name,)
-
-    def ratio(a, b):
-        return round(a / b, 4) if b else None
-
-    err = np.array(dist_err) if dist_err else np.array([np.nan])
+        tally.ball(res, truth)
+        tally.posts(res, truth, rendered.ids)
+        tally.corners(res, truth)
+    figures = tally.figures()
     return {
         "seed": seed,
         "frames": frames,
         "resolution": f"{width}x{height}",
-        "ball_recall": ratio(recall_hit, recall_n),
-        "ball_precision": ratio(det_hit, det_n),
-        "ball_distance_error_median": round(float(np.median(err)), 4),
-        "ball_distance_error_p90": round(float(np.percentile(err, 90)), 4),
-        "post_side_accuracy": ratio(post_ok, post_n),
-        "corner_id_accuracy": ratio(corner_ok, corner_n),
-        "ms_per_frame_median": round(1e3 * float(np.median(times)), 3),
-        "ms_per_frame_p90": round(1e3 * float(np.percentile(times, 90)), 3),
-        "wall_ms_per_frame_median": round(1e3 * float(np.median(walls)), 3),
-        "ball_frames_20px": recall_n,
-        "ball_detections": det_n,
-        "posts_with_side": post_n,
-        "posts_side_unknown": post_unknown,
-        "posts_false": post_false,
-        "corners_matched": corner_n,
-        "corners_false": corner_false,
-        "corner_candidates_contain_truth": ratio(corner_contains, corner_n),
-        "corners_matched_with_identified_post": with_post_n,
-        "corner_id_accuracy_with_identified_post": ratio(with_post_ok, with_post_n),
-        "render_ms_per_frame_median": round(1e3 * float(np.median(renders)), 1),
+        **{
+            k: figures.pop(k)
+            for k in (
+                "ball_recall",
+                "ball_precision",
+                "ball_distance_error_median",
+                "ball_distance_error_p90",
+                "post_side_accuracy",
+                "corner_id_accuracy",
+            )
+        },  # fmt: skip
+        "ms_per_frame_median": _ms(times),
+        "ms_per_frame_p90": _ms(times, 90),
+        "wall_ms_per_frame_median": _ms(walls),
+        **figures,
+        "render_ms_per_frame_median": _ms(renders, digits=1),
         "camera": camera,
         "pitch_error_deg": round(math.degrees(pitch_error), 3),
     }
