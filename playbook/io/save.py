@@ -63,9 +63,13 @@ def backup_paths(path: str | os.PathLike, count: int) -> list[Path]:
 
 
 def write_atomic(
-    path: str | os.PathLike, text: str, *, backup: bool = True, backups: int = DEFAULT_BACKUPS
+    path: str | os.PathLike,
+    text: str | bytes,
+    *,
+    backup: bool = True,
+    backups: int = DEFAULT_BACKUPS,
 ) -> None:
-    """Replace the file's content with ``text`` (UTF-8) so that a crash at any moment leaves
+    """Replace the file's content with ``text`` (UTF-8, or bytes as they are) so that a crash at any moment leaves
     either the old file or the new one, never a mix. With ``backup``, the old content is kept
     beside it as FILE.bak, the backups before it moved along to FILE.bak.1 and on, ``backups``
     in all (the oldest dropped). A symbolic link is written through, not replaced."""
@@ -81,7 +85,7 @@ def write_atomic(
         pass
     if previous is not None:
         _rotate(backup_paths(target, backups), previous, mode)
-    _replace(target, text.encode("utf-8"), mode)
+    _replace(target, text.encode("utf-8") if isinstance(text, str) else bytes(text), mode)
 
 
 def _rotate(paths: list[Path], previous: bytes, mode: int) -> None:
