@@ -30,6 +30,7 @@ from web.field_view import FieldView
 from web.live.runner import Frame, LiveRunner
 from web.markers import BallMarker, RobotLook, RobotPool
 from web.markup import code, plain
+from web.typed import checked_slider
 
 ROLE_COLOURS: dict[str, tuple[int, int, int]] = {
     "CHASER": (230, 70, 30),
@@ -249,6 +250,7 @@ class LiveView:
         self._last_metrics = 0.0
         self.updates_sent = 0  # frames drawn to the scene, for the benchmark
         self._roles_text = ""
+        self._load_error: str | None = None  # the chosen scenario did not load: nothing runs
 
         labels = tuple(c.label for c in self.choices)
         self.scenario = gui.add_dropdown("Scenario", labels, initial_value=labels[0])
@@ -258,14 +260,14 @@ class LiveView:
         self.speed = gui.add_slider(
             "Speed (x real time)", min=0.25, max=8.0, step=0.25, initial_value=1.0
         )
-        self.speed.on_update(lambda _e: self.runner.set_speed(self.speed.value))
+        self.speed_note = gui.add_markdown("")
+        checked_slider(self.speed, self.speed_note, lambda: self.runner.speed, self.runner_speed)
         with gui.add_folder("Network"):
             self.loss = gui.add_slider(
                 "Packet loss", min=0.0, max=1.0, step=0.05, initial_value=0.0
             )
-            self.loss.on_update(
-                lambda e: e.client is not None and self.runner.set_loss(self.loss.value)
-            )
+            self.loss_note = gui.add_markdown("")
+            checked_slider(self.loss, self.loss_note, lambda: self.runner.loss, self.runner_loss)
             self.breakdown = gui.add_checkbox("Total breakdown", initial_value=False)
             self.breakdown.on_update(
                 lambda e: e.client is not None and self.runner.set_breakdown(self.breakdown.value)
@@ -311,10 +313,15 @@ class LiveView:
         try:
             scenario = choice.load()
         except PlaybookError as err:
-            self.status.content = "cannot load the scenario:\n\n" + "\n".join(
+            # The match of the scenario before stays on the field, stopped; Play must not
+            # quietly run it as if it were the one chosen.
+            self._load_error = "cannot load the scenario:\n\n" + "\n".join(
                 f"- {code(p)}" for p in err.problems
             )
+            self.runner.pause()
+            self.status.content = self._load_error
             return
+        self._load_error = None
         self.runner.load(scenario)
         self._after_load()
 
@@ -335,12 +342,25 @@ class LiveView:
         self._after_load()
         self.status.content = ""
 
+    # Named methods rather than lambdas of self.runner: the runner is made after the panel.
+    def runner_speed(self, value: float) -> None:
+        self.runner.set_speed(value)
+
+    def runner_loss(self, value: float) -> None:
+        self.runner.set_loss(value)
+
     def _sync_robot(self) -> None:
         n = int(self.robot.value)
         self.deaf.value = n in self.runner.deaf
         self.mute.value = n in self.runner.mute
 
     def _control(self, action: str) -> None:
+        if self._load_error is not None and action in ("Play", "Step", "Reset"):
+            self.status.content = (
+                f"{self._load_error}\n\n{action} refused: no scenario is loaded; "
+                "choose one that loads"
+            )
+            return
         if action == "Play":
             if self.on_play is not None:
                 self.on_play()
@@ -388,7 +408,8 @@ class LiveView:
                 if now - self._last_plot >= 1.0 / PLOT_HZ or not frame.playing:
                     self._last_plot = now
                     self.plot.publish()
-                if now - self._last_metrics >= 1.0 / METRICS_HZ or not frame.playing:
+                due = now - self._last_metrics >= 1.0 / METRICS_HZ or not frame.playing
+                if due and self._load_error is None:
                     self._last_metrics = now
                     self.metrics.content = metrics_markdown(self.runner.report(), snap)
                     self.status.content = (
