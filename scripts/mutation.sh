@@ -1,0 +1,117 @@
+#!/usr/bin/env bash
+# Mutation testing (mutmut) of the decision, network, referee and geometry core.
+#
+#   bash scripts/mutation.sh MODULE     one module (see the table below)
+#   bash scripts/mutation.sh all        every module, one after the other
+#   bash scripts/mutation.sh list       the module names
+#
+# Each module runs in its own scratch directory build/mutation/MODULE (mutmut reads its
+# configuration from the working directory, so the scratch directory holds a setup.cfg that
+# names the one file to mutate and the in-process tests that exercise it; the rest are
+# symlinks to this checkout). Tests that run `playbook` in a subprocess would import the
+# unmutated code, so only in-process tests are listed. Results land in
+# build/mutation/MODULE/{score.txt,survivors.txt}; build/mutation/scores.txt collects the
+# score lines. Mutants listed as equivalent in docs/testing.md are left out of the score.
+# Not part of CI (too slow): expect minutes per module on one core.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+ROOT=$(pwd)
+
+# module | file to mutate | in-process tests (space separated) | tests left out (they read the
+# source text, which mutmut rewrites into its trampolines, so they fail on every mutant alike)
+MODULES=$(cat <<'EOF'
+roles|coordination/roles.py|tests/coordination/test_roles.py tests/coordination/test_deciders.py tests/coordination/test_roles_oracle.py
+deciders|coordination/deciders.py|tests/coordination/test_deciders.py tests/coordination/test_roles_oracle.py
+chase_time|coordination/chase_time.py|tests/coordination/test_chase_time.py tests/coordination/test_chase_time_oracle.py
+situational|coordination/situational.py|tests/coordination/test_situational.py tests/coordination/test_situational_oracle.py
+assignment|coordination/assignment.py|tests/coordination/test_assignment.py tests/coordination/test_assignment_oracle.py
+network|coordination/sim/network.py|tests/coordination/sim/test_network.py tests/coordination/sim/test_network_rates.py
+referee|coordination/sim/referee.py|tests/coordination/sim/test_sim_referee.py tests/coordination/sim/test_referee_box.py
+runtime|playbook/runtime.py|tests/playbook/test_runtime.py tests/playbook/test_runtime_oracle.py|tests/playbook/test_runtime.py::test_runtime_imports_only_math
+positions|playbook/positions.py|tests/playbook/test_positions.py tests/playbook/test_positions_oracle.py
+export|playbook/export/*.py|tests/playbook/export/test_export_structure.py tests/playbook/export/test_export_injection.py tests/playbook/export/test_export_agreement.py tests/playbook/export/test_export_oracle.py
+EOF
+)
+
+MUTMUT="$ROOT/.venv/bin/mutmut"
+if [ ! -x "$MUTMUT" ]; then
+  echo "scripts/mutation.sh: $MUTMUT is missing; run bash scripts/setup.sh (it installs the test extra)" >&2
+  exit 1
+fi
+
+row() { printf '%s\n' "$MODULES" | awk -F'|' -v m="$1" '$1 == m'; }
+
+run_module() {
+  local name=$1 line file tests skip work existing
+  line=$(row "$name")
+  if [ -z "$line" ]; then
+    echo "scripts/mutation.sh: unknown module '$name'; expected one of: $(printf '%s\n' "$MODULES" | cut -d'|' -f1 | tr '\n' ' ')" >&2
+    return 2
+  fi
+  file=$(printf '%s' "$line" | cut -d'|' -f2)
+  tests=$(printf '%s' "$line" | cut -d'|' -f3)
+  skip=$(printf '%s' "$line" | cut -d'|' -f4)
+  existing=""
+  for t in $tests; do
+    # A listed test file may not exist yet on an older checkout; the rest still run.
+    if [ -e "$t" ]; then existing="$existing $t"; fi
+  done
+  work="build/mutation/$name"
+  rm -rf "$work"
+  mkdir -p "$work"
+  for entry in playbook coordination agent web strategies scenarios sweeps tests pyproject.toml; do
+    if [ -e "$entry" ]; then ln -s "$ROOT/$entry" "$work/$entry"; fi
+  done
+  {
+    echo "[mutmut]"
+    echo "source_paths ="
+    echo "    playbook"
+    echo "    coordination"
+    echo "only_mutate = $file"
+    echo "also_copy ="
+    for entry in agent web strategies scenarios sweeps; do
+      if [ -e "$entry" ]; then echo "    $entry"; fi
+    done
+    echo "pytest_add_cli_args_test_selection ="
+    for t in $existing; do echo "    $t"; done
+    echo "pytest_add_cli_args ="
+    echo "    -p"
+    echo "    no:xdist"
+    echo "    -p"
+    echo "    no:cacheprovider"
+    for t in $skip; do
+      echo "    --deselect"
+      echo "    $t"
+    done
+  } >"$work/setup.cfg"
+  echo "== mutation: $name ($file) with$existing"
+  (cd "$work" && CI=true nice -n 19 "$MUTMUT" run --max-children 1 >run.log 2>&1) || {
+    echo "scripts/mutation.sh: mutmut failed for $name; see $work/run.log" >&2
+    tail -n 20 "$work/run.log" >&2
+    return 1
+  }
+  (cd "$work" && "$MUTMUT" results --all true) >"$work/results.txt"
+  "$ROOT/.venv/bin/python" scripts/mutation_score.py "$name" "$work" docs/testing.md
+}
+
+case "${1:-}" in
+  "" | -h | --help)
+    sed -n 2,6p "$0" | sed 's/^# \{0,1\}//'
+    exit 2
+    ;;
+  list) printf '%s\n' "$MODULES" | cut -d'|' -f1 ;;
+  all)
+    mkdir -p build/mutation
+    : >build/mutation/scores.txt
+    status=0
+    for name in $(printf '%s\n' "$MODULES" | cut -d'|' -f1); do
+      run_module "$name" || status=1
+    done
+    cat build/mutation/scores.txt
+    exit $status
+    ;;
+  *)
+    mkdir -p build/mutation
+    run_module "$1"
+    ;;
+esac

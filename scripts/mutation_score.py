@@ -1,0 +1,84 @@
+"""The score of one module's mutmut run, for scripts/mutation.sh.
+
+usage: mutation_score.py MODULE WORKDIR EQUIVALENTS_MD
+
+Reads WORKDIR/results.txt (`mutmut results --all true`), leaves out the mutants that
+EQUIVALENTS_MD lists as equivalent (a backquoted mutant name on a `- ` line under a heading
+that says "equivalent"), and writes WORKDIR/score.txt, WORKDIR/survivors.txt (each surviving
+mutant's diff) and the module's line of build/mutation/scores.txt. Exit status 0 when at least
+90 % of the non-equivalent mutants are killed, 1 otherwise.
+"""
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+TARGET = 0.90
+# A mutant counts as killed when a test failed on it or it ran past its time limit (a
+# mutant that loops forever is caught too); "no tests" counts against the score.
+KILLED = {"killed", "timeout", "segfault", "caught by type check"}
+_RESULT = re.compile(r"^\s*(\S+__mutmut_\d+): (.+)$")
+_NAME = re.compile(r"`([\w.]+__mutmut_\d+)`")
+
+
+def equivalents(markdown: str) -> set[str]:
+    """Mutant names listed under the equivalent-mutant headings of docs/testing.md."""
+    found: set[str] = set()
+    in_section = False
+    for line in markdown.splitlines():
+        if line.startswith("#"):
+            in_section = "equivalent" in line.lower()
+        elif in_section and line.lstrip().startswith("- "):
+            found.update(_NAME.findall(line))
+    return found
+
+
+def results(text: str) -> dict[str, str]:
+    out: dict[str, str] = {}
+    for line in text.splitlines():
+        m = _RESULT.match(line)
+        if m:
+            out[m.group(1)] = m.group(2).strip()
+    return out
+
+
+def main(argv: list[str]) -> int:
+    module, work, md = argv[0], Path(argv[1]), Path(argv[2])
+    status = results((work / "results.txt").read_text(encoding="utf-8"))
+    equivalent = equivalents(md.read_text(encoding="utf-8")) if md.exists() else set()
+    counted = {k: v for k, v in status.items() if k not in equivalent and v != "skipped"}
+    killed = sum(1 for v in counted.values() if v in KILLED)
+    survivors = sorted(k for k, v in counted.items() if v not in KILLED)
+    total = len(counted)
+    score = killed / total if total else 1.0
+    n_equivalent = sum(1 for k in status if k in equivalent)
+    line = (
+        f"{module}: {killed}/{total} killed = {100.0 * score:.1f} % "
+        f"({n_equivalent} equivalent left out, {len(survivors)} surviving)"
+    )
+    (work / "score.txt").write_text(line + "\n", encoding="utf-8")
+    mutmut = Path(sys.executable).with_name("mutmut")
+    diffs = []
+    for name in survivors:
+        shown = subprocess.run(
+            [str(mutmut), "show", name], cwd=work, capture_output=True, text=True, check=False
+        )
+        diffs.append(shown.stdout.rstrip() or f"# {name}: {counted[name]}")
+    (work / "survivors.txt").write_text("\n\n".join(diffs) + "\n", encoding="utf-8")
+    scores = work.parent / "scores.txt"
+    kept = []
+    if scores.exists():
+        kept = [
+            s
+            for s in scores.read_text(encoding="utf-8").splitlines()
+            if not s.startswith(module + ":")
+        ]
+    scores.write_text("\n".join([*kept, line]) + "\n", encoding="utf-8")
+    print(line)
+    print(f"   survivors: {work / 'survivors.txt'}")
+    return 0 if score >= TARGET else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
