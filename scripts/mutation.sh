@@ -21,7 +21,7 @@ ROOT=$(pwd)
 # source text, which mutmut rewrites into its trampolines, so they fail on every mutant alike)
 MODULES=$(cat <<'EOF'
 roles|coordination/roles.py|tests/coordination/test_roles.py tests/coordination/test_deciders.py tests/coordination/test_roles_oracle.py
-deciders|coordination/deciders.py|tests/coordination/test_deciders.py tests/coordination/test_roles_oracle.py
+deciders|coordination/deciders.py|tests/coordination/test_deciders.py tests/coordination/test_deciders_oracle.py
 chase_time|coordination/chase_time.py|tests/coordination/test_chase_time.py tests/coordination/test_chase_time_oracle.py
 situational|coordination/situational.py|tests/coordination/test_situational.py tests/coordination/test_situational_oracle.py
 assignment|coordination/assignment.py|tests/coordination/test_assignment.py tests/coordination/test_assignment_oracle.py

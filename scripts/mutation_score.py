@@ -43,6 +43,42 @@ def results(text: str) -> dict[str, str]:
     return out
 
 
+# One process for all the diffs: `mutmut show` starts mutmut once per mutant, which takes
+# seconds each. The module is mutmut's own (its `show` command calls it); should a later mutmut
+# move it, the script falls back to `mutmut show`.
+_DIFFS = """
+import subprocess, sys
+try:
+    from mutmut.mutation.diff_apply import get_diff_for_mutant
+except ImportError:
+    get_diff_for_mutant = None
+for name in sys.argv[2:]:
+    try:
+        text = get_diff_for_mutant(name)
+    except Exception:
+        text = subprocess.run([sys.argv[1], "show", name], capture_output=True, text=True).stdout
+    print(f"# {name}")
+    print(text.rstrip())
+    print("\\f")
+"""
+
+
+def survivor_diffs(work: Path, survivors: list[str], status: dict[str, str]) -> list[str]:
+    if not survivors:
+        return []
+    mutmut = str(Path(sys.executable).with_name("mutmut"))
+    shown = subprocess.run(
+        [sys.executable, "-c", _DIFFS, mutmut, *survivors],
+        cwd=work, capture_output=True, text=True, check=False,
+    )  # fmt: skip
+    chunks = [c.strip() for c in shown.stdout.split("\f") if c.strip()]
+    by_name = {c.splitlines()[0][2:]: c for c in chunks}
+    return [
+        by_name.get(name, f"# {name}").replace(f"# {name}", f"# {name}: {status[name]}", 1)
+        for name in survivors
+    ]
+
+
 def main(argv: list[str]) -> int:
     module, work, md = argv[0], Path(argv[1]), Path(argv[2])
     status = results((work / "results.txt").read_text(encoding="utf-8"))
@@ -58,13 +94,7 @@ def main(argv: list[str]) -> int:
         f"({n_equivalent} equivalent left out, {len(survivors)} surviving)"
     )
     (work / "score.txt").write_text(line + "\n", encoding="utf-8")
-    mutmut = Path(sys.executable).with_name("mutmut")
-    diffs = []
-    for name in survivors:
-        shown = subprocess.run(
-            [str(mutmut), "show", name], cwd=work, capture_output=True, text=True, check=False
-        )
-        diffs.append(shown.stdout.rstrip() or f"# {name}: {counted[name]}")
+    diffs = survivor_diffs(work, survivors, counted)
     (work / "survivors.txt").write_text("\n\n".join(diffs) + "\n", encoding="utf-8")
     scores = work.parent / "scores.txt"
     kept = []
