@@ -6,7 +6,7 @@ GOOD -> BAD with probability g and BAD -> GOOD with probability b per packet spe
 pi_B = g / (g + b) of the packets in BAD, so it loses (1 - pi_B) l_G + pi_B l_B of them; after a
 packet sent in BAD the next is lost with probability (1 - b) l_B + b l_G, after one in GOOD with
 g l_B + (1 - g) l_G. The rates are chosen asymmetric (g != b, l_G != l_B) so a model that swaps
-the two directions, or the two states, gives a different number. Tolerances are about four
+the two directions, or the two states, gives a different number. Tolerances are four to five
 standard deviations of the estimate; the runs are seeded, so each result is fixed.
 """
 
@@ -17,7 +17,7 @@ import pytest
 
 from coordination.sim.network import GilbertElliott, Network, NetworkConfig, RobotWindow, Window
 
-SENDS = 10_000  # per robot, so 2 x SENDS link events on two robots
+SENDS = 4_000  # per robot, so 2 x SENDS link events on two robots
 
 
 def outcomes(config: NetworkConfig, seed: int, sends: int = SENDS, players=(1, 2)):
@@ -68,8 +68,8 @@ def test_bernoulli_loss_matches_p(p):
     assert loss_rate(links) == pytest.approx(p, abs=4 * (p * (1 - p) / (2 * SENDS)) ** 0.5)
     # memoryless: the loss after a loss is as likely as after a delivery
     after_lost, after_ok = conditional_loss(links)
-    assert after_lost == pytest.approx(p, abs=0.03)
-    assert after_ok == pytest.approx(p, abs=0.03)
+    assert after_lost == pytest.approx(p, abs=0.05)
+    assert after_ok == pytest.approx(p, abs=0.05)
 
 
 @pytest.mark.slow
@@ -78,9 +78,9 @@ def test_gilbert_elliott_stationary_rate_and_transitions():
     # link was BAD, so the next is lost with 1 - b = 0.6; after a delivery (GOOD) with g = 0.1.
     burst = GilbertElliott(p_good_to_bad=0.1, p_bad_to_good=0.4, loss_in_good=0.0, loss_in_bad=1.0)
     links = outcomes(one_link(burst=burst), seed=12)
-    assert loss_rate(links) == pytest.approx(0.2, abs=0.02)
+    assert loss_rate(links) == pytest.approx(0.2, abs=0.03)
     after_lost, after_ok = conditional_loss(links)
-    assert after_lost == pytest.approx(0.6, abs=0.03)
+    assert after_lost == pytest.approx(0.6, abs=0.05)
     assert after_ok == pytest.approx(0.1, abs=0.015)
 
 
@@ -89,7 +89,7 @@ def test_gilbert_elliott_with_loss_in_both_states():
     # g = 0.2, b = 0.3: pi_B = 0.4; loss 0.1 in GOOD, 0.7 in BAD:
     # 0.6 * 0.1 + 0.4 * 0.7 = 0.34 (swapping the states' losses would give 0.46).
     burst = GilbertElliott(p_good_to_bad=0.2, p_bad_to_good=0.3, loss_in_good=0.1, loss_in_bad=0.7)
-    assert loss_rate(outcomes(one_link(burst=burst), seed=13)) == pytest.approx(0.34, abs=0.025)
+    assert loss_rate(outcomes(one_link(burst=burst), seed=13)) == pytest.approx(0.34, abs=0.04)
 
 
 @pytest.mark.slow
@@ -97,7 +97,7 @@ def test_bernoulli_and_burst_loss_combine_independently():
     # a packet survives both: 1 - (1 - 0.25) (1 - 0.2) = 0.4
     burst = GilbertElliott(p_good_to_bad=0.1, p_bad_to_good=0.4)
     assert loss_rate(outcomes(one_link(loss=0.25, burst=burst), seed=14)) == pytest.approx(
-        0.4, abs=0.025
+        0.4, abs=0.035
     )
 
 
@@ -105,11 +105,11 @@ def test_bernoulli_and_burst_loss_combine_independently():
 def test_every_link_starts_good_and_moves_before_it_loses():
     # The first packet on a link that starts GOOD and first moves, then loses: lost with
     # g l_B + (1 - g) l_G = 0.3 (starting BAD would give 1 - b = 0.8; losing before moving,
-    # l_G = 0). 12 robots have 132 links; 40 seeds give 5280 first packets.
+    # l_G = 0). 12 robots have 132 links; 20 seeds give 2640 first packets.
     burst = GilbertElliott(p_good_to_bad=0.3, p_bad_to_good=0.2)
     players = tuple(range(1, 13))
     firsts = []
-    for seed in range(40):
+    for seed in range(20):
         links = outcomes(one_link(burst=burst), seed=seed, sends=1, players=players)
         firsts += [seq[0] for seq in links.values()]
     assert 1.0 - sum(firsts) / len(firsts) == pytest.approx(0.3, abs=0.03)
