@@ -71,8 +71,13 @@ class LiveRunner:
         *,
         seed: int | None = None,
         display_hz: float = DISPLAY_HZ,
+        clock: Callable[[], float] = time.perf_counter,
+        threaded: bool = True,
     ) -> None:
+        """``clock`` gives seconds (wall time by default). With ``threaded=False`` no thread
+        paces the match: the caller calls ``tick`` itself (a test with a fake clock)."""
         self.on_frame = on_frame
+        self._clock = clock
         self.display_hz = display_hz
         self._lock = threading.RLock()
         self._stop = threading.Event()
@@ -82,8 +87,10 @@ class LiveRunner:
         self.frames_drawn = 0
         self._messages: list[tuple[float, tuple[int, int, int]]] = []
         self.load(scenario, seed)
-        self._thread = threading.Thread(target=self._run, name="web-live", daemon=True)
-        self._thread.start()
+        self._thread: threading.Thread | None = None
+        if threaded:
+            self._thread = threading.Thread(target=self._run, name="web-live", daemon=True)
+            self._thread.start()
 
     # --- control -----------------------------------------------------------------------------
 
@@ -107,7 +114,7 @@ class LiveRunner:
     def play(self) -> None:
         with self._lock:
             self.playing = True
-            self._last = time.perf_counter()
+            self._last = self._clock()
         self._wake.set()
 
     def pause(self) -> None:
@@ -154,7 +161,8 @@ class LiveRunner:
     def stop(self) -> None:
         self._stop.set()
         self._wake.set()
-        self._thread.join(timeout=2.0)
+        if self._thread is not None:
+            self._thread.join(timeout=2.0)
 
     # --- the loop ----------------------------------------------------------------------------
 
@@ -165,13 +173,13 @@ class LiveRunner:
                 break
             self.match.step()
             self._prev, self._cur = self._cur, self.match.snapshot()
-            now = time.perf_counter()
+            now = self._clock()
             for d in self._cur.delivered:
                 self._messages.append((now, d))
 
     def frame(self) -> Frame:
         with self._lock:
-            now = time.perf_counter()
+            now = self._clock()
             self._messages = [(t, d) for t, d in self._messages if now - t <= MESSAGE_SHOW_S]
             alpha = min(self._owed, 1.0) if self.playing else 1.0
             poses, ball = blend(self._prev, self._cur, alpha)
@@ -193,33 +201,40 @@ class LiveRunner:
         finally:
             self.frames_drawn += 1
 
+    def tick(self) -> None:
+        """While playing: advance the match by the clock time since the last tick times
+        ``speed`` (at most ``MAX_STEPS_PER_TICK`` decision frames), then draw."""
+        with self._lock:
+            if not self.playing:
+                return
+            now = self._clock()
+            hz = self.scenario.match.decision_hz
+            self._owed += (now - self._last) * self.speed * hz
+            self._last = now
+            # One frame is kept in hand: poses blend from the previous frame toward the
+            # newest by the fraction of the next one already due.
+            due = int(self._owed)
+            if due > MAX_STEPS_PER_TICK:
+                self._owed -= due - MAX_STEPS_PER_TICK
+                due = MAX_STEPS_PER_TICK
+            self._advance(due)
+            self._owed -= due
+        self._emit(self.frame())
+
     def _run(self) -> None:
         period = 1.0 / self.display_hz
-        self._last = time.perf_counter()
+        self._last = self._clock()
         next_tick = self._last
         while not self._stop.is_set():
             if not self.playing:
                 self._wake.wait(0.25)
                 self._wake.clear()
-                next_tick = time.perf_counter()
+                next_tick = self._clock()
                 continue
-            with self._lock:
-                now = time.perf_counter()
-                hz = self.scenario.match.decision_hz
-                self._owed += (now - self._last) * self.speed * hz
-                self._last = now
-                # One frame is kept in hand: poses blend from the previous frame toward the
-                # newest by the fraction of the next one already due.
-                due = int(self._owed)
-                if due > MAX_STEPS_PER_TICK:
-                    self._owed -= due - MAX_STEPS_PER_TICK
-                    due = MAX_STEPS_PER_TICK
-                self._advance(due)
-                self._owed -= due
-            self._emit(self.frame())
+            self.tick()
             next_tick += period
-            delay = next_tick - time.perf_counter()
+            delay = next_tick - self._clock()
             if delay > 0:
                 self._stop.wait(delay)
             else:
-                next_tick = time.perf_counter()
+                next_tick = self._clock()

@@ -24,6 +24,9 @@ from coordination.sim.sweep.spec import PARAMETERS, Value
 
 CRASH_DIR_ENV = "PLAYBOOK_SWEEP_CRASH_DIR"
 CRASH_EXIT_CODE = 70
+# In the crash folder: while this file holds 0, a worker waits before its next point until the
+# file is removed; a positive count lets that many more points through first.
+HOLD_FILE = "_hold_after"
 
 # The report's measures as flat columns: how to read each from the report (home team).
 METRICS: dict[str, tuple[str, ...]] = {
@@ -132,10 +135,25 @@ def flatten(report: dict) -> tuple[tuple[str, float | int], ...]:
     return tuple(out)
 
 
+def _maybe_hold(gate: Path) -> None:
+    """The test hook that lets a test interrupt a sweep at a known place instead of racing
+    it: see ``HOLD_FILE``."""
+    try:
+        left = int(gate.read_text())
+    except (OSError, ValueError):
+        return
+    if left > 0:
+        gate.write_text(str(left - 1))
+        return
+    while gate.exists():
+        time.sleep(0.05)
+
+
 def _maybe_crash(point_id: str) -> None:
     folder = os.environ.get(CRASH_DIR_ENV)
     if not folder:
         return
+    _maybe_hold(Path(folder) / HOLD_FILE)
     marker = Path(folder) / point_id
     try:
         left = int(marker.read_text() or "0")

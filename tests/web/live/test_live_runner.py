@@ -2,7 +2,6 @@
 
 import math
 import threading
-import time
 
 import pytest
 
@@ -39,16 +38,46 @@ def test_step_advances_one_decision_frame(runner):
     assert not runner.playing
 
 
-def test_play_keeps_wall_clock_pace_and_draws_often(runner):
-    runner.set_speed(2.0)
-    runner.play()
-    time.sleep(1.0)
-    runner.pause()
-    frame = runner.frame().snapshot
-    hz = runner.scenario.match.decision_hz
-    # About two seconds of match in one second (first tick and scheduling jitter aside).
-    assert 1.4 * hz <= frame.frame <= 2.3 * hz
-    assert len(runner.frames) >= 30
+class FakeClock:
+    """Seconds that pass only when the test says so."""
+
+    def __init__(self) -> None:
+        self.now = 100.0
+
+    def __call__(self) -> float:
+        return self.now
+
+
+def test_play_keeps_clock_pace_and_draws_every_tick(scenario):
+    clock = FakeClock()
+    drawn: list[Frame] = []
+    r = LiveRunner(scenario, drawn.append, clock=clock, threaded=False)
+    hz = scenario.match.decision_hz
+    r.set_speed(2.0)
+    r.play()
+    start = r.frame().snapshot.frame
+    before = len(drawn)
+    for _ in range(40):  # one second of clock in 40 display ticks
+        clock.now += 1.0 / 40.0
+        r.tick()
+    r.pause()
+    # two seconds of match in one second of clock at 2x: 2 * hz decision frames, give or take
+    # the one whose time has not quite come through float rounding
+    assert 2 * hz - 1 <= r.frame().snapshot.frame - start <= 2 * hz
+    # every tick drew one frame, and pausing drew one more
+    assert len(drawn) - before == 41
+
+
+def test_a_slow_tick_is_capped(scenario):
+    # a 10 s stall of the clock does not make the runner step 10 s of match at once
+    from web.live.runner import MAX_STEPS_PER_TICK
+
+    clock = FakeClock()
+    r = LiveRunner(scenario, lambda f: None, clock=clock, threaded=False)
+    r.play()
+    clock.now += 10.0
+    r.tick()
+    assert r.frame().snapshot.frame == MAX_STEPS_PER_TICK
 
 
 def test_knobs_reach_the_network(runner):

@@ -19,7 +19,7 @@ import pytest
 
 from coordination.commands.sweep import EXIT_FAILED_POINTS
 from coordination.commands.sweep import main as sweep_main
-from coordination.sim.sweep.adapter import CRASH_DIR_ENV
+from coordination.sim.sweep.adapter import CRASH_DIR_ENV, HOLD_FILE
 from coordination.sim.sweep.backends import DaskBackend, LocalPool
 from coordination.sim.sweep.points import expand
 from coordination.sim.sweep.runner import run_sweep
@@ -172,7 +172,13 @@ def test_an_interrupted_sweep_resumes_without_recomputing(reference, tmp_path):
     code = ("import sys; from coordination.commands.sweep import main; "
             "sys.exit(main(sys.argv[1:]))")  # fmt: skip
     cmd = [sys.executable, "-c", code, spec.file, "--out", str(work), "--workers", "1", "--quiet"]
-    proc = subprocess.Popen(cmd, cwd=ROOT, start_new_session=True,
+    # The worker computes three points and then waits before the fourth (the crash hook's
+    # hold), so the sweep cannot finish before it is cut: no race with its speed.
+    hold = tmp_path / "hold"
+    hold.mkdir()
+    (hold / HOLD_FILE).write_text("3")
+    env = dict(os.environ, **{CRASH_DIR_ENV: str(hold)})
+    proc = subprocess.Popen(cmd, cwd=ROOT, start_new_session=True, env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)  # fmt: skip
     try:
         deadline = time.monotonic() + 120
@@ -180,13 +186,14 @@ def test_an_interrupted_sweep_resumes_without_recomputing(reference, tmp_path):
             if (work / RESULTS).exists() and len(read_rows(work / RESULTS)[0]) >= 3:
                 break
             time.sleep(0.1)
-        assert proc.poll() is None, "the sweep finished before it could be interrupted"
+        assert proc.poll() is None, "the sweep stopped before it was interrupted"
+        assert (hold / HOLD_FILE).read_text() == "0"  # held at the fourth point
     finally:
         if proc.poll() is None:
             os.killpg(proc.pid, signal.SIGKILL)  # the sweep and its worker, as a power cut would
         proc.wait(timeout=30)
     before, _ = read_rows(work / RESULTS)
-    assert 3 <= len(before) < len(points)
+    assert len(before) == 3
     with LocalPool(2) as pool:
         run = run_sweep(spec, pool, work)
     assert run.reused == len(before) and run.computed == len(points) - len(before)
