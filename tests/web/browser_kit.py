@@ -50,10 +50,34 @@ def dismiss_notifications(page) -> None:
             break
 
 
+_NEXT_FRAMES = "() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))"
+
+
+def drawn(page) -> None:
+    """Wait until the page has drawn two more animation frames: whatever it received before
+    this call is on the screen."""
+    page.evaluate(_NEXT_FRAMES)
+
+
+def synced(app, page) -> None:
+    """Wait until the page has received and drawn everything the server sent before this
+    call. The server's messages arrive in order, so once a marker sent now shows in the page,
+    so has all that came before it."""
+    marker = f"sync-{time.monotonic_ns()}"
+    handle = app.server.gui.add_markdown(marker)
+    try:
+        page.get_by_text(marker).wait_for(state="attached", timeout=WAIT_MS)
+    finally:
+        handle.remove()
+    drawn(page)
+
+
 def screenshot(page, name: str) -> Path:
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
     path = ARTIFACTS / f"{name}.png"
     dismiss_notifications(page)
-    time.sleep(0.3)  # the notice slides out
+    # the closed notices slide out before the picture is taken
+    page.locator(".mantine-Notification-root").first.wait_for(state="detached", timeout=WAIT_MS)
+    drawn(page)
     page.screenshot(path=str(path))
     return path

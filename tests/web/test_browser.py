@@ -13,11 +13,11 @@ import io
 import json
 import math
 import re
-import time
+from collections.abc import Callable
 from contextlib import redirect_stdout
 
 import pytest
-from browser_kit import WAIT_MS, screenshot, wait_for
+from browser_kit import WAIT_MS, drawn, screenshot, synced, wait_for
 from conftest import open_tab
 from PIL import Image
 
@@ -54,7 +54,11 @@ def to_screen(app, page, xy: tuple[float, float], z: float = 0.07) -> tuple[floa
     )
 
 
-def mouse_drag(page, start: tuple[float, float], end: tuple[float, float]) -> None:
+def mouse_drag(
+    page, start: tuple[float, float], end: tuple[float, float], settled: Callable[[], object]
+) -> None:
+    """A left drag from start to end. ``settled`` says when the server has seen the pointer
+    at the end: the button is released only then, so no throttled update is cut off."""
     page.mouse.move(*start)
     page.mouse.down()
     # Few steps: each pointer move waits for the software renderer. The first passes the
@@ -63,7 +67,7 @@ def mouse_drag(page, start: tuple[float, float], end: tuple[float, float]) -> No
         start[0] + (end[0] - start[0]) * 0.25, start[1] + (end[1] - start[1]) * 0.25, steps=2
     )
     page.mouse.move(*end, steps=2)
-    time.sleep(0.2)  # let the last throttled update go out before the release
+    wait_for(settled, what="the drag to reach the server")
     page.mouse.up()
 
 
@@ -102,14 +106,20 @@ def test_page_loads_and_draws_the_field_from_above(app, page):
     view = [float(a - b) for a, b in zip(cam.look_at, cam.position, strict=True)]
     assert view[2] < 0 and math.hypot(view[0], view[1]) < 1e-3 * abs(view[2])
     assert [round(float(v), 6) for v in cam.up_direction] == [0.0, 1.0, 0.0]
-    # A left drag on empty field must not tilt it.
+    # A left drag on empty field must not tilt it. It is a rect-select (which is what keeps it
+    # from orbiting); the field view's handler ignores the event, this one also records it,
+    # so the test knows when the whole drag has reached the server.
+    seen: list[object] = []
+    app.server.scene.on_rect_select()(seen.append)
+    synced(app, page)
     box = canvas_box(page)
     mouse_drag(
         page,
         (box["x"] + 60, box["y"] + box["height"] - 60),
         (box["x"] + 260, box["y"] + box["height"] - 160),
+        settled=lambda: drawn(page) or True,
     )
-    time.sleep(0.5)
+    wait_for(lambda: seen, what="the drag's rect-select to reach the server")
     view = [float(a - b) for a, b in zip(cam.look_at, cam.position, strict=True)]
     assert math.hypot(view[0], view[1]) < 1e-3 * abs(view[2])
     # The picture: mostly carpet, with line work and the red robots on it.
@@ -136,13 +146,13 @@ def test_dragging_a_point_and_saving_changes_the_yaml(app, page, playbook_file):
     start_xy = (float(handle.position[0]), float(handle.position[1]))
     assert start_xy == (-0.2, 0.0)
     goal = (-0.9, 0.7)
-    time.sleep(0.3)
-    mouse_drag(page, to_screen(app, page, start_xy), to_screen(app, page, goal))
 
     def moved():
         at = app.state.playbook.sub_roles["MIDFIELD_WAIT"].position.at
         return at if math.dist(at, goal) < 0.03 else None
 
+    synced(app, page)  # the handle is on the page before the mouse goes for it
+    mouse_drag(page, to_screen(app, page, start_xy), to_screen(app, page, goal), settled=moved)
     at = wait_for(moved, what="the drag to reach the model")
     assert app.dragger.idle()
     tap(page, page.get_by_role("button", name="Save", exact=True))
@@ -155,7 +165,7 @@ def test_dragging_a_point_and_saving_changes_the_yaml(app, page, playbook_file):
     text = playbook_file.read_text()
     assert f"MIDFIELD_WAIT:\n    position: {{type: point, at: [{at[0]:g}, {at[1]:g}]}}" in text
     assert "# Quoted phrases are from the report" in text  # the file's comments survive
-    time.sleep(0.3)
+    synced(app, page)
     screenshot(page, "02_drag_point_saved")
 
 
@@ -186,10 +196,13 @@ def test_moving_the_ball_in_preview_agrees_with_playbook_show(app, page, playboo
     for k, goal in enumerate([(-2.2, 0.4), (1.3, -1.1)]):
         ball = app.preview.ball.handle
         start = (float(ball.position[0]), float(ball.position[1]))
-        mouse_drag(page, to_screen(app, page, start, 0.13), to_screen(app, page, goal, 0.13))
-        wait_for(
-            lambda g=goal: math.dist(app.preview.settings.ball, g) < 0.05, what="the ball to move"
-        )
+
+        def arrived(g=goal):
+            return math.dist(app.preview.settings.ball, g) < 0.05
+
+        start_xy, goal_xy = to_screen(app, page, start, 0.13), to_screen(app, page, goal, 0.13)
+        mouse_drag(page, start_xy, goal_xy, settled=arrived)
+        wait_for(arrived, what="the ball to move")
         assert app.dragger.idle()
         want = f"ball ({app.preview.settings.ball[0]:.3f}, {app.preview.settings.ball[1]:.3f})"
         page.get_by_text(want).wait_for(timeout=WAIT_MS)
@@ -210,7 +223,7 @@ def test_moving_the_ball_in_preview_agrees_with_playbook_show(app, page, playboo
             if m._look.visible
         )
         assert xy == sorted((round(s["x"], 3), round(s["y"], 3)) for s in shown)
-        time.sleep(0.3)
+        synced(app, page)
         screenshot(page, f"03_preview_ball_{k}")
 
 
