@@ -26,7 +26,7 @@ chase_time|coordination/chase_time.py|tests/coordination/test_chase_time.py test
 situational|coordination/situational.py|tests/coordination/test_situational.py tests/coordination/test_situational_oracle.py
 assignment|coordination/assignment.py|tests/coordination/test_assignment.py tests/coordination/test_assignment_oracle.py
 network|coordination/sim/network.py|tests/coordination/sim/test_network.py tests/coordination/sim/test_network_rates.py tests/coordination/sim/test_network_exact.py
-referee|coordination/sim/referee.py|tests/coordination/sim/test_sim_referee.py tests/coordination/sim/test_referee_box.py
+referee|coordination/sim/referee.py|tests/coordination/sim/test_sim_referee.py tests/coordination/sim/test_referee_box.py tests/coordination/sim/test_referee_script.py
 runtime|playbook/runtime.py|tests/playbook/test_runtime.py tests/playbook/test_runtime_oracle.py|tests/playbook/test_runtime.py::test_runtime_imports_only_math
 positions|playbook/positions.py|tests/playbook/test_positions.py tests/playbook/test_positions_oracle.py
 export|playbook/export/*.py|tests/playbook/export/test_export_structure.py tests/playbook/export/test_export_injection.py tests/playbook/export/test_export_agreement.py tests/playbook/export/test_export_oracle.py|tests/playbook/export/test_export_structure.py::test_export_is_byte_identical_across_processes
