@@ -4,6 +4,9 @@
 #   bash scripts/mutation.sh MODULE     one module (see the table below)
 #   bash scripts/mutation.sh all        every module, one after the other
 #   bash scripts/mutation.sh list       the module names
+#   bash scripts/mutation.sh MODULE survivors
+#                                       run again only the mutants that survived the last run
+#                                       of MODULE (after adding tests), keeping the other verdicts
 #
 # Each module runs in its own scratch directory build/mutation/MODULE (mutmut reads its
 # configuration from the working directory, so the scratch directory holds a setup.cfg that
@@ -42,7 +45,7 @@ fi
 row() { printf '%s\n' "$MODULES" | awk -F'|' -v m="$1" '$1 == m'; }
 
 run_module() {
-  local name=$1 line file tests skip work existing
+  local name=$1 again=${2:-} line file tests skip work existing rerun=""
   line=$(row "$name")
   if [ -z "$line" ]; then
     echo "scripts/mutation.sh: unknown module '$name'; expected one of: $(printf '%s\n' "$MODULES" | cut -d'|' -f1 | tr '\n' ' ')" >&2
@@ -57,11 +60,24 @@ run_module() {
     if [ -e "$t" ]; then existing="$existing $t"; fi
   done
   work="build/mutation/$name"
-  rm -rf "$work"
-  mkdir -p "$work"
-  for entry in playbook coordination agent web strategies scenarios sweeps tests pyproject.toml; do
-    if [ -e "$entry" ]; then ln -s "$ROOT/$entry" "$work/$entry"; fi
-  done
+  if [ -n "$again" ]; then
+    if [ ! -f "$work/results.txt" ]; then
+      echo "scripts/mutation.sh: no earlier run of $name to take the survivors from" >&2
+      return 2
+    fi
+    rerun=$(awk -F': ' '{ sub(/^ +/, "", $1) } $2 == "survived" || $2 == "no tests" || $2 == "suspicious" { print $1 }' "$work/results.txt")
+    if [ -z "$rerun" ]; then
+      echo "scripts/mutation.sh: no survivors of $name to run again" >&2
+      "$ROOT/.venv/bin/python" scripts/mutation_score.py "$name" "$work" docs/testing.md
+      return $?
+    fi
+  else
+    rm -rf "$work"
+    mkdir -p "$work"
+    for entry in playbook coordination agent web strategies scenarios sweeps tests pyproject.toml; do
+      if [ -e "$entry" ]; then ln -s "$ROOT/$entry" "$work/$entry"; fi
+    done
+  fi
   {
     echo "[mutmut]"
     echo "source_paths ="
@@ -84,8 +100,9 @@ run_module() {
       echo "    $t"
     done
   } >"$work/setup.cfg"
-  echo "== mutation: $name ($file) with$existing"
-  (cd "$work" && CI=true nice -n 19 "$MUTMUT" run --max-children 1 >run.log 2>&1) || {
+  echo "== mutation: $name ($file) with$existing${rerun:+ (again: $(echo $rerun | wc -w) survivors)}"
+  # shellcheck disable=SC2086  # one mutant name per word
+  (cd "$work" && CI=true nice -n 19 "$MUTMUT" run --max-children 1 $rerun >run.log 2>&1) || {
     echo "scripts/mutation.sh: mutmut failed for $name; see $work/run.log" >&2
     tail -n 20 "$work/run.log" >&2
     return 1
@@ -96,7 +113,7 @@ run_module() {
 
 case "${1:-}" in
   "" | -h | --help)
-    sed -n 2,6p "$0" | sed 's/^# \{0,1\}//'
+    sed -n 2,9p "$0" | sed 's/^# \{0,1\}//'
     exit 2
     ;;
   list) printf '%s\n' "$MODULES" | cut -d'|' -f1 ;;
@@ -112,6 +129,13 @@ case "${1:-}" in
     ;;
   *)
     mkdir -p build/mutation
-    run_module "$1"
+    case "${2:-}" in
+      "") run_module "$1" ;;
+      survivors) run_module "$1" again ;;
+      *)
+        echo "scripts/mutation.sh: expected 'survivors' or nothing after the module, got '$2'" >&2
+        exit 2
+        ;;
+    esac
     ;;
 esac
