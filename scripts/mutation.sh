@@ -71,6 +71,7 @@ run_module() {
       "$ROOT/.venv/bin/python" scripts/mutation_score.py "$name" "$work" docs/testing.md
       return $?
     fi
+    cp "$work/results.txt" "$work/results.before.txt"
   else
     rm -rf "$work"
     mkdir -p "$work"

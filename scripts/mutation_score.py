@@ -2,6 +2,11 @@
 
 usage: mutation_score.py MODULE WORKDIR EQUIVALENTS_MD
 
+After `scripts/mutation.sh MODULE survivors` the run has checked only the earlier survivors
+(mutmut drops its other verdicts when the test selection changes), so the verdicts of
+WORKDIR/results.before.txt stand for the mutants it did not check again: adding tests cannot
+bring a killed mutant back.
+
 Reads WORKDIR/results.txt (`mutmut results --all true`), leaves out the mutants that
 EQUIVALENTS_MD lists as equivalent (a backquoted mutant name on a `- ` line under a heading
 that says "equivalent"), and writes WORKDIR/score.txt, WORKDIR/survivors.txt (each surviving
@@ -82,6 +87,13 @@ def survivor_diffs(work: Path, survivors: list[str], status: dict[str, str]) -> 
 def main(argv: list[str]) -> int:
     module, work, md = argv[0], Path(argv[1]), Path(argv[2])
     status = results((work / "results.txt").read_text(encoding="utf-8"))
+    before = work / "results.before.txt"
+    if before.exists():
+        earlier = results(before.read_text(encoding="utf-8"))
+        status = {k: earlier.get(k, v) if v == "not checked" else v for k, v in status.items()}
+        (work / "results.txt").write_text(
+            "".join(f"    {k}: {v}\n" for k, v in status.items()), encoding="utf-8"
+        )
     equivalent = equivalents(md.read_text(encoding="utf-8")) if md.exists() else set()
     counted = {k: v for k, v in status.items() if k not in equivalent and v != "skipped"}
     killed = sum(1 for v in counted.values() if v in KILLED)

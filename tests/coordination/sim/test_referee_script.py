@@ -60,6 +60,7 @@ def to_playing(ref: Referee, start: float = 0.0, poses=LEGAL) -> float:
 
 def test_to_team_is_a_half_turn_about_the_centre():
     assert to_team(0, 1.0, 2.0, 0.5) == (1.0, 2.0, 0.5)
+    assert to_team(0, 1.0, 2.0) == (1.0, 2.0, 0.0)  # a point without a heading faces +x
     x, y, h = to_team(1, 1.0, 2.0, 0.5)
     assert (x, y) == (-1.0, -2.0) and h == pytest.approx(0.5 - math.pi)
     assert to_team(1, 0.0, 0.0, -2.0)[2] == pytest.approx(math.pi - 2.0)
