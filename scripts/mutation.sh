@@ -20,8 +20,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$(pwd)
 
-# module | file to mutate | in-process tests (space separated) | tests left out (they read the
-# source text, which mutmut rewrites into its trampolines, so they fail on every mutant alike)
+# module | files to mutate | in-process tests (space separated) | tests left out: those that
+# read the source text (mutmut rewrites it into its trampolines, so they fail on every mutant
+# alike), run the export in a subprocess (which cannot see a mutant), or only repeat a check
+# on the shipped playbooks that the fixture playbooks already make (for time)
 MODULES=$(cat <<'EOF'
 roles|coordination/roles.py|tests/coordination/test_roles.py tests/coordination/test_deciders.py tests/coordination/test_roles_oracle.py
 deciders|coordination/deciders.py|tests/coordination/test_deciders.py tests/coordination/test_deciders_oracle.py
@@ -32,7 +34,8 @@ network|coordination/sim/network.py|tests/coordination/sim/test_network.py tests
 referee|coordination/sim/referee.py|tests/coordination/sim/test_sim_referee.py tests/coordination/sim/test_referee_box.py tests/coordination/sim/test_referee_script.py
 runtime|playbook/runtime.py|tests/playbook/test_runtime.py tests/playbook/test_runtime_oracle.py|tests/playbook/test_runtime.py::test_runtime_imports_only_math
 positions|playbook/positions.py|tests/playbook/test_positions.py tests/playbook/test_positions_oracle.py
-export|playbook/export/*.py|tests/playbook/export/test_export_structure.py tests/playbook/export/test_export_injection.py tests/playbook/export/test_export_agreement.py tests/playbook/export/test_export_oracle.py|tests/playbook/export/test_export_structure.py::test_export_is_byte_identical_across_processes
+export_emit|playbook/export/literals.py playbook/export/conditions_code.py playbook/export/positions_code.py|tests/playbook/export/test_export_oracle.py tests/playbook/export/test_export_emitters.py tests/playbook/export/test_export_structure.py tests/playbook/export/test_export_injection.py tests/playbook/export/test_export_agreement.py|tests/playbook/export/test_export_structure.py::test_export_is_byte_identical_across_processes tests/playbook/export/test_export_agreement.py::test_shipped_playbook_agrees
+export_codegen|playbook/export/codegen.py playbook/export/static.py|tests/playbook/export/test_export_structure.py tests/playbook/export/test_export_injection.py tests/playbook/export/test_export_agreement.py tests/playbook/export/test_export_emitters.py|tests/playbook/export/test_export_structure.py::test_export_is_byte_identical_across_processes tests/playbook/export/test_export_agreement.py::test_shipped_playbook_agrees
 EOF
 )
 
@@ -84,7 +87,8 @@ run_module() {
     echo "source_paths ="
     echo "    playbook"
     echo "    coordination"
-    echo "only_mutate = $file"
+    echo "only_mutate ="
+    for f in $file; do echo "    $f"; done
     echo "also_copy ="
     for entry in agent web strategies scenarios sweeps; do
       if [ -e "$entry" ]; then echo "    $entry"; fi
