@@ -30,11 +30,15 @@ _NAME = re.compile(r"`([\w.]+__mutmut_\d+)`")
 def equivalents(markdown: str) -> set[str]:
     """Mutant names listed under the equivalent-mutant headings of docs/testing.md."""
     found: set[str] = set()
-    in_section = False
+    level = 0  # the level of the heading that opened the section, 0 outside it
     for line in markdown.splitlines():
         if line.startswith("#"):
-            in_section = "equivalent" in line.lower()
-        elif in_section and line.lstrip().startswith("- "):
+            depth = len(line) - len(line.lstrip("#"))
+            if level and depth <= level:
+                level = 0
+            if not level and "equivalent" in line.lower():
+                level = depth
+        elif level and line.lstrip().startswith("- "):
             found.update(_NAME.findall(line))
     return found
 
