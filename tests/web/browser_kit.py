@@ -40,14 +40,20 @@ def wait_for(
         time.sleep(0.05)
 
 
-def dismiss_notifications(page) -> None:
-    """Closes notices over the field (viser's "software WebGL" one covers its top-left)."""
-    close = page.locator(".mantine-Notification-root .mantine-Notification-closeButton")
-    for _ in range(close.count()):
+def dismiss_notifications(page) -> list[str]:
+    """Closes notices over the field (viser's "software WebGL" one covers its top-left);
+    returns the ids of those it closed."""
+    ids = page.locator(".mantine-Notification-root").evaluate_all("els => els.map(e => e.id)")
+    closed = []
+    for notice in ids:
+        if not notice:
+            continue
         try:
-            close.first.click(timeout=1000)
+            page.locator(f"[id='{notice}'] .mantine-Notification-closeButton").click(timeout=1000)
         except Exception:
-            break
+            continue
+        closed.append(notice)
+    return closed
 
 
 _NEXT_FRAMES = "() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))"
@@ -75,9 +81,9 @@ def synced(app, page) -> None:
 def screenshot(page, name: str) -> Path:
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
     path = ARTIFACTS / f"{name}.png"
-    dismiss_notifications(page)
     # the closed notices slide out before the picture is taken
-    page.locator(".mantine-Notification-root").first.wait_for(state="detached", timeout=WAIT_MS)
+    for notice in dismiss_notifications(page):
+        page.locator(f"[id='{notice}']").wait_for(state="detached", timeout=WAIT_MS)
     drawn(page)
     page.screenshot(path=str(path))
     return path
