@@ -16,15 +16,28 @@ import viser
 from ruamel.yaml.comments import CommentedMap, CommentedSeq
 
 from playbook.io.helios import HeliosError, parse, to_sub_roles
+from playbook.io.yamlsafe import MAX_NODES
 from playbook.positions import Samples
 from web.editor import document as docs
 from web.editor.state import EditorState
+from web.markup import code, plain, shorten
+from web.uploads import MAX_UPLOAD_BYTES, too_large
 
 YAML_SUFFIXES = (".yaml", ".yml")
+# A sample `{ball: [x, y], at: [x, y]}` is 9 values to the loader: the mapping, its 2 keys,
+# 2 lists and 4 numbers.
+VALUES_PER_SAMPLE = 9
+
+
+def _samples_bytes(model: Samples) -> int:
+    """About what the samples take in the saved file: one flow line per sample, floats as
+    ``repr`` writes them."""
+    line = len("        - {ball: [, ], at: [, ]}\n")
+    return sum(line + sum(len(repr(v)) for v in (*s.ball, *s.target)) for s in model.samples)
 
 
 def status_markdown(state: EditorState) -> str:
-    name = PurePath(state.path).name
+    name = plain(PurePath(state.path).name)
     if not state.valid:
         head = f"**{name}**: not valid, cannot be saved"
     elif state.dirty:
@@ -33,10 +46,10 @@ def status_markdown(state: EditorState) -> str:
         head = f"**{name}**: saved"
     lines = [head]
     if state.message:
-        lines += ["", *(f"> {line}" for line in state.message.splitlines())]
+        lines += ["", *(f"> {plain(line)}" for line in state.message.splitlines())]
     if state.problems:
         lines += ["", "Problems:", ""]
-        lines += [f"- `{p}`" for p in state.problems[:30]]
+        lines += [f"- {code(p)}" for p in state.problems[:30]]
         if len(state.problems) > 30:
             lines.append(f"- ... and {len(state.problems) - 30} more")
     return "\n".join(lines)
@@ -70,6 +83,14 @@ def import_helios(
         subs = to_sub_roles(formation, docs.field_of(doc), chosen)
     except ValueError as err:
         raise docs.EditError(str(err)) from None
+    # Refused at once when the samples alone pass the loader's limits: writing and checking
+    # such a playbook takes many seconds, and the loader then refuses it.
+    count = sum(len(sub.position.samples) for sub in subs.values())  # type: ignore[attr-defined]
+    size = sum(_samples_bytes(sub.position) for sub in subs.values())  # type: ignore[arg-type]
+    if size > MAX_UPLOAD_BYTES or count * VALUES_PER_SAMPLE > MAX_NODES:
+        raise docs.EditError(f"{filename}: {count} samples (about {size} bytes) make a playbook "
+                             f"larger than a file may be ({MAX_UPLOAD_BYTES} bytes, "
+                             f"{MAX_NODES} values)")  # fmt: skip
     table = docs.table(doc, "sub_role")
     for name, sub in subs.items():
         assert isinstance(sub.position, Samples)
@@ -133,21 +154,26 @@ class FilesPanel:
 
     def _uploaded(self) -> None:
         upload = self.upload.value
+        name = shorten(upload.name)  # as long as its sender liked, and shown in every tab
+        if len(upload.content) > MAX_UPLOAD_BYTES:  # web.uploads refuses it before; kept here
+            self.state.say(f"{name}: {too_large(len(upload.content))}")
+            return
         try:
             text = upload.content.decode("utf-8")
         except UnicodeDecodeError:
-            self.state.say(f"{upload.name}: not UTF-8 text")
+            self.state.say(f"{name}: not UTF-8 text")
             return
         if upload.name.lower().endswith(YAML_SUFFIXES):
-            self.state.replace_text(text, upload.name)
+            self.state.replace_text(text, name)
             return
         try:
             players = _players(self.helios_players.value)
         except docs.EditError as err:
             self.state.say(str(err))
             return
-        self.state.edit(
-            f"import HELIOS {upload.name}", lambda d: import_helios(d, text, upload.name, players)
+        # Off the lock: a large formation takes seconds to convert and check.
+        self.state.edit_off_lock(
+            f"import HELIOS {name}", lambda d: import_helios(d, text, name, players)
         )
 
     def refresh(self) -> None:
