@@ -114,3 +114,11 @@ def test_tuples():
     # exactly at the width: "aa, " (4) + "bb" (2) + 2 = 8 <= 8 fits
     assert lit.tuple_packed(["aa", "bb"], width=8) == "(\n    aa, bb,\n)"
     assert lit.tuple_packed(["aa", "bb"], width=7) == "(\n    aa,\n    bb,\n)"
+
+
+def test_tuple_packed_fills_lines_to_92_characters():
+    # The generated module keeps its lines within 96 columns: at most 92 characters of items
+    # after the 4-space indent. One-character items take 3 each ("1, "): after 30 the line is
+    # 90 long and a 31st would need 90 + 1 + 2 = 93, so 31 items make two lines.
+    packed = lit.tuple_packed(["1"] * 31)
+    assert packed == "(\n    " + "1, " * 29 + "1,\n    1,\n)"
