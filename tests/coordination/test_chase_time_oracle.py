@@ -11,13 +11,8 @@ import math
 
 import pytest
 
-from coordination.chase_time import (
-    ChaseTimeParams,
-    RobotConfig,
-    chase_time,
-    is_lined_up,
-    wrap_angle,
-)
+from coordination.chase_time import ChaseTimeParams, RobotConfig, chase_time, is_lined_up
+from playbook.runtime import wrap_angle
 
 GOAL = (4.5, 0.0)
 WALK_1M = 1.0 / 0.3
