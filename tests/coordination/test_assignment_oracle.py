@@ -55,3 +55,10 @@ def test_solver_path_fewer_robots_than_slots():
     slots = [(float(x), 0.0) for x in range(8)]
     robots = {n: (float(n - 1), 0.0) for n in range(1, 5)} | {5: (6.0, 0.0), 6: (7.0, 0.0)}
     assert assign_min_distance(robots, slots) == {1: 0, 2: 1, 3: 2, 4: 3, 5: 4, 6: 5}
+
+
+@pytest.mark.parametrize("solver", [assign_min_distance, assign_min_max])
+def test_non_finite_positions_are_named(solver):
+    # robots in number order, each against the slots in order: robot 2 meets slot 1 first
+    with pytest.raises(ValueError, match="^non-finite position for robot 2 or slot 1$"):
+        solver({3: (0.0, 0.0), 2: (0.0, 1.0)}, [(1.0, 0.0), (math.inf, 0.0)])
