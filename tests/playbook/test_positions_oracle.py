@@ -61,6 +61,11 @@ def test_ball_offset_box(ball, want):
     assert BOX.position(ball, ctx()) == pytest.approx(want)
 
 
+def test_ball_offset_limits_default_to_the_outer_lines():
+    # the 2008 field is 6 m x 4 m
+    assert BallOffset.default_limits(NAO2008) == ((-3.0, -2.0), (3.0, 2.0))
+
+
 def test_ball_offset_lines_and_point():
     x_line = BallOffset((0.0, 0.0), (-2.0, -1.0), (-2.0, 1.0))
     assert x_line.variant == "x_line"

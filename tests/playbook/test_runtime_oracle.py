@@ -255,3 +255,24 @@ def test_path_with_a_repeated_waypoint():
 def test_mirror_y_reflects_in_the_x_axis():
     assert runtime.mirror_y(1.5, 2.0) == (1.5, -2.0)
     assert runtime.mirror_y(-1.0, -0.5) == (-1.0, 0.5)
+
+
+@pytest.mark.parametrize(
+    ("a", "want"),
+    [
+        (0.25, 0.25),
+        (math.pi, -math.pi),  # [-pi, pi): pi wraps to -pi
+        (-math.pi, -math.pi),
+        (2.0 * math.pi, 0.0),
+        (1.5 * math.pi, -0.5 * math.pi),
+        (4.0 * math.pi + 0.25, 0.25),
+    ],
+)
+def test_wrap_angle(a, want):
+    assert runtime.wrap_angle(a) == pytest.approx(want, abs=1e-12)
+
+
+def test_on_ball_is_the_first_slot_of_a_chase_time_formation():
+    assert runtime.on_ball(0, True)
+    assert not runtime.on_ball(1, True)
+    assert not runtime.on_ball(0, False)
