@@ -105,6 +105,11 @@ def main(argv: list[str]) -> int:
     total = len(counted)
     score = killed / total if total else 1.0
     n_equivalent = sum(1 for k in status if k in equivalent)
+    # An edit renumbers mutants: a listed name that a test kills is no longer the mutant the
+    # list meant, and its line in docs/testing.md needs checking.
+    stale = sorted(k for k, v in status.items() if k in equivalent and v in KILLED)
+    for name in stale:
+        print(f"   listed as equivalent but killed (renumbered?): {name}")
     line = (
         f"{module}: {killed}/{total} killed = {100.0 * score:.1f} % "
         f"({n_equivalent} equivalent left out, {len(survivors)} surviving)"
