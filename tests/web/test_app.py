@@ -9,6 +9,7 @@ import pytest
 
 from playbook.positions import Samples
 from web.app import EditorApp
+from web.editor import document as docs
 from web.editor.state import Selection
 
 DATA = Path(__file__).parent / "data" / "edit_me.yaml"
@@ -139,3 +140,61 @@ def test_live_switch_hides_the_editor(tmp_path):
         assert not a.live.visible and a.model_view.handles.node("offset") is not None
     finally:
         a.stop()
+
+
+@pytest.fixture
+def live_app(tmp_path):
+    path = tmp_path / "pb.yaml"
+    shutil.copy(DATA, path)
+    a = EditorApp(str(path), port=0)
+    yield a
+    a.stop()
+
+
+def test_live_scenario_of_the_playbook_being_edited_loads_and_plays_it(live_app):
+    # The scenario checker looked for a file 'edited.yaml' before calling the injected loader.
+    from web.live.view import EDITED
+
+    a = live_app
+    a.state.edit("move", lambda d: docs.set_point(d, "WAIT", (1.25, 0.5)))
+    a.live.select(EDITED)
+    assert "cannot load" not in a.live.status.content
+    assert a.live.runner.scenario.home.playbook is a.state.playbook
+    assert a.live.runner.scenario.home.playbook.sub_roles["WAIT"].position.at == (1.25, 0.5)
+
+
+def test_play_after_a_scenario_that_failed_to_load_runs_nothing_and_keeps_the_error(live_app):
+    from playbook.io import PlaybookError, Problem
+    from web.live.view import ScenarioChoice
+
+    a = live_app
+
+    def broken():
+        raise PlaybookError([Problem("bad.yaml", 3, 4, "teams", "no such team")])
+
+    a.live.choices.append(ScenarioChoice("broken", broken))
+    a.live.scenario.options = tuple(c.label for c in a.live.choices)
+    before = a.live.runner.frame().snapshot.frame
+    a.live.select("broken")
+    assert "bad.yaml:3:4" in a.live.status.content
+    a.live._control("Play")
+    a.live._control("Step")
+    assert not a.live.runner.playing
+    assert a.live.runner.frame().snapshot.frame == before
+    assert "bad.yaml:3:4" in a.live.status.content
+    assert "no scenario is loaded" in a.live.status.content
+
+
+def test_a_change_on_disk_is_said_at_once_not_at_save(app):
+    from browser_kit import wait_for
+
+    from web.editor.files import status_markdown
+
+    assert "changed on disk" not in status_markdown(app.state)
+    app.state.path.write_text(app.state.path.read_text() + "# edited elsewhere\n")
+    wait_for(lambda: app.state.changed_on_disk, timeout=5, what="the watcher")
+    assert "pb.yaml changed on disk** since it was read" in app.files.status.content
+    assert app.files.save_anyway.visible
+    assert app.state.reload()
+    assert not app.state.changed_on_disk and not app.files.save_anyway.visible
+    assert "changed on disk" not in app.files.status.content
