@@ -40,20 +40,50 @@ def wait_for(
         time.sleep(0.05)
 
 
-def dismiss_notifications(page) -> None:
-    """Closes notices over the field (viser's "software WebGL" one covers its top-left)."""
-    close = page.locator(".mantine-Notification-root .mantine-Notification-closeButton")
-    for _ in range(close.count()):
+def dismiss_notifications(page) -> list[str]:
+    """Closes notices over the field (viser's "software WebGL" one covers its top-left);
+    returns the ids of those it closed."""
+    ids = page.locator(".mantine-Notification-root").evaluate_all("els => els.map(e => e.id)")
+    closed = []
+    for notice in ids:
+        if not notice:
+            continue
         try:
-            close.first.click(timeout=1000)
+            page.locator(f"[id='{notice}'] .mantine-Notification-closeButton").click(timeout=1000)
         except Exception:
-            break
+            continue
+        closed.append(notice)
+    return closed
+
+
+_NEXT_FRAMES = "() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))"
+
+
+def drawn(page) -> None:
+    """Wait until the page has drawn two more animation frames: whatever it received before
+    this call is on the screen."""
+    page.evaluate(_NEXT_FRAMES)
+
+
+def synced(app, page) -> None:
+    """Wait until the page has received and drawn everything the server sent before this
+    call. The server's messages arrive in order, so once a marker sent now shows in the page,
+    so has all that came before it."""
+    marker = f"sync-{time.monotonic_ns()}"
+    handle = app.server.gui.add_markdown(marker)
+    try:
+        page.get_by_text(marker).wait_for(state="attached", timeout=WAIT_MS)
+    finally:
+        handle.remove()
+    drawn(page)
 
 
 def screenshot(page, name: str) -> Path:
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
     path = ARTIFACTS / f"{name}.png"
-    dismiss_notifications(page)
-    time.sleep(0.3)  # the notice slides out
+    # the closed notices slide out before the picture is taken
+    for notice in dismiss_notifications(page):
+        page.locator(f"[id='{notice}']").wait_for(state="detached", timeout=WAIT_MS)
+    drawn(page)
     page.screenshot(path=str(path))
     return path
