@@ -280,9 +280,11 @@ def _identify(scan: Scan, ctx: _Colour, blob: int, rect, cut_top: bool):
         ):
             return ("left" if ext_r > ext_l else "right"), Certainty.LIKELY, centre
     # 3. A preponderance of colour on one side or the other?
+    # Enough colour to be part of the goal: a quarter of what the post itself shows.
     cl = int(ctx.mask[:, scan.cols < span[0]].sum())
     cr = int(ctx.mask[:, scan.cols > span[1]].sum())
-    if max(cl, cr) >= 3 * max(1, min(cl, cr)) and max(cl, cr) >= 20:
+    own = (bottom - top + 1) * max(1, pw // step)
+    if max(cl, cr) >= 3 * max(1, min(cl, cr)) and max(cl, cr) >= max(20, own // 4):
         return ("left" if cr > cl else "right"), Certainty.UNSURE, centre
     return "unknown", Certainty.NONE, centre
 
