@@ -6,7 +6,7 @@ from __future__ import annotations
 import re
 
 import pytest
-from browser_kit import WAIT_MS, screenshot, wait_for
+from browser_kit import WAIT_MS, screenshot, synced, wait_for
 from test_browser import row, show_editor, show_tab, tap
 
 from web.editor.state import Selection
@@ -218,14 +218,13 @@ def test_samples_flow_with_the_mouse(app, page):
     robot = wait_for(lambda: app.model_view.handles.node("robot"), what="the robot to place")
     start = (float(robot.position[0]), float(robot.position[1]))
     goal = (start[0] - 0.4, start[1] + 0.3)
-    mouse_drag(page, to_screen(app, page, start), to_screen(app, page, goal))
-    wait_for(
-        lambda: (
-            app.model_view.pending is not None
-            and abs(app.model_view.pending[2][0] - goal[0]) < 0.05
-        ),
-        what="the robot to be placed",
-    )
+    def placed():
+        pending = app.model_view.pending
+        return pending is not None and abs(pending[2][0] - goal[0]) < 0.05
+
+    synced(app, page)  # the handle is on the page before the mouse goes for it
+    mouse_drag(page, to_screen(app, page, start), to_screen(app, page, goal), settled=placed)
+    wait_for(placed, what="the robot to be placed")
     count = len(app.state.playbook.sub_roles["DEFEND_NORMAL"].position.samples)
     page.get_by_role("button", name="Record", exact=True).click()
     wait_for(
