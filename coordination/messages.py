@@ -1,14 +1,15 @@
 """The binary team message: what every robot broadcasts to its teammates.
 
-At most 128 bytes (today's SPL limit); this version uses 44. Layout, little-endian with no
-padding between fields beyond the one spare byte shown:
+At most 128 bytes (today's SPL limit); this version (2) uses 58. Layout, little-endian with no
+padding between fields beyond the spare bytes shown:
 
     offset  type      field
      0      char[4]   magic b"NBtm"
      4      uint8     version (1)
      5      uint8     player number (1..255)
      6      uint8     team number
-     7      uint8     flags: bit 0 calling, bit 1 fallen, bit 2 ball seen; others zero
+     7      uint8     flags: bit 0 calling, bit 1 fallen, bit 2 ball seen, bit 3 lined up
+                      (its chase time includes the lined-up bonus); others zero
      8      uint8     role code (ROLE_CODES)
      9      uint8     spare, zero
     10      uint16    sequence number
@@ -20,6 +21,15 @@ padding between fields beyond the one spare byte shown:
     32      float32   ball age (s)
     36      float32   chase time (s)
     40      float32   distance to own goal (m), the DEFENDER metric
+    44      float32   walk target x (m), field frame: where the robot is heading (intention)
+    48      float32   walk target y (m)
+    52      float32   walk speed (m/s) it covers ground at; with the target it lets
+                      teammates predict the robot between its messages
+    56      uint8     formation slot index it holds (NO_SLOT: none)
+    57      uint8     spare, zero
+
+Version 2 added everything from offset 44 and the lined-up flag; version 1 packets (44
+bytes) are refused as ``bad_version``.
 
 Decoding is a trust boundary: a ``Decoder`` rejects and counts malformed, truncated, oversized,
 other-team and wrong-version packets and never raises into its caller.
@@ -33,17 +43,19 @@ from dataclasses import dataclass
 from types import MappingProxyType
 
 MAGIC = b"NBtm"
-VERSION = 1
+VERSION = 2
 MAX_PACKET_BYTES = 128
+NO_SLOT = 255
 
-_LAYOUT = struct.Struct("<4sBBBBBBH8f")
+_LAYOUT = struct.Struct("<4sBBBBBBH11fBB")
 PACKET_BYTES = _LAYOUT.size
 _HEADER = struct.Struct("<4sB")  # enough to know whose format this is
 
 FLAG_CALLING = 0x01
 FLAG_FALLEN = 0x02
 FLAG_BALL_SEEN = 0x04
-_KNOWN_FLAGS = FLAG_CALLING | FLAG_FALLEN | FLAG_BALL_SEEN
+FLAG_LINED_UP = 0x08
+_KNOWN_FLAGS = FLAG_CALLING | FLAG_FALLEN | FLAG_BALL_SEEN | FLAG_LINED_UP
 
 # Role names are data in the playbook; the wire knows the seed's five, plus NONE (no role yet)
 # and OTHER (any name a playbook adds), so the format need not change with every playbook.
@@ -62,7 +74,10 @@ def role_code(role: str) -> int:
 class TeamMessage:
     """One robot's report. ``pose_field`` is (x m, y m, theta rad) in the field frame;
     ``ball_relative`` is (x m, y m) in the robot frame and means nothing unless ``ball_seen``.
-    ``ball_age_s`` and ``chase_time_s`` may be ``math.inf`` (never seen / cannot reach)."""
+    ``ball_age_s`` and ``chase_time_s`` may be ``math.inf`` (never seen / cannot reach).
+    ``target_field`` (m, field frame) and ``walk_speed_mps`` are where the robot walks and how
+    fast (its pose when it stands); ``lined_up``: its chase time includes the lined-up bonus;
+    ``slot``: the formation slot index it holds, ``NO_SLOT`` for none."""
 
     player_number: int
     team: int
@@ -76,6 +91,10 @@ class TeamMessage:
     calling: bool
     fallen: bool
     sequence: int = 0
+    target_field: tuple[float, float] | None = None
+    walk_speed_mps: float = 0.0
+    lined_up: bool = False
+    slot: int = NO_SLOT
 
     def __post_init__(self) -> None:
         problem = _problem(self)
@@ -100,6 +119,14 @@ def _problem(msg: TeamMessage) -> str:
         msg.ball_age_s >= 0.0 and msg.chase_time_s >= 0.0 and msg.distance_to_own_goal_m >= 0.0
     ):
         return "ball age, chase time and distance to own goal must be >= 0"
+    if msg.target_field is not None and not (
+        len(msg.target_field) == 2 and all(math.isfinite(v) for v in msg.target_field)
+    ):
+        return "target_field needs 2 finite values"
+    if not 0.0 <= msg.walk_speed_mps < math.inf:
+        return f"walk_speed_mps must be finite and >= 0, got {msg.walk_speed_mps}"
+    if not 0 <= msg.slot <= NO_SLOT:
+        return f"slot must be in 0..{NO_SLOT}, got {msg.slot}"
     return ""
 
 
@@ -109,7 +136,9 @@ def encode(msg: TeamMessage) -> bytes:
         (FLAG_CALLING if msg.calling else 0)
         | (FLAG_FALLEN if msg.fallen else 0)
         | (FLAG_BALL_SEEN if msg.ball_seen else 0)
+        | (FLAG_LINED_UP if msg.lined_up else 0)
     )
+    target = msg.target_field if msg.target_field is not None else msg.pose_field[:2]
     try:
         return _LAYOUT.pack(
             MAGIC,
@@ -125,6 +154,10 @@ def encode(msg: TeamMessage) -> bytes:
             msg.ball_age_s,
             msg.chase_time_s,
             msg.distance_to_own_goal_m,
+            *target,
+            msg.walk_speed_mps,
+            msg.slot,
+            0,
         )
     except (OverflowError, struct.error) as exc:
         raise ValueError(f"message does not fit the wire format: {exc}") from exc
@@ -189,10 +222,13 @@ def _parse(data: bytes, team: int) -> tuple[str, TeamMessage | None]:
         return "malformed", None
     fields = _LAYOUT.unpack(data)
     player, sender_team, flags, code, spare, sequence = fields[2:8]
-    px, py, pt, bx, by, age, chase, dist = fields[8:]
+    px, py, pt, bx, by, age, chase, dist = fields[8:16]
+    tx, ty, speed, slot, spare2 = fields[16:]
     if sender_team != team:
         return "other_team", None
     if flags & ~_KNOWN_FLAGS or spare != 0 or code not in _ROLE_NAMES or player == 0:
+        return "malformed", None
+    if spare2 != 0 or any(math.isnan(v) for v in (tx, ty, speed)):
         return "malformed", None
     if any(math.isnan(v) for v in (px, py, pt, bx, by, age, chase, dist)):
         return "malformed", None
@@ -210,6 +246,10 @@ def _parse(data: bytes, team: int) -> tuple[str, TeamMessage | None]:
             calling=bool(flags & FLAG_CALLING),
             fallen=bool(flags & FLAG_FALLEN),
             sequence=sequence,
+            target_field=(tx, ty),
+            walk_speed_mps=speed,
+            lined_up=bool(flags & FLAG_LINED_UP),
+            slot=slot,
         )
     except ValueError:  # in range for the wire, out of range for a message (inf pose, ...)
         return "malformed", None

@@ -34,6 +34,10 @@ def message(**overrides) -> TeamMessage:
         calling=True,
         fallen=False,
         sequence=513,
+        target_field=(-1.0, 0.5),
+        walk_speed_mps=0.25,
+        lined_up=True,
+        slot=2,
     )
     fields.update(overrides)
     return TeamMessage(**fields)
@@ -44,10 +48,10 @@ def golden_packet() -> bytes:
     return b"".join(
         [
             b"NBtm",
-            struct.pack("<B", 1),  # version
+            struct.pack("<B", 2),  # version
             struct.pack("<B", 3),  # player
             struct.pack("<B", 17),  # team
-            struct.pack("<B", 0b101),  # calling | ball seen
+            struct.pack("<B", 0b1101),  # calling | ball seen | lined up
             struct.pack("<B", 1),  # CHASER
             b"\x00",  # spare
             struct.pack("<H", 513),
@@ -59,6 +63,11 @@ def golden_packet() -> bytes:
             struct.pack("<f", 0.5),
             struct.pack("<f", 2.5),
             struct.pack("<f", 3.0),
+            struct.pack("<f", -1.0),  # walk target x
+            struct.pack("<f", 0.5),  # walk target y
+            struct.pack("<f", 0.25),  # walk speed
+            struct.pack("<B", 2),  # slot
+            b"\x00",  # spare
         ]
     )
 
@@ -66,7 +75,28 @@ def golden_packet() -> bytes:
 def test_golden_packet():
     packet = encode(message())
     assert packet == golden_packet()
-    assert len(packet) == PACKET_BYTES == 44 <= MAX_PACKET_BYTES == 128
+    assert len(packet) == PACKET_BYTES == 58 <= MAX_PACKET_BYTES == 128
+
+
+def test_a_message_without_a_target_travels_with_its_pose_as_target():
+    decoded = Decoder().decode(encode(message(target_field=None)), team=17)
+    assert decoded is not None and decoded.target_field == (-1.5, 0.25)
+
+
+def test_version_1_packets_are_refused_as_bad_version():
+    v1 = golden_packet()[:4] + b"\x01" + golden_packet()[5:44]
+    decoder = Decoder()
+    assert decoder.decode(v1, team=17) is None
+    assert decoder.stats == DecoderStats(bad_version=1)
+
+
+@pytest.mark.parametrize(
+    "field, value",
+    [("target_field", (math.inf, 0.0)), ("walk_speed_mps", -0.1), ("slot", 256)],
+)
+def test_version_2_fields_are_checked(field, value):
+    with pytest.raises(ValueError):
+        message(**{field: value})
 
 
 def test_round_trip():
@@ -127,7 +157,7 @@ REJECTS = [
     ("malformed: trailing bytes", golden_packet() + b"\x00", "malformed"),
     ("malformed: wrong magic", b"XXtm" + golden_packet()[4:], "malformed"),
     ("malformed: random short noise", b"\x13\x37", "malformed"),
-    ("bad version", patched(4, "<B", 2), "bad_version"),
+    ("bad version", patched(4, "<B", 3), "bad_version"),
     ("other team", patched(6, "<B", 18), "other_team"),
     ("malformed: NaN pose", patched(12, "<f", math.nan), "malformed"),
     ("malformed: NaN chase time", patched(36, "<f", math.nan), "malformed"),
@@ -137,6 +167,9 @@ REJECTS = [
     ("malformed: unknown role code", patched(8, "<B", 99), "malformed"),
     ("malformed: player 0", patched(5, "<B", 0), "malformed"),
     ("malformed: spare byte set", patched(9, "<B", 1), "malformed"),
+    ("malformed: NaN walk target", patched(44, "<f", math.nan), "malformed"),
+    ("malformed: negative walk speed", patched(52, "<f", -0.5), "malformed"),
+    ("malformed: second spare byte set", patched(57, "<B", 1), "malformed"),
 ]
 
 
