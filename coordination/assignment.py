@@ -16,6 +16,10 @@ Shared conventions:
 - Ties go by player number: the lowest-numbered robot gets the earliest slot it can without
   making the assignment worse, then the next robot, and so on; being left over counts as a
   slot after all real ones.
+- Hysteresis (issue #10): ``stay`` names the slot each robot holds now; that robot's cost for
+  that slot is lowered by ``stay_bonus_m``, so a new assignment replaces the current one only
+  when it is better by more than the bonus. With no ``stay`` (or a zero bonus) the rules are
+  exactly the seed's.
 """
 
 from __future__ import annotations
@@ -35,11 +39,17 @@ MAX_MIN_MAX_ORDERINGS = math.factorial(8)
 
 
 def _cost_matrix_nm(
-    robot_positions: Mapping[int, Point], slot_positions: Sequence[Point]
+    robot_positions: Mapping[int, Point],
+    slot_positions: Sequence[Point],
+    stay: Mapping[int, int] | None = None,
+    stay_bonus_m: float = 0.0,
 ) -> tuple[list[int], list[list[int]], int]:
     """Player numbers in ascending order, a square cost matrix in nanometres (rows: robots,
     columns: the slots to fill then zero-cost "left over" columns), and the number of slots.
     Plain lists: the enumerations index it far faster than an array."""
+    if not 0.0 <= stay_bonus_m < math.inf:
+        raise ValueError(f"stay_bonus_m must be finite and >= 0, got {stay_bonus_m}")
+    bonus_nm = round(stay_bonus_m * _NM_PER_M)
     numbers = sorted(robot_positions)
     n = len(numbers)
     k = min(n, len(slot_positions))
@@ -53,6 +63,9 @@ def _cost_matrix_nm(
             if not math.isfinite(d):
                 raise ValueError(f"non-finite position for robot {number} or slot {j}")
             row[j] = round(d * _NM_PER_M)
+        held = stay.get(number) if stay else None
+        if held is not None and 0 <= held < k:
+            row[held] -= bonus_nm
         costs.append(row)
     return numbers, costs, k
 
@@ -67,17 +80,22 @@ def _least_total(costs: np.ndarray) -> int:
 
 
 def assign_min_distance(
-    robot_positions: Mapping[int, Point], slot_positions: Sequence[Point]
+    robot_positions: Mapping[int, Point],
+    slot_positions: Sequence[Point],
+    *,
+    stay: Mapping[int, int] | None = None,
+    stay_bonus_m: float = 0.0,
 ) -> dict[int, int]:
     """Player number -> slot index with the least total distance (m, field frame), ties by
-    player number as the module docstring says.
+    player number, less ``stay_bonus_m`` for each robot on the slot ``stay`` says it holds,
+    as the module docstring says.
 
     >>> assign_min_distance({2: (0.0, 0.0), 3: (2.0, 0.0)}, [(2.0, 1.0), (0.0, 1.0)])
     {2: 1, 3: 0}
     """
     if len(robot_positions) <= ENUMERATE_UP_TO:
-        return _min_distance_by_enumeration(robot_positions, slot_positions)
-    numbers, rows_nm, k = _cost_matrix_nm(robot_positions, slot_positions)
+        return _min_distance_by_enumeration(robot_positions, slot_positions, stay, stay_bonus_m)
+    numbers, rows_nm, k = _cost_matrix_nm(robot_positions, slot_positions, stay, stay_bonus_m)
     n = len(numbers)
     costs = np.array(rows_nm, dtype=np.int64).reshape(n, n)
     best = _least_total(costs)
@@ -113,21 +131,24 @@ ENUMERATE_UP_TO = 5
 
 
 def _min_distance_by_enumeration(
-    robot_positions: Mapping[int, Point], slot_positions: Sequence[Point]
+    robot_positions: Mapping[int, Point],
+    slot_positions: Sequence[Point],
+    stay: Mapping[int, int] | None = None,
+    stay_bonus_m: float = 0.0,
 ) -> dict[int, int]:
     """``assign_min_distance`` by trying every assignment: the least total in whole
     nanometres, then, among the assignments that reach it, the lexicographically smallest
     slot list in player-number order (a robot left over counts as slot ``k``), which is
     exactly what the solver-based tie-break picks."""
-    numbers, costs, k = _cost_matrix_nm(robot_positions, slot_positions)
+    numbers, costs, k = _cost_matrix_nm(robot_positions, slot_positions, stay, stay_bonus_m)
     n = len(numbers)
-    best_total = -1
+    best_total: int | None = None  # costs may be negative with a stay bonus
     best_cols: tuple[int, ...] = ()
     for cols in itertools.permutations(range(n)):
         total = 0
         for i, c in enumerate(cols):
             total += costs[i][c]
-        if best_total < 0 or total < best_total:
+        if best_total is None or total < best_total:
             best_total, best_cols = total, tuple(c if c < k else k for c in cols)
         elif total == best_total:
             key = tuple(c if c < k else k for c in cols)

@@ -9,6 +9,13 @@ need (the thresholds, and for 'nearest' the previous decision too).
 - ``stay_bonus``: B-Human style; every robot currently chasing (``was_chasing`` for me,
   ``calling`` for a mate) has its chase time lowered by a bonus (1 s), then the least time
   chases.
+- ``forecast`` (issue #10, docs/forecast-decider.md): the seed's rule, exactly, on predicted
+  chase times, made robust to old messages and to the lined-up bonus: a higher-numbered
+  caller's time counts one uncertainty (``chase_sigma``) lower, so a robot overrides an old
+  claim only when it beats it for sure; and the decision changes only when it would change
+  with every lined-up bonus taken back too, so the bonus alone never flips it. Two changes
+  pass unguarded, so the guard never adds a chaser nor leaves the ball to nobody: letting go
+  when a higher-numbered robot calls it off, and claiming a ball nobody else calls.
 
 Ties in the baselines go to the higher player number, as the seed's call-off does.
 """
@@ -82,8 +89,56 @@ def make_stay_bonus(bonus_s: float = 1.0) -> ChaserDecider:
     return stay_bonus
 
 
+def make_forecast(sigma_weight: float = 1.0) -> ChaserDecider:
+    """The 'forecast' decider; a higher caller's time counts ``sigma_weight`` uncertainties
+    lower."""
+    if not (0.0 <= sigma_weight < math.inf):
+        raise ValueError(f"sigma_weight must be finite and >= 0, got {sigma_weight}")
+
+    def seed_on(me: Candidate, mates: Sequence[Candidate], was: bool, th: Thresholds,
+                bonus: bool) -> bool:  # fmt: skip
+        def value(c: Candidate) -> float:
+            return c.chase_time if bonus else c.chase_time + c.lined_up_bonus
+
+        def seen(m: Candidate) -> Candidate:
+            v = value(m)
+            if m.calling and m.player_number > me.player_number:
+                v = max(0.0, v - sigma_weight * m.chase_sigma)
+            return Candidate(m.player_number, v, m.calling)
+
+        own = Candidate(me.player_number, value(me), me.calling)
+        return decide_chaser(own, [seen(m) for m in mates], was_chasing=was, thresholds=th)
+
+    def forecast(
+        me: Candidate,
+        mates: Sequence[Candidate],
+        *,
+        was_chasing: bool,
+        thresholds: Thresholds = DEFAULT_CHASER_THRESHOLDS,
+    ) -> bool:
+        now = seed_on(me, mates, was_chasing, thresholds, bonus=True)
+        if now == was_chasing:
+            return now
+        callers = [m for m in mates if m.calling]
+        if not now and any(m.player_number > me.player_number for m in callers):
+            return False  # called off: always obeyed, that is how two chasers become one
+        if now and not callers:
+            return True  # a claim nobody else makes is never held back
+        # Otherwise a change must also be the answer with every lined-up bonus taken back.
+        if seed_on(me, mates, was_chasing, thresholds, bonus=False) == now:
+            return now
+        return was_chasing
+
+    return forecast
+
+
 DECIDERS: Mapping[str, ChaserDecider] = MappingProxyType(
-    {"seed": decide_chaser, "nearest": nearest_chases, "stay_bonus": make_stay_bonus()}
+    {
+        "seed": decide_chaser,
+        "nearest": nearest_chases,
+        "stay_bonus": make_stay_bonus(),
+        "forecast": make_forecast(),
+    }
 )
 
 

@@ -152,12 +152,16 @@ class ChaseCandidate(Protocol):
 class Candidate:
     """One field player as seen for the CHASER decision. chase_time in s; calling: it calls
     the ball (it is chasing). ball_distance (m) is only read by the 'nearest' baseline
-    decider; ``math.inf`` means unknown."""
+    decider; ``math.inf`` means unknown. Read only by the 'forecast' decider: chase_sigma
+    (s), the uncertainty of a predicted chase time, and lined_up_bonus (s), the lined-up
+    bonus already taken off chase_time (0 when it is not lined up)."""
 
     player_number: int
     chase_time: float
     calling: bool
     ball_distance: float = math.inf
+    chase_sigma: float = 0.0
+    lined_up_bonus: float = 0.0
 
 
 def decide_chaser(

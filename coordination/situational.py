@@ -8,6 +8,7 @@ the simulator, the agent and the tests ask the same question the same way.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass, replace
 
 from playbook.field import FieldGeometry
@@ -153,3 +154,73 @@ def backup_should_chase(ball: Point, field: FieldGeometry) -> bool:
     the field", except deep in the goal box where the Goalbox rule keeps it out."""
     x, y = _check_point(ball)
     return field.region("back_third").contains(x, y) and field_player_may_chase(ball, field)
+
+
+# Beyond the seed (issue #10): in a total breakdown each field player also owns the part of
+# the field nearest its backup position and chases the ball there, so that with no messages
+# at all one robot still goes to the ball. A robot already chasing keeps the ball until
+# another backup position is nearer to it by this margin (m), so a ball on a zone's edge is
+# not dropped and taken up frame after frame.
+ZONE_KEEP_MARGIN_M = 0.3
+# The fail-safes by name: the seed's (backup positions, clear the back third) and zones.
+FAIL_SAFES = ("seed", "zones")
+
+
+def zone_owner(ball: Point, players: Iterable[int], field: FieldGeometry) -> int:
+    """The player whose backup position is nearest ``ball``, ties to the lower number.
+
+    >>> from playbook.field import FIELDS
+    >>> zone_owner((3.0, 0.0), [2, 3, 4], FIELDS["spl"])
+    2
+    """
+    x, y = _check_point(ball)
+    numbers = sorted(set(players))
+    if not numbers:
+        raise ValueError("zone_owner needs at least one player")
+    return min(numbers, key=lambda n: (math.dist((x, y), backup_position(n, field)), n))
+
+
+def zone_should_chase(
+    number: int,
+    ball: Point,
+    players: Iterable[int],
+    field: FieldGeometry,
+    *,
+    chasing: bool,
+    keep_margin_m: float = ZONE_KEEP_MARGIN_M,
+) -> bool:
+    """The zone fail-safe: ``number`` chases when the ball lies in its zone (its backup
+    position is the nearest among ``players``, the field players on the field), or when it is
+    already ``chasing`` and no other backup position is nearer by ``keep_margin_m``. Never
+    deep in the own goal box (the Goalbox rule)."""
+    if not keep_margin_m >= 0.0:
+        raise ValueError(f"keep_margin_m must be >= 0, got {keep_margin_m}")
+    if not field_player_may_chase(ball, field):
+        return False
+    numbers = set(players) | {number}
+    owner = zone_owner(ball, numbers, field)
+    if owner == number:
+        return True
+    if not chasing:
+        return False
+    mine = math.dist(ball, backup_position(number, field))
+    return mine <= math.dist(ball, backup_position(owner, field)) + keep_margin_m
+
+
+def fail_safe_should_chase(
+    kind: str,
+    number: int,
+    ball: Point,
+    players: Iterable[int],
+    field: FieldGeometry,
+    *,
+    chasing: bool,
+) -> bool:
+    """Whether a field player in the fail-safe ``kind`` chases: 'seed' clears balls in the
+    back third; 'zones' also owns its zone (see ``zone_should_chase``) and clears the back
+    third only in its own zone."""
+    if kind == "seed":
+        return backup_should_chase(ball, field)
+    if kind == "zones":
+        return zone_should_chase(number, ball, players, field, chasing=chasing)
+    raise ValueError(f"unknown fail-safe {kind!r}; known: {', '.join(FAIL_SAFES)}")

@@ -129,9 +129,7 @@ def test_against_brute_force(robots, slots):
 @given(
     st.integers(min_value=1, max_value=5).flatmap(
         lambda n: st.tuples(
-            st.lists(
-                st.tuples(st.integers(-3, 3), st.integers(-2, 2)), min_size=n, max_size=n
-            ),
+            st.lists(st.tuples(st.integers(-3, 3), st.integers(-2, 2)), min_size=n, max_size=n),
             st.lists(st.tuples(st.integers(-3, 3), st.integers(-2, 2)), min_size=1, max_size=6),
         )
     )
@@ -152,3 +150,86 @@ def test_enumeration_and_solver_paths_agree(data):
     finally:
         a.ENUMERATE_UP_TO = saved
     assert by_enumeration == by_solver
+
+
+# Stay bonus (issue #10). Robots 2 at (0, 0) and 3 at (2, 0); slots A (0.2, 0) and B (2.0, 0)
+# swapped relative to the robots would cost 1.8 + 2.0 = 3.8 against 0.2 + 0.0 = 0.2.
+STAY_CASES = [
+    # (why, robots, slots, stay, bonus, expected)
+    (
+        "no stay: least total",
+        {2: (0.0, 0.0), 3: (1.0, 0.0)},
+        [(0.6, 0.0), (1.0, 0.0)],
+        None,
+        0.0,
+        {2: 0, 3: 1},
+    ),
+    # Holding the swapped slots: least total 0.6 + 0.0 = 0.6; swapped 1.0 + 0.4 = 1.4, less
+    # the bonus for both (2 x 0.5) = 0.4 < 0.6: the current assignment stays.
+    (
+        "the current assignment stays within the bonus",
+        {2: (0.0, 0.0), 3: (1.0, 0.0)},
+        [(0.6, 0.0), (1.0, 0.0)],
+        {2: 1, 3: 0},
+        0.5,
+        {2: 1, 3: 0},
+    ),
+    # A bonus of 0.3 each: 1.4 - 0.6 = 0.8 > 0.6: the better assignment wins by more.
+    (
+        "a better assignment by more than the bonus wins",
+        {2: (0.0, 0.0), 3: (1.0, 0.0)},
+        [(0.6, 0.0), (1.0, 0.0)],
+        {2: 1, 3: 0},
+        0.3,
+        {2: 0, 3: 1},
+    ),
+    # Only robot 2 holds a slot (its own best one anyway): nothing changes.
+    (
+        "a stay on the best slot changes nothing",
+        {2: (0.0, 0.0), 3: (1.0, 0.0)},
+        [(0.6, 0.0), (1.0, 0.0)],
+        {2: 0},
+        5.0,
+        {2: 0, 3: 1},
+    ),
+    # A held slot beyond the slots filled (fewer robots than slots) is ignored.
+    (
+        "a stale slot index is ignored",
+        {2: (0.0, 0.0)},
+        [(0.6, 0.0), (1.0, 0.0)],
+        {2: 7},
+        5.0,
+        {2: 0},
+    ),
+]
+
+
+@pytest.mark.parametrize(("why", "robots", "slots", "stay", "bonus", "expected"), STAY_CASES)
+def test_stay_bonus(why, robots, slots, stay, bonus, expected):
+    assert assign_min_distance(robots, slots, stay=stay, stay_bonus_m=bonus) == expected, why
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    data=st.lists(st.tuples(st.integers(-4, 4), st.integers(-3, 3)), min_size=6, max_size=6),
+    bonus=st.sampled_from([0.0, 0.5, 2.0]),
+)
+def test_stay_bonus_same_on_enumeration_and_solver_paths(data, bonus):
+    import coordination.assignment as a
+
+    robots = {n: (float(x), float(y)) for n, (x, y) in zip(range(2, 5), data[:3], strict=True)}
+    slots = [(float(x), float(y)) for x, y in data[3:]]
+    stay = {2: 2, 3: 0}
+    by_enumeration = a._min_distance_by_enumeration(robots, slots, stay, bonus)
+    old = a.ENUMERATE_UP_TO
+    try:
+        a.ENUMERATE_UP_TO = 0
+        by_solver = a.assign_min_distance(robots, slots, stay=stay, stay_bonus_m=bonus)
+    finally:
+        a.ENUMERATE_UP_TO = old
+    assert by_enumeration == by_solver
+
+
+def test_stay_bonus_is_checked():
+    with pytest.raises(ValueError):
+        assign_min_distance({2: (0.0, 0.0)}, [(1.0, 0.0)], stay={2: 0}, stay_bonus_m=-1.0)

@@ -5,8 +5,16 @@ from __future__ import annotations
 import math
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from coordination.deciders import DECIDERS, get_decider, make_stay_bonus, nearest_chases
+from coordination.deciders import (
+    DECIDERS,
+    get_decider,
+    make_forecast,
+    make_stay_bonus,
+    nearest_chases,
+)
 from coordination.roles import DEFAULT_CHASER_THRESHOLDS, Candidate, decide_chaser
 
 
@@ -15,16 +23,16 @@ def c(number, chase_time, calling=False, ball_distance=math.inf):
 
 
 def test_registry_names():
-    assert set(DECIDERS) == {"seed", "nearest", "stay_bonus"}
+    assert set(DECIDERS) == {"seed", "nearest", "stay_bonus", "forecast"}
     assert get_decider("seed") is decide_chaser
 
 
 def test_unknown_decider_names_the_known_ones():
-    with pytest.raises(KeyError, match="seed, nearest, stay_bonus"):
+    with pytest.raises(KeyError, match="seed, nearest, stay_bonus, forecast"):
         get_decider("telepathy")
 
 
-@pytest.mark.parametrize("name", ["seed", "nearest", "stay_bonus"])
+@pytest.mark.parametrize("name", ["seed", "nearest", "stay_bonus", "forecast"])
 def test_same_call_signature(name):
     decide = get_decider(name)
     me, mates = c(2, 1.0, ball_distance=0.5), [c(3, 4.0, ball_distance=2.0)]
@@ -69,3 +77,100 @@ def test_stay_bonus_is_a_parameter():
     assert no_bonus(c(2, 3.5), [c(3, 3.0)], was_chasing=True) is False
     with pytest.raises(ValueError):
         make_stay_bonus(-1.0)
+
+
+def f(number, chase_time, calling=False, sigma=0.0, bonus=0.0):
+    return Candidate(number, chase_time, calling, chase_sigma=sigma, lined_up_bonus=bonus)
+
+
+FORECAST = make_forecast()
+
+
+# Default thresholds: epsilon 0.5, delta 1.0, lambda 1.0.
+@pytest.mark.parametrize(
+    ("why", "me", "mates", "was_chasing", "expected"),
+    [
+        ("fresh data: the seed's rule 1", f(2, 2.0), [f(3, 2.3)], False, True),
+        ("fresh data: rule 3 against a higher caller", f(2, 1.0), [f(3, 2.1, True)], False, True),
+        # 2.1 - 1.0 (sigma) = 1.1: 1.0 no longer beats it by lambda.
+        (
+            "an old claim is overridden only for sure",
+            f(2, 1.0),
+            [f(3, 2.1, True, sigma=1.0)],
+            False,
+            False,
+        ),
+        # A lower-numbered caller's uncertainty does not matter: it calls nobody off.
+        (
+            "a lower caller's sigma is not read",
+            f(3, 2.0),
+            [f(2, 2.2, True, sigma=2.0)],
+            False,
+            True,
+        ),
+        # With its bonus 3 would lose to 2 by 0.6 (> epsilon); without it, 2 is far behind:
+        # the bonus alone would start the claim, so 3 keeps not chasing...
+        ("the bonus alone does not start a claim", f(3, 2.6, bonus=1.0), [f(2, 2.0)], False, False),
+        # ...and the same numbers with 3 already chasing: it keeps chasing (gap 0.6 < delta).
+        ("nor stop one", f(3, 2.6, bonus=1.0), [f(2, 2.0)], True, True),
+        # With the bonus 2 is best (1.6 vs 2.0); without it 2.6 trails by 0.6 > epsilon. 3
+        # (lower-numbered callers call nobody off) already calls: 2 does not join in.
+        ("the bonus alone, lower number", f(3, 1.6, bonus=1.0), [f(2, 2.0, True)], False, False),
+        ("...unless nobody calls", f(2, 1.6, bonus=1.0), [f(3, 2.0)], False, True),
+        (
+            "a call-off is obeyed whatever the bonus",
+            f(2, 1.0, True, bonus=1.0),
+            [f(3, 1.5, True)],
+            True,
+            False,
+        ),
+        # 1.0 with, 2.0 without the bonus: best against 2.5 either way, so it claims.
+        ("a change both ways agree on", f(2, 1.0, bonus=1.0), [f(3, 2.5)], False, True),
+        ("no change: nothing to guard", f(2, 5.0), [f(3, 2.0)], False, False),
+    ],
+)
+def test_forecast(why, me, mates, was_chasing, expected):
+    assert FORECAST(me, mates, was_chasing=was_chasing) is expected, why
+
+
+def test_forecast_is_the_seed_rule_on_fresh_unbonused_data():
+    cases = [(f(2, 2.0), [f(3, 2.3)]), (f(2, 1.0), [f(3, 2.1, True)]), (f(4, 3.0), [f(3, 1.0)])]
+    for me, mates in cases:
+        for was in (False, True):
+            assert FORECAST(me, mates, was_chasing=was) == decide_chaser(me, mates, was_chasing=was)
+
+
+def test_forecast_rejects_bad_weight():
+    with pytest.raises(ValueError):
+        make_forecast(-1.0)
+
+
+@pytest.mark.parametrize("name", ["seed", "forecast"])
+@settings(max_examples=200, deadline=None)
+@given(
+    times=st.lists(st.floats(0.0, 20.0), min_size=1, max_size=6),
+    bonus=st.lists(st.sampled_from([0.0, 1.0]), min_size=6, max_size=6),
+)
+def test_perfect_comm_settles_on_one_chaser_within_two_rounds(name, times, bonus):
+    """Perfect comm, steady chase times (some with a lined-up bonus): every robot decides
+    each round from the others' claims of the round before, nobody claiming at first. After
+    two rounds exactly one robot claims, and the claim holds in the rounds after."""
+    decide = get_decider(name)
+    numbers = range(2, 2 + len(times))
+    calling = dict.fromkeys(numbers, False)
+    lined = dict(zip(numbers, bonus, strict=False))
+
+    def f(n, t, claiming):
+        return Candidate(n, t, claiming, lined_up_bonus=lined[n])
+
+    for rounds in range(5):
+        calling = {
+            n: decide(
+                f(n, t, calling[n]),
+                [f(m, u, calling[m]) for m, u in zip(numbers, times, strict=True) if m != n],
+                was_chasing=calling[n],
+            )
+            for n, t in zip(numbers, times, strict=True)
+        }
+        if rounds >= 1:
+            assert sum(calling.values()) == 1, (rounds, calling)

@@ -9,14 +9,18 @@ import pytest
 
 from coordination.situational import (
     BACKUP_PLAYER_NUMBERS,
+    FAIL_SAFES,
     KickoffHold,
     backup_position,
     backup_should_chase,
     ball_lost,
     comm_breakdown,
+    fail_safe_should_chase,
     field_player_may_chase,
     goalie_should_chase,
     update_kickoff_hold,
+    zone_owner,
+    zone_should_chase,
 )
 from playbook.field import NAO2008, SPL
 
@@ -163,3 +167,56 @@ def test_backup_position_unknown_number():
 )
 def test_backup_should_chase(ball, chase):
     assert backup_should_chase(ball, SPL) is chase
+
+
+# Zone fail-safe (issue #10). SPL backup positions: 2 (-2.475, 0), 3 (-2.475, 1.35),
+# 4 (-2.475, -1.35), 5 (-1.575, 0.66), 6 (-1.575, -0.66), 7 (-0.675, 0).
+@pytest.mark.parametrize(
+    ("ball", "players", "owner"),
+    [
+        ((-2.5, 0.1), [2, 3, 4], 2),
+        ((-2.5, 1.0), [2, 3, 4], 3),
+        ((3.0, -2.0), [2, 3, 4], 4),  # the far end belongs to someone too
+        ((3.0, 0.0), [2, 3, 4, 5, 6, 7], 7),
+        ((-2.475, 0.675), [2, 3], 2),  # equidistant: the lower number
+    ],
+)
+def test_zone_owner(ball, players, owner):
+    assert zone_owner(ball, players, SPL) == owner
+
+
+@pytest.mark.parametrize(
+    ("why", "number", "ball", "chasing", "chases"),
+    [
+        ("its zone", 3, (-2.5, 1.0), False, True),
+        ("not its zone", 2, (-2.5, 1.0), False, False),
+        # 2: |(-2.5, 0.8) - (-2.475, 0)| = 0.80; 3: 0.55. Within the 0.3 m keep margin.
+        ("keeps a ball just over its edge", 2, (-2.5, 0.8), True, True),
+        ("lets go further over", 2, (-2.5, 1.0), True, False),
+        ("never deep in its goal box", 2, (-4.3, 0.0), False, False),
+    ],
+)
+def test_zone_should_chase(why, number, ball, chasing, chases):
+    assert zone_should_chase(number, ball, [2, 3, 4], SPL, chasing=chasing) is chases, why
+
+
+def test_with_zones_exactly_one_field_player_owns_every_ball():
+    for x in [-4.0 + 0.5 * i for i in range(17)]:
+        for y in [-2.5 + 0.5 * j for j in range(11)]:
+            owners = [
+                n
+                for n in (2, 3, 4, 5)
+                if zone_should_chase(n, (x, y), [2, 3, 4, 5], SPL, chasing=False)  # fmt: skip
+            ]
+            assert len(owners) == (1 if field_player_may_chase((x, y), SPL) else 0)
+
+
+def test_fail_safe_by_name():
+    back_third_ball = (-3.0, 1.0)
+    assert fail_safe_should_chase("seed", 2, back_third_ball, [2, 3], SPL, chasing=False)
+    assert not fail_safe_should_chase("zones", 2, back_third_ball, [2, 3], SPL, chasing=False)
+    assert not fail_safe_should_chase("seed", 2, (3.0, 0.0), [2, 3], SPL, chasing=False)
+    assert fail_safe_should_chase("zones", 2, (3.0, 0.0), [2, 3], SPL, chasing=False)
+    assert set(FAIL_SAFES) == {"seed", "zones"}
+    with pytest.raises(ValueError, match="seed, zones"):
+        fail_safe_should_chase("hope", 2, (0.0, 0.0), [2], SPL, chasing=False)

@@ -1,0 +1,168 @@
+"""The model of the teammates a robot has heard: their last message, its age, and where they
+are now by prediction, between messages (issue #10).
+
+Under today's SPL budget (1200 messages per team per game) a robot hears each teammate about
+once every two or three seconds. Forgetting a teammate after two seconds makes every robot
+believe it plays alone; trusting a two-second-old chase time as if it were fresh makes the
+decisions flip when the message finally comes. So each teammate is kept with the age of its
+last message and predicted forward from what that message said:
+
+- position: from the reported pose toward the reported walk target at the reported walk speed,
+  stopping at the target (a robot walking to its slot gets there and stands);
+- chase time: the travel time from the predicted pose to the ball the predicting robot believes
+  in, plus the part of the reported chase time that travel does not explain (the lined-up
+  bonus, the get-up time, the few-frames penalty), the get-up part used up as time passes;
+- uncertainty: grows linearly with the age of the message.
+
+A teammate drops out only when the GameController lists it as off the field (penalised) or
+after a dead period without a message (Northern Bites used 4-5 s).
+
+Everything here is a pure function of the message, its arrival time and the predicting
+robot's own belief: the simulator and a real robot ask the same questions.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Collection
+from dataclasses import dataclass
+
+from coordination.chase_time import ChaseTimeParams, RobotConfig, chase_time
+from coordination.messages import TeamMessage
+
+Point = tuple[float, float]
+Pose = tuple[float, float, float]
+
+# Northern Bites' later code treated a teammate as dead after 4-5 s without a packet.
+DEAD_AFTER_S = 4.5
+# Travel time alone: what is left of a reported chase time once this is taken off is the
+# bonus and penalty part, carried over unchanged.
+_TRAVEL_ONLY = ChaseTimeParams(lined_up_bonus_s=0.0, few_frames_penalty_s=0.0, min_ball_frames=0)
+
+
+@dataclass(frozen=True)
+class PredictionParams:
+    """How fast the uncertainty of a prediction grows. chase_sigma0_s: the uncertainty of a
+    fresh chase time (the sender's own noise), s; chase_sigma_growth: s of chase-time
+    uncertainty per s of age; position_sigma0_m / position_sigma_growth_mps likewise for the
+    position (m, m/s)."""
+
+    chase_sigma0_s: float = 0.1
+    chase_sigma_growth: float = 0.5
+    position_sigma0_m: float = 0.05
+    position_sigma_growth_mps: float = 0.15
+
+    def __post_init__(self) -> None:
+        for name in (
+            "chase_sigma0_s", "chase_sigma_growth", "position_sigma0_m",
+            "position_sigma_growth_mps",
+        ):  # fmt: skip
+            value = getattr(self, name)
+            if not 0.0 <= value < math.inf:
+                raise ValueError(f"{name} must be finite and >= 0, got {value}")
+
+
+@dataclass(frozen=True)
+class Prediction:
+    """A teammate as predicted at some moment. pose: field frame (m, m, rad); chase_time_s
+    may be ``math.inf`` (it cannot reach the ball, or the ball is unknown); the sigmas are
+    one standard deviation of the chase time (s) and of the position (m)."""
+
+    player_number: int
+    age_s: float
+    pose: Pose
+    chase_time_s: float
+    chase_sigma_s: float
+    position_sigma_m: float
+    calling: bool
+    role: str
+    lined_up: bool
+    slot: int
+
+
+def reported_ball(msg: TeamMessage) -> Point | None:
+    """The ball the message reports, in the field frame, or None when it saw none."""
+    if not msg.ball_seen:
+        return None
+    x, y, th = msg.pose_field
+    bx, by = msg.ball_relative
+    c, s = math.cos(th), math.sin(th)
+    return (x + c * bx - s * by, y + s * bx + c * by)
+
+
+def predicted_pose(msg: TeamMessage, age_s: float) -> Pose:
+    """Where the sender is ``age_s`` seconds after it sent ``msg``: walked from its pose
+    toward its target at its walk speed, stopping there; facing the way it walks.
+
+    >>> from coordination.messages import TeamMessage
+    >>> m = TeamMessage(2, 0, (0.0, 0.0, 0.0), (0.0, 0.0), 0.0, False, 1.0, 4.5, "DEFENDER",
+    ...                 False, False, target_field=(0.0, 1.0), walk_speed_mps=0.25)
+    >>> tuple(round(v, 3) for v in predicted_pose(m, 2.0))
+    (0.0, 0.5, 1.571)
+    """
+    if not age_s >= 0.0:
+        raise ValueError(f"age_s must be >= 0, got {age_s}")
+    x, y, th = msg.pose_field
+    if msg.target_field is None or msg.fallen:
+        return (x, y, th)  # a robot on the ground goes nowhere until it is up
+    tx, ty = msg.target_field
+    gap = math.hypot(tx - x, ty - y)
+    step = min(gap, msg.walk_speed_mps * age_s)
+    if step <= 0.0:
+        return (x, y, th)
+    heading = math.atan2(ty - y, tx - x)
+    return (x + (tx - x) * step / gap, y + (ty - y) * step / gap, heading)
+
+
+def predict(
+    msg: TeamMessage,
+    heard_at: float,
+    now: float,
+    *,
+    ball: Point | None,
+    opponent_goal: Point,
+    robot: RobotConfig,
+    params: PredictionParams = PredictionParams(),
+) -> Prediction:
+    """The teammate who sent ``msg`` (heard at ``heard_at``), as predicted at ``now`` against
+    ``ball``, the ball the predicting robot believes in (None: unknown). Field frame."""
+    age = max(0.0, now - heard_at)
+    pose = predicted_pose(msg, age)
+    if ball is None or not math.isfinite(msg.chase_time_s):
+        ct = math.inf
+    else:
+        kw = {"fallen": False, "ball_frames_seen": 0, "config": robot, "params": _TRAVEL_ONLY}
+        seen = reported_ball(msg)
+        # The part of the reported time that travel does not explain, measured against the
+        # ball the sender reported (the predictor's own when the sender saw none).
+        travel_then = chase_time(msg.pose_field, seen or ball, opponent_goal, **kw)
+        extra = msg.chase_time_s - travel_then
+        if msg.fallen:
+            extra -= min(age, robot.get_up_time_s)  # getting up, as time passes
+        ct = max(0.0, chase_time(pose, ball, opponent_goal, **kw) + extra)
+    return Prediction(
+        player_number=msg.player_number, age_s=age, pose=pose, chase_time_s=ct,
+        chase_sigma_s=params.chase_sigma0_s + params.chase_sigma_growth * age,
+        position_sigma_m=params.position_sigma0_m + params.position_sigma_growth_mps * age,
+        calling=msg.calling, role=msg.role, lined_up=msg.lined_up, slot=msg.slot,
+    )  # fmt: skip
+
+
+def is_alive(
+    player_number: int,
+    heard_at: float,
+    now: float,
+    active: Collection[int],
+    dead_after_s: float = DEAD_AFTER_S,
+) -> bool:
+    """A heard teammate still counts: the GameController lists it on the field (not
+    penalised) and its last message is no older than ``dead_after_s``.
+
+    >>> is_alive(3, heard_at=10.0, now=14.0, active={2, 3})
+    True
+    >>> is_alive(3, heard_at=10.0, now=14.0, active={2})  # penalised: gone at once
+    False
+    """
+    if not dead_after_s >= 0.0:
+        raise ValueError(f"dead_after_s must be >= 0, got {dead_after_s}")
+    return player_number in active and now - heard_at <= dead_after_s
