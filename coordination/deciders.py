@@ -9,10 +9,12 @@ need (the thresholds, and for 'nearest' the previous decision too).
 - ``stay_bonus``: B-Human style; every robot currently chasing (``was_chasing`` for me,
   ``calling`` for a mate) has its chase time lowered by a bonus (1 s), then the least time
   chases.
-- ``forecast`` (issue #10, docs/forecast-decider.md): the seed's rule, exactly, on predicted
-  chase times, made robust to old messages and to the lined-up bonus: a higher-numbered
-  caller's time counts one uncertainty (``chase_sigma``) lower, so a robot overrides an old
-  claim only when it beats it for sure; and the decision changes only when it would change
+- ``forecast`` (issue #10, docs/forecast-decider.md): the seed's thresholds on predicted
+  chase times (the brain predicts teammates between messages), with the claim carried in
+  the messages respected: a robot not chasing treats every chaser as calling it off
+  (``roles.incumbent_claim``), so it takes the ball over only by beating the chaser by
+  lambda, the chaser's time counted one uncertainty (``chase_sigma``) lower so that an old
+  claim is overridden only for sure; and the decision changes only when it would change
   with every lined-up bonus taken back too, so the bonus alone never flips it. Two changes
   pass unguarded, so the guard never adds a chaser nor leaves the ball to nobody: letting go
   when a higher-numbered robot calls it off, and claiming a ball nobody else calls.
@@ -27,7 +29,13 @@ from collections.abc import Iterable, Mapping, Sequence
 from types import MappingProxyType
 from typing import Protocol
 
-from coordination.roles import DEFAULT_CHASER_THRESHOLDS, Candidate, Thresholds, decide_chaser
+from coordination.roles import (
+    DEFAULT_CHASER_THRESHOLDS,
+    Candidate,
+    Thresholds,
+    decide_chaser,
+    incumbent_claim,
+)
 
 
 class ChaserDecider(Protocol):
@@ -90,24 +98,23 @@ def make_stay_bonus(bonus_s: float = 1.0) -> ChaserDecider:
 
 
 def make_forecast(sigma_weight: float = 1.0) -> ChaserDecider:
-    """The 'forecast' decider; a higher caller's time counts ``sigma_weight`` uncertainties
-    lower."""
+    """The 'forecast' decider (docs/forecast-decider.md); a claimer's time counts
+    ``sigma_weight`` uncertainties lower when deciding whether to override it."""
     if not (0.0 <= sigma_weight < math.inf):
         raise ValueError(f"sigma_weight must be finite and >= 0, got {sigma_weight}")
 
-    def seed_on(me: Candidate, mates: Sequence[Candidate], was: bool, th: Thresholds,
-                bonus: bool) -> bool:  # fmt: skip
+    def rule(me: Candidate, mates: Sequence[Candidate], was: bool, th: Thresholds,
+             bonus: bool) -> bool:  # fmt: skip
         def value(c: Candidate) -> float:
             return c.chase_time if bonus else c.chase_time + c.lined_up_bonus
 
-        def seen(m: Candidate) -> Candidate:
-            v = value(m)
-            if m.calling and m.player_number > me.player_number:
-                v = max(0.0, v - sigma_weight * m.chase_sigma)
-            return Candidate(m.player_number, v, m.calling)
-
-        own = Candidate(me.player_number, value(me), me.calling)
-        return decide_chaser(own, [seen(m) for m in mates], was_chasing=was, thresholds=th)
+        others = [
+            (m.player_number,
+             max(0.0, value(m) - sigma_weight * m.chase_sigma) if m.calling else value(m),
+             m.calling)
+            for m in mates
+        ]  # fmt: skip
+        return incumbent_claim(me.player_number, value(me), others, holding=was, thresholds=th)
 
     def forecast(
         me: Candidate,
@@ -116,7 +123,7 @@ def make_forecast(sigma_weight: float = 1.0) -> ChaserDecider:
         was_chasing: bool,
         thresholds: Thresholds = DEFAULT_CHASER_THRESHOLDS,
     ) -> bool:
-        now = seed_on(me, mates, was_chasing, thresholds, bonus=True)
+        now = rule(me, mates, was_chasing, thresholds, bonus=True)
         if now == was_chasing:
             return now
         callers = [m for m in mates if m.calling]
@@ -125,7 +132,7 @@ def make_forecast(sigma_weight: float = 1.0) -> ChaserDecider:
         if now and not callers:
             return True  # a claim nobody else makes is never held back
         # Otherwise a change must also be the answer with every lined-up bonus taken back.
-        if seed_on(me, mates, was_chasing, thresholds, bonus=False) == now:
+        if rule(me, mates, was_chasing, thresholds, bonus=False) == now:
             return now
         return was_chasing
 
@@ -140,6 +147,11 @@ DECIDERS: Mapping[str, ChaserDecider] = MappingProxyType(
         "forecast": make_forecast(),
     }
 )
+
+
+# Deciders whose team applies the same respect for the current holder to the DEFENDER
+# decision (``roles.incumbent_claim`` on distance to own goal) instead of the seed's rule.
+INCUMBENT_DEFENDER = frozenset({"forecast"})
 
 
 def get_decider(name: str) -> ChaserDecider:

@@ -2,7 +2,9 @@
 
 Every fault the seed's robots met, and today's SPL rules add, can be switched on: a send rate
 per robot (the seed's robots reported about 6 times a second), a team message budget (SPL:
-1200 per game) with a pacing policy, Bernoulli loss per link, burst loss per link
+1200 per game) that the network enforces as the GameController counts it, while the robots'
+send policy (``pacing``, a name in ``coordination.send_policy``) decides when each robot
+spends it, Bernoulli loss per link, burst loss per link
 (Gilbert-Elliott), latency with jitter, windows of total breakdown, deaf robots (hear nothing)
 and mute robots (send nothing).
 
@@ -26,7 +28,9 @@ from typing import NamedTuple
 
 import numpy as np
 
-PACING_POLICIES = ("even", "greedy")
+from coordination.send_policy import SEND_POLICIES, default_policy
+
+PACING_POLICIES = tuple(SEND_POLICIES)
 # Float time steps (0.01 s frames) must not miss a send that is due to the microsecond.
 _TIME_SLACK_S = 1e-9
 
@@ -82,9 +86,11 @@ class NetworkConfig:
     send_rate_hz: how often each robot may send, Hz. loss: Bernoulli loss per packet and link.
     burst: burst loss per link, or None for none. latency_s / jitter_s: each packet arrives
     latency_s plus a uniform draw in [-jitter_s, +jitter_s] after it was sent, never before.
-    budget: messages the team may send in the game, or None for no limit. pacing: "even" spreads
-    what is left of the budget over what is left of the game (B-Human style), "greedy" sends at
-    the full rate until the budget runs out. breakdowns: windows in which nothing gets through.
+    budget: messages the team may send in the game, or None for no limit. pacing: the robots'
+    send policy by name (``coordination.send_policy``: "even" spreads what is left of the
+    budget over what is left of the game, B-Human style; "greedy" sends at the full rate
+    until the budget runs out; "event" sends on news, paced by the budget); None: the default
+    for the budget (``policy``). breakdowns: windows in which nothing gets through.
     deaf / mute: robots that hear / send nothing for a while.
     """
 
@@ -94,7 +100,7 @@ class NetworkConfig:
     latency_s: float = 0.0
     jitter_s: float = 0.0
     budget: int | None = None
-    pacing: str = "even"
+    pacing: str | None = None
     breakdowns: tuple[Window, ...] = ()
     deaf: tuple[RobotWindow, ...] = ()
     mute: tuple[RobotWindow, ...] = ()
@@ -107,8 +113,13 @@ class NetworkConfig:
             raise ValueError(f"latency and jitter must be >= 0: {self.latency_s}, {self.jitter_s}")
         if self.budget is not None and self.budget < 0:
             raise ValueError(f"budget must be >= 0 or None, got {self.budget}")
-        if self.pacing not in PACING_POLICIES:
+        if self.pacing is not None and self.pacing not in PACING_POLICIES:
             raise ValueError(f"unknown pacing {self.pacing!r}; known: {PACING_POLICIES}")
+
+    @property
+    def policy(self) -> str:
+        """The send policy the robots use: the one named, else the default for the budget."""
+        return self.pacing if self.pacing is not None else default_policy(self.budget)
 
 
 class Delivery(NamedTuple):
@@ -216,6 +227,10 @@ class Network:
             in_flight=len(self._queue),
         )
 
+    def seconds_left(self, now: float) -> float:
+        """Game time left at ``now`` in which messages count, s."""
+        return max(0.0, self._game_seconds - now)
+
     @property
     def budget_remaining(self) -> float:
         """Messages the team may still send (``math.inf`` without a budget)."""
@@ -251,7 +266,8 @@ class Network:
 
     def should_send(self, player: int, now: float) -> bool:
         """Whether ``player`` may send at ``now``: not mute, budget left, and its send interval
-        (the rate, stretched by even pacing) has passed. Asking changes nothing."""
+        (the rate) has passed. Asking changes nothing. When to spend the budget within that
+        is the robot's send policy's business."""
         if player not in self._anchor:
             self._check_player(player)
         if self.is_mute(player, now):
@@ -327,16 +343,6 @@ class Network:
         return self._anchor[player] + self._interval(now)
 
     def _interval(self, now: float) -> float:
-        """Seconds between two sends of one robot at ``now``."""
-        base = 1.0 / self._config.send_rate_hz
-        budget = self._config.budget
-        if budget is None or self._config.pacing == "greedy":
-            return base
-        remaining = budget - self._sent
-        time_left = self._game_seconds - now
-        if remaining <= 0:
-            return math.inf
-        if time_left <= 0.0:
-            return base  # overtime: spend what is left
-        senders = max(1, sum(not self.is_mute(p, now) for p in self._players))
-        return max(base, senders * time_left / remaining)
+        """Seconds between two sends of one robot: the send rate's period."""
+        del now
+        return 1.0 / self._config.send_rate_hz

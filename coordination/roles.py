@@ -137,6 +137,31 @@ def _claim(
     return beats_all
 
 
+def incumbent_claim(
+    number: int, value: float, others: Sequence[tuple[int, float, bool]], *, holding: bool,
+    thresholds: Thresholds,
+) -> bool:  # fmt: skip
+    """The seed's three rules with one change (issue #10, the 'forecast' decider): a robot
+    not holding the role treats *every* claimer as calling it off, not only the
+    higher-numbered ones, so it takes a held role over only by beating each claimer by
+    lambda. Between two robots that both hold it, the seed's call-off by player number still
+    decides. ``others``: (player number, value, claiming) per teammate heard.
+
+    >>> incumbent_claim(3, 2.0, [(2, 2.4, True)], holding=False,
+    ...                 thresholds=DEFAULT_CHASER_THRESHOLDS)  # the seed's rule 1 would claim
+    False
+    """
+    if not value >= 0.0 or not all(v >= 0.0 for _, v, _ in others):
+        raise ValueError("metric values must be >= 0")
+    if value == math.inf:
+        return False
+    callers = [v for n, v, claiming in others if claiming and (n > number or not holding)]
+    if callers:
+        return all(value < v - thresholds.lambda_ for v in callers)
+    gap = value - min([value, *(v for _, v, _ in others)])
+    return gap < thresholds.epsilon or (holding and gap < thresholds.delta)
+
+
 class ChaseCandidate(Protocol):
     """What ``decide_chaser`` reads from a robot."""
 

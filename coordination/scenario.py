@@ -42,7 +42,8 @@ from typing import Any
 from coordination.deciders import DECIDERS
 from coordination.network import PACING_POLICIES, GilbertElliott, NetworkConfig, RobotWindow, Window
 from coordination.roles import DEFAULT_CHASER_THRESHOLDS, DEFAULT_DEFENDER_THRESHOLDS, Thresholds
-from coordination.situational import BACKUP_PLAYER_NUMBERS
+from coordination.situational import BACKUP_PLAYER_NUMBERS, FAIL_SAFES
+from coordination.teammates import DEAD_AFTER_S
 from playbook.field import FIELDS, FieldGeometry
 from playbook.io.checker import Checker
 from playbook.io.errors import PlaybookError, Problem
@@ -92,9 +93,10 @@ class BrainSpec:
     decider: str = "seed"
     chaser: Thresholds = DEFAULT_CHASER_THRESHOLDS
     defender: Thresholds = DEFAULT_DEFENDER_THRESHOLDS
-    mate_timeout_s: float = 2.0
+    mate_timeout_s: float = DEAD_AFTER_S
     comm_timeout_s: float = 5.0
     own_ball_trust_s: float = 1.0
+    fail_safe: str = "zones"
 
 
 @dataclass(frozen=True)
@@ -142,7 +144,17 @@ class Scenario:
         return (self.home, self.away)
 
     def with_minutes(self, minutes: float) -> Scenario:
-        return replace(self, match=replace(self.match, minutes=minutes))
+        """The same scenario played for ``minutes``. A message budget is per game: a shorter
+        (or longer) game gets its budget scaled with its length, rounded to whole messages."""
+        scale = minutes / self.match.minutes
+        teams = [
+            t if t.network.budget is None else replace(
+                t, network=replace(t.network, budget=round(t.network.budget * scale))
+            )
+            for t in self.teams
+        ]  # fmt: skip
+        return replace(self, match=replace(self.match, minutes=minutes), home=teams[0],
+                       away=teams[1])  # fmt: skip
 
     def with_seed(self, seed: int) -> Scenario:
         return replace(self, seed=seed)
@@ -317,7 +329,7 @@ class _Checker(Checker):
         m = self.mapping(
             node, path,
             {"policy": False, "playbook": False, "players": False, "decider": False,
-             "thresholds": False, "network": False, "brain": False},
+             "thresholds": False, "network": False, "brain": False, "fail_safe": False},
         )  # fmt: skip
         if m is None:
             return None
@@ -406,6 +418,11 @@ class _Checker(Checker):
             if d is None:
                 return None
             spec = replace(spec, decider=d)
+        if "fail_safe" in m:
+            kind = self.choice(m["fail_safe"], f"{path}.fail_safe", FAIL_SAFES)
+            if kind is None:
+                return None
+            spec = replace(spec, fail_safe=kind)
         if "thresholds" in m:
             t = self.mapping(
                 m["thresholds"], f"{path}.thresholds", {"chaser": False, "defender": False}

@@ -8,10 +8,15 @@ decisions flip when the message finally comes. So each teammate is kept with the
 last message and predicted forward from what that message said:
 
 - position: from the reported pose toward the reported walk target at the reported walk speed,
-  stopping at the target (a robot walking to its slot gets there and stands);
-- chase time: the travel time from the predicted pose to the ball the predicting robot believes
-  in, plus the part of the reported chase time that travel does not explain (the lined-up
-  bonus, the get-up time, the few-frames penalty), the get-up part used up as time passes;
+  stopping at the target (a robot walking to its slot gets there and stands); the heading
+  stays as reported (an omnidirectional walk need not face the way it goes, and a guessed
+  heading would add a guessed turning time to the chase time);
+- chase time: the reported chase time, changed by how much the travel time to the ball has
+  changed since: from the reported pose to the ball the sender used then (its own sighting
+  when that was fresh, else the ball the predicting robot believes in) against from the
+  predicted pose to the ball the predicting robot believes in now. What travel does not
+  explain (the lined-up bonus, the few-frames penalty) carries over; the get-up time is used
+  up as time passes;
 - uncertainty: grows linearly with the age of the message.
 
 A teammate drops out only when the GameController lists it as off the field (penalised) or
@@ -45,17 +50,19 @@ class PredictionParams:
     """How fast the uncertainty of a prediction grows. chase_sigma0_s: the uncertainty of a
     fresh chase time (the sender's own noise), s; chase_sigma_growth: s of chase-time
     uncertainty per s of age; position_sigma0_m / position_sigma_growth_mps likewise for the
-    position (m, m/s)."""
+    position (m, m/s); own_ball_trust_s: a sender's own sighting younger than this is the
+    ball it decided by (``BrainConfig.own_ball_trust_s``), s."""
 
     chase_sigma0_s: float = 0.1
     chase_sigma_growth: float = 0.5
     position_sigma0_m: float = 0.05
     position_sigma_growth_mps: float = 0.15
+    own_ball_trust_s: float = 1.0
 
     def __post_init__(self) -> None:
         for name in (
             "chase_sigma0_s", "chase_sigma_growth", "position_sigma0_m",
-            "position_sigma_growth_mps",
+            "position_sigma_growth_mps", "own_ball_trust_s",
         ):  # fmt: skip
             value = getattr(self, name)
             if not 0.0 <= value < math.inf:
@@ -92,13 +99,13 @@ def reported_ball(msg: TeamMessage) -> Point | None:
 
 def predicted_pose(msg: TeamMessage, age_s: float) -> Pose:
     """Where the sender is ``age_s`` seconds after it sent ``msg``: walked from its pose
-    toward its target at its walk speed, stopping there; facing the way it walks.
+    toward its target at its walk speed, stopping there; its heading as reported.
 
     >>> from coordination.messages import TeamMessage
     >>> m = TeamMessage(2, 0, (0.0, 0.0, 0.0), (0.0, 0.0), 0.0, False, 1.0, 4.5, "DEFENDER",
     ...                 False, False, target_field=(0.0, 1.0), walk_speed_mps=0.25)
     >>> tuple(round(v, 3) for v in predicted_pose(m, 2.0))
-    (0.0, 0.5, 1.571)
+    (0.0, 0.5, 0.0)
     """
     if not age_s >= 0.0:
         raise ValueError(f"age_s must be >= 0, got {age_s}")
@@ -110,8 +117,7 @@ def predicted_pose(msg: TeamMessage, age_s: float) -> Pose:
     step = min(gap, msg.walk_speed_mps * age_s)
     if step <= 0.0:
         return (x, y, th)
-    heading = math.atan2(ty - y, tx - x)
-    return (x + (tx - x) * step / gap, y + (ty - y) * step / gap, heading)
+    return (x + (tx - x) * step / gap, y + (ty - y) * step / gap, th)
 
 
 def predict(
@@ -132,9 +138,9 @@ def predict(
         ct = math.inf
     else:
         kw = {"fallen": False, "ball_frames_seen": 0, "config": robot, "params": _TRAVEL_ONLY}
-        seen = reported_ball(msg)
+        seen = reported_ball(msg) if msg.ball_age_s <= params.own_ball_trust_s else None
         # The part of the reported time that travel does not explain, measured against the
-        # ball the sender reported (the predictor's own when the sender saw none).
+        # ball the sender decided by (its own fresh sighting, else as the predictor sees it).
         travel_then = chase_time(msg.pose_field, seen or ball, opponent_goal, **kw)
         extra = msg.chase_time_s - travel_then
         if msg.fallen:

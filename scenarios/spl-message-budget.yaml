@@ -3,15 +3,15 @@
 # pacing spreads what is left over what is left of the game (B-Human style).
 format: 1
 name: spl-message-budget
-description: SPL 7-a-side playbook, 5 robots a side, 1200-message team budget with even pacing.
+description: SPL 7-a-side playbook, 5 robots a side, 1200-message team budget, default send policy.
 seed: 8
 match: {minutes: 10}
 teams:
   home:
     playbook: spl7
     players: 5
-    network: {send_rate_hz: 6, budget: 1200, pacing: even, latency_s: 0.01}
+    network: {send_rate_hz: 6, budget: 1200, latency_s: 0.01}
   away:
     playbook: spl7
     players: 5
-    network: {send_rate_hz: 6, budget: 1200, pacing: even, latency_s: 0.01}
+    network: {send_rate_hz: 6, budget: 1200, latency_s: 0.01}

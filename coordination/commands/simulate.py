@@ -25,8 +25,16 @@ SUMMARY = "play a scenario's simulated match and report its team-play measures"
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="playbook simulate", description=SUMMARY)
     p.add_argument("scenario", metavar="SCENARIO", help="scenario YAML file (see scenarios/)")
-    p.add_argument("--minutes", type=real(0.0, 120.0, what="minutes", lo_open=True), help="match length, overriding the scenario's")
-    p.add_argument("--seed", type=whole(0, MAX_SEED, what="seed"), help="random seed, overriding the scenario's")
+    p.add_argument(
+        "--minutes",
+        type=real(0.0, 120.0, what="minutes", lo_open=True),
+        help="match length, overriding the scenario's",
+    )
+    p.add_argument(
+        "--seed",
+        type=whole(0, MAX_SEED, what="seed"),
+        help="random seed, overriding the scenario's",
+    )
     p.add_argument("--json", metavar="OUT", help="write the report as JSON to OUT ('-': stdout)")
     p.add_argument("--replay", metavar="OUT", help="write a replay log (JSON Lines) to OUT")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar and no table")

@@ -34,9 +34,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--retries", type=whole(0), default=None, metavar="N",
                    help="runs again of a point whose worker raised or died (default: 2)")  # fmt: skip
     p.add_argument("--fresh", action="store_true", help="discard earlier results in --out")
-    p.add_argument(
-        "--top", type=whole(1), default=15, metavar="N", help="rows of the ranked table"
-    )
+    p.add_argument("--top", type=whole(1), default=15, metavar="N", help="rows of the ranked table")
     p.add_argument("--target-loss", type=real(0.0, 1.0, what="a loss rate"), metavar="P",
                    help="recommend thresholds for this loss rate (default: the sweep file's)")  # fmt: skip
     p.add_argument("--no-plots", action="store_true", help="write no figures")

@@ -29,9 +29,9 @@ from collections.abc import Iterable
 from dataclasses import dataclass, field
 
 from coordination.assignment import assign_min_distance
-from coordination.chase_time import ChaseTimeParams, RobotConfig, chase_time
-from coordination.deciders import get_decider
-from coordination.messages import Decoder, TeamMessage
+from coordination.chase_time import ChaseTimeParams, RobotConfig, chase_time, is_lined_up
+from coordination.deciders import INCUMBENT_DEFENDER, get_decider
+from coordination.messages import NO_SLOT, Decoder, TeamMessage
 from coordination.roles import (
     CHASER,
     DEFAULT_CHASER_THRESHOLDS,
@@ -41,17 +41,28 @@ from coordination.roles import (
     DefenderCandidate,
     Thresholds,
     decide_defender,
+    incumbent_claim,
 )
+from coordination.send_policy import Said, SendInputs, SendParams, get_send_policy
 from coordination.situational import (
     COMM_TIMEOUT_S,
     GOALIE_NEAR_MARGIN_M,
     KickoffHold,
     backup_position,
-    backup_should_chase,
     comm_breakdown,
+    fail_safe_should_chase,
     field_player_may_chase,
     goalie_should_chase,
     update_kickoff_hold,
+)
+from coordination.team_ball import Sighting, TeamBallParams, fuse
+from coordination.teammates import (
+    DEAD_AFTER_S,
+    PredictionParams,
+    is_alive,
+    predict,
+    predicted_pose,
+    reported_ball,
 )
 from playbook.evaluate import (
     Target,
@@ -80,8 +91,19 @@ ON_BALL_M = 0.05
 class BrainConfig:
     """How a robot decides. Times in s.
 
-    decider: the CHASER decider by registry name ('seed', 'nearest', 'stay_bonus').
-    mate_timeout_s: a teammate silent for longer no longer counts among those heard.
+    decider: the CHASER decider by registry name ('seed', 'nearest', 'stay_bonus',
+        'forecast').
+    mate_timeout_s: the dead period: a teammate silent for longer no longer counts among
+        those heard (one penalised by the game controller drops out at once).
+    predict_mates: decide on teammates as predicted now from their last message
+        (``coordination.teammates``) rather than as the message said; team_ball: play by the
+        ball fused from every sighting (``coordination.team_ball``) rather than the freshest
+        report, when the robot's own sighting is too old.
+    assign_stay_bonus_m: the stay bonus of the least-distance share-out of the non-chasing
+        slots: a robot's current slot costs this much less (m).
+    fail_safe: 'zones' (each field player also chases in the part of the field nearest its
+        backup position) or 'seed' (the backup positions, clearing the back third only).
+    send_policy: when to send (``coordination.send_policy``); send_rate_hz: the fastest.
     comm_timeout_s: nothing heard from anyone for this long starts the fail-safe.
     own_ball_trust_s: the robot's own sighting younger than this beats teammates' reports.
     search_after_s: with no ball younger than this, own or reported, the robot turns on the
@@ -99,7 +121,16 @@ class BrainConfig:
     defender_thresholds: Thresholds = DEFAULT_DEFENDER_THRESHOLDS
     robot: RobotConfig = field(default_factory=RobotConfig)
     chase: ChaseTimeParams = field(default_factory=ChaseTimeParams)
-    mate_timeout_s: float = 2.0
+    mate_timeout_s: float = DEAD_AFTER_S
+    predict_mates: bool = True
+    team_ball: bool = True
+    assign_stay_bonus_m: float = 0.5
+    fail_safe: str = "zones"
+    send_policy: str = "even"
+    send_rate_hz: float = 6.0
+    send: SendParams = field(default_factory=SendParams)
+    prediction: PredictionParams = field(default_factory=PredictionParams)
+    ball_fusion: TeamBallParams = field(default_factory=TeamBallParams)
     comm_timeout_s: float = COMM_TIMEOUT_S
     own_ball_trust_s: float = 1.0
     search_after_s: float = 2.0
@@ -133,6 +164,9 @@ class GameInfo:
     kickoff_ours: bool
     active: frozenset[int]
     unexpected: bool = False
+    # The GameController's messageBudget and the game time in which messages still count.
+    budget_left: float = math.inf
+    seconds_left: float = math.inf
 
 
 @dataclass(frozen=True)
@@ -192,11 +226,12 @@ class PlanView:
 
 
 class _Heard:
-    """A teammate's last message, when it came, and what this robot reads from it, worked out
-    once when it arrives rather than every frame: the reported ball in the field frame, and
-    the teammate as a candidate for the CHASER and DEFENDER decisions."""
+    """A teammate's last message, when it came, and what this robot reads from it: the
+    reported ball in the field frame, and the teammate as a candidate for the CHASER and
+    DEFENDER decisions and its position, as the message said them (worked out once when it
+    arrives) or as predicted this frame (``predicted``)."""
 
-    __slots__ = ("msg", "at", "ball", "chaser", "defender")
+    __slots__ = ("msg", "at", "ball", "chaser", "defender", "position")
 
     def __init__(self, msg: TeamMessage, at: float) -> None:
         self.msg = msg
@@ -210,6 +245,26 @@ class _Heard:
         self.defender = DefenderCandidate(
             msg.player_number, msg.distance_to_own_goal_m, msg.role == DEFENDER
         )
+        self.position: Point = (x, y)
+
+    def predicted(self, now: float, ball: Point | None, brain: PlaybookBrain) -> _Heard:
+        """This teammate as predicted at ``now`` against ``ball`` (None: unknown)."""
+        cfg = brain.config
+        p = predict(self.msg, self.at, now, ball=ball, opponent_goal=brain._opp_goal,
+                    robot=cfg.robot, params=cfg.prediction)  # fmt: skip
+        out = _Heard.__new__(_Heard)
+        out.msg, out.at, out.ball = self.msg, self.at, self.ball
+        x, y = out.position = p.pose[:2]
+        distance = math.hypot(ball[0] - x, ball[1] - y) if ball is not None else math.inf
+        bonus = cfg.chase.lined_up_bonus_s if self.msg.lined_up else 0.0
+        out.chaser = Candidate(self.msg.player_number, p.chase_time_s, self.msg.calling,
+                               distance, p.chase_sigma_s, bonus)  # fmt: skip
+        out.defender = DefenderCandidate(
+            self.msg.player_number,
+            math.dist(out.position, brain._own_goal),
+            self.defender.claims_defender,
+        )
+        return out
 
 
 class _Frame:
@@ -247,6 +302,12 @@ class PlaybookBrain:
         self._goalie = playbook.goalie_number if playbook.goalie is not None else None
         self.is_goalie = number == self._goalie
         self._decider = get_decider(config.decider)
+        self._incumbent_defender = config.decider in INCUMBENT_DEFENDER
+        self._send_policy = get_send_policy(config.send_policy)
+        self._sent: TeamMessage | None = None  # the last message sent, and when (below)
+        self._sent_at: tuple[float, ...] = ()
+        self._slot = NO_SLOT  # the plan slot index it holds, as reported
+        self._lined_up = False
         self.decoder = Decoder()
         self._heard: dict[int, _Heard] = {}
         self._last_heard = 0.0  # as if just heard at the start: no fail-safe before kick-off
@@ -321,13 +382,50 @@ class PlaybookBrain:
             calling=d.chasing if d is not None else False,
             fallen=p.fallen,
             sequence=self._sequence,
+            target_field=d.target[:2] if d is not None else None,
+            walk_speed_mps=self.config.robot.forward_speed_mps if d is not None else 0.0,
+            lined_up=self._lined_up,
+            slot=self._slot,
         )
 
+    def sent(self, msg: TeamMessage, now: float) -> None:
+        """``msg`` left this robot at ``now`` (what teammates now believe of it)."""
+        self._sent = msg
+        self._sent_at = (*self._sent_at[-(self.config.send.window - 1) :], now)
+
+    def should_send(self, p: Perceived, g: GameInfo) -> bool:
+        """The send policy's verdict: has this robot something to say now (or is its
+        keep-alive due), within the team's budget as the game controller reports it?"""
+        d = self.last
+        if d is None:
+            return False
+        x, y, _ = p.pose
+        ball = p.ball if math.isfinite(p.ball_age) else None
+        current = Said(d.role, d.chasing, self._slot, ball, (x, y))
+        last = None
+        if self._sent is not None:
+            m = self._sent
+            since = g.now - self._sent_at[-1]
+            last = Said(m.role, m.calling, m.slot, reported_ball(m), predicted_pose(m, since)[:2])
+        since_sent = self._sent_at[-1] if self._sent_at else -math.inf
+        conflict = d.chasing and any(
+            h.msg.calling and h.at > since_sent for h in self._mates(g).values()
+        )
+        inputs = SendInputs(
+            now=g.now, sent_at=self._sent_at, last=last, current=current, conflict=conflict,
+            budget_left=g.budget_left, seconds_left=g.seconds_left,
+            senders=max(1, len(g.active)), min_interval_s=1.0 / self.config.send_rate_hz,
+        )  # fmt: skip
+        return self._send_policy(inputs, self.config.send).send
+
     def _mates(self, g: GameInfo) -> dict[int, _Heard]:
-        """Teammates heard from recently that the game controller lists as on the field, by
-        player number."""
-        oldest = g.now - self.config.mate_timeout_s
-        return {n: h for n, h in sorted(self._heard.items()) if n in g.active and h.at >= oldest}
+        """Teammates that still count (``coordination.teammates.is_alive``), by player
+        number: heard within the dead period and listed on the field by the game controller."""
+        limit = self.config.mate_timeout_s
+        return {
+            n: h for n, h in sorted(self._heard.items())
+            if is_alive(n, h.at, g.now, g.active, limit)
+        }  # fmt: skip
 
     # -- the ball -------------------------------------------------------------------------------
 
@@ -338,10 +436,13 @@ class PlaybookBrain:
         it knows of saw it, and the sighting frames behind it (0 for a reported ball)."""
         reported_age = math.inf
         reported: Point | None = None
+        sightings: list[Sighting] = []
         for h in mates.values():
             if not h.msg.ball_seen:
                 continue
             age = (now - h.at) + h.msg.ball_age_s
+            sightings.append(Sighting(h.msg.player_number, h.ball, age,
+                                      math.hypot(*h.msg.ball_relative)))  # fmt: skip
             if age < reported_age:
                 reported_age, reported = age, h.ball
         lost_for = min(p.ball_age, reported_age)
@@ -350,6 +451,13 @@ class PlaybookBrain:
             and p.ball_age > self.config.own_ball_trust_s
             and reported_age < p.ball_age
         ):
+            if self.config.team_ball:
+                if math.isfinite(p.ball_age):
+                    sightings.append(Sighting(self.number, p.ball, p.ball_age,
+                                              _dist(p.pose, p.ball)))  # fmt: skip
+                fused = fuse(sightings, self.config.ball_fusion)
+                if fused is not None:
+                    return fused.position, lost_for, 0
             return reported, lost_for, 0
         return p.ball, lost_for, p.ball_frames
 
@@ -358,6 +466,12 @@ class PlaybookBrain:
     def decide(self, p: Perceived, g: GameInfo) -> Decision:
         mates = self._mates(g)
         ball, lost_for, frames = self._belief(p, mates, g.now)
+        if self.config.predict_mates:
+            known = ball if math.isfinite(lost_for) else None
+            mates = {n: h.predicted(g.now, known, self) for n, h in mates.items()}
+        self._lined_up = math.isfinite(lost_for) and is_lined_up(
+            p.pose[:2], ball, self._opp_goal, self.config.chase.alignment_tolerance_rad
+        )
         self._chase_time = (
             chase_time(
                 p.pose, ball, self._opp_goal, fallen=p.fallen, ball_frames_seen=frames,
@@ -429,6 +543,7 @@ class PlaybookBrain:
             index = self._share_out(f, f.mates, first=0)
             t = f.plan.target(index)
             self._setup_rank = _rank(f.plan.slots, index)
+            self._slot = index
         x, y = min(t.x, -0.3), t.y
         if not f.g.kickoff_ours:
             x, y = _outside_circle(x, y, self.field.centre_circle_diameter / 2.0 + 0.2)
@@ -497,14 +612,20 @@ class PlaybookBrain:
     def _as_backup(self, f: _Frame) -> tuple[Pose, str, str, bool]:
         """The fail-safe: this player number's backup position, clearing the back third."""
         self._last_slot = ("", -1)
+        self._slot = NO_SLOT
         bx, by = backup_position(self.number, self.field)
-        chasing = f.known and backup_should_chase(f.ball, self.field)
+        field_players = [n for n in f.g.active if n != self._goalie]
+        chasing = f.known and fail_safe_should_chase(
+            self.config.fail_safe, self.number, f.ball, field_players, self.field,
+            chasing=self._chasing,
+        )  # fmt: skip
         return (bx, by, math.atan2(f.ball[1] - by, f.ball[0] - bx)), BACKUP, "", chasing
 
     def _in_slot(self, f: _Frame) -> tuple[Pose, str, str, bool]:
         """A formation slot's target; the robot chases when that target is the ball."""
         index = self._field_slot(f)
         self._last_slot = (f.plan.formation.assign, index)
+        self._slot = index
         t = f.plan.target(index)
         on_ball = math.hypot(t.x - f.ball[0], t.y - f.ball[1]) < ON_BALL_M
         chasing = f.known and on_ball and field_player_may_chase(f.ball, self.field)
@@ -543,8 +664,9 @@ class PlaybookBrain:
         if f.plan.formation.assign != "chase_time":
             return self._share_out(f, f.mates, first=0)
         field_mates = [h for n, h in f.mates.items() if n != self._goalie]
+        bonus = self.config.chase.lined_up_bonus_s if self._lined_up else 0.0
         me = Candidate(self.number, self._chase_time, self._chasing,
-                       _dist(f.p.pose, f.ball) if f.known else math.inf)  # fmt: skip
+                       _dist(f.p.pose, f.ball) if f.known else math.inf, 0.0, bonus)  # fmt: skip
         chasing = self._decider(
             me, [h.chaser for h in field_mates], was_chasing=self._chasing,
             thresholds=self.config.chaser_thresholds,
@@ -555,12 +677,20 @@ class PlaybookBrain:
             return 0
         # Only the second slot is the seed's DEFENDER, whatever the roles of the later ones.
         self._in_defender_slot = self._last_slot == ("chase_time", 1)
-        defending = decide_defender(
-            DefenderCandidate(self.number, _dist(f.p.pose, self._own_goal), self._in_defender_slot),
-            [h.defender for h in field_mates if not h.msg.calling],
-            was_defending=self._in_defender_slot,
-            thresholds=self.config.defender_thresholds,
-        )
+        me_d = DefenderCandidate(self.number, _dist(f.p.pose, self._own_goal),
+                                 self._in_defender_slot)  # fmt: skip
+        pool_d = [h.defender for h in field_mates if not h.msg.calling]
+        if self._incumbent_defender:
+            defending = incumbent_claim(
+                me_d.player_number, me_d.distance_to_own_goal,
+                [(d.player_number, d.distance_to_own_goal, d.claims_defender) for d in pool_d],
+                holding=self._in_defender_slot, thresholds=self.config.defender_thresholds,
+            )  # fmt: skip
+        else:
+            defending = decide_defender(
+                me_d, pool_d, was_defending=self._in_defender_slot,
+                thresholds=self.config.defender_thresholds,
+            )  # fmt: skip
         if defending or n_slots < 3:
             return 1
         # The rest share out the slots after the defender's. The defender slot's holder is,
@@ -569,7 +699,9 @@ class PlaybookBrain:
         # only the role).
         pool = {h.msg.player_number: h for h in field_mates if not h.msg.calling}
         claimers = [
-            (h.msg.distance_to_own_goal_m, n) for n, h in pool.items() if h.defender.claims_defender
+            (h.defender.distance_to_own_goal, n)
+            for n, h in pool.items()
+            if h.defender.claims_defender
         ]
         if claimers:
             del pool[min(claimers)[1]]
@@ -603,9 +735,14 @@ class PlaybookBrain:
             index = first
         else:
             slots = [(t.x, t.y) for t in (f.plan.target(i) for i in range(first, n_slots))]
-            robots = {n: mates[n].msg.pose_field[:2] for n in pool if n != self.number}
+            robots = {n: mates[n].position for n in pool if n != self.number}
             robots[self.number] = f.p.pose[:2]
-            mine = assign_min_distance(robots, slots).get(self.number)
+            # The stay bonus: the slots robots hold (as they last said) cost less.
+            stay = {n: mates[n].msg.slot - first for n in pool if n != self.number}
+            stay[self.number] = self._slot - first
+            mine = assign_min_distance(
+                robots, slots, stay=stay, stay_bonus_m=self.config.assign_stay_bonus_m
+            ).get(self.number)
             index = first + mine if mine is not None else n_slots - 1
         self._slot_key, self._slot_pool = key, pool
         self._slot_index, self._slot_since = index, f.g.now

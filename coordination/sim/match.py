@@ -72,6 +72,9 @@ def _brain_config(team: TeamSpec) -> BrainConfig:
         mate_timeout_s=b.mate_timeout_s,
         comm_timeout_s=b.comm_timeout_s,
         own_ball_trust_s=b.own_ball_trust_s,
+        fail_safe=b.fail_safe,
+        send_policy=team.network.policy,
+        send_rate_hz=team.network.send_rate_hz,
     )
 
 
@@ -292,7 +295,8 @@ class Match:
             self._active_pair = (self._active_now(0, on_field), self._active_now(1, on_field))
         active = self._active_pair
         games = [
-            GameInfo(now, state, since, ref.kickoff_team == t, active[t], unexpected)
+            GameInfo(now, state, since, ref.kickoff_team == t, active[t], unexpected,
+                     *self._budget_info(t, now))
             for t in (0, 1)
         ]  # fmt: skip
         talking = state in _TALKING_STATES
@@ -331,11 +335,16 @@ class Match:
                 self.kicks += 1
             if talking:
                 net = networks[team]
-                if net is not None and net.should_send(brain.number, now):
+                if (
+                    net is not None
+                    and isinstance(brain, PlaybookBrain)
+                    and brain.should_send(p, games[team])
+                    and net.should_send(brain.number, now)
+                ):
                     msg = brain.message(p, now)
-                    if msg is not None:
-                        net.send(brain.number, now, encode(msg))
-                        sent.append((team, brain.number))
+                    net.send(brain.number, now, encode(msg))
+                    brain.sent(msg, now)
+                    sent.append((team, brain.number))
         world.drive(commands, dt, [p[2] for p in poses])
         for _ in range(self.physics_substeps):
             world.step(self.physics_dt)
@@ -349,6 +358,14 @@ class Match:
         self.frame += 1
         self._wall += time.perf_counter() - t0
         return False
+
+    def _budget_info(self, team: int, now: float) -> tuple[float, float]:
+        """(messages the team may still send, game seconds left): what the game controller
+        tells the robots."""
+        net = self.networks[team]
+        if net is None:
+            return math.inf, math.inf
+        return net.budget_remaining, net.seconds_left(now)
 
     def _active_now(self, team: int, on_field: list[bool]) -> frozenset[int]:
         """The player numbers of ``team`` on the field; the same object while that holds, so
@@ -492,7 +509,10 @@ class Match:
             "realtime_factor": sim_seconds / wall if wall > 0 else math.inf,
             "goals": {TEAM_NAMES[t]: ref.score[t] for t in (0, 1)},
             "chasers": summary["chasers"],
+            "one_chaser_ball_known": summary["one_chaser_ball_known"],
             "role_switches_per_minute": summary["role_switches_per_minute"],
+            "formation_role_switches_per_minute": summary["formation_role_switches_per_minute"],
+            "role_switch_pairs": summary["role_switch_pairs"],
             "illegal_defender_seconds": {
                 TEAM_NAMES[t]: ref.illegal_defender_seconds[t] for t in (0, 1)
             },

@@ -8,8 +8,14 @@ themselves (never from what the simulator knows):
   clearing its back third). "0" counts only frames where the ball is known, i.e. some robot of
   the team on the field has its own sighting younger than ``ball_known_s`` (2 s); frames with
   no chaser and the ball unknown go to "ball_unknown" instead. The four fractions sum to 1.
-- role_switches_per_minute: role changes between consecutive playing frames of each robot,
-  summed over the team, per minute of playing time.
+- one_chaser_ball_known: the fraction of the playing time in which the team knows where the
+  ball is that has exactly one chaser ("1" / (1 - "ball_unknown")).
+- role_switches_per_minute: role changes between consecutive playing frames of each robot
+  that its own decision caused (its formation stayed the same), summed over the team, per
+  minute of playing time; formation_role_switches_per_minute: those that came with a change
+  of the formation the robot plays (the playbook's answer to the situation, not a decision
+  between teammates); role_switch_pairs: per team, how many switches went between each pair
+  of roles (both kinds), as "A<->B" with the names sorted.
 - backup_position_seconds: robot-seconds spent in the communication fail-safe.
 - backup_reached: the player numbers that, while in the fail-safe, stood within
   ``backup_reach_m`` of their backup position (true position).
@@ -43,6 +49,9 @@ class Metrics:
         self.playing_seconds = 0.0
         self._buckets = [dict.fromkeys(("0", "1", "2+", "ball_unknown"), 0.0) for _ in (0, 1)]
         self._switches = [0, 0]
+        self._formation_switches = [0, 0]
+        self._pairs: list[dict[str, int]] = [{}, {}]
+        self._last_formation: list[str | None] = [None] * len(self._numbers)
         self._backup_seconds = [0.0, 0.0]
         self._reached: list[set[int]] = [set(), set()]
         self._formations: list[dict[str, float]] = [{}, {}]
@@ -71,8 +80,14 @@ class Metrics:
             known[team] = known[team] or ball_age[i] < known_s
             last = self._last_role[i]
             if last is not None and last != d.role:
-                self._switches[team] += 1
+                if d.formation != self._last_formation[i]:
+                    self._formation_switches[team] += 1
+                else:
+                    self._switches[team] += 1
+                pair = "<->".join(sorted((last, d.role)))
+                self._pairs[team][pair] = self._pairs[team].get(pair, 0) + 1
             self._last_role[i] = d.role
+            self._last_formation[i] = d.formation
             forms = self._formations[team]
             forms[d.formation] = forms.get(d.formation, 0.0) + dt
             if d.backup:
@@ -96,15 +111,23 @@ class Metrics:
 
     def summary(self) -> dict:
         minutes = self.playing_seconds / 60.0
-        out: dict = {"chasers": {}, "role_switches_per_minute": {}, "backup_position_seconds": {},
-                     "backup_reached": {}, "formation_seconds": {}}  # fmt: skip
+        out: dict = {"chasers": {}, "one_chaser_ball_known": {}, "role_switches_per_minute": {},
+                     "formation_role_switches_per_minute": {}, "role_switch_pairs": {},
+                     "backup_position_seconds": {}, "backup_reached": {},
+                     "formation_seconds": {}}  # fmt: skip
         for team, name in enumerate(TEAM_NAMES):
             b = self._buckets[team]
             total = self.playing_seconds
             out["chasers"][name] = {k: (v / total if total > 0 else 0.0) for k, v in b.items()}
+            known = total - b["ball_unknown"]
+            out["one_chaser_ball_known"][name] = b["1"] / known if known > 0 else 0.0
             out["role_switches_per_minute"][name] = (
                 self._switches[team] / minutes if minutes > 0 else 0.0
             )
+            out["formation_role_switches_per_minute"][name] = (
+                self._formation_switches[team] / minutes if minutes > 0 else 0.0
+            )
+            out["role_switch_pairs"][name] = dict(sorted(self._pairs[team].items()))
             out["backup_position_seconds"][name] = self._backup_seconds[team]
             out["backup_reached"][name] = sorted(self._reached[team])
             out["formation_seconds"][name] = dict(sorted(self._formations[team].items()))

@@ -100,7 +100,9 @@ def configure(point: Point):
             net,
             loss=p.get("loss", net.loss),
             send_rate_hz=p.get("send_rate_hz", net.send_rate_hz),
-            budget=p.get("budget", net.budget),
+            budget=_budget_for(p["budget"], scenario.match.minutes)
+            if "budget" in p
+            else net.budget,
             latency_s=p.get("latency_s", net.latency_s),
         )
     except ValueError as exc:  # the frozen configs check themselves
@@ -108,6 +110,15 @@ def configure(point: Point):
     if home.policy != "playbook" and p:
         raise InvalidPoint("the home team plays no playbook, so it has no parameters to set")
     return replace(scenario, home=replace(home, brain=brain, network=net))
+
+
+# A sweep's budget is per SPL game of this many minutes; shorter matches get their share.
+GAME_MINUTES = 10.0
+
+
+def _budget_for(budget, minutes: float):
+    """A per-game budget (None: no limit) scaled to a match of ``minutes``."""
+    return None if budget is None else round(budget * minutes / GAME_MINUTES)
 
 
 def effective(scenario) -> tuple[tuple[str, Value], ...]:

@@ -100,21 +100,19 @@ FORECAST = make_forecast()
             False,
             False,
         ),
-        # A lower-numbered caller's uncertainty does not matter: it calls nobody off.
-        (
-            "a lower caller's sigma is not read",
-            f(3, 2.0),
-            [f(2, 2.2, True, sigma=2.0)],
-            False,
-            True,
-        ),
+        # The seed's rule 1 would let 3 claim (within epsilon, no higher caller): forecast
+        # respects the chaser whatever its number...
+        ("a chaser is respected, any number", f(3, 2.0), [f(2, 2.2, True)], False, False),
+        ("...until beaten by lambda", f(3, 1.0), [f(2, 2.1, True)], False, True),
+        # Between two chasers the seed's call-off by number decides: 3 holds against 2.
+        ("two chasers: the higher holds", f(3, 2.0, True), [f(2, 1.8, True)], True, True),
         # With its bonus 3 would lose to 2 by 0.6 (> epsilon); without it, 2 is far behind:
         # the bonus alone would start the claim, so 3 keeps not chasing...
         ("the bonus alone does not start a claim", f(3, 2.6, bonus=1.0), [f(2, 2.0)], False, False),
         # ...and the same numbers with 3 already chasing: it keeps chasing (gap 0.6 < delta).
         ("nor stop one", f(3, 2.6, bonus=1.0), [f(2, 2.0)], True, True),
-        # With the bonus 2 is best (1.6 vs 2.0); without it 2.6 trails by 0.6 > epsilon. 3
-        # (lower-numbered callers call nobody off) already calls: 2 does not join in.
+        # 3 is best with its bonus (1.6 vs 2.0) and would start a claim by rule 1 if 2 were not
+        # chasing already; beating it by lambda it does not: 3 does not join in.
         ("the bonus alone, lower number", f(3, 1.6, bonus=1.0), [f(2, 2.0, True)], False, False),
         ("...unless nobody calls", f(2, 1.6, bonus=1.0), [f(3, 2.0)], False, True),
         (
@@ -133,7 +131,7 @@ def test_forecast(why, me, mates, was_chasing, expected):
     assert FORECAST(me, mates, was_chasing=was_chasing) is expected, why
 
 
-def test_forecast_is_the_seed_rule_on_fresh_unbonused_data():
+def test_forecast_is_the_seed_rule_on_fresh_unbonused_data_without_lower_chasers():
     cases = [(f(2, 2.0), [f(3, 2.3)]), (f(2, 1.0), [f(3, 2.1, True)]), (f(4, 3.0), [f(3, 1.0)])]
     for me, mates in cases:
         for was in (False, True):

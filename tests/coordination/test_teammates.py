@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import pytest
 
@@ -39,10 +40,10 @@ def msg(pose=(0.0, 0.0, 0.0), target=(0.0, 0.0), speed=0.25, ball=(1.0, 0.0), se
         ("half way", msg(target=(1.0, 0.0)), 2.0, (0.5, 0.0, 0.0)),
         ("stops at its target", msg(target=(1.0, 0.0)), 10.0, (1.0, 0.0, 0.0)),
         (
-            "faces the way it walks",
+            "keeps its reported heading",
             msg(pose=(0.0, 0.0, 3.0), target=(0.0, -1.0)),
             2.0,
-            (0.0, -0.5, -math.pi / 2),
+            (0.0, -0.5, 3.0),
         ),
         (
             "standing: keeps its heading",
@@ -76,6 +77,11 @@ def test_reported_ball_turns_the_robot_frame_into_the_field_frame():
         ("a bonus carries over", msg(chase=3.0, lined_up=True), 1.0, (2.0, 0.0), 7.0),
         # Fallen: 4 s travel + 3 s getting up, 2 s of which have passed -> 5 s.
         ("getting up uses up the penalty", msg(chase=7.0, fallen=True), 2.0, (1.0, 0.0), 5.0),
+        # A sighting older than the trust time was not what it decided by: the predictor's
+        # ball (2 m: 8 s of travel) stands in, so the reported 4 s carries a -4 s part...
+        # which with the same ball now gives back the reported time.
+        ("a stale own sighting is not the ball it used", replace(msg(), ball_age_s=3.0), 0.0,
+         (2.0, 0.0), 4.0),
         ("never below zero", msg(chase=0.0, target=(1.0, 0.0)), 10.0, (1.0, 0.0), 0.0),
         ("ball unknown to the predictor", msg(), 0.0, None, math.inf),
         ("cannot reach", msg(chase=math.inf), 0.0, (1.0, 0.0), math.inf),
