@@ -47,7 +47,7 @@ CONDITIONS = (
 
 
 def _configured(path: Path, minutes: float, args: argparse.Namespace):
-    from coordination.scenario import load
+    from coordination.sim.scenario import load
 
     sc = load(path).with_minutes(minutes)
     home = sc.home

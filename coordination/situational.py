@@ -224,3 +224,14 @@ def fail_safe_should_chase(
     if kind == "zones":
         return zone_should_chase(number, ball, players, field, chasing=chasing)
     raise ValueError(f"unknown fail-safe {kind!r}; known: {', '.join(FAIL_SAFES)}")
+
+
+def outside_circle(x: float, y: float, radius: float) -> Point:
+    """(x, y) pushed out of the circle of ``radius`` around the centre spot, toward the own
+    half when it is the centre itself."""
+    d = math.hypot(x, y)
+    if d >= radius:
+        return (x, y)
+    if d < 1e-9:
+        return (-radius, 0.0)
+    return (x * radius / d, y * radius / d)

@@ -11,12 +11,12 @@ last message and predicted forward from what that message said:
   stopping at the target (a robot walking to its slot gets there and stands); the heading
   stays as reported (an omnidirectional walk need not face the way it goes, and a guessed
   heading would add a guessed turning time to the chase time);
-- chase time: the reported chase time, changed by how much the travel time to the ball has
-  changed since: from the reported pose to the ball the sender used then (its own sighting
-  when that was fresh, else the ball the predicting robot believes in) against from the
-  predicted pose to the ball the predicting robot believes in now. What travel does not
-  explain (the lined-up bonus, the few-frames penalty) carries over; the get-up time is used
-  up as time passes;
+- chase time: the reported chase time, changed by how much the sender's walk has changed its
+  travel time to the ball it reported (to the predicting robot's ball when it reported
+  none): from the reported pose against from the predicted pose. Every teammate predicts a
+  robot from the same message the same way, so they still compare the same numbers (re-aiming
+  every teammate's time at one's own ball estimate would not: robots would rank each other
+  differently). The get-up time is used up as time passes;
 - uncertainty: grows linearly with the age of the message.
 
 A teammate drops out only when the GameController lists it as off the field (penalised) or
@@ -50,19 +50,17 @@ class PredictionParams:
     """How fast the uncertainty of a prediction grows. chase_sigma0_s: the uncertainty of a
     fresh chase time (the sender's own noise), s; chase_sigma_growth: s of chase-time
     uncertainty per s of age; position_sigma0_m / position_sigma_growth_mps likewise for the
-    position (m, m/s); own_ball_trust_s: a sender's own sighting younger than this is the
-    ball it decided by (``BrainConfig.own_ball_trust_s``), s."""
+    position (m, m/s)."""
 
     chase_sigma0_s: float = 0.1
     chase_sigma_growth: float = 0.5
     position_sigma0_m: float = 0.05
     position_sigma_growth_mps: float = 0.15
-    own_ball_trust_s: float = 1.0
 
     def __post_init__(self) -> None:
         for name in (
             "chase_sigma0_s", "chase_sigma_growth", "position_sigma0_m",
-            "position_sigma_growth_mps", "own_ball_trust_s",
+            "position_sigma_growth_mps",
         ):  # fmt: skip
             value = getattr(self, name)
             if not 0.0 <= value < math.inf:
@@ -138,14 +136,14 @@ def predict(
         ct = math.inf
     else:
         kw = {"fallen": False, "ball_frames_seen": 0, "config": robot, "params": _TRAVEL_ONLY}
-        seen = reported_ball(msg) if msg.ball_age_s <= params.own_ball_trust_s else None
-        # The part of the reported time that travel does not explain, measured against the
-        # ball the sender decided by (its own fresh sighting, else as the predictor sees it).
-        travel_then = chase_time(msg.pose_field, seen or ball, opponent_goal, **kw)
-        extra = msg.chase_time_s - travel_then
+        aim = reported_ball(msg) or ball
+        walked = chase_time(pose, aim, opponent_goal, **kw) - chase_time(
+            msg.pose_field, aim, opponent_goal, **kw
+        )
+        ct = msg.chase_time_s + walked
         if msg.fallen:
-            extra -= min(age, robot.get_up_time_s)  # getting up, as time passes
-        ct = max(0.0, chase_time(pose, ball, opponent_goal, **kw) + extra)
+            ct -= min(age, robot.get_up_time_s)  # getting up, as time passes
+        ct = max(0.0, ct)
     return Prediction(
         player_number=msg.player_number, age_s=age, pose=pose, chase_time_s=ct,
         chase_sigma_s=params.chase_sigma0_s + params.chase_sigma_growth * age,

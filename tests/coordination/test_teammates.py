@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from dataclasses import replace
 
 import pytest
 
@@ -71,17 +70,27 @@ def test_reported_ball_turns_the_robot_frame_into_the_field_frame():
         ("fresh, same ball: the reported time", msg(), 0.0, (1.0, 0.0), 4.0),
         # Walking straight at the ball for 2 s: 0.5 m left -> 2 s.
         ("a chaser closes in", msg(target=(1.0, 0.0), calling=True), 2.0, (1.0, 0.0), 2.0),
-        # Standing, the ball now 2 m away: 8 s.
-        ("the ball moved away", msg(), 1.0, (2.0, 0.0), 8.0),
-        # Reported 3 s with 4 s of travel: a 1 s lined-up bonus carried over -> 8 - 1.
-        ("a bonus carries over", msg(chase=3.0, lined_up=True), 1.0, (2.0, 0.0), 7.0),
+        # The predictor sees the ball 2 m away; the sender reported it 1 m away and has not
+        # moved: every teammate keeps the sender's own number, whatever its own estimate.
+        ("not re-aimed at the predictor's ball", msg(), 1.0, (2.0, 0.0), 4.0),
+        # Reported 3 s (a 1 s lined-up bonus in it); 2 s of walking take 2 s off.
+        (
+            "a bonus carries over",
+            msg(chase=3.0, lined_up=True, target=(1.0, 0.0)),
+            2.0,
+            (1.0, 0.0),
+            1.0,
+        ),
         # Fallen: 4 s travel + 3 s getting up, 2 s of which have passed -> 5 s.
         ("getting up uses up the penalty", msg(chase=7.0, fallen=True), 2.0, (1.0, 0.0), 5.0),
-        # A sighting older than the trust time was not what it decided by: the predictor's
-        # ball (2 m: 8 s of travel) stands in, so the reported 4 s carries a -4 s part...
-        # which with the same ball now gives back the reported time.
-        ("a stale own sighting is not the ball it used", replace(msg(), ball_age_s=3.0), 0.0,
-         (2.0, 0.0), 4.0),
+        # It reported no ball: its walk is measured against the predictor's (2 m -> 1.5 m).
+        (
+            "no ball reported: the predictor's",
+            msg(seen=False, target=(1.0, 0.0)),
+            2.0,
+            (2.0, 0.0),
+            2.0,
+        ),
         ("never below zero", msg(chase=0.0, target=(1.0, 0.0)), 10.0, (1.0, 0.0), 0.0),
         ("ball unknown to the predictor", msg(), 0.0, None, math.inf),
         ("cannot reach", msg(chase=math.inf), 0.0, (1.0, 0.0), math.inf),

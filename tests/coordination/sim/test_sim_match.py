@@ -3,12 +3,13 @@ fail-safe in a total breakdown, and the step / snapshot contract a live view rel
 
 import json
 import math
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
 
-from coordination import scenario as scenarios
-from coordination.sim.brain import PlanView
+from coordination.brain import PlanView
+from coordination.sim import scenario as scenarios
 from coordination.sim.match import Match, report_json
 from coordination.situational import backup_position
 from playbook.evaluate import evaluate
@@ -74,8 +75,13 @@ def test_perfect_comm_has_one_chaser_nearly_all_the_time(perfect_comm_report):
     assert m["dropped"] == 0 and m["delivered"] + m["in_flight"] == 3 * m["sent"]
 
 
+def with_fail_safe(sc, kind: str):
+    return replace(sc, home=replace(sc.home, brain=replace(sc.home.brain, fail_safe=kind)))
+
+
 def test_total_breakdown_every_field_robot_reaches_a_distinct_backup_position():
-    sc = scenario("total-breakdown", 1.2)
+    # The seed's fail-safe, the reference: everyone stands on its own backup position.
+    sc = with_fail_safe(scenario("total-breakdown", 1.2), "seed")
     r = play(sc)
     players = sc.home.players
     field_players = [n for n in players if n != 1]
@@ -190,3 +196,10 @@ def test_realtime_factor_is_reported():
     r = play(scenario("perfect-comm", 0.3))
     assert r["wall_seconds"] > 0 and math.isfinite(r["realtime_factor"])
     assert r["realtime_factor"] == pytest.approx(r["sim_seconds"] / r["wall_seconds"], rel=1e-3)
+
+
+def test_zone_fail_safe_sends_one_robot_to_the_ball_more_often_than_the_seeds():
+    sc = scenario("total-breakdown", 1.5)
+    seed, zones = play(with_fail_safe(sc, "seed")), play(with_fail_safe(sc, "zones"))
+    assert zones["backup_position_seconds"]["home"] > 0
+    assert zones["one_chaser_ball_known"]["home"] > seed["one_chaser_ball_known"]["home"] + 0.2

@@ -1,0 +1,90 @@
+"""The brain's model of its teammates: what each last told it, and when, and each as predicted
+now (the pure functions of ``coordination.teammates``). A robot never reads another robot's
+state; teammates exist for it only as the messages it received."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+
+from coordination.chase_time import RobotConfig
+from coordination.messages import TeamMessage
+from coordination.roles import DEFENDER, Candidate, DefenderCandidate
+from coordination.teammates import PredictionParams, is_alive, predict
+
+Point = tuple[float, float]
+
+
+class Heard:
+    """A teammate's last message, when it came, and what this robot reads from it: the
+    reported ball in the field frame, and the teammate as a candidate for the CHASER and
+    DEFENDER decisions and its position, as the message said them (worked out once when it
+    arrives) or as predicted at some moment (``predicted``)."""
+
+    __slots__ = ("msg", "at", "ball", "chaser", "defender", "position")
+
+    def __init__(self, msg: TeamMessage, at: float) -> None:
+        self.msg = msg
+        self.at = at
+        x, y, th = msg.pose_field
+        bx, by = msg.ball_relative
+        c, s = math.cos(th), math.sin(th)
+        self.ball = (x + c * bx - s * by, y + s * bx + c * by)
+        self.chaser = Candidate(msg.player_number, msg.chase_time_s, msg.calling,
+                                math.hypot(bx, by) if msg.ball_seen else math.inf)  # fmt: skip
+        self.defender = DefenderCandidate(
+            msg.player_number, msg.distance_to_own_goal_m, msg.role == DEFENDER
+        )
+        self.position: Point = (x, y)
+
+    def predicted(
+        self, now: float, ball: Point | None, *, opponent_goal: Point, own_goal: Point,
+        robot: RobotConfig, params: PredictionParams, lined_up_bonus_s: float,
+    ) -> Heard:  # fmt: skip
+        """This teammate as predicted at ``now`` against ``ball`` (None: unknown), team
+        frame; ``lined_up_bonus_s``: the bonus its chase time includes when it says it is
+        lined up."""
+        p = predict(self.msg, self.at, now, ball=ball, opponent_goal=opponent_goal,
+                    robot=robot, params=params)  # fmt: skip
+        out = Heard.__new__(Heard)
+        out.msg, out.at, out.ball = self.msg, self.at, self.ball
+        x, y = out.position = p.pose[:2]
+        distance = math.hypot(ball[0] - x, ball[1] - y) if ball is not None else math.inf
+        bonus = lined_up_bonus_s if self.msg.lined_up else 0.0
+        number = self.msg.player_number
+        out.chaser = Candidate(number, p.chase_time_s, self.msg.calling, distance,
+                               p.chase_sigma_s, bonus)  # fmt: skip
+        out.defender = DefenderCandidate(
+            number, math.dist(out.position, own_goal), self.defender.claims_defender
+        )
+        return out
+
+
+class Teammates:
+    """The newest message of every teammate heard by robot ``number``, and when anything was
+    last heard (the start counts as heard: no fail-safe before the kick-off)."""
+
+    def __init__(self, number: int) -> None:
+        self.number = number
+        self.heard: dict[int, Heard] = {}
+        self.last_heard = 0.0
+
+    def hear(self, messages: Iterable[TeamMessage | None], now: float) -> None:
+        """Take the messages delivered this frame, already decoded (None: a packet the decoder
+        refused). Only the newest message of each teammate is kept."""
+        for msg in messages:
+            if msg is None or msg.player_number == self.number:
+                continue
+            old = self.heard.get(msg.player_number)
+            # Sequence numbers wrap at 2**16: newer is "ahead by less than half the range".
+            if old is None or (msg.sequence - old.msg.sequence) % 0x10000 < 0x8000:
+                self.heard[msg.player_number] = Heard(msg, now)
+            self.last_heard = now
+
+    def recent(self, now: float, active: frozenset[int], timeout_s: float) -> dict[int, Heard]:
+        """Teammates that still count (``coordination.teammates.is_alive``), by player
+        number: heard within the dead period ``timeout_s`` and listed on the field by the
+        game controller (``active``)."""
+        return {
+            n: h for n, h in sorted(self.heard.items()) if is_alive(n, h.at, now, active, timeout_s)
+        }
