@@ -30,6 +30,8 @@ class BrainConfig:
         report, when the robot's own sighting is too old.
     assign_stay_bonus_m: the stay bonus of the least-distance share-out of the non-chasing
         slots: the slot a robot holds (as it last said) costs this much less, m.
+    role_debounce_s: in a chase_time formation a robot moves from one slot off the ball to
+        another only once the new answer has held this long, s.
     fail_safe: 'zones' (each field player also chases in the part of the field nearest its
         backup position) or 'seed' (the backup positions, clearing the back third only).
     send_policy: when to send (``coordination.send_policy``); send_rate_hz: the fastest.
@@ -54,6 +56,7 @@ class BrainConfig:
     predict_mates: bool = True
     team_ball: bool = False
     assign_stay_bonus_m: float = 0.5
+    role_debounce_s: float = 0.5
     fail_safe: str = "zones"
     send_policy: str = "even"
     send_rate_hz: float = 6.0

@@ -123,6 +123,9 @@ class PlaybookBrain:
         self._sent: TeamMessage | None = None  # the last message sent, and when (below)
         self._sent_at: tuple[float, ...] = ()
         self._slot = NO_SLOT  # the plan slot index it holds, as reported
+        self._debounce_plan: tuple[str, int] = ("", 0)
+        self._debounce_to = NO_SLOT
+        self._debounce_since = 0.0
         self._lined_up = False
         self.decoder = Decoder()
         self.mates = Teammates(number)
@@ -425,13 +428,34 @@ class PlaybookBrain:
 
     def _in_slot(self, f: _Frame) -> tuple[Pose, str, str, bool]:
         """A formation slot's target; the robot chases when that target is the ball."""
-        index = self._field_slot(f)
+        index = self._debounced_slot(f, self._field_slot(f))
         self._last_slot = (f.plan.assign, index)
         self._slot = index
         t = f.plan.target(index)
         on_ball = math.hypot(t.x - f.ball[0], t.y - f.ball[1]) < ON_BALL_M
         chasing = f.known and on_ball and field_player_may_chase(f.ball, self.field)
         return (t.x, t.y, t.heading), t.role, t.sub_role, chasing
+
+    def _debounced_slot(self, f: _Frame, index: int) -> int:
+        """Hysteresis in time on the slots off the ball: in a chase_time formation a robot
+        moves from one such slot to another (DEFENDER, ATTACKER, SUPPORTER, ...) once the
+        new answer has held for ``role_debounce_s``; the moment after a handover of the ball,
+        when the claims are still on their way, would otherwise swap them back and forth.
+        Taking or leaving the ball (slot 0) and a new formation are never delayed."""
+        held = self._slot
+        same_plan = (f.plan.name, len(f.plan.roles)) == self._debounce_plan
+        self._debounce_plan = (f.plan.name, len(f.plan.roles))
+        if (
+            f.plan.assign != "chase_time" or not same_plan or index == 0 or held in (0, NO_SLOT)
+            or held >= len(f.plan.roles) or index == held
+        ):  # fmt: skip
+            self._debounce_to = index
+            return index
+        if index != self._debounce_to:
+            self._debounce_to, self._debounce_since = index, f.g.now
+        if f.g.now - self._debounce_since >= self.config.role_debounce_s:
+            return index
+        return held
 
     def _goalie_calls(self, f: _Frame) -> bool:
         """The goalie's last message calls the ball, and the ball is where the goalie may play

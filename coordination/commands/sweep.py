@@ -126,6 +126,9 @@ def main(argv: list[str] | None = None) -> int:
             if "headline" in spec.plots:
                 h = plots.headline(run.rows, out, title)
                 figures += [h] if h is not None else []
+            if "budget" in spec.plots:
+                b = plots.budget(run.rows, out, title)
+                figures += [b] if b is not None else []
         summary = out / SUMMARY_FILE
         write_atomic(summary, markdown(run, rec, figures, args.top), backup=False)
     except OSError as exc:

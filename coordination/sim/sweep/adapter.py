@@ -33,7 +33,9 @@ METRICS: dict[str, tuple[str, ...]] = {
     "no_chaser": ("chasers", "home", "0"),
     "multi_chaser": ("chasers", "home", "2+"),
     "ball_unknown": ("chasers", "home", "ball_unknown"),
+    "one_chaser_ball_known": ("one_chaser_ball_known", "home"),
     "role_switches_per_minute": ("role_switches_per_minute", "home"),
+    "formation_role_switches_per_minute": ("formation_role_switches_per_minute", "home"),
     "goals_for": ("goals", "home"),
     "goals_against": ("goals", "away"),
     "illegal_defender_seconds": ("illegal_defender_seconds", "home"),
@@ -92,6 +94,7 @@ def configure(point: Point):
         brain = replace(
             brain,
             decider=p.get("decider", brain.decider),
+            fail_safe=p.get("fail_safe", brain.fail_safe),
             chaser=chaser,
             mate_timeout_s=p.get("dead_teammate_timeout_s", brain.mate_timeout_s),
             comm_timeout_s=p.get("comm_timeout_s", brain.comm_timeout_s),
@@ -104,6 +107,7 @@ def configure(point: Point):
             if "budget" in p
             else net.budget,
             latency_s=p.get("latency_s", net.latency_s),
+            pacing=p.get("pacing", net.pacing),
         )
     except ValueError as exc:  # the frozen configs check themselves
         raise InvalidPoint(str(exc)) from None
@@ -121,13 +125,19 @@ def _budget_for(budget, minutes: float):
     return None if budget is None else round(budget * minutes / GAME_MINUTES)
 
 
+def _per_game(budget, minutes: float):
+    """The match's budget as the per-game budget it was scaled from (``_budget_for``)."""
+    return None if budget is None else round(budget * GAME_MINUTES / minutes)
+
+
 def effective(scenario) -> tuple[tuple[str, Value], ...]:
     """Every sweep parameter as the home team of ``scenario`` plays it."""
     b, n = scenario.home.brain, scenario.home.network
     values: dict[str, Value] = {
         "decider": b.decider, "epsilon": b.chaser.epsilon, "delta": b.chaser.delta,
         "lambda": b.chaser.lambda_, "loss": n.loss, "send_rate_hz": n.send_rate_hz,
-        "budget": n.budget, "latency_s": n.latency_s,
+        "budget": _per_game(n.budget, scenario.match.minutes), "latency_s": n.latency_s,
+        "pacing": n.policy, "fail_safe": b.fail_safe,
         "dead_teammate_timeout_s": b.mate_timeout_s, "comm_timeout_s": b.comm_timeout_s,
     }  # fmt: skip
     return tuple((name, values[name]) for name in PARAMETERS)

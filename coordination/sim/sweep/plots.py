@@ -8,6 +8,10 @@
   random rather than on a grid are drawn as coloured dots instead.
 - ``headline.png``: the fraction of playing time with exactly one chaser against packet loss,
   one curve per decider, with one standard error bars.
+- ``budget.png`` (issue #10): against the team's message budget per 10-minute game (no
+  budget drawn as "unlimited" at the right), the fraction of the playing time in which the
+  team knows where the ball is with exactly one chaser, and the decision-caused role switches
+  per minute; one curve per decider and send policy.
 
 matplotlib is imported when a figure is drawn, never with this module.
 """
@@ -35,6 +39,7 @@ DECIDER_LABELS = {
     "seed": "seed rule (epsilon / delta / lambda)",
     "nearest": "nearest chases",
     "stay_bonus": "time to reach ball + 1 s stay bonus",
+    "forecast": "forecast (seed thresholds on predicted chase times)",
 }
 
 
@@ -172,6 +177,60 @@ def headline(rows: Sequence[Row], out: Path, title: str = "") -> Path | None:
     ax.set_title(f"{title + ': ' if title else ''}one chaser vs packet loss ({n} matches; "
                  "bars: one standard error)", fontsize=10)  # fmt: skip
     path = out / "headline.png"
+    try:
+        save(fig, path, dpi=120)
+    finally:
+        plt.close(fig)
+    return path
+
+
+def _budget_curves(rows: Sequence[Row], metric: str) -> dict[str, dict[float, list[float]]]:
+    """metric by budget (``math.inf`` for none), per "decider / policy" label."""
+    by: dict[str, dict[float, list[float]]] = {}
+    for r in rows:
+        if r.get(metric) is None or "budget" not in r:
+            continue
+        budget = math.inf if r["budget"] is None else float(r["budget"])  # type: ignore[arg-type]
+        label = f"{DECIDER_LABELS.get(str(r['decider']), r['decider'])}, {r.get('pacing', '')}"
+        by.setdefault(label, {}).setdefault(budget, []).append(float(r[metric]))  # type: ignore[arg-type]
+    return by
+
+
+def budget(rows: Sequence[Row], out: Path, title: str = "") -> Path | None:
+    """One-chaser fraction (ball known) and role switches per minute against the message
+    budget, one curve per decider and send policy; None with fewer than two budgets."""
+    panels = (
+        ("one_chaser_ball_known", "exactly one chaser\n(fraction of time the ball is known)"),
+        ("role_switches_per_minute", "role switches per minute\n(decision-caused)"),
+    )
+    curves = [_budget_curves(rows, metric) for metric, _ in panels]
+    budgets = sorted({b for c in curves[0].values() for b in c})
+    if len(budgets) < 2:
+        return None
+    plt = _pyplot()
+    fig, axes = plt.subplots(1, 2, figsize=(11.0, 4.4), constrained_layout=True)
+    xs = {b: i for i, b in enumerate(budgets)}
+    n = sum(len(v) for c in curves[0].values() for v in c.values())
+    for ax, (metric, label), by in zip(axes, panels, curves, strict=True):
+        for name in sorted(by):
+            curve = by[name]
+            keys = sorted(curve)
+            stats = [stat(curve[b]) for b in keys]
+            ax.errorbar([xs[b] for b in keys], [s.mean for s in stats],
+                        yerr=[s.se for s in stats], marker="o", capsize=3, label=name)  # fmt: skip
+        ax.set_xticks(range(len(budgets)),
+                      ["unlimited" if b == math.inf else f"{b:g}" for b in budgets])  # fmt: skip
+        ax.set_xlabel("team message budget per 10-minute game")
+        ax.set_ylabel(label)
+        ax.grid(True, alpha=0.3)
+        if metric == "one_chaser_ball_known":
+            ax.set_ylim(min(0.5, ax.get_ylim()[0]), 1.0)
+        else:
+            ax.set_ylim(bottom=0.0)
+    axes[0].legend(loc="lower right", fontsize=7)
+    fig.suptitle(f"{title + ': ' if title else ''}team play against the message budget "
+                 f"({n} matches; bars: one standard error)", fontsize=10)  # fmt: skip
+    path = out / "budget.png"
     try:
         save(fig, path, dpi=120)
     finally:

@@ -34,13 +34,15 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from coordination.deciders import DECIDERS
+from coordination.send_policy import SEND_POLICIES
+from coordination.situational import FAIL_SAFES
 from playbook.io.checker import Checker, describe, span, unknown
 from playbook.io.errors import PlaybookError, Problem
 from playbook.io.yamlsafe import Map, Node, Scalar, parse
 from playbook.shipped import shipped_file
 
 SWEEP_FORMAT = 1
-PLOTS = ("heatmaps", "headline")
+PLOTS = ("heatmaps", "headline", "budget")
 # One value of a parameter: a decider name, a number, or None (no message budget).
 Value = str | float | int | None
 # Thresholds that another threshold may name as its value ("lambda: [delta]").
@@ -77,6 +79,15 @@ def _decider(v: object) -> Value:
     return v
 
 
+def _choice(what: str, known) -> Callable[[object], Value]:
+    def check(v: object) -> Value:
+        if not isinstance(v, str) or v not in known:
+            raise ValueError(unknown(what, v, known))
+        return v
+
+    return check
+
+
 def _budget(v: object) -> Value:
     if v is None:
         return None  # no budget at all
@@ -101,7 +112,13 @@ def _threshold(v: object) -> Value:
 PARAMETERS: dict[str, Parameter] = {
     p.name: p
     for p in (
-        Parameter("decider", "CHASER decider: seed, nearest or stay_bonus", _decider),
+        Parameter("decider", "CHASER decider: seed, nearest, stay_bonus or forecast", _decider),
+        Parameter(
+            "pacing",
+            "send policy: even, greedy or event (default: event with a budget, else even)",
+            _choice("send policy", SEND_POLICIES),
+        ),
+        Parameter("fail_safe", "fail-safe: seed or zones", _choice("fail-safe", FAIL_SAFES)),
         Parameter("epsilon", "chase-time threshold to start claiming, s", _threshold),
         Parameter("delta", "chase-time threshold to let go (> epsilon), s", _threshold),
         Parameter("lambda", "chase-time margin to ignore a higher caller, s", _threshold),
@@ -111,7 +128,11 @@ PARAMETERS: dict[str, Parameter] = {
             "messages per robot per second",
             _number(0.0, 1000.0, lo_open=True, unit="Hz"),
         ),
-        Parameter("budget", "team message budget per game (null: none)", _budget),
+        Parameter(
+            "budget",
+            "team message budget per 10-minute game, scaled to the match length (null: none)",
+            _budget,
+        ),
         Parameter("latency_s", "network latency, s", _number(0.0, 60.0, unit="s")),
         Parameter(
             "dead_teammate_timeout_s",

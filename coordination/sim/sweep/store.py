@@ -30,7 +30,7 @@ KEY_COLUMNS = ("point_id", "scenario", "replicate", "seed", "minutes")
 COLUMNS = (*KEY_COLUMNS, *PARAMETERS, *METRICS, "wall_seconds")
 FAILURE_COLUMNS = ("point_id", "scenario", "replicate", "seed", "params", "attempts", "error")
 INT_COLUMNS = frozenset(("replicate", "seed"))
-TEXT_COLUMNS = frozenset(("point_id", "scenario", "decider"))
+TEXT_COLUMNS = frozenset(("point_id", "scenario", "decider", "pacing", "fail_safe"))
 
 
 class StoreError(Exception):

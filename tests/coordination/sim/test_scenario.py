@@ -114,6 +114,20 @@ def test_a_good_scenario_becomes_the_model():
         ("playbook: nbites2008", "playbook: nbites2009", (7, 15), "no playbook 'nbites2009'"),
         ("policy: simple", "policy: smart", (21, 18), "unknown 'smart'"),
         ("place: [2.5, 1.7]", "place: [9.5, 1.7]", (25, 22), "must be >= -3.0 and <= 3.0"),
+        # issue #10: the send policy the network names, the fail-safe the team plays
+        ("budget: 600", "budget: 600\n      pacing: psychic", (16, 15), "unknown 'psychic'"),
+        (
+            "    players: [1, 2, 3, 4]",
+            "    players: [1, 2, 3, 4]\n    fail_safe: panic",
+            (9, 16),
+            "unknown 'panic'",
+        ),
+        (
+            "    players: [1, 2, 3, 4]",
+            "    players: [1, 2, 3, 4]\n    decider: oracle",
+            (9, 14),
+            "unknown 'oracle'",
+        ),
     ],
 )
 def test_problems_are_located(old, new, where, words):
@@ -156,3 +170,21 @@ def test_cannot_read_is_a_problem_too(tmp_path):
     with pytest.raises(PlaybookError) as exc:
         scenarios.load(tmp_path / "missing.yaml")
     assert "cannot read" in str(exc.value)
+
+
+def test_send_policy_and_fail_safe_keys_reach_the_model():
+    sc = load(GOOD.replace("budget: 600", "budget: 600\n      pacing: even", 1).replace(
+        "    players: [1, 2, 3, 4]", "    players: [1, 2, 3, 4]\n    fail_safe: seed\n"
+        "    decider: forecast", 1))  # fmt: skip
+    assert sc.home.network.policy == "even"
+    assert (sc.home.brain.fail_safe, sc.home.brain.decider) == ("seed", "forecast")
+    default = load(GOOD)
+    # No policy named and a budget set: the best one; no fail-safe named: zones.
+    assert default.home.network.policy == "event" and default.home.brain.fail_safe == "zones"
+
+
+def test_a_shorter_match_gets_its_share_of_the_budget():
+    sc = load(GOOD)  # 2 minutes, 600 messages
+    assert sc.with_minutes(1.0).home.network.budget == 300
+    assert sc.with_minutes(0.5).home.network.budget == 150
+    assert sc.with_minutes(1.0).away.network.budget is None
