@@ -30,7 +30,7 @@ from typing import IO
 
 import numpy as np
 
-from coordination.brain import BrainConfig, Decision, GameInfo, Perceived, PlaybookBrain
+from coordination.brain import Decision, GameInfo, Perceived, PlaybookBrain
 from coordination.sim.controller import (
     BrainController,
     Controller,
@@ -63,19 +63,10 @@ _TALKING_STATES = frozenset(("READY", "SET", "PLAYING"))  # SPL counts messages 
 _STILL = (0.0, 0.0, 0.0)
 
 
-def _brain_config(team: TeamSpec) -> BrainConfig:
-    b = team.brain
-    return BrainConfig(
-        decider=b.decider,
-        chaser_thresholds=b.chaser,
-        defender_thresholds=b.defender,
-        mate_timeout_s=b.mate_timeout_s,
-        comm_timeout_s=b.comm_timeout_s,
-        own_ball_trust_s=b.own_ball_trust_s,
-        fail_safe=b.fail_safe,
-        send_policy=team.network.policy,
-        send_rate_hz=team.network.send_rate_hz,
-    )
+def _with_send(team: TeamSpec):
+    """The team's brain settings with the send policy and rate its network config names."""
+    net = team.network
+    return replace(team.brain, send_policy=net.policy, send_rate_hz=net.send_rate_hz)
 
 
 class Match:
@@ -200,7 +191,7 @@ class Match:
             elif team.policy == "playbook":
                 assert team.playbook is not None
                 brain = PlaybookBrain(
-                    s.team, s.number, team.playbook, _brain_config(team), skills=SIM_SKILLS
+                    s.team, s.number, team.playbook, _with_send(team), skills=SIM_SKILLS
                 )
                 out.append(BrainController(brain, decoders[s.team]))
             else:
@@ -353,6 +344,14 @@ class Match:
             for t in (0, 1)
         ]  # fmt: skip
 
+    def _budget_info(self, team: int, now: float) -> tuple[float, float]:
+        """(messages the team may still send, game seconds left): what the game controller
+        tells the robots."""
+        net = self.networks[team]
+        if net is None:
+            return math.inf, math.inf
+        return net.budget_remaining, net.seconds_left(now)
+
     def _decide(self, now, state, unexpected, inbox, fallen, ages) -> list:
         """Every robot on the field decides through its controller and, when its network
         allows, sends; returns the walk commands."""
@@ -402,14 +401,6 @@ class Match:
             tx, ty, th = target
             target = (-tx, -ty, th + math.pi)
         return walk_command(pose_est, target, NAO_WALK)
-
-    def _budget_info(self, team: int, now: float) -> tuple[float, float]:
-        """(messages the team may still send, game seconds left): what the game controller
-        tells the robots."""
-        net = self.networks[team]
-        if net is None:
-            return math.inf, math.inf
-        return net.budget_remaining, net.seconds_left(now)
 
     def _active_now(self, team: int, on_field: list[bool]) -> frozenset[int]:
         """The player numbers of ``team`` on the field; the same object while that holds, so

@@ -70,7 +70,7 @@ def test_a_good_scenario_becomes_the_model():
     assert sc.field.name == "nao2008"
     assert sc.home.players == (1, 2, 3, 4) and sc.away.players == (1, 2, 3)
     assert sc.away.policy == "simple" and sc.away.playbook is None
-    assert sc.home.brain.chaser.lambda_ == 1.2
+    assert sc.home.brain.chaser_thresholds.lambda_ == 1.2
     net = sc.home.network
     assert net.loss == 0.1 and net.budget == 600 and net.burst.p_bad_to_good == 0.3
     assert [(w.start_s, w.end_s) for w in net.breakdowns] == [(60.0, 120.0)]
@@ -114,19 +114,25 @@ def test_a_good_scenario_becomes_the_model():
         ("playbook: nbites2008", "playbook: nbites2009", (7, 15), "no playbook 'nbites2009'"),
         ("policy: simple", "policy: smart", (21, 18), "unknown 'smart'"),
         ("place: [2.5, 1.7]", "place: [9.5, 1.7]", (25, 22), "must be >= -3.0 and <= 3.0"),
-        # issue #10: the send policy the network names, the fail-safe the team plays
-        ("budget: 600", "budget: 600\n      pacing: psychic", (16, 15), "unknown 'psychic'"),
+        # issue #10: the send policy the network names, the fail-safe and hysteresis settings
+        ("budget: 600", "budget: 600\n      pacing: psychic", (16, 15), "unknown pacing 'psychic'"),
         (
             "    players: [1, 2, 3, 4]",
-            "    players: [1, 2, 3, 4]\n    fail_safe: panic",
-            (9, 16),
-            "unknown 'panic'",
+            "    players: [1, 2, 3, 4]\n    brain: {fail_safe: panic}",
+            (9, 24),
+            "unknown fail_safe 'panic'",
         ),
         (
             "    players: [1, 2, 3, 4]",
-            "    players: [1, 2, 3, 4]\n    decider: oracle",
-            (9, 14),
-            "unknown 'oracle'",
+            "    players: [1, 2, 3, 4]\n    brain: {role_debounce_s: -1}",
+            (9, 30),
+            "must be >= 0.0",
+        ),
+        (
+            "    players: [1, 2, 3, 4]",
+            "    players: [1, 2, 3, 4]\n    brain: {predict_mates: maybe}",
+            (9, 28),
+            "expected true or false",
         ),
     ],
 )
@@ -172,12 +178,39 @@ def test_cannot_read_is_a_problem_too(tmp_path):
     assert "cannot read" in str(exc.value)
 
 
+def test_a_retired_brain_key_is_located_and_names_the_new_one(tmp_path):
+    text = (
+        "format: 1\nname: x\nteams:\n  home:\n    playbook: nbites2008\n    players: 2\n"
+        "    brain: {dead_teammate_timeout_s: 3}\n  away: {policy: simple, players: 2}\n"
+    )
+    with pytest.raises(PlaybookError) as exc:
+        scenarios.loads(text, "old.yaml")
+    (p,) = exc.value.problems
+    assert (p.file, p.line, p.column) == ("old.yaml", 7, 13)
+    assert "retired" in p.message and "'mate_timeout_s'" in p.message
+
+
+def test_every_brain_parameter_of_the_table_is_a_scenario_key():
+    from coordination.params import section
+
+    rows = [p for p in section("brain") if p.name != "decider"]
+    brain = ", ".join(f"{p.name}: {p.range[1]}" for p in rows)
+    text = (
+        "format: 1\nname: x\nteams:\n  home:\n    playbook: nbites2008\n    players: 2\n"
+        f"    brain: {{{brain}}}\n  away: {{policy: simple, players: 2}}\n"
+    )
+    config = scenarios.loads(text, "all.yaml").home.brain
+    assert [getattr(config, p.name) for p in rows] == [p.range[1] for p in rows]
+
+
 def test_send_policy_and_fail_safe_keys_reach_the_model():
     sc = load(GOOD.replace("budget: 600", "budget: 600\n      pacing: even", 1).replace(
-        "    players: [1, 2, 3, 4]", "    players: [1, 2, 3, 4]\n    fail_safe: seed\n"
-        "    decider: forecast", 1))  # fmt: skip
+        "    players: [1, 2, 3, 4]", "    players: [1, 2, 3, 4]\n    decider: forecast\n"
+        "    brain: {fail_safe: seed, assign_stay_bonus_m: 0.2, predict_mates: false}", 1))  # fmt: skip
     assert sc.home.network.policy == "even"
-    assert (sc.home.brain.fail_safe, sc.home.brain.decider) == ("seed", "forecast")
+    b = sc.home.brain
+    assert (b.fail_safe, b.decider, b.assign_stay_bonus_m, b.predict_mates) == (
+        "seed", "forecast", 0.2, False)  # fmt: skip
     default = load(GOOD)
     # No policy named and a budget set: the best one; no fail-safe named: zones.
     assert default.home.network.policy == "event" and default.home.brain.fail_safe == "zones"
