@@ -10,6 +10,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from coordination.checks import check_nonnegative
+
 Point = tuple[float, float]
 Pose = tuple[float, float, float]
 _TWO_PI = 2.0 * math.pi
@@ -56,10 +58,7 @@ class ChaseTimeParams:
     min_ball_frames: int = 3
 
     def __post_init__(self) -> None:
-        for name in ("lined_up_bonus_s", "few_frames_penalty_s"):
-            value = getattr(self, name)
-            if not (0 <= value < math.inf):
-                raise ValueError(f"{name} must be finite and >= 0, got {value}")
+        check_nonnegative(self, "lined_up_bonus_s", "few_frames_penalty_s")
         if not (0 <= self.alignment_tolerance_rad <= math.pi):
             raise ValueError(
                 f"alignment_tolerance_rad must be in [0, pi], got {self.alignment_tolerance_rad}"

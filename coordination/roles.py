@@ -39,6 +39,8 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
+from coordination.checks import check_nonnegative
+
 CHASER = "CHASER"
 DEFENDER = "DEFENDER"
 ATTACKER = "ATTACKER"
@@ -56,10 +58,7 @@ class Thresholds:
     lambda_: float
 
     def __post_init__(self) -> None:
-        for name in ("epsilon", "delta", "lambda_"):
-            value = getattr(self, name)
-            if not (0.0 <= value < math.inf):
-                raise ValueError(f"{name} must be finite and >= 0, got {value}")
+        check_nonnegative(self, "epsilon", "delta", "lambda_")
         if not self.epsilon < self.delta:
             raise ValueError(
                 f"the seed needs epsilon < delta, got epsilon={self.epsilon}, delta={self.delta}"

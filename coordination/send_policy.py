@@ -26,6 +26,8 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
 
+from coordination.checks import check_nonnegative
+
 Point = tuple[float, float]
 Pose = tuple[float, float, float]
 
@@ -82,11 +84,8 @@ class SendParams:
     window: int = 3
 
     def __post_init__(self) -> None:
-        for name in ("ball_moved_m", "pose_moved_m", "event_fraction", "keep_alive_fraction",
-                     "keep_alive_s"):  # fmt: skip
-            value = getattr(self, name)
-            if not 0.0 <= value < math.inf:
-                raise ValueError(f"{name} must be finite and >= 0, got {value}")
+        check_nonnegative(self, "ball_moved_m", "pose_moved_m", "event_fraction",
+                          "keep_alive_fraction", "keep_alive_s")  # fmt: skip
         if self.window < 1:
             raise ValueError(f"window must be >= 1, got {self.window}")
 

@@ -15,6 +15,8 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from coordination.checks import check_nonnegative
+
 Point = tuple[float, float]
 
 
@@ -43,10 +45,7 @@ class TeamBallParams:
     max_age_s: float = 5.0
 
     def __post_init__(self) -> None:
-        for name in ("sigma0_m", "sigma_per_m", "roll_mps", "gate_m", "max_age_s"):
-            value = getattr(self, name)
-            if not 0.0 <= value < math.inf:
-                raise ValueError(f"{name} must be finite and >= 0, got {value}")
+        check_nonnegative(self, "sigma0_m", "sigma_per_m", "roll_mps", "gate_m", "max_age_s")
         if self.sigma0_m <= 0.0:
             raise ValueError("sigma0_m must be positive")
 

@@ -33,6 +33,7 @@ from collections.abc import Collection
 from dataclasses import dataclass
 
 from coordination.chase_time import ChaseTimeParams, RobotConfig, chase_time
+from coordination.checks import check_nonnegative
 from coordination.messages import TeamMessage
 
 Point = tuple[float, float]
@@ -58,13 +59,8 @@ class PredictionParams:
     position_sigma_growth_mps: float = 0.15
 
     def __post_init__(self) -> None:
-        for name in (
-            "chase_sigma0_s", "chase_sigma_growth", "position_sigma0_m",
-            "position_sigma_growth_mps",
-        ):  # fmt: skip
-            value = getattr(self, name)
-            if not 0.0 <= value < math.inf:
-                raise ValueError(f"{name} must be finite and >= 0, got {value}")
+        check_nonnegative(self, "chase_sigma0_s", "chase_sigma_growth", "position_sigma0_m",
+                          "position_sigma_growth_mps")  # fmt: skip
 
 
 @dataclass(frozen=True)
