@@ -110,13 +110,24 @@ def pace_s(inputs: SendInputs) -> float:
     ...                   min_interval_s=1 / 6))
     2.5
     """
-    if inputs.budget_left == math.inf:
+    return budget_pace_s(inputs.budget_left, inputs.seconds_left, inputs.senders)
+
+
+def budget_pace_s(budget_left: float, seconds_left: float, senders: int) -> float:
+    """``pace_s`` from the game controller's figures alone: the remaining team budget, the
+    game time left and the robots sharing it."""
+    if budget_left == math.inf:
         return 0.0
-    if inputs.budget_left <= 0:
+    if budget_left <= 0:
         return math.inf
-    if inputs.seconds_left <= 0.0:
+    if seconds_left <= 0.0:
         return 0.0  # overtime: spend what is left
-    return max(1, inputs.senders) * inputs.seconds_left / inputs.budget_left
+    return max(1, senders) * seconds_left / budget_left
+
+
+def keep_alive_s(pace: float, params: SendParams) -> float:
+    """The longest an ``event`` robot stays silent at a budget pace of ``pace`` s."""
+    return max(params.keep_alive_s, params.keep_alive_fraction * pace)
 
 
 def _since(inputs: SendInputs) -> float:
@@ -176,7 +187,7 @@ def event(inputs: SendInputs, params: SendParams) -> Verdict:
     reason = event_reason(inputs, params)
     if reason and since >= params.event_fraction * pace:
         return Verdict(True, reason)
-    if since >= max(params.keep_alive_s, params.keep_alive_fraction * pace):
+    if since >= keep_alive_s(pace, params):
         return Verdict(True, "keep_alive")
     return NOT_NOW
 

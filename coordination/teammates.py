@@ -148,6 +148,21 @@ def predict(
     )  # fmt: skip
 
 
+def dead_period_s(base_s: float, keep_alive_s: float) -> float:
+    """How long a teammate may stay silent before it counts as gone: ``base_s`` (the 4-5 s
+    of Northern Bites), or two of its keep-alive intervals when the budget spaces messages
+    further apart than that (at 300 messages a game five robots are heard every 10 s: a
+    fixed 4.5 s would make every robot believe it plays alone most of the time). A spent
+    budget (``math.inf``) leaves ``base_s``: then nobody is heard again.
+
+    >>> dead_period_s(4.5, 3.75), dead_period_s(4.5, 15.0), dead_period_s(4.5, math.inf)
+    (7.5, 30.0, 4.5)
+    """
+    if not keep_alive_s < math.inf:
+        return base_s
+    return max(base_s, 2.0 * keep_alive_s)
+
+
 def is_alive(
     player_number: int,
     heard_at: float,

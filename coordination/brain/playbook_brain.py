@@ -41,7 +41,13 @@ from coordination.chase_time import chase_time, is_lined_up
 from coordination.deciders import INCUMBENT_DEFENDER, get_decider
 from coordination.messages import NO_SLOT, Decoder, TeamMessage
 from coordination.roles import Candidate, DefenderCandidate, decide_defender, incumbent_claim
-from coordination.send_policy import Said, SendInputs, get_send_policy
+from coordination.send_policy import (
+    Said,
+    SendInputs,
+    budget_pace_s,
+    get_send_policy,
+    keep_alive_s,
+)
 from coordination.situational import (
     GOALIE_NEAR_MARGIN_M,
     KickoffHold,
@@ -54,7 +60,7 @@ from coordination.situational import (
     update_kickoff_hold,
 )
 from coordination.team_ball import Sighting, fuse
-from coordination.teammates import predicted_pose, reported_ball
+from coordination.teammates import dead_period_s, predicted_pose, reported_ball
 from playbook.field import FieldGeometry
 from playbook.model import Playbook
 from playbook.positions import GOAL_BOX_CLEARANCE
@@ -204,6 +210,12 @@ class PlaybookBrain:
         self._sent = msg
         self._sent_at = (*self._sent_at[-(self.config.send.window - 1) :], now)
 
+    def _dead_period(self, g: GameInfo) -> float:
+        """The dead period at the budget's pace (``coordination.teammates.dead_period_s``):
+        the base, or two keep-alive intervals of the event policy when those are longer."""
+        pace = budget_pace_s(g.budget_left, g.seconds_left, len(g.active))
+        return dead_period_s(self.config.mate_timeout_s, keep_alive_s(pace, self.config.send))
+
     def should_send(self, p: Perceived, g: GameInfo) -> bool:
         """The send policy's verdict: has this robot something to say now (or is its
         keep-alive due), within the team's budget as the game controller reports it?"""
@@ -221,7 +233,7 @@ class PlaybookBrain:
         since_sent = self._sent_at[-1] if self._sent_at else -math.inf
         conflict = d.chasing and any(
             h.msg.calling and h.at > since_sent
-            for h in self.mates.recent(g.now, g.active, self.config.mate_timeout_s).values()
+            for h in self.mates.recent(g.now, g.active, self._dead_period(g)).values()
         )
         inputs = SendInputs(
             now=g.now, sent_at=self._sent_at, last=last, current=current, conflict=conflict,
@@ -265,7 +277,7 @@ class PlaybookBrain:
 
     def decide(self, p: Perceived, g: GameInfo) -> Decision:
         cfg = self.config
-        mates = self.mates.recent(g.now, g.active, cfg.mate_timeout_s)
+        mates = self.mates.recent(g.now, g.active, self._dead_period(g))
         ball, lost_for, frames = self._belief(p, mates, g.now)
         known = math.isfinite(lost_for)
         if cfg.predict_mates:

@@ -11,6 +11,7 @@ from coordination.messages import TeamMessage
 from coordination.teammates import (
     DEAD_AFTER_S,
     PredictionParams,
+    dead_period_s,
     is_alive,
     predict,
     predicted_pose,
@@ -133,3 +134,16 @@ def test_dead_period_is_4_to_5_s_and_checked():
         is_alive(3, 0.0, 1.0, {3}, dead_after_s=-1.0)
     with pytest.raises(ValueError):
         PredictionParams(chase_sigma_growth=math.nan)
+
+
+@pytest.mark.parametrize(
+    ("why", "keep_alive", "dead"),
+    [
+        ("no budget: keep-alive every 1 s, the 4.5 s stand", 1.0, 4.5),
+        ("1200 a game, 5 robots: keep-alive 3.75 s", 3.75, 7.5),
+        ("300 a game, 5 robots: keep-alive 15 s", 15.0, 30.0),
+        ("budget spent: nobody is heard again", math.inf, 4.5),
+    ],
+)
+def test_dead_period_follows_the_budget(why, keep_alive, dead):
+    assert dead_period_s(DEAD_AFTER_S, keep_alive) == pytest.approx(dead), why
