@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from coordination.checks import check_nonnegative
 from playbook.runtime import wrap_angle
 
 Point = tuple[float, float]
@@ -57,10 +58,7 @@ class ChaseTimeParams:
     min_ball_frames: int = 3
 
     def __post_init__(self) -> None:
-        for name in ("lined_up_bonus_s", "few_frames_penalty_s"):
-            value = getattr(self, name)
-            if not (0 <= value < math.inf):
-                raise ValueError(f"{name} must be finite and >= 0, got {value}")
+        check_nonnegative(self, "lined_up_bonus_s", "few_frames_penalty_s")
         if not (0 <= self.alignment_tolerance_rad <= math.pi):
             raise ValueError(
                 f"alignment_tolerance_rad must be in [0, pi], got {self.alignment_tolerance_rad}"

@@ -31,7 +31,9 @@ from dataclasses import dataclass
 
 from coordination.deciders import DECIDERS
 from coordination.roles import DEFAULT_CHASER_THRESHOLDS
-from coordination.situational import COMM_TIMEOUT_S
+from coordination.send_policy import SEND_POLICIES
+from coordination.situational import COMM_TIMEOUT_S, FAIL_SAFES
+from coordination.teammates import DEAD_AFTER_S
 from playbook.io.checker import span, unknown
 
 Value = str | float | int | None
@@ -76,6 +78,10 @@ class Param:
         are one value), or ValueError saying what was expected."""
         if v is None and self.nullable:
             return None
+        if self.type is bool:
+            if not isinstance(v, bool):
+                raise ValueError(f"expected true or false, got {v!r}")
+            return v
         if self.type is str:
             if not isinstance(v, str) or v not in self.range:
                 raise ValueError(unknown(self.name, v, self.range))
@@ -115,12 +121,13 @@ PARAMS: tuple[Param, ...] = (
     Param("send_rate_hz", float, "Hz", 6.0, (0.0, 1000.0),
           "messages per robot per second", "network", lo_open=True),
     Param("budget", int, "messages", None, (0, 10**9),
-          "team message budget for the match as played (null: none)", "network",
-          nullable=True),
+          "team message budget per game (null: none); a shorter match gets its share, and a "
+          "sweep's budget is per 10-minute game", "network", nullable=True),
     Param("latency_s", float, "s", 0.0, (0.0, 60.0),
           "network latency", "network"),
-    Param("mate_timeout_s", float, "s", 2.0, (0.0, _S),
-          "a teammate silent for longer no longer counts among those heard", "brain",
+    Param("mate_timeout_s", float, "s", DEAD_AFTER_S, (0.0, _S),
+          "the dead period: a teammate silent for longer no longer counts among those heard "
+          "(one the game controller penalises drops out at once)", "brain",
           lo_open=True, retired=("dead_teammate_timeout_s",)),
     Param("comm_timeout_s", float, "s", COMM_TIMEOUT_S, (0.0, _S),
           "nothing heard from anyone for this long starts the fail-safe (seed 4.2.6)", "brain",
@@ -168,6 +175,25 @@ PARAMS: tuple[Param, ...] = (
     Param("occluder_radius_m", float, "m", 0.1, (0.0, 1.0),
           "a robot hides the ball when the line of sight passes this close to its centre",
           "perception", sweep=False),
+    # -- issue #10: team play under the message budget --
+    Param("pacing", str, "", None, tuple(SEND_POLICIES),
+          "the robots' send policy (coordination.send_policy); null: event with a budget, "
+          "even without", "network", nullable=True),
+    Param("fail_safe", str, "", "zones", FAIL_SAFES,
+          "the communication fail-safe: the seed's backup positions clearing the back third, "
+          "or also chasing the ball in the zone nearest one's backup position", "brain"),
+    Param("assign_stay_bonus_m", float, "m", 0.5, (0.0, 100.0),
+          "the stay bonus of the least-distance share-out of the slots off the ball: the slot "
+          "a robot holds (as it last said) costs this much less", "brain"),
+    Param("role_debounce_s", float, "s", 0.5, (0.0, _S),
+          "in a chase_time formation a robot moves from one slot off the ball to another "
+          "once the new answer has held this long", "brain"),
+    Param("predict_mates", bool, "", True, (False, True),
+          "decide on teammates as predicted now from their last message "
+          "(coordination.teammates), not as the message said", "brain", sweep=False),
+    Param("team_ball", bool, "", False, (False, True),
+          "with its own sighting too old, play by the ball fused from the teammates' reports "
+          "(coordination.team_ball) instead of the freshest report", "brain", sweep=False),
 )
 # fmt: on
 
@@ -203,12 +229,16 @@ def config_class(name: str, of: str, module: str, doc: str, extra: Iterable[tupl
 def _cell(p: Param, value: Value) -> str:
     if value is None:
         return "null"
+    if isinstance(value, bool):
+        return str(value).lower()
     if isinstance(value, float):
         return f"{value:g}"
     return str(value)
 
 
 def _range(p: Param) -> str:
+    if p.type is bool:
+        return "`true`, `false`"
     if p.choices is not None:
         return ", ".join(f"`{c}`" for c in p.choices)
     lo, hi = p.range

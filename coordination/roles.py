@@ -39,6 +39,8 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
+from coordination.checks import check_nonnegative
+
 CHASER = "CHASER"
 DEFENDER = "DEFENDER"
 ATTACKER = "ATTACKER"
@@ -56,10 +58,7 @@ class Thresholds:
     lambda_: float
 
     def __post_init__(self) -> None:
-        for name in ("epsilon", "delta", "lambda_"):
-            value = getattr(self, name)
-            if not (0.0 <= value < math.inf):
-                raise ValueError(f"{name} must be finite and >= 0, got {value}")
+        check_nonnegative(self, "epsilon", "delta", "lambda_")
         if not self.epsilon < self.delta:
             raise ValueError(
                 f"the seed needs epsilon < delta, got epsilon={self.epsilon}, delta={self.delta}"
@@ -137,6 +136,31 @@ def _claim(
     return beats_all
 
 
+def incumbent_claim(
+    number: int, value: float, others: Sequence[tuple[int, float, bool]], *, holding: bool,
+    thresholds: Thresholds,
+) -> bool:  # fmt: skip
+    """The seed's three rules with one change (issue #10, the 'forecast' decider): a robot
+    not holding the role treats *every* claimer as calling it off, not only the
+    higher-numbered ones, so it takes a held role over only by beating each claimer by
+    lambda. Between two robots that both hold it, the seed's call-off by player number still
+    decides. ``others``: (player number, value, claiming) per teammate heard.
+
+    >>> incumbent_claim(3, 2.0, [(2, 2.4, True)], holding=False,
+    ...                 thresholds=DEFAULT_CHASER_THRESHOLDS)  # the seed's rule 1 would claim
+    False
+    """
+    if not value >= 0.0 or not all(v >= 0.0 for _, v, _ in others):
+        raise ValueError("metric values must be >= 0")
+    if value == math.inf:
+        return False
+    callers = [v for n, v, claiming in others if claiming and (n > number or not holding)]
+    if callers:
+        return all(value < v - thresholds.lambda_ for v in callers)
+    gap = value - min([value, *(v for _, v, _ in others)])
+    return gap < thresholds.epsilon or (holding and gap < thresholds.delta)
+
+
 class ChaseCandidate(Protocol):
     """What ``decide_chaser`` reads from a robot."""
 
@@ -152,12 +176,16 @@ class ChaseCandidate(Protocol):
 class Candidate:
     """One field player as seen for the CHASER decision. chase_time in s; calling: it calls
     the ball (it is chasing). ball_distance (m) is only read by the 'nearest' baseline
-    decider; ``math.inf`` means unknown."""
+    decider; ``math.inf`` means unknown. Read only by the 'forecast' decider: chase_sigma
+    (s), the uncertainty of a predicted chase time, and lined_up_bonus (s), the lined-up
+    bonus already taken off chase_time (0 when it is not lined up)."""
 
     player_number: int
     chase_time: float
     calling: bool
     ball_distance: float = math.inf
+    chase_sigma: float = 0.0
+    lined_up_bonus: float = 0.0
 
 
 def decide_chaser(

@@ -13,6 +13,9 @@ from dataclasses import field
 from coordination.chase_time import ChaseTimeParams, RobotConfig
 from coordination.params import BY_NAME, config_class
 from coordination.roles import DEFAULT_DEFENDER_THRESHOLDS, Thresholds
+from coordination.send_policy import DEFAULT_POLICY, SendParams
+from coordination.team_ball import TeamBallParams
+from coordination.teammates import PredictionParams
 
 DEFAULT_CHASER = Thresholds(
     epsilon=BY_NAME["epsilon"].default,  # type: ignore[arg-type]
@@ -26,11 +29,19 @@ BrainConfig = config_class(
     __name__,
     "How a robot decides (a frozen dataclass made from the parameter table's brain section).\n\n"
     "    chaser_thresholds / defender_thresholds: the seed's thresholds for the CHASER and\n"
-    "    DEFENDER decisions; robot / chase: the chase-time model's settings.",
+    "    DEFENDER decisions; robot / chase: the chase-time model's settings; send_policy,\n"
+    "    send_rate_hz and send: when it sends (``coordination.send_policy``; the network\n"
+    "    config names the policy and the rate); prediction: how the teammate model's\n"
+    "    uncertainty grows; ball_fusion: the team ball's weights.",
     extra=(
         ("chaser_thresholds", Thresholds, field(default=DEFAULT_CHASER)),
         ("defender_thresholds", Thresholds, field(default=DEFAULT_DEFENDER_THRESHOLDS)),
         ("robot", RobotConfig, field(default_factory=RobotConfig)),
         ("chase", ChaseTimeParams, field(default_factory=ChaseTimeParams)),
+        ("send_policy", str, field(default=DEFAULT_POLICY)),
+        ("send_rate_hz", float, field(default=BY_NAME["send_rate_hz"].default)),
+        ("send", SendParams, field(default_factory=SendParams)),
+        ("prediction", PredictionParams, field(default_factory=PredictionParams)),
+        ("ball_fusion", TeamBallParams, field(default_factory=TeamBallParams)),
     ),
 )

@@ -36,6 +36,9 @@ class GameInfo:
     kickoff_ours: bool
     active: frozenset[int]
     unexpected: bool = False
+    # The GameController's messageBudget and the game time in which messages still count.
+    budget_left: float = math.inf
+    seconds_left: float = math.inf
 
 
 @dataclass(frozen=True)

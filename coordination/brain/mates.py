@@ -1,21 +1,27 @@
-"""The brain's model of its teammates: what each last told it, and when. A robot never reads
-another robot's state; teammates exist for it only as the messages it received."""
+"""The brain's model of its teammates: what each last told it, and when, and each as predicted
+now (the pure functions of ``coordination.teammates``). A robot never reads another robot's
+state; teammates exist for it only as the messages it received."""
 
 from __future__ import annotations
 
 import math
 from collections.abc import Iterable
 
+from coordination.chase_time import RobotConfig
 from coordination.messages import TeamMessage
 from coordination.roles import DEFENDER, Candidate, DefenderCandidate
+from coordination.teammates import PredictionParams, is_alive, predict
+
+Point = tuple[float, float]
 
 
 class Heard:
-    """A teammate's last message, when it came, and what this robot reads from it, worked out
-    once when it arrives rather than every frame: the reported ball in the field frame, and
-    the teammate as a candidate for the CHASER and DEFENDER decisions."""
+    """A teammate's last message, when it came, and what this robot reads from it: the
+    reported ball in the field frame, and the teammate as a candidate for the CHASER and
+    DEFENDER decisions and its position, as the message said them (worked out once when it
+    arrives) or as predicted at some moment (``predicted``)."""
 
-    __slots__ = ("msg", "at", "ball", "chaser", "defender")
+    __slots__ = ("msg", "at", "ball", "chaser", "defender", "position")
 
     def __init__(self, msg: TeamMessage, at: float) -> None:
         self.msg = msg
@@ -29,6 +35,29 @@ class Heard:
         self.defender = DefenderCandidate(
             msg.player_number, msg.distance_to_own_goal_m, msg.role == DEFENDER
         )
+        self.position: Point = (x, y)
+
+    def predicted(
+        self, now: float, ball: Point | None, *, opponent_goal: Point, own_goal: Point,
+        robot: RobotConfig, params: PredictionParams, lined_up_bonus_s: float,
+    ) -> Heard:  # fmt: skip
+        """This teammate as predicted at ``now`` against ``ball`` (None: unknown), team
+        frame; ``lined_up_bonus_s``: the bonus its chase time includes when it says it is
+        lined up."""
+        p = predict(self.msg, self.at, now, ball=ball, opponent_goal=opponent_goal,
+                    robot=robot, params=params)  # fmt: skip
+        out = Heard.__new__(Heard)
+        out.msg, out.at, out.ball = self.msg, self.at, self.ball
+        x, y = out.position = p.pose[:2]
+        distance = math.hypot(ball[0] - x, ball[1] - y) if ball is not None else math.inf
+        bonus = lined_up_bonus_s if self.msg.lined_up else 0.0
+        number = self.msg.player_number
+        out.chaser = Candidate(number, p.chase_time_s, self.msg.calling, distance,
+                               p.chase_sigma_s, bonus)  # fmt: skip
+        out.defender = DefenderCandidate(
+            number, math.dist(out.position, own_goal), self.defender.claims_defender
+        )
+        return out
 
 
 class Teammates:
@@ -53,7 +82,9 @@ class Teammates:
             self.last_heard = now
 
     def recent(self, now: float, active: frozenset[int], timeout_s: float) -> dict[int, Heard]:
-        """Teammates heard from within ``timeout_s`` that the game controller lists as on the
-        field (``active``), by player number."""
-        oldest = now - timeout_s
-        return {n: h for n, h in sorted(self.heard.items()) if n in active and h.at >= oldest}
+        """Teammates that still count (``coordination.teammates.is_alive``), by player
+        number: heard within the dead period ``timeout_s`` and listed on the field by the
+        game controller (``active``)."""
+        return {
+            n: h for n, h in sorted(self.heard.items()) if is_alive(n, h.at, now, active, timeout_s)
+        }

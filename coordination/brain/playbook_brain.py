@@ -6,17 +6,22 @@ Per decision frame a ``PlaybookBrain``:
 
 1. takes the messages delivered to it through its ``Decoder`` (the trust boundary);
 2. chooses the ball it believes in: its own estimate while it is fresh, else the freshest
-   teammate report; "ball lost" counts its own and reported sightings (seed 4.2.2, Finder);
+   teammate report or (``team_ball``) the ball fused from the reports
+   (``coordination.team_ball``); "ball lost" counts its own and reported sightings (seed
+   4.2.2, Finder); it predicts every teammate that still counts forward from its last
+   message (``coordination.teammates``);
 3. asks the playbook for the formation and its slots (``PlaybookSource.plan``; from the
    library, ``playbook.evaluate.LazyPlan``: each slot's target worked out only when needed);
 4. decides its slot: in a ``chase_time`` formation CHASER by the configured decider on chase
    times, then DEFENDER by distance to own goal (seed 4.2.5), the rest by least distance; in
    other formations every slot by least distance; the goalie by the Goalbox rule; during Kickoff
    Play the set-up roles are held; with no teammate heard for a while, the fail-safe backup
-   position (seed 4.2.6);
+   position (seed 4.2.6), and with the 'zones' fail-safe the ball in its own zone;
 5. turns the target into a walk target with the ``BallSkills`` it was given (approaching the
    ball from behind when it chases, or turning on the spot to look for a ball it has lost) and
    asks for a kick when they say it stands at the ball facing the opponent goal.
+
+Whether to send its report is its send policy's answer (``should_send``).
 
 Everything is in the robot's own team frame (+x toward the goal it attacks). A robot never
 reads another robot's state: teammates exist for it only as the messages it received.
@@ -33,21 +38,30 @@ from coordination.brain.frame import Decision, GameInfo, Perceived, Point, Pose
 from coordination.brain.mates import Heard, Teammates
 from coordination.brain.plan import LibraryPlaybook, PlanAnswer, PlaybookSource
 from coordination.brain.skills import BallSkills
-from coordination.chase_time import chase_time
-from coordination.deciders import get_decider
-from coordination.messages import Decoder, TeamMessage
-from coordination.roles import Candidate, DefenderCandidate, decide_defender
+from coordination.chase_time import chase_time, is_lined_up
+from coordination.deciders import INCUMBENT_DEFENDER, get_decider
+from coordination.messages import NO_SLOT, Decoder, TeamMessage
+from coordination.roles import Candidate, DefenderCandidate, decide_defender, incumbent_claim
+from coordination.send_policy import (
+    Said,
+    SendInputs,
+    budget_pace_s,
+    get_send_policy,
+    keep_alive_s,
+)
 from coordination.situational import (
     GOALIE_NEAR_MARGIN_M,
     KickoffHold,
     backup_position,
-    backup_should_chase,
     comm_breakdown,
+    fail_safe_should_chase,
     field_player_may_chase,
     goalie_should_chase,
     outside_circle,
     update_kickoff_hold,
 )
+from coordination.team_ball import Sighting, fuse
+from coordination.teammates import dead_period_s, predicted_pose, reported_ball
 from playbook.field import FieldGeometry
 from playbook.model import Playbook
 from playbook.positions import GOAL_BOX_CLEARANCE
@@ -110,7 +124,16 @@ class PlaybookBrain:
         # The goalie's number, when the playbook plans a goalie.
         self._goalie = self.playbook.goalie_number
         self.is_goalie = number == self._goalie
-        self._decider = get_decider(config.decider)
+        self._decider = get_decider(self.config.decider)
+        self._incumbent_defender = self.config.decider in INCUMBENT_DEFENDER
+        self._send_policy = get_send_policy(self.config.send_policy)
+        self._sent: TeamMessage | None = None  # the last message sent, and when (below)
+        self._sent_at: tuple[float, ...] = ()
+        self._slot = NO_SLOT  # the plan slot index it holds, as reported
+        self._debounce_plan: tuple[str, int] = ("", 0)
+        self._debounce_to = NO_SLOT
+        self._debounce_since = 0.0
+        self._lined_up = False
         self.decoder = Decoder()
         self.mates = Teammates(number)
         self._sequence = 0
@@ -177,7 +200,48 @@ class PlaybookBrain:
             calling=d.chasing if d is not None else False,
             fallen=p.fallen,
             sequence=self._sequence,
+            target_field=d.target[:2] if d is not None else None,
+            walk_speed_mps=self.config.robot.forward_speed_mps if d is not None else 0.0,
+            lined_up=self._lined_up,
+            slot=self._slot,
         )
+
+    def sent(self, msg: TeamMessage, now: float) -> None:
+        """``msg`` left this robot at ``now``: what teammates now believe of it."""
+        self._sent = msg
+        self._sent_at = (*self._sent_at[-(self.config.send.window - 1) :], now)
+
+    def _dead_period(self, g: GameInfo) -> float:
+        """The dead period at the budget's pace (``coordination.teammates.dead_period_s``):
+        the base, or two keep-alive intervals of the event policy when those are longer."""
+        pace = budget_pace_s(g.budget_left, g.seconds_left, len(g.active))
+        return dead_period_s(self.config.mate_timeout_s, keep_alive_s(pace, self.config.send))
+
+    def should_send(self, p: Perceived, g: GameInfo) -> bool:
+        """The send policy's verdict: has this robot something to say now (or is its
+        keep-alive due), within the team's budget as the game controller reports it?"""
+        d = self.last
+        if d is None:
+            return False
+        x, y, _ = p.pose
+        ball = p.ball if math.isfinite(p.ball_age) else None
+        current = Said(d.role, d.chasing, self._slot, ball, (x, y))
+        last = None
+        if self._sent is not None:
+            m = self._sent
+            since = g.now - self._sent_at[-1]
+            last = Said(m.role, m.calling, m.slot, reported_ball(m), predicted_pose(m, since)[:2])
+        since_sent = self._sent_at[-1] if self._sent_at else -math.inf
+        conflict = d.chasing and any(
+            h.msg.calling and h.at > since_sent
+            for h in self.mates.recent(g.now, g.active, self._dead_period(g)).values()
+        )
+        inputs = SendInputs(
+            now=g.now, sent_at=self._sent_at, last=last, current=current, conflict=conflict,
+            budget_left=g.budget_left, seconds_left=g.seconds_left,
+            senders=max(1, len(g.active)), min_interval_s=1.0 / self.config.send_rate_hz,
+        )  # fmt: skip
+        return self._send_policy(inputs, self.config.send).send
 
     # -- the ball -------------------------------------------------------------------------------
 
@@ -188,10 +252,13 @@ class PlaybookBrain:
         it knows of saw it, and the sighting frames behind it (0 for a reported ball)."""
         reported_age = math.inf
         reported: Point | None = None
+        sightings: list[Sighting] = []
         for h in mates.values():
             if not h.msg.ball_seen:
                 continue
             age = (now - h.at) + h.msg.ball_age_s
+            sightings.append(Sighting(h.msg.player_number, h.ball, age,
+                                      math.hypot(*h.msg.ball_relative)))  # fmt: skip
             if age < reported_age:
                 reported_age, reported = age, h.ball
         lost_for = min(p.ball_age, reported_age)
@@ -200,14 +267,28 @@ class PlaybookBrain:
             and p.ball_age > self.config.own_ball_trust_s
             and reported_age < p.ball_age
         ):
+            if self.config.team_ball:
+                fused = fuse(sightings, self.config.ball_fusion)
+                if fused is not None:
+                    return fused.position, lost_for, 0
             return reported, lost_for, 0
         return p.ball, lost_for, p.ball_frames
 
     # -- deciding -------------------------------------------------------------------------------
 
     def decide(self, p: Perceived, g: GameInfo) -> Decision:
-        mates = self.mates.recent(g.now, g.active, self.config.mate_timeout_s)
+        cfg = self.config
+        mates = self.mates.recent(g.now, g.active, self._dead_period(g))
         ball, lost_for, frames = self._belief(p, mates, g.now)
+        known = math.isfinite(lost_for)
+        if cfg.predict_mates:
+            kw = dict(opponent_goal=self._opp_goal, own_goal=self._own_goal, robot=cfg.robot,
+                      params=cfg.prediction, lined_up_bonus_s=cfg.chase.lined_up_bonus_s)  # fmt: skip
+            target = ball if known else None
+            mates = {n: h.predicted(g.now, target, **kw) for n, h in mates.items()}
+        self._lined_up = known and is_lined_up(
+            p.pose[:2], ball, self._opp_goal, cfg.chase.alignment_tolerance_rad
+        )
         self._chase_time = (
             chase_time(
                 p.pose, ball, self._opp_goal, fallen=p.fallen, ball_frames_seen=frames,
@@ -279,6 +360,7 @@ class PlaybookBrain:
             index = self._share_out(f, f.mates, first=0)
             t = f.plan.target(index)
             self._setup_rank = _rank(f.plan.roles, index)
+            self._slot = index
         x, y = min(t.x, -0.3), t.y
         if not f.g.kickoff_ours:
             x, y = outside_circle(x, y, self.field.centre_circle_diameter / 2.0 + 0.2)
@@ -345,20 +427,48 @@ class PlaybookBrain:
         return (t.x, t.y, t.heading), GOALIE, t.sub_role, chasing
 
     def _as_backup(self, f: _Frame) -> tuple[Pose, str, str, bool]:
-        """The fail-safe: this player number's backup position, clearing the back third."""
+        """The fail-safe: this player number's backup position, clearing the back third
+        ('seed') or its zone ('zones')."""
         self._last_slot = ("", -1)
+        self._slot = NO_SLOT
         bx, by = backup_position(self.number, self.field)
-        chasing = f.known and backup_should_chase(f.ball, self.field)
+        field_players = [n for n in f.g.active if n != self._goalie]
+        chasing = f.known and fail_safe_should_chase(
+            self.config.fail_safe, self.number, f.ball, field_players, self.field,
+            chasing=self._chasing,
+        )  # fmt: skip
         return (bx, by, math.atan2(f.ball[1] - by, f.ball[0] - bx)), BACKUP, "", chasing
 
     def _in_slot(self, f: _Frame) -> tuple[Pose, str, str, bool]:
         """A formation slot's target; the robot chases when that target is the ball."""
-        index = self._field_slot(f)
+        index = self._debounced_slot(f, self._field_slot(f))
         self._last_slot = (f.plan.assign, index)
+        self._slot = index
         t = f.plan.target(index)
         on_ball = math.hypot(t.x - f.ball[0], t.y - f.ball[1]) < ON_BALL_M
         chasing = f.known and on_ball and field_player_may_chase(f.ball, self.field)
         return (t.x, t.y, t.heading), t.role, t.sub_role, chasing
+
+    def _debounced_slot(self, f: _Frame, index: int) -> int:
+        """Hysteresis in time on the slots off the ball: in a chase_time formation a robot
+        moves from one such slot to another (DEFENDER, ATTACKER, SUPPORTER, ...) once the
+        new answer has held for ``role_debounce_s``; the moment after a handover of the ball,
+        when the claims are still on their way, would otherwise swap them back and forth.
+        Taking or leaving the ball (slot 0) and a new formation are never delayed."""
+        held = self._slot
+        same_plan = (f.plan.name, len(f.plan.roles)) == self._debounce_plan
+        self._debounce_plan = (f.plan.name, len(f.plan.roles))
+        if (
+            f.plan.assign != "chase_time" or not same_plan or index == 0 or held in (0, NO_SLOT)
+            or held >= len(f.plan.roles) or index == held
+        ):  # fmt: skip
+            self._debounce_to = index
+            return index
+        if index != self._debounce_to:
+            self._debounce_to, self._debounce_since = index, f.g.now
+        if f.g.now - self._debounce_since >= self.config.role_debounce_s:
+            return index
+        return held
 
     def _goalie_calls(self, f: _Frame) -> bool:
         """The goalie's last message calls the ball, and the ball is where the goalie may play
@@ -393,8 +503,9 @@ class PlaybookBrain:
         if f.plan.assign != "chase_time":
             return self._share_out(f, f.mates, first=0)
         field_mates = [h for n, h in f.mates.items() if n != self._goalie]
+        bonus = self.config.chase.lined_up_bonus_s if self._lined_up else 0.0
         me = Candidate(self.number, self._chase_time, self._chasing,
-                       _dist(f.p.pose, f.ball) if f.known else math.inf)  # fmt: skip
+                       _dist(f.p.pose, f.ball) if f.known else math.inf, 0.0, bonus)  # fmt: skip
         chasing = self._decider(
             me, [h.chaser for h in field_mates], was_chasing=self._chasing,
             thresholds=self.config.chaser_thresholds,
@@ -405,12 +516,20 @@ class PlaybookBrain:
             return 0
         # Only the second slot is the seed's DEFENDER, whatever the roles of the later ones.
         self._in_defender_slot = self._last_slot == ("chase_time", 1)
-        defending = decide_defender(
-            DefenderCandidate(self.number, _dist(f.p.pose, self._own_goal), self._in_defender_slot),
-            [h.defender for h in field_mates if not h.msg.calling],
-            was_defending=self._in_defender_slot,
-            thresholds=self.config.defender_thresholds,
-        )
+        me_d = DefenderCandidate(self.number, _dist(f.p.pose, self._own_goal),
+                                 self._in_defender_slot)  # fmt: skip
+        pool_d = [h.defender for h in field_mates if not h.msg.calling]
+        if self._incumbent_defender:
+            defending = incumbent_claim(
+                me_d.player_number, me_d.distance_to_own_goal,
+                [(d.player_number, d.distance_to_own_goal, d.claims_defender) for d in pool_d],
+                holding=self._in_defender_slot, thresholds=self.config.defender_thresholds,
+            )  # fmt: skip
+        else:
+            defending = decide_defender(
+                me_d, pool_d, was_defending=self._in_defender_slot,
+                thresholds=self.config.defender_thresholds,
+            )  # fmt: skip
         if defending or n_slots < 3:
             return 1
         # The rest share out the slots after the defender's. The defender slot's holder is,
@@ -419,7 +538,9 @@ class PlaybookBrain:
         # only the role).
         pool = {h.msg.player_number: h for h in field_mates if not h.msg.calling}
         claimers = [
-            (h.msg.distance_to_own_goal_m, n) for n, h in pool.items() if h.defender.claims_defender
+            (h.defender.distance_to_own_goal, n)
+            for n, h in pool.items()
+            if h.defender.claims_defender
         ]
         if claimers:
             del pool[min(claimers)[1]]
@@ -438,7 +559,8 @@ class PlaybookBrain:
 
     def _share_out(self, f: _Frame, mates: dict[int, Heard], first: int) -> int:
         """This robot's slot among the plan's field slots from ``first`` on, shared out by
-        least total distance between it plus ``mates`` (their reported poses) and the slots.
+        least total distance between it plus ``mates`` (their poses, as reported or predicted)
+        and the slots, less the stay bonus for the slot each holds (as it last said).
         Recomputed only every ``reassign_period_s`` unless the formation or the robots change;
         a robot left over takes the last slot."""
         n_slots = len(f.plan.roles)
@@ -453,9 +575,13 @@ class PlaybookBrain:
             index = first
         else:
             slots = [(t.x, t.y) for t in (f.plan.target(i) for i in range(first, n_slots))]
-            robots = {n: mates[n].msg.pose_field[:2] for n in pool if n != self.number}
+            robots = {n: mates[n].position for n in pool if n != self.number}
             robots[self.number] = f.p.pose[:2]
-            mine = assign_min_distance(robots, slots).get(self.number)
+            stay = {n: mates[n].msg.slot - first for n in pool if n != self.number}
+            stay[self.number] = self._slot - first
+            mine = assign_min_distance(
+                robots, slots, stay=stay, stay_bonus_m=self.config.assign_stay_bonus_m
+            ).get(self.number)
             index = first + mine if mine is not None else n_slots - 1
         self._slot_key, self._slot_pool = key, pool
         self._slot_index, self._slot_since = index, f.g.now

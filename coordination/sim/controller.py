@@ -70,6 +70,15 @@ class Brain(Protocol):
 
     def message(self, p: Perceived, now: float) -> TeamMessage | None: ...
 
+    def should_send(self, p: Perceived, g: GameInfo) -> bool:
+        """Its send policy: whether it has something to send now (``message`` is asked
+        only then)."""
+        ...
+
+    def sent(self, msg: TeamMessage, now: float) -> None:
+        """``msg`` went out at ``now``."""
+        ...
+
 
 class TeamDecoder:
     """Decodes each distinct packet once per frame for all of a team's controllers: a
@@ -94,8 +103,8 @@ class TeamDecoder:
 
 
 class BrainController:
-    """A brain as a ``Controller``: hears the decoded packets, decides, and reports when it
-    may send."""
+    """A brain as a ``Controller``: hears the decoded packets, decides, and reports when its
+    network may send and its send policy wants to."""
 
     def __init__(self, brain: Brain, decoder: TeamDecoder | None = None) -> None:
         self.brain = brain
@@ -109,8 +118,9 @@ class BrainController:
         p = inputs.perceived
         d = brain.decide(p, inputs.game)
         packet = None
-        if inputs.may_send:
+        if inputs.may_send and brain.should_send(p, inputs.game):
             msg = brain.message(p, now)
             if msg is not None:
                 packet = encode(msg)
+                brain.sent(msg, now)
         return Output(target=d.target, kick=d.kick, message=packet, decision=d)

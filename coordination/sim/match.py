@@ -53,7 +53,7 @@ from coordination.sim.referee import (
     ScheduledPenalty,
 )
 from coordination.sim.replay import ReplayLog, RobotView, Snapshot
-from coordination.sim.scenario import Scenario
+from coordination.sim.scenario import Scenario, TeamSpec
 from coordination.sim.skills import SIM_SKILLS
 from coordination.sim.walk import NAO_WALK, walk_command
 from coordination.sim.world import RobotSpec, World, WorldConfig
@@ -62,6 +62,12 @@ from playbook.runtime import wrap_angle
 
 _TALKING_STATES = frozenset(("READY", "SET", "PLAYING"))  # SPL counts messages only then
 _STILL = (0.0, 0.0, 0.0)
+
+
+def _with_send(team: TeamSpec):
+    """The team's brain settings with the send policy and rate its network config names."""
+    net = team.network
+    return replace(team.brain, send_policy=net.policy, send_rate_hz=net.send_rate_hz)
 
 
 class Match:
@@ -186,7 +192,7 @@ class Match:
             elif team.policy == "playbook":
                 assert team.playbook is not None
                 brain = PlaybookBrain(
-                    s.team, s.number, team.playbook, team.brain, skills=SIM_SKILLS
+                    s.team, s.number, team.playbook, _with_send(team), skills=SIM_SKILLS
                 )
                 out.append(BrainController(brain, decoders[s.team]))
             else:
@@ -333,7 +339,19 @@ class Match:
         active = self._active_pair
         since = self.referee.since_kickoff(now)
         kickoff = self.referee.kickoff_team
-        return [GameInfo(now, state, since, kickoff == t, active[t], unexpected) for t in (0, 1)]
+        return [
+            GameInfo(now, state, since, kickoff == t, active[t], unexpected,
+                     *self._budget_info(t, now))
+            for t in (0, 1)
+        ]  # fmt: skip
+
+    def _budget_info(self, team: int, now: float) -> tuple[float, float]:
+        """(messages the team may still send, game seconds left): what the game controller
+        tells the robots."""
+        net = self.networks[team]
+        if net is None:
+            return math.inf, math.inf
+        return net.budget_remaining, net.seconds_left(now)
 
     def _decide(self, now, state, unexpected, inbox, fallen, ages) -> list:
         """Every robot on the field decides through its controller and, when its network
@@ -528,7 +546,10 @@ class Match:
             "realtime_factor": sim_seconds / wall if wall > 0 else math.inf,
             "goals": {TEAM_NAMES[t]: ref.score[t] for t in (0, 1)},
             "chasers": summary["chasers"],
+            "one_chaser_ball_known": summary["one_chaser_ball_known"],
             "role_switches_per_minute": summary["role_switches_per_minute"],
+            "formation_role_switches_per_minute": summary["formation_role_switches_per_minute"],
+            "role_switch_pairs": summary["role_switch_pairs"],
             "illegal_defender_seconds": {
                 TEAM_NAMES[t]: ref.illegal_defender_seconds[t] for t in (0, 1)
             },

@@ -66,6 +66,12 @@ class SimpleBrain:
         self.last = d
         return d
 
+    def should_send(self, p: Perceived, g: GameInfo) -> bool:
+        """Mute by design."""
+        return False
+
+    def sent(self, msg: TeamMessage, now: float) -> None:
+        """Never asked: it sends nothing."""
+
     def message(self, p: Perceived, now: float) -> None:
         return None
-

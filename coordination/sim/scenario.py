@@ -46,7 +46,6 @@ from coordination.brain import BrainConfig
 from coordination.params import BY_NAME, RETIRED, Param, section
 from coordination.roles import Thresholds
 from coordination.sim.network import (
-    PACING_POLICIES,
     GilbertElliott,
     NetworkConfig,
     RobotWindow,
@@ -140,7 +139,17 @@ class Scenario:
         return (self.home, self.away)
 
     def with_minutes(self, minutes: float) -> Scenario:
-        return replace(self, match=replace(self.match, minutes=minutes))
+        """The same scenario played for ``minutes``. A message budget is per game: a shorter
+        (or longer) game gets its budget scaled with its length, rounded to whole messages."""
+        scale = minutes / self.match.minutes
+        teams = [
+            t if t.network.budget is None else replace(
+                t, network=replace(t.network, budget=round(t.network.budget * scale))
+            )
+            for t in self.teams
+        ]  # fmt: skip
+        return replace(self, match=replace(self.match, minutes=minutes), home=teams[0],
+                       away=teams[1])  # fmt: skip
 
     def with_seed(self, seed: int) -> Scenario:
         return replace(self, seed=seed)
@@ -389,6 +398,9 @@ class _Checker(Checker):
         """(ok, value) of one parameter of the table, checked against its row."""
         if p.nullable and isinstance(node, Scalar) and node.value is None:
             return True, None
+        if p.type is bool:
+            b = self.boolean(node, path)
+            return b is not None, b
         if p.choices is not None:
             v = self.choice(node, path, p.choices, p.name)
             return v is not None, v
@@ -453,8 +465,7 @@ class _Checker(Checker):
     ) -> tuple[NetworkConfig, tuple[LossChange, ...]] | None:
         m = self.mapping(
             node, path,
-            {**{p.name: False for p in section("network")}, "burst": False, "pacing": False,
-             "timeline": False},
+            {**{p.name: False for p in section("network")}, "burst": False, "timeline": False},
         )  # fmt: skip
         if m is None:
             return None
@@ -464,9 +475,6 @@ class _Checker(Checker):
             if p.name in m:
                 good, kw[p.name] = self.param(p, m[p.name], f"{path}.{p.name}")
                 ok &= good
-        if "pacing" in m:
-            kw["pacing"] = self.choice(m["pacing"], f"{path}.pacing", PACING_POLICIES)
-            ok &= kw["pacing"] is not None
         if "burst" in m:
             kw["burst"] = self.burst(m["burst"], f"{path}.burst")
             ok &= kw["burst"] is not None

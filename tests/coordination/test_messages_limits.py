@@ -20,13 +20,14 @@ from coordination.messages import (
     encode,
 )
 
-LAYOUT = struct.Struct("<4sBBBBBBH8f")  # the documented wire layout, written out
+LAYOUT = struct.Struct("<4sBBBBBBH11fBB")  # the documented wire layout (version 2), written out
 
 
 def packet(**floats: float) -> bytes:
-    v = dict(px=1.0, py=-0.5, pt=0.3, bx=0.8, by=0.1, age=0.2, chase=2.0, dist=3.0)
+    v = dict(px=1.0, py=-0.5, pt=0.3, bx=0.8, by=0.1, age=0.2, chase=2.0, dist=3.0, tx=1.5,
+             ty=-0.5, speed=0.3)  # fmt: skip
     v.update(floats)
-    return LAYOUT.pack(MAGIC, VERSION, 3, 17, 0x04, 1, 0, 9, *v.values())
+    return LAYOUT.pack(MAGIC, VERSION, 3, 17, 0x04, 1, 0, 9, *v.values(), 255, 0)
 
 
 def test_the_limit_is_twice_the_largest_field_with_its_border():
@@ -48,7 +49,7 @@ def test_a_huge_buffer_is_refused_without_a_copy():
 
 
 def test_a_memoryview_is_measured_in_bytes():
-    wide = memoryview(packet()).cast("I")  # 11 elements, 44 bytes
+    wide = memoryview(packet()).cast("H")  # 29 elements, 58 bytes
     assert Decoder().decode(wide, team=17) is not None
     too_wide = memoryview(bytes(4 * 40)).cast("I")  # 40 elements, 160 bytes
     decoder = Decoder()
@@ -66,6 +67,9 @@ def test_a_memoryview_is_measured_in_bytes():
         {"chase": 5e28},
         {"age": 1e12},
         {"px": math.inf},
+        {"tx": 20.0},  # version 2: the walk target and speed are checked too
+        {"speed": 50.0},
+        {"speed": -0.1},
     ],
 )
 def test_values_beyond_physical_limits_are_malformed_and_counted(floats):

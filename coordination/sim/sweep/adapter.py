@@ -37,7 +37,9 @@ METRICS: dict[str, tuple[str, ...]] = {
     "no_chaser": ("chasers", "home", "0"),
     "multi_chaser": ("chasers", "home", "2+"),
     "ball_unknown": ("chasers", "home", "ball_unknown"),
+    "one_chaser_ball_known": ("one_chaser_ball_known", "home"),
     "role_switches_per_minute": ("role_switches_per_minute", "home"),
+    "formation_role_switches_per_minute": ("formation_role_switches_per_minute", "home"),
     "goals_for": ("goals", "home"),
     "goals_against": ("goals", "away"),
     "illegal_defender_seconds": ("illegal_defender_seconds", "home"),
@@ -93,6 +95,8 @@ def configure(point: Point):
             c.update(by["chaser"])
             chaser = type(chaser)(epsilon=c["epsilon"], delta=c["delta"], lambda_=c["lambda"])
         brain = replace(brain, chaser_thresholds=chaser, **by["brain"])
+        if "budget" in by["network"]:  # per 10-minute game: the match gets its share
+            by["network"]["budget"] = _budget_for(by["network"]["budget"], scenario.match.minutes)
         net = replace(net, **by["network"])
     except ValueError as exc:  # the frozen configs check themselves
         raise InvalidPoint(str(exc)) from None
@@ -101,14 +105,31 @@ def configure(point: Point):
     return replace(scenario, home=replace(home, brain=brain, network=net))
 
 
+# A sweep's budget is per SPL game of this many minutes; shorter matches get their share.
+GAME_MINUTES = 10.0
+
+
+def _budget_for(budget, minutes: float):
+    """A per-game budget (None: no limit) scaled to a match of ``minutes``."""
+    return None if budget is None else round(budget * minutes / GAME_MINUTES)
+
+
+def _per_game(budget, minutes: float):
+    """The match's budget as the per-game budget it was scaled from (``_budget_for``)."""
+    return None if budget is None else round(budget * GAME_MINUTES / minutes)
+
+
 def effective(scenario) -> tuple[tuple[str, Value], ...]:
-    """Every sweep parameter as the home team of ``scenario`` plays it."""
+    """Every sweep parameter as the home team of ``scenario`` plays it (the budget per
+    10-minute game, the send policy as resolved)."""
     b, n = scenario.home.brain, scenario.home.network
     where = {"brain": b, "chaser": b.chaser_thresholds, "network": n}
+    played = {"budget": _per_game(n.budget, scenario.match.minutes), "pacing": n.policy}
     return tuple(
-        (name, getattr(where[BY_NAME[name].section], "lambda_" if name == "lambda" else name))
+        (name, played[name] if name in played else
+         getattr(where[BY_NAME[name].section], "lambda_" if name == "lambda" else name))
         for name in PARAMETERS
-    )
+    )  # fmt: skip
 
 
 def flatten(report: dict) -> tuple[tuple[str, float | int], ...]:

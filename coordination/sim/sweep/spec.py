@@ -41,7 +41,7 @@ from playbook.io.yamlsafe import Map, Node, Scalar, parse
 from playbook.shipped import file_or_shipped, shipped_file
 
 SWEEP_FORMAT = 1
-PLOTS = ("heatmaps", "headline")
+PLOTS = ("heatmaps", "headline", "budget")
 # One value of a parameter: a decider name, a number, or None (no message budget).
 Value = str | float | int | None
 # Thresholds that another threshold may name as its value ("lambda: [delta]").

@@ -137,17 +137,28 @@ def test_greedy_budget_stops_sending():
     assert not any(network.should_send(p, 11.0) for p in network.player_numbers)
 
 
-def test_even_pacing_spreads_the_budget_over_the_game():
-    # SPL: 1200 messages per team per game; scaled down to 120 in a 60 s game.
+def test_the_network_enforces_the_budget_and_leaves_pacing_to_the_robots():
+    # Robots asking at every frame get the full rate until the budget is spent: spreading it
+    # over the game is the robots' send policy (coordination.send_policy), as on the field.
     network = net(
         NetworkConfig(budget=120, pacing="even"), players=(1, 2, 3, 4, 5), game_seconds=60
     )
-    run(network, 30.0)
-    first_half = network.stats.sent
-    run(network, 30.0 - DT, start=30.0 + DT)
-    total = network.stats.sent
-    assert total <= 120
-    assert 50 <= first_half <= 65 and total >= 110
+    run(network, 10.0)
+    assert network.stats.sent == 120 and network.budget_remaining == 0
+    assert network.seconds_left(20.0) == 40.0 and network.seconds_left(90.0) == 0.0
+
+
+@pytest.mark.parametrize(
+    ("budget", "pacing", "policy"),
+    [
+        (None, None, "even"),
+        (1200, None, "event"),
+        (1200, "even", "even"),
+        (None, "greedy", "greedy"),
+    ],
+)
+def test_the_config_names_the_send_policy(budget, pacing, policy):
+    assert NetworkConfig(budget=budget, pacing=pacing).policy == policy
 
 
 def test_breakdown_window():

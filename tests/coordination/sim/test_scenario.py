@@ -114,6 +114,26 @@ def test_a_good_scenario_becomes_the_model():
         ("playbook: nbites2008", "playbook: nbites2009", (7, 15), "no playbook 'nbites2009'"),
         ("policy: simple", "policy: smart", (21, 18), "unknown 'smart'"),
         ("place: [2.5, 1.7]", "place: [9.5, 1.7]", (25, 22), "must be >= -3.0 and <= 3.0"),
+        # issue #10: the send policy the network names, the fail-safe and hysteresis settings
+        ("budget: 600", "budget: 600\n      pacing: psychic", (16, 15), "unknown pacing 'psychic'"),
+        (
+            "    players: [1, 2, 3, 4]",
+            "    players: [1, 2, 3, 4]\n    brain: {fail_safe: panic}",
+            (9, 24),
+            "unknown fail_safe 'panic'",
+        ),
+        (
+            "    players: [1, 2, 3, 4]",
+            "    players: [1, 2, 3, 4]\n    brain: {role_debounce_s: -1}",
+            (9, 30),
+            "must be >= 0.0",
+        ),
+        (
+            "    players: [1, 2, 3, 4]",
+            "    players: [1, 2, 3, 4]\n    brain: {predict_mates: maybe}",
+            (9, 28),
+            "expected true or false",
+        ),
     ],
 )
 def test_problems_are_located(old, new, where, words):
@@ -181,3 +201,23 @@ def test_every_brain_parameter_of_the_table_is_a_scenario_key():
     )
     config = scenarios.loads(text, "all.yaml").home.brain
     assert [getattr(config, p.name) for p in rows] == [p.range[1] for p in rows]
+
+
+def test_send_policy_and_fail_safe_keys_reach_the_model():
+    sc = load(GOOD.replace("budget: 600", "budget: 600\n      pacing: even", 1).replace(
+        "    players: [1, 2, 3, 4]", "    players: [1, 2, 3, 4]\n    decider: forecast\n"
+        "    brain: {fail_safe: seed, assign_stay_bonus_m: 0.2, predict_mates: false}", 1))  # fmt: skip
+    assert sc.home.network.policy == "even"
+    b = sc.home.brain
+    assert (b.fail_safe, b.decider, b.assign_stay_bonus_m, b.predict_mates) == (
+        "seed", "forecast", 0.2, False)  # fmt: skip
+    default = load(GOOD)
+    # No policy named and a budget set: the best one; no fail-safe named: zones.
+    assert default.home.network.policy == "event" and default.home.brain.fail_safe == "zones"
+
+
+def test_a_shorter_match_gets_its_share_of_the_budget():
+    sc = load(GOOD)  # 2 minutes, 600 messages
+    assert sc.with_minutes(1.0).home.network.budget == 300
+    assert sc.with_minutes(0.5).home.network.budget == 150
+    assert sc.with_minutes(1.0).away.network.budget is None
