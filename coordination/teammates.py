@@ -28,6 +28,7 @@ robot's own belief: the simulator and a real robot ask the same questions.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Collection
 from dataclasses import dataclass
@@ -114,6 +115,55 @@ def predicted_pose(msg: TeamMessage, age_s: float) -> Pose:
     return (x + (tx - x) * step / gap, y + (ty - y) * step / gap, th)
 
 
+def predicted_chase_time(
+    msg: TeamMessage,
+    age_s: float,
+    pose: Pose,
+    *,
+    ball: Point | None,
+    opponent_goal: Point,
+    robot: RobotConfig,
+) -> float:
+    """The chase time of the sender of ``msg``, ``age_s`` seconds after it sent it, standing
+    at ``pose`` (its ``predicted_pose``), against ``ball`` (None: unknown). Field frame."""
+    if ball is None or not math.isfinite(msg.chase_time_s):
+        return math.inf
+    aim = reported_ball(msg) or ball
+    aim = (aim[0], aim[1])
+    if aim[1] == pose[1] or aim[1] == msg.pose_field[1]:
+        # The sign of a zero by - y picks +pi or -pi in chase_time's atan2, and remembered
+        # answers match on 0.0 == -0.0: worked out afresh, as the reference does.
+        walked = _travel_s(pose, aim, opponent_goal, robot) - _travel_s(
+            msg.pose_field, aim, opponent_goal, robot
+        )
+    else:
+        walked = _cached_travel_s(pose, aim, opponent_goal, robot) - _cached_travel_s(
+            msg.pose_field, aim, opponent_goal, robot
+        )
+    ct = msg.chase_time_s + walked
+    if msg.fallen:
+        ct -= min(age_s, robot.get_up_time_s)  # getting up, as time passes
+    return max(0.0, ct)
+
+
+def _travel_s(pose: Pose, aim: Point, opponent_goal: Point, robot: RobotConfig) -> float:
+    """Travel time alone from ``pose`` to ``aim`` (the chase time without bonus or penalty)."""
+    return chase_time(pose, aim, opponent_goal, fallen=False, ball_frames_seen=0, config=robot,
+                      params=_TRAVEL_ONLY)  # fmt: skip
+
+
+# Every teammate of the sender predicts it from the same message at the same moment, and
+# from the reported pose the travel time stays the same until the next message: the same
+# question comes several times a frame, so its answer is remembered (a pure function: the
+# same arguments, the same float; exceptions are not remembered).
+_cached_travel_s = functools.lru_cache(maxsize=1024)(_travel_s)
+
+
+def chase_sigma(params: PredictionParams, age_s: float) -> float:
+    """One standard deviation of a chase time predicted ``age_s`` seconds on (s)."""
+    return params.chase_sigma0_s + params.chase_sigma_growth * age_s
+
+
 def predict(
     msg: TeamMessage,
     heard_at: float,
@@ -128,21 +178,10 @@ def predict(
     ``ball``, the ball the predicting robot believes in (None: unknown). Field frame."""
     age = max(0.0, now - heard_at)
     pose = predicted_pose(msg, age)
-    if ball is None or not math.isfinite(msg.chase_time_s):
-        ct = math.inf
-    else:
-        kw = {"fallen": False, "ball_frames_seen": 0, "config": robot, "params": _TRAVEL_ONLY}
-        aim = reported_ball(msg) or ball
-        walked = chase_time(pose, aim, opponent_goal, **kw) - chase_time(
-            msg.pose_field, aim, opponent_goal, **kw
-        )
-        ct = msg.chase_time_s + walked
-        if msg.fallen:
-            ct -= min(age, robot.get_up_time_s)  # getting up, as time passes
-        ct = max(0.0, ct)
+    ct = predicted_chase_time(msg, age, pose, ball=ball, opponent_goal=opponent_goal, robot=robot)
     return Prediction(
         player_number=msg.player_number, age_s=age, pose=pose, chase_time_s=ct,
-        chase_sigma_s=params.chase_sigma0_s + params.chase_sigma_growth * age,
+        chase_sigma_s=chase_sigma(params, age),
         position_sigma_m=params.position_sigma0_m + params.position_sigma_growth_mps * age,
         calling=msg.calling, role=msg.role, lined_up=msg.lined_up, slot=msg.slot,
     )  # fmt: skip

@@ -10,7 +10,13 @@ from collections.abc import Iterable
 from coordination.chase_time import RobotConfig
 from coordination.messages import TeamMessage
 from coordination.roles import DEFENDER, Candidate, DefenderCandidate
-from coordination.teammates import PredictionParams, is_alive, predict
+from coordination.teammates import (
+    PredictionParams,
+    chase_sigma,
+    is_alive,
+    predicted_chase_time,
+    predicted_pose,
+)
 
 Point = tuple[float, float]
 
@@ -44,16 +50,21 @@ class Heard:
         """This teammate as predicted at ``now`` against ``ball`` (None: unknown), team
         frame; ``lined_up_bonus_s``: the bonus its chase time includes when it says it is
         lined up."""
-        p = predict(self.msg, self.at, now, ball=ball, opponent_goal=opponent_goal,
-                    robot=robot, params=params)  # fmt: skip
+        # The parts of coordination.teammates.predict this robot reads, without building
+        # the whole Prediction (the same functions, so the same numbers).
+        msg = self.msg
+        age = max(0.0, now - self.at)
+        pose = predicted_pose(msg, age)
+        ct = predicted_chase_time(msg, age, pose, ball=ball, opponent_goal=opponent_goal,
+                                  robot=robot)  # fmt: skip
         out = Heard.__new__(Heard)
-        out.msg, out.at, out.ball = self.msg, self.at, self.ball
-        x, y = out.position = p.pose[:2]
+        out.msg, out.at, out.ball = msg, self.at, self.ball
+        x, y = out.position = pose[:2]
         distance = math.hypot(ball[0] - x, ball[1] - y) if ball is not None else math.inf
-        bonus = lined_up_bonus_s if self.msg.lined_up else 0.0
-        number = self.msg.player_number
-        out.chaser = Candidate(number, p.chase_time_s, self.msg.calling, distance,
-                               p.chase_sigma_s, bonus)  # fmt: skip
+        bonus = lined_up_bonus_s if msg.lined_up else 0.0
+        number = msg.player_number
+        out.chaser = Candidate(number, ct, msg.calling, distance, chase_sigma(params, age),
+                               bonus)  # fmt: skip
         out.defender = DefenderCandidate(
             number, math.dist(out.position, own_goal), self.defender.claims_defender
         )
