@@ -5,12 +5,18 @@
 
 Each run plays the same N points (a grid over epsilon and loss on the shipped scenario
 ``loss-30`` by default) into a fresh temporary folder. The wall time is the whole sweep as
-a user waits for it: pool start-up, scenario loading and writing rows included.
+a user waits for it: pool start-up, scenario loading and writing rows included. Beside it:
+match-minutes per CPU second of the workers (steadier than wall time on a busy machine) and
+the peak memory (resident set) of the largest worker, both from the operating system's
+accounting of the finished worker processes (``getrusage(RUSAGE_CHILDREN)``), so the first
+run (1 worker) gives them per worker.
 """
 
 from __future__ import annotations
 
 import argparse
+import multiprocessing
+import resource
 import tempfile
 import time
 from pathlib import Path
@@ -25,6 +31,20 @@ def _sweep_text(scenario: str, points: int, minutes: float) -> str:
         f"grid:\n  epsilon: [{eps}]\n  delta: [1.0]\n  lambda: [delta]\n  loss: [0.0, 0.5]\n"
         "plots: []\n"
     )
+
+
+def _reap_workers(timeout_s: float = 30.0) -> None:
+    """Wait (bounded) until the pool's worker processes have exited and been reaped, so that
+    the operating system's accounting of children includes them."""
+    deadline = time.monotonic() + timeout_s
+    while multiprocessing.active_children() and time.monotonic() < deadline:
+        time.sleep(0.05)
+
+
+def _children() -> tuple[float, float]:
+    """(CPU seconds, peak resident MB of the largest) of the finished children so far."""
+    use = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return use.ru_utime + use.ru_stime, use.ru_maxrss / 1024.0  # ru_maxrss is in KiB
 
 
 def measure(workers: int, text: str) -> tuple[float, float, int]:
@@ -55,10 +75,15 @@ def main(argv: list[str] | None = None) -> int:
     text = _sweep_text(args.scenario, args.points, args.minutes)
     rates = {}
     for workers in (1, 2):
+        cpu0, _ = _children()
         minutes, wall, n = measure(workers, text)
+        _reap_workers()
+        cpu1, peak_mb = _children()
         rates[workers] = minutes / wall
         print(f"{workers} worker{'s' * (workers > 1)}: {n} points, {minutes:.1f} match-minutes "
-              f"in {wall:.1f} s wall = {rates[workers]:.2f} match-minutes per wall second")  # fmt: skip
+              f"in {wall:.1f} s wall = {rates[workers]:.2f} match-minutes per wall second; "
+              f"{minutes / (cpu1 - cpu0):.2f} per worker CPU second; "
+              f"peak worker memory {peak_mb:.0f} MB")  # fmt: skip
     print(f"speed-up with 2 workers: {rates[2] / rates[1]:.2f}x")
     return 0
 

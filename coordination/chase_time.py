@@ -112,12 +112,14 @@ def chase_time(
     # A NaN would otherwise vanish in the final max() and report a time of zero: the robot
     # would claim the ball on garbage.
     isfinite = math.isfinite
-    if not (
+    # A finite sum has finite terms (one test, the common case); a sum that overflowed asks
+    # term by term.
+    if not isfinite(x + y + theta + bx + by + gx + gy) and not (
         isfinite(x) and isfinite(y) and isfinite(theta) and isfinite(bx) and isfinite(by)
         and isfinite(gx) and isfinite(gy)
     ):  # fmt: skip
         raise ValueError("chase_time needs finite pose, ball and goal coordinates")
-    distance = math.dist((x, y), ball)
+    distance = math.hypot(bx - x, by - y)  # math.dist's arithmetic, without the tuple
     walk = distance / config.forward_speed_mps
     # Standing on the ball there is nothing to turn toward.
     bearing = math.atan2(by - y, bx - x) if distance > 0.0 else theta

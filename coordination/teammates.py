@@ -28,7 +28,6 @@ robot's own belief: the simulator and a real robot ask the same questions.
 
 from __future__ import annotations
 
-import functools
 import math
 from collections.abc import Collection
 from dataclasses import dataclass
@@ -129,17 +128,9 @@ def predicted_chase_time(
     if ball is None or not math.isfinite(msg.chase_time_s):
         return math.inf
     aim = reported_ball(msg) or ball
-    aim = (aim[0], aim[1])
-    if aim[1] == pose[1] or aim[1] == msg.pose_field[1]:
-        # The sign of a zero by - y picks +pi or -pi in chase_time's atan2, and remembered
-        # answers match on 0.0 == -0.0: worked out afresh, as the reference does.
-        walked = _travel_s(pose, aim, opponent_goal, robot) - _travel_s(
-            msg.pose_field, aim, opponent_goal, robot
-        )
-    else:
-        walked = _cached_travel_s(pose, aim, opponent_goal, robot) - _cached_travel_s(
-            msg.pose_field, aim, opponent_goal, robot
-        )
+    walked = _travel_s(pose, aim, opponent_goal, robot) - _travel_s(
+        msg.pose_field, aim, opponent_goal, robot
+    )
     ct = msg.chase_time_s + walked
     if msg.fallen:
         ct -= min(age_s, robot.get_up_time_s)  # getting up, as time passes
@@ -150,13 +141,6 @@ def _travel_s(pose: Pose, aim: Point, opponent_goal: Point, robot: RobotConfig) 
     """Travel time alone from ``pose`` to ``aim`` (the chase time without bonus or penalty)."""
     return chase_time(pose, aim, opponent_goal, fallen=False, ball_frames_seen=0, config=robot,
                       params=_TRAVEL_ONLY)  # fmt: skip
-
-
-# Every teammate of the sender predicts it from the same message at the same moment, and
-# from the reported pose the travel time stays the same until the next message: the same
-# question comes several times a frame, so its answer is remembered (a pure function: the
-# same arguments, the same float; exceptions are not remembered).
-_cached_travel_s = functools.lru_cache(maxsize=1024)(_travel_s)
 
 
 def chase_sigma(params: PredictionParams, age_s: float) -> float:

@@ -14,6 +14,7 @@ from coordination.teammates import (
     PredictionParams,
     chase_sigma,
     is_alive,
+    predict,
     predicted_chase_time,
     predicted_pose,
 )
@@ -50,25 +51,75 @@ class Heard:
         """This teammate as predicted at ``now`` against ``ball`` (None: unknown), team
         frame; ``lined_up_bonus_s``: the bonus its chase time includes when it says it is
         lined up."""
-        # The parts of coordination.teammates.predict this robot reads, without building
-        # the whole Prediction (the same functions, so the same numbers).
-        msg = self.msg
-        age = max(0.0, now - self.at)
-        pose = predicted_pose(msg, age)
-        ct = predicted_chase_time(msg, age, pose, ball=ball, opponent_goal=opponent_goal,
-                                  robot=robot)  # fmt: skip
-        out = Heard.__new__(Heard)
-        out.msg, out.at, out.ball = msg, self.at, self.ball
-        x, y = out.position = pose[:2]
-        distance = math.hypot(ball[0] - x, ball[1] - y) if ball is not None else math.inf
-        bonus = lined_up_bonus_s if msg.lined_up else 0.0
-        number = msg.player_number
-        out.chaser = Candidate(number, ct, msg.calling, distance, chase_sigma(params, age),
-                               bonus)  # fmt: skip
-        out.defender = DefenderCandidate(
-            number, math.dist(out.position, own_goal), self.defender.claims_defender
-        )
-        return out
+        return Predicted(self, now, ball, opponent_goal, own_goal, robot, params,
+                         lined_up_bonus_s)  # fmt: skip
+
+
+class Predicted(Heard):
+    """A teammate heard, as predicted at some moment: the parts of
+    ``coordination.teammates.predict`` this robot reads (the same functions, so the same
+    numbers), each worked out when first read. A goalie, a robot in the fail-safe or one
+    holding its kick-off slot never reads the chase time, and a robot keeping its share of
+    the slots never reads the position."""
+
+    __slots__ = ("_args", "_age", "_pose", "_chaser", "_defender")
+
+    def __init__(self, heard: Heard, now: float, ball: Point | None, *args: object) -> None:
+        self.msg, self.at, self.ball = heard.msg, heard.at, heard.ball
+        self._args = (ball, heard.defender.claims_defender, *args)
+        self._age = max(0.0, now - heard.at)
+        self._pose = self._chaser = self._defender = None
+
+    @property
+    def position(self) -> Point:  # type: ignore[override]
+        if self._pose is None:
+            self._pose = predicted_pose(self.msg, self._age)
+        return self._pose[:2]
+
+    @property
+    def defender(self) -> DefenderCandidate:  # type: ignore[override]
+        if self._defender is None:
+            _, claims, _, own_goal, *_ = self._args
+            self._defender = DefenderCandidate(
+                self.msg.player_number, math.dist(self.position, own_goal), claims
+            )
+        return self._defender
+
+    @property
+    def chaser(self) -> Candidate:  # type: ignore[override]
+        if self._chaser is None:
+            ball, _, opponent_goal, _, robot, params, lined_up_bonus_s = self._args
+            msg, age = self.msg, self._age
+            x, y = self.position
+            ct = predicted_chase_time(msg, age, self._pose, ball=ball,
+                                      opponent_goal=opponent_goal, robot=robot)  # fmt: skip
+            distance = math.hypot(ball[0] - x, ball[1] - y) if ball is not None else math.inf
+            bonus = lined_up_bonus_s if msg.lined_up else 0.0
+            self._chaser = Candidate(msg.player_number, ct, msg.calling, distance,
+                                     chase_sigma(params, age), bonus)  # fmt: skip
+        return self._chaser
+
+
+def predicted_by_reference(
+    heard: Heard, now: float, ball: Point | None, *, opponent_goal: Point, own_goal: Point,
+    robot: RobotConfig, params: PredictionParams, lined_up_bonus_s: float,
+) -> Heard:  # fmt: skip
+    """``Heard.predicted`` by way of ``coordination.teammates.predict`` itself, everything
+    worked out at once: the reference ``Predicted`` is tested against frame by frame
+    (tests/coordination/sim/test_reference_equality.py) and timed against
+    (benchmarks/sim_realtime.py)."""
+    p = predict(heard.msg, heard.at, now, ball=ball, opponent_goal=opponent_goal,
+                robot=robot, params=params)  # fmt: skip
+    out = Heard.__new__(Heard)
+    out.msg, out.at, out.ball = heard.msg, heard.at, heard.ball
+    x, y = out.position = p.pose[:2]
+    distance = math.hypot(ball[0] - x, ball[1] - y) if ball is not None else math.inf
+    bonus = lined_up_bonus_s if heard.msg.lined_up else 0.0
+    out.chaser = Candidate(heard.msg.player_number, p.chase_time_s, heard.msg.calling,
+                           distance, p.chase_sigma_s, bonus)  # fmt: skip
+    out.defender = DefenderCandidate(heard.msg.player_number, math.dist(out.position, own_goal),
+                                     heard.defender.claims_defender)  # fmt: skip
+    return out
 
 
 class Teammates:

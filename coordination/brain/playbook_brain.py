@@ -239,13 +239,10 @@ class PlaybookBrain:
         it knows of saw it, and the sighting frames behind it (0 for a reported ball)."""
         reported_age = math.inf
         reported: Point | None = None
-        sightings: list[Sighting] = []
         for h in mates.values():
             if not h.msg.ball_seen:
                 continue
             age = (now - h.at) + h.msg.ball_age_s
-            sightings.append(Sighting(h.msg.player_number, h.ball, age,
-                                      math.hypot(*h.msg.ball_relative)))  # fmt: skip
             if age < reported_age:
                 reported_age, reported = age, h.ball
         lost_for = min(p.ball_age, reported_age)
@@ -255,6 +252,12 @@ class PlaybookBrain:
             and reported_age < p.ball_age
         ):
             if self.config.team_ball:
+                sightings = [
+                    Sighting(h.msg.player_number, h.ball, (now - h.at) + h.msg.ball_age_s,
+                             math.hypot(*h.msg.ball_relative))
+                    for h in mates.values()
+                    if h.msg.ball_seen
+                ]  # fmt: skip
                 fused = fuse(sightings, self.config.ball_fusion)
                 if fused is not None:
                     return fused.position, lost_for, 0

@@ -1,8 +1,9 @@
 """The simulator's fast path against the reference, frame by frame: every shipped scenario,
-30 s of game with the golden seed, played once as shipped (teammates' travel times
-remembered between the robots and frames that ask the same question) and once with every
-travel time worked out afresh by ``coordination.chase_time`` (the reference). Each frame:
-the same decision for every robot, and every pose within 1e-9 m."""
+30 s of game with the golden seed, played once as shipped (each teammate predicted part by
+part, when first read: ``coordination.brain.mates.Predicted``) and once with every teammate
+predicted whole by ``coordination.teammates.predict`` every frame (the reference,
+``predicted_by_reference``). Each frame: the same decision for every robot, and every pose
+within 1e-9 m."""
 
 from __future__ import annotations
 
@@ -11,7 +12,7 @@ import math
 import pytest
 from sim_golden import SECONDS, SEED, shipped
 
-from coordination import teammates
+from coordination.brain import mates
 
 POSE_TOLERANCE_M = 1e-9
 
@@ -32,9 +33,8 @@ def _frames(path):
 
 @pytest.mark.parametrize("path", shipped(), ids=lambda p: p.stem)
 def test_fast_path_matches_reference_frame_by_frame(path, monkeypatch):
-    teammates._cached_travel_s.cache_clear()
     fast = _frames(path)
-    monkeypatch.setattr(teammates, "_cached_travel_s", teammates._travel_s)
+    monkeypatch.setattr(mates.Heard, "predicted", mates.predicted_by_reference)
     reference = _frames(path)
     assert len(fast) == len(reference) > 0
     for frame, ((d_fast, p_fast, b_fast), (d_ref, p_ref, b_ref)) in enumerate(
@@ -47,13 +47,19 @@ def test_fast_path_matches_reference_frame_by_frame(path, monkeypatch):
         assert math.dist(b_fast, b_ref) <= POSE_TOLERANCE_M, f"frame {frame}: ball"
 
 
-def test_remembered_travel_time_is_the_reference_value():
+def test_a_prediction_read_late_is_the_prediction_read_at_once():
     from coordination.chase_time import RobotConfig
+    from coordination.messages import TeamMessage
+    from coordination.teammates import PredictionParams
 
-    robot = RobotConfig()
-    args = ((0.5, -1.0, 0.3), (2.0, 1.5), (4.5, 0.0), robot)
-    teammates._cached_travel_s.cache_clear()
-    first = teammates._cached_travel_s(*args)
-    again = teammates._cached_travel_s(*args)
-    assert teammates._cached_travel_s.cache_info().hits == 1
-    assert first == again == teammates._travel_s(*args)
+    msg = TeamMessage(3, 7, (-1.0, 0.5, 0.4), (0.8, -0.2), 0.1, True, 2.5, 3.0, "SUPPORTER",
+                      False, False, target_field=(0.5, 2.0), walk_speed_mps=0.2)  # fmt: skip
+    heard = mates.Heard(msg, at=10.0)
+    kw = dict(opponent_goal=(4.5, 0.0), own_goal=(-4.5, 0.0), robot=RobotConfig(),
+              params=PredictionParams(), lined_up_bonus_s=1.0)  # fmt: skip
+    lazy = heard.predicted(12.5, (1.0, 1.0), **kw)
+    ref = mates.predicted_by_reference(heard, 12.5, (1.0, 1.0), **kw)
+    assert lazy.chaser == ref.chaser
+    assert lazy.defender == ref.defender
+    assert lazy.position == ref.position
+    assert lazy.position != heard.position  # it walked toward its target
