@@ -57,7 +57,7 @@ from playbook.io.checker import Checker
 from playbook.io.errors import PlaybookError, Problem
 from playbook.io.yamlsafe import Node, Scalar, parse, read_limited
 from playbook.model import Playbook
-from playbook.shipped import shipped_file
+from playbook.shipped import file_or_shipped, shipped_file
 
 SCENARIO_FORMAT = 1
 POLICIES = ("playbook", "simple")
@@ -189,9 +189,9 @@ def loads(
 
 
 def _default_playbook_loader(path: Path) -> Playbook:
-    from playbook.io import load as load_playbook
+    from playbook.io.named import load_named_playbook
 
-    return load_playbook(path)
+    return load_named_playbook(path)
 
 
 def shipped_strategy(name: str) -> Path | None:
@@ -343,19 +343,19 @@ class _Checker(Checker):
         ref = self.text(node, path)
         if ref is None:
             return None, ""
-        candidate = self.base / ref
-        if not candidate.is_file():
-            shipped = shipped_strategy(ref) if "/" not in ref and "\\" not in ref else None
-            if shipped is None:
-                self.bad(node, path, f"no playbook {ref!r}: neither a shipped strategy name nor a "
-                         f"file relative to {self.base}")  # fmt: skip
-                return None, ""
-            candidate = shipped
+        candidate = file_or_shipped(ref, self.base, "strategies")
+        if candidate is None:
+            self.bad(node, path, f"no playbook {ref!r}: neither a shipped strategy name nor a "
+                     f"file relative to {self.base}")  # fmt: skip
+            return None, ""
         try:
             return self.load_playbook(candidate), ref
         except PlaybookError as exc:
             self.bad(node, path, f"playbook {ref!r} is not valid ({len(exc.problems)} problems)")
             self.problems.extend(exc.problems)
+            return None, ""
+        except OSError as exc:
+            self.bad(node, path, f"cannot read playbook {ref!r}: {exc.strerror or exc}")
             return None, ""
 
     def players(

@@ -25,13 +25,14 @@ import viser
 
 from playbook.evaluate import target_for
 from playbook.model import Playbook, Slot
-from playbook.positions import Sample, Samples, triangulate
+from playbook.positions import POSITION_TYPES, Sample, Samples, triangulate
 from web.editor import document as docs
 from web.editor.drag import Dragger, MoveHandler
 from web.editor.handles import HandleSet
 from web.editor.preview import PreviewView
 from web.editor.quick import patch_position
 from web.editor.state import EditorState
+from web.markup import plain
 
 Point = tuple[float, float]
 EDIT = (225, 30, 200)  # magenta: what a drag changes
@@ -39,7 +40,7 @@ CORNER = (0, 190, 230)
 SAMPLE_BALL = (255, 150, 30)
 GUIDE = (250, 250, 250)
 Z_GUIDE = 0.012
-TYPES = ("point", "ball_offset", "samples", "path", "mirror")
+TYPES = tuple(POSITION_TYPES)  # the library's table, in its order
 
 
 def _segments(pairs: list[tuple[Point, Point]], z: float = Z_GUIDE) -> np.ndarray:
@@ -453,7 +454,7 @@ def _summary(name: str | None, pos: MutableMapping | None) -> str:
     if name is None:
         return "Select a sub-role to edit its position."
     if pos is None:
-        return f"**{name}** has no position."
+        return f"**{plain(name)}** has no position."
     kind = pos.get("type")
     extra = ""
     if kind == "samples":
@@ -461,8 +462,8 @@ def _summary(name: str | None, pos: MutableMapping | None) -> str:
             ", mirrored in y" if pos.get("mirror_y") else ""
         )
     if kind == "mirror":
-        extra = f" of {pos.get('of')}"
-    return f"**{name}**: {kind}{extra}. {HELP.get(str(kind), '')}"
+        extra = f" of {plain(pos.get('of'))}"
+    return f"**{plain(name)}**: {plain(kind)}{extra}. {HELP.get(str(kind), '')}"
 
 
 # One drawer per position type (the sub-role's ``type``).
