@@ -13,7 +13,6 @@ Save refuses.
 
 from __future__ import annotations
 
-import copy
 import hashlib
 import threading
 from collections.abc import Callable, MutableMapping
@@ -76,6 +75,7 @@ class _Model:
     document: Document
     playbook: Playbook | None
     problems: tuple[str, ...] = ()
+    text: str | None = None  # the document as it was checked (None: not dumped yet)
 
 
 class EditorState:
@@ -88,7 +88,9 @@ class EditorState:
         self._lock = threading.RLock()
         self._model = _Model(document, playbook)
         self._last_valid: Playbook = playbook
-        self._history: History[Document] = History()
+        # Snapshots as YAML text: copy.deepcopy of a ruamel document misplaces its comments
+        # (a second undo then dumped unparseable YAML), and text is a third of the memory.
+        self._history: History[str] = History()
         self._gesture: str | None = None
         self._unchecked = False  # the playbook was patched during a drag, not yet re-checked
         self._listeners: list[Listener] = []
@@ -98,7 +100,9 @@ class EditorState:
         self.dirty = False
         self.version = 0
         self.message = ""  # the last refusal or notice, shown in the panel
+        self.message_place = "file"  # the part of the panel it belongs to (web.editor.notes)
         self.conflict = False  # the last save was refused: the file changed on disk
+        self.changed_on_disk = False  # the file differs from what was read or last saved
         self.backups = storage.DEFAULT_BACKUPS  # earlier contents kept, FILE.bak and on
         self.select(default_selection(playbook))
 
@@ -157,6 +161,16 @@ class EditorState:
     def disk_changed(self) -> bool:
         return _digest(self.path) != self._disk
 
+    def check_disk(self) -> bool:
+        """Looks at the file again (``web.editor.watch`` calls this when it may have
+        changed) and tells the views when that answer changes. Returns it."""
+        with self._lock:
+            changed = self.disk_changed()
+            if changed != self.changed_on_disk:
+                self.changed_on_disk = changed
+                self._notify(file=True)
+            return changed
+
     # --- listening ---------------------------------------------------------------------------
 
     def subscribe(self, listener: Listener) -> Callable[[], None]:
@@ -176,10 +190,12 @@ class EditorState:
         for listener in list(self._listeners):
             listener(change)
 
-    def say(self, text: str) -> None:
-        """Shows a notice (a refused action) without changing anything."""
+    def say(self, text: str, place: str = "file") -> None:
+        """Shows a notice (a refused action) without changing anything, in ``place`` of the
+        panel (where the action was taken)."""
         with self._lock:
             self.message = text
+            self.message_place = place
             self._notify(message=True)
 
     # --- editing -----------------------------------------------------------------------------
@@ -191,6 +207,7 @@ class EditorState:
         *,
         gesture: str | None = None,
         quick: Callable[[Playbook, Document], Playbook | None] | None = None,
+        place: str = "file",
     ) -> bool:
         """Applies ``change`` to the document. Edits sharing a ``gesture`` id (the updates of
         one drag) make one undo step. Within a gesture, ``quick`` may patch the playbook
@@ -201,13 +218,13 @@ class EditorState:
             fresh = gesture is None or gesture != self._gesture
             if fresh:
                 self._finish_check()
-            before = copy.deepcopy(self.document) if fresh else None
+            before = self._text() if fresh else None
             try:
                 change(self.document)
             except EditError as err:
                 if before is not None:
-                    self._model.document = before
-                self.say(str(err))
+                    self._model.document = self._reread(before)
+                self.say(str(err), place)
                 return False
             if before is not None:
                 self._history.record(label, before)
@@ -244,10 +261,11 @@ class EditorState:
     def _checked(self, document: Document) -> _Model:
         """``document`` and what it means; reads nothing else of the state, so it may run
         off the lock."""
+        text = storage.dump(document)
         try:
-            return _Model(document, storage.parse(document, self.path.name))
+            return _Model(document, storage.check(text, self.path.name), text=text)
         except storage.PlaybookError as err:
-            return _Model(document, None, tuple(str(p) for p in err.problems))
+            return _Model(document, None, tuple(str(p) for p in err.problems), text)
 
     def _install(self, model: _Model) -> None:
         self._model = model
@@ -267,48 +285,63 @@ class EditorState:
         self._install(model if model is not None else self._checked(document))
         self._repair_selection()
 
+    def _text(self) -> str:
+        """The document's YAML: the text of its last full check when nothing changed since
+        (a drag's first update then costs no dump), else dumped now."""
+        if self._unchecked or self._model.text is None:
+            return storage.dump(self.document)
+        return self._model.text
+
+    def _reread(self, text: str) -> Document:
+        return storage.reread(text, self.path.name)
+
     def undo(self) -> bool:
         with self._lock:
-            previous = self._history.undo(self.document)
+            self._finish_check()
+            previous = self._history.undo(self._text())
             if previous is None:
                 self.say("nothing to undo")
                 return False
-            self._set_document(previous, dirty=True)
+            self._set_document(self._reread(previous), dirty=True)
             self.message = ""
             self._notify(model=True, message=True)
             return True
 
     def redo(self) -> bool:
         with self._lock:
-            following = self._history.redo(self.document)
+            self._finish_check()
+            following = self._history.redo(self._text())
             if following is None:
                 self.say("nothing to redo")
                 return False
-            self._set_document(following, dirty=True)
+            self._set_document(self._reread(following), dirty=True)
             self.message = ""
             self._notify(model=True, message=True)
             return True
 
-    def replace_text(self, text: str, filename: str) -> bool:
+    def replace_text(self, text: str, filename: str, place: str = "upload") -> bool:
         """Loads an uploaded YAML playbook in place of the document (undoable). Refused, with
         the problems as the message, when it does not parse as a playbook. Parsed off the
         lock: the editor answers while a large file is read."""
         try:
             document, playbook = storage.loads_document(text, filename)
         except storage.PlaybookError as err:
-            self.say("\n".join(str(p) for p in err.problems))
+            self.say("\n".join(str(p) for p in err.problems), place)
             return False
         model = self._checked(document)
         with self._lock:
-            self._history.record(f"upload {filename}", self.document)
+            self._history.record(f"upload {filename}", storage.dump(self.document))
             self._set_document(document, dirty=True, model=model)
             self._last_valid = playbook
             self.select(default_selection(playbook))
             self.message = f"loaded {filename}; Save writes it to {self.path.name}"
+            self.message_place = place
             self._notify(model=True, message=True)
             return True
 
-    def edit_off_lock(self, label: str, change: Callable[[Document], Any]) -> bool:
+    def edit_off_lock(
+        self, label: str, change: Callable[[Document], Any], place: str = "upload"
+    ) -> bool:
         """``edit`` for slow changes (an import): ``change`` and the check of its result run
         on a copy of the document, off the lock, so the editor answers meanwhile (an Undo,
         another tab's edits). Refused if the document changed in the meantime."""
@@ -320,17 +353,17 @@ class EditorState:
             document = storage.reread(text, self.path.name)
             change(document)
         except EditError as err:
-            self.say(str(err))
+            self.say(str(err), place)
             return False
         except storage.PlaybookError as err:
-            self.say("\n".join(str(p) for p in err.problems))
+            self.say("\n".join(str(p) for p in err.problems), place)
             return False
         model = self._checked(document)
         with self._lock:
             if self._edits != edits:
-                self.say(f"not done: {label}: the playbook changed meanwhile; try again")
+                self.say(f"not done: {label}: the playbook changed meanwhile; try again", place)
                 return False
-            self._history.record(label, self.document)
+            self._history.record(label, text)
             self._set_document(document, dirty=True, model=model)
             self.message = ""
             self._notify(model=True, message=True)
@@ -363,7 +396,7 @@ class EditorState:
                 return SaveResult(False, (f"{self.path}: {err.strerror or err}",))
             self._disk = _digest(self.path)
             self.dirty = False
-            self.conflict = False
+            self.conflict = self.changed_on_disk = False
             self.message = f"saved {self.path.name}"
             self._notify(file=True, message=True)
             return SaveResult(True)
@@ -379,11 +412,11 @@ class EditorState:
             except OSError as err:
                 self.say(f"cannot read {self.path}: {err.strerror or err}")
                 return False
-            self._history.record("reload", self.document)
+            self._history.record("reload", storage.dump(self.document))
             self._set_document(document, dirty=False)
             self._last_valid = playbook
             self._disk = _digest(self.path)
-            self.conflict = False
+            self.conflict = self.changed_on_disk = False
             self.message = f"reloaded {self.path.name}"
             self._notify(model=True, file=True, message=True)
             return True
@@ -391,10 +424,13 @@ class EditorState:
     # --- selection ---------------------------------------------------------------------------
 
     def select(self, selection: Selection) -> None:
+        """Selecting is an action of its own: the message of the one before is done with."""
         with self._lock:
             self.selection = selection
             self._repair_selection()
-            self._notify(selection=True)
+            cleared = bool(self.message)
+            self.message = ""
+            self._notify(selection=True, message=cleared)
 
     def _repair_selection(self) -> None:
         """Drops selected names that no longer exist (after a delete, rename or undo)."""

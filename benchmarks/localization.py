@@ -1,0 +1,19 @@
+"""Localization, measured: the particle filter against the seed's EKF on one seeded route.
+
+    python benchmarks/localization.py --seed S [--json OUT] [--observations model|rendered]
+                                      [--seconds T] [--particles N] [--vision-hz H]
+
+The same as ``playbook localize``; see ``agent/commands/localize.py`` for what it measures.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from agent.commands.localize import main  # noqa: E402
+
+if __name__ == "__main__":
+    sys.exit(main())
