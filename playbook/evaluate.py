@@ -3,6 +3,7 @@ role slot in priority order, the role, the sub-role and the target pose."""
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import asdict, dataclass, replace
 
 from playbook import runtime
@@ -10,6 +11,9 @@ from playbook.model import Formation, Playbook, Role, Slot, Strategy, SubRole, f
 from playbook.positions import (
     GOAL_BOX_CLEARANCE,
     BallOffset,
+    FaceBall,
+    FaceOpponentGoal,
+    FixedHeading,
     FixedPoint,
     PositionContext,
     Samples,
@@ -36,16 +40,88 @@ class Plan:
         return [asdict(t) for t in self.targets]
 
 
+class _Tables:
+    """The plain tables ``playbook.runtime`` chooses over (see its comment on the question),
+    built from one Playbook once; every chooser is called with the question ``(situation,)``."""
+
+    def __init__(self, pb: Playbook) -> None:
+        field = pb.field
+        self.strategies = {
+            k: _chooser(s.formations, field, "formation") for k, s in pb.strategies.items()
+        }
+        self.roles = {k: _chooser(r.sub_roles, field, "sub_role") for k, r in pb.roles.items()}
+        self.sub_roles = {k: _sub_role_entry(pb, sub) for k, sub in pb.sub_roles.items()}
+        box = field.region("own_goal_box")
+        self.box = (box.x_min, box.y_min, box.x_max, box.y_max)
+        self.half_length = field.half_length
+
+
+def _chooser(choices, field, key):
+    """chooser(situation) -> the name ``first_holding`` picks from ``choices``."""
+    if key == "formation":
+        return lambda situation: first_holding(choices, situation, field).formation
+    return lambda situation: first_holding(choices, situation, field).sub_role
+
+
+_HEADING_FUNCTIONS = {
+    FaceBall: runtime.heading_face_ball,
+    FixedHeading: runtime.heading_fixed,
+    FaceOpponentGoal: runtime.heading_face_opponent_goal,
+}
+
+
+def _sub_role_entry(pb: Playbook, sub: SubRole) -> tuple:
+    position = sub.position
+    if type(position) in _CONTEXT_FREE:
+        # These models read only the ball: no context to build (a simulated match asks for
+        # targets hundreds of thousands of times).
+        def where(bx, by, game_time, position=position):
+            return position.position((bx, by), _NO_CONTEXT)
+    else:
+
+        def where(bx, by, game_time, position=position):
+            ctx = PositionContext(pb.field, game_time, lambda n: pb.sub_roles[n].position)
+            return position.position((bx, by), ctx)
+
+    model = sub.heading
+    heading = _HEADING_FUNCTIONS.get(type(model))
+    if heading is None:  # a heading model the runtime has no function for
+
+        def heading(x, y, bx, by, angle, half_length, model=model):
+            return model.heading((x, y), (bx, by), pb.field)
+
+    angle = model.angle if isinstance(model, FixedHeading) else 0.0
+    return (where, heading, angle, "avoid_own_goal_box" in sub.flags)
+
+
+_TABLES: dict[int, tuple[weakref.ref, _Tables]] = {}
+
+
+def tables(pb: Playbook) -> _Tables:
+    """The runtime's tables for ``pb``, built on first use and kept while ``pb`` lives."""
+    got = _TABLES.get(id(pb))
+    if got is not None and got[0]() is pb:
+        return got[1]
+    key = id(pb)
+    t = _Tables(pb)
+    _TABLES[key] = (weakref.ref(pb, lambda _ref: _TABLES.pop(key, None)), t)
+    return t
+
+
 def choose_strategy(pb: Playbook, situation: Situation) -> Strategy:
-    return pb.strategy_for(situation.field_players)
+    name = runtime.choose_strategy(
+        pb.strategy_by_players, pb.default_strategy, situation.field_players
+    )
+    return pb.strategies[name]
 
 
 def choose_formation(pb: Playbook, strategy: Strategy, situation: Situation) -> Formation:
-    return pb.formations[first_holding(strategy.formations, situation, pb.field).formation]
+    name = runtime.choose_formation(tables(pb).strategies, strategy.name, (situation,))
+    return pb.formations[name]
 
 
 def choose_sub_role(pb: Playbook, role: Role, situation: Situation) -> SubRole:
-    return pb.sub_roles[first_holding(role.sub_roles, situation, pb.field).sub_role]
+    return pb.sub_roles[runtime.slot_sub_role(tables(pb).roles, role.name, None, (situation,))]
 
 
 def resolve_situation(pb: Playbook, situation: Situation) -> Situation:
@@ -62,29 +138,26 @@ _NO_CONTEXT: PositionContext = None  # type: ignore[assignment]
 
 def target_for(pb: Playbook, slot: Slot, situation: Situation, *, on_ball: bool = False) -> Target:
     """The target of one slot. ``on_ball``: the slot chases, so its target is the ball."""
-    sub = (
-        pb.sub_roles[slot.sub_role]
-        if slot.sub_role is not None
-        else choose_sub_role(pb, pb.roles[slot.role], situation)
-    )
-    ball = (situation.ball_x, situation.ball_y)
-    position = sub.position
-    if on_ball:
-        x, y = ball
-    elif type(position) in _CONTEXT_FREE:
-        # These models read only the ball: no context to build (a simulated match asks for
-        # targets hundreds of thousands of times).
-        x, y = position.position(ball, _NO_CONTEXT)
-    else:
-        ctx = PositionContext(pb.field, situation.game_time, lambda n: pb.sub_roles[n].position)
-        x, y = position.position(ball, ctx)
-    if "avoid_own_goal_box" in sub.flags:
-        box = pb.field.region("own_goal_box")
-        x, y = runtime.push_out_of_rect(
-            x, y, box.x_min, box.y_min, box.x_max, box.y_max, GOAL_BOX_CLEARANCE
+    return _target(tables(pb), slot, situation, on_ball)
+
+
+def _target(t: _Tables, slot: Slot, situation: Situation, on_ball: bool) -> Target:
+    q = (situation,)
+    sub_role = runtime.slot_sub_role(t.roles, slot.role, slot.sub_role, q)
+    return Target(
+        *runtime.slot_target(
+            t.sub_roles,
+            slot.role,
+            sub_role,
+            situation.ball_x,
+            situation.ball_y,
+            situation.game_time,
+            on_ball,
+            t.box,
+            GOAL_BOX_CLEARANCE,
+            t.half_length,
         )
-    heading = sub.heading.heading((x, y), ball, pb.field)
-    return Target(slot.role, sub.name, float(x), float(y), float(heading))
+    )
 
 
 class LazyPlan:
@@ -103,6 +176,7 @@ class LazyPlan:
     ) -> None:
         s = resolve_situation(pb, situation)
         self._pb = pb
+        self._tables = tables(pb)
         self.situation = s
         strat = pb.strategies[strategy] if strategy is not None else choose_strategy(pb, s)
         self.strategy = strat.name
@@ -130,14 +204,14 @@ class LazyPlan:
         t = self._targets.get(i)
         if t is None:
             on_ball = self.formation.on_ball(i)
-            t = target_for(self._pb, self.slots[i], self.situation, on_ball=on_ball)
+            t = _target(self._tables, self.slots[i], self.situation, on_ball)
             self._targets[i] = t
         return t
 
     def goalie_target(self) -> Target | None:
         if self.goalie_slot is None:
             return None
-        return target_for(self._pb, self.goalie_slot, self.situation)
+        return _target(self._tables, self.goalie_slot, self.situation, False)
 
     def answer(self) -> Plan:
         """Every target: the field slots in priority order, then the goalie if active."""

@@ -218,9 +218,7 @@ class FaceBall:
     kind: ClassVar[str] = "face_ball"
 
     def heading(self, target: Point, ball: Point, field: FieldGeometry) -> float:
-        # Standing on the ball (the chaser), face where the ball should go.
-        toward_goal = runtime.heading_to(target[0], target[1], field.half_length, 0.0, 0.0)
-        return runtime.heading_to(target[0], target[1], ball[0], ball[1], toward_goal)
+        return runtime.heading_face_ball(*target, *ball, 0.0, field.half_length)
 
 
 @dataclass(frozen=True)
@@ -229,7 +227,7 @@ class FixedHeading:
     kind: ClassVar[str] = "fixed"
 
     def heading(self, target: Point, ball: Point, field: FieldGeometry) -> float:
-        return self.angle
+        return runtime.heading_fixed(*target, *ball, self.angle, field.half_length)
 
 
 @dataclass(frozen=True)
@@ -237,7 +235,7 @@ class FaceOpponentGoal:
     kind: ClassVar[str] = "face_opponent_goal"
 
     def heading(self, target: Point, ball: Point, field: FieldGeometry) -> float:
-        return runtime.heading_to(target[0], target[1], field.half_length, 0.0, 0.0)
+        return runtime.heading_face_opponent_goal(*target, *ball, 0.0, field.half_length)
 
 
 HEADING_TYPES: dict[str, type] = {h.kind: h for h in (FaceBall, FixedHeading, FaceOpponentGoal)}

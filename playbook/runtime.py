@@ -2,8 +2,9 @@
 
 Standard library only, and free of imports from this project: the exporter copies this
 module's source verbatim into the generated robot module, so the library and the robots run
-the very same arithmetic and agree to the last bit. Keep it that way: plain functions over
-floats and tuples, no classes, no module state.
+the very same arithmetic and the very same choice of strategy, formation and sub-role, and
+agree to the last bit. Keep it that way: plain functions over floats, tuples and dicts, no
+classes, no module state.
 """
 
 import math
@@ -145,3 +146,101 @@ def path_point(waypoints, closed, speed, time):
         s -= length
     last = legs[-1][1]
     return (last[0], last[1])
+
+
+# The question asked of a playbook. The same source answers it in the library
+# (playbook.evaluate, over tables built once per Playbook) and on the robots (the exported
+# module, over tables written as literals). The tables:
+#   strategies: strategy name -> chooser(*question) -> formation name
+#   formations: formation name -> (slots(field_players) -> ((role, sub_role or None), ...),
+#               first slot chases (chase_time), goalie (role, sub_role or None) or None)
+#   roles:      role name -> chooser(*question) -> sub-role name
+#   sub_roles:  sub-role name -> (position(bx, by, game_time) -> (x, y),
+#               heading(x, y, bx, by, angle, half_length) -> rad, angle, avoid_own_goal_box)
+# ``question`` is the tuple of arguments every chooser is called with.
+
+
+def check_situation(
+    ball_x, ball_y, game_state, field_players, since_kickoff, ball_lost_for, game_time, states
+):
+    """ValueError for a situation no playbook can answer; ``states`` are the game states."""
+    isfinite = math.isfinite
+    if not (isfinite(ball_x) and isfinite(ball_y) and isfinite(game_time)):
+        # The slow path names the first bad one; every situation asked is checked.
+        for name, value in (("ball_x", ball_x), ("ball_y", ball_y), ("game_time", game_time)):
+            if not isfinite(value):
+                raise ValueError(f"{name} must be a finite number of metres or seconds")
+    if game_state not in states:
+        raise ValueError(f"game_state must be one of {', '.join(states)}")
+    if field_players < 0:
+        raise ValueError("field_players must be >= 0")
+    if math.isnan(since_kickoff) or since_kickoff < 0:
+        raise ValueError("since_kickoff must be >= 0 seconds")
+    if math.isnan(ball_lost_for) or ball_lost_for < 0:
+        raise ValueError("ball_lost_for must be >= 0 seconds")
+
+
+def heading_face_ball(x, y, bx, by, angle, half_length):
+    """Face the ball; standing on it (the chaser), face where it should go."""
+    toward_goal = heading_to(x, y, half_length, 0.0, 0.0)
+    return heading_to(x, y, bx, by, toward_goal)
+
+
+def heading_fixed(x, y, bx, by, angle, half_length):
+    return angle
+
+
+def heading_face_opponent_goal(x, y, bx, by, angle, half_length):
+    return heading_to(x, y, half_length, 0.0, 0.0)
+
+
+def choose_strategy(strategy_by_players, default_strategy, field_players):
+    return strategy_by_players.get(field_players, default_strategy)
+
+
+def choose_formation(strategies, strategy, question):
+    return strategies[strategy](*question)
+
+
+def slot_sub_role(roles, role, sub_role, question):
+    """A slot's sub-role: the pinned one, else the one its role's conditions choose."""
+    if sub_role is None:
+        return roles[role](*question)
+    return sub_role
+
+
+def slot_target(sub_roles, role, sub_role, bx, by, game_time, on_ball, box, clearance, length):
+    """(role, sub_role, x, y, heading) of one slot; ``on_ball``: its target is the ball.
+    ``box`` is the own goal box (x_min, y_min, x_max, y_max), ``length`` the half length."""
+    position, heading, angle, avoid_own_goal_box = sub_roles[sub_role]
+    if on_ball:
+        x, y = bx, by
+    else:
+        x, y = position(bx, by, game_time)
+    if avoid_own_goal_box:
+        x, y = push_out_of_rect(x, y, box[0], box[1], box[2], box[3], clearance)
+    h = heading(x, y, bx, by, angle, length)
+    return (role, sub_role, float(x), float(y), float(h))
+
+
+def plan_targets(tables, formation, field_players, goalie_active, question, bx, by, game_time):
+    """Every slot's target of ``formation``: the field slots in priority order, then the
+    goalie if active. ``tables`` is (formations, roles, sub_roles, box, clearance, length)."""
+    formations, roles, sub_roles, box, clearance, length = tables
+    slots, chase_time, goalie = formations[formation]
+    targets = []
+    for i, (role, sub_role) in enumerate(slots(field_players)):
+        sub_role = slot_sub_role(roles, role, sub_role, question)
+        chases = on_ball(i, chase_time)
+        targets.append(
+            slot_target(
+                sub_roles, role, sub_role, bx, by, game_time, chases, box, clearance, length
+            )
+        )
+    if goalie is not None and goalie_active:
+        role, sub_role = goalie
+        sub_role = slot_sub_role(roles, role, sub_role, question)
+        targets.append(
+            slot_target(sub_roles, role, sub_role, bx, by, game_time, False, box, clearance, length)
+        )
+    return targets

@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from playbook import runtime
+
 GAME_STATES: tuple[str, ...] = ("INITIAL", "READY", "SET", "PLAYING", "FINISHED")
 
 
@@ -32,17 +34,16 @@ class Situation:
     game_time: float = 0.0
 
     def __post_init__(self) -> None:
-        for name in ("ball_x", "ball_y", "game_time"):
-            if not math.isfinite(getattr(self, name)):
-                raise ValueError(f"{name} must be a finite number of metres or seconds")
-        if self.game_state not in GAME_STATES:
-            raise ValueError(f"game_state must be one of {', '.join(GAME_STATES)}")
-        if self.field_players < 0:
-            raise ValueError("field_players must be >= 0")
-        if math.isnan(self.since_kickoff) or self.since_kickoff < 0:
-            raise ValueError("since_kickoff must be >= 0 seconds")
-        if math.isnan(self.ball_lost_for) or self.ball_lost_for < 0:
-            raise ValueError("ball_lost_for must be >= 0 seconds")
+        runtime.check_situation(
+            self.ball_x,
+            self.ball_y,
+            self.game_state,
+            self.field_players,
+            self.since_kickoff,
+            self.ball_lost_for,
+            self.game_time,
+            GAME_STATES,
+        )
 
     @property
     def ball(self) -> tuple[float, float]:

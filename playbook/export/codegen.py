@@ -3,9 +3,10 @@
 The module carries ``playbook/runtime.py`` verbatim and calls its functions exactly where
 ``playbook.evaluate`` and the condition and position models call them, so the library and
 the robots agree to the bit. Its layout, top to bottom: a header, the runtime, the field and
-playbook constants, the heading functions, one ``sub_role_NAME`` per sub-role, one ``role_NAME``
-per role, one ``formation_NAME`` per formation, one ``strategy_NAME`` per strategy, the lookup
-tables, then ``decide`` and ``plan``. Everything is emitted in playbook order and every value
+playbook constants, one ``sub_role_NAME`` per sub-role, one ``role_NAME`` per role, one
+``formation_NAME`` per formation, one ``strategy_NAME`` per strategy, the lookup tables, then
+``decide`` and ``plan``, which only hand the tables to the runtime's selection functions (the
+ones ``playbook.evaluate`` calls over tables it builds from the model). Everything is emitted in playbook order and every value
 through ``playbook.export.literals``, so the output is deterministic and no text of the
 playbook can become code.
 """
@@ -16,7 +17,6 @@ import ast
 from importlib.resources import files
 from typing import Any
 
-from playbook.export import static
 from playbook.export.conditions_code import SITUATION_PARAMS, expression, region_constant
 from playbook.export.literals import (
     name,
@@ -264,6 +264,55 @@ def _check_no_shadowing(runtime: str, generated: str) -> None:
         raise ValueError(f"generated names clash with the runtime: {', '.join(clash)}")
 
 
+# The exported module's entry points. Only argument handling: the checks and every choice
+# are the runtime's, the very functions playbook.situation and playbook.evaluate call.
+_QUESTION = """
+_TABLES = (_FORMATIONS, _ROLES, _SUB_ROLES, REGION_OWN_GOAL_BOX, GOAL_BOX_CLEARANCE, HALF_LENGTH)
+
+
+def decide(ball_x, ball_y, *, strategy=None, formation=None, field_players=None,
+           game_state="PLAYING", goalie_active=True, since_kickoff=math.inf, ball_lost_for=0.0,
+           game_time=0.0):
+    \"\"\"(strategy, formation, targets) for one situation; plan() returns the targets.
+
+    strategy / formation force a choice by name (KeyError for an unknown one);
+    field_players None (or 0) means the full team, MAX_FIELD_PLAYERS.
+    \"\"\"
+    if field_players is None:
+        field_players = 0
+    check_situation(ball_x, ball_y, game_state, field_players, since_kickoff, ball_lost_for,
+                    game_time, GAME_STATES)
+    if field_players == 0:
+        field_players = MAX_FIELD_PLAYERS
+    q = (ball_x, ball_y, game_state, field_players, goalie_active, since_kickoff, ball_lost_for)
+    if strategy is None:
+        strategy = choose_strategy(STRATEGY_BY_PLAYERS, DEFAULT_STRATEGY, field_players)
+    if formation is None:
+        formation = choose_formation(_STRATEGIES, strategy, q)
+    else:
+        _STRATEGIES[strategy]  # an unknown strategy is a KeyError even when forcing
+    found = plan_targets(_TABLES, formation, field_players, goalie_active, q, ball_x, ball_y,
+                         game_time)
+    return strategy, formation, [
+        {"role": r, "sub_role": s, "x": x, "y": y, "heading": h} for r, s, x, y, h in found
+    ]
+
+
+def plan(ball_x, ball_y, *, formation=None, field_players=None, strategy=None,
+         game_state="PLAYING", goalie_active=True, since_kickoff=math.inf, ball_lost_for=0.0,
+         game_time=0.0):
+    \"\"\"For each slot in priority order, then the goalie if active, a dict with the keys
+    role, sub_role, x, y (m, field frame) and heading (rad): what `playbook show --json`
+    answers for the same situation.
+    \"\"\"
+    return decide(
+        ball_x, ball_y, strategy=strategy, formation=formation, field_players=field_players,
+        game_state=game_state, goalie_active=goalie_active, since_kickoff=since_kickoff,
+        ball_lost_for=ball_lost_for, game_time=game_time,
+    )[2]
+""".strip("\n")
+
+
 def export_source(pb: Playbook, source_name: str) -> str:
     """The exported module's text for ``pb``; ``source_name`` is named in its header (as
     given). Raises ValueError for anything it cannot export faithfully."""
@@ -271,12 +320,11 @@ def export_source(pb: Playbook, source_name: str) -> str:
     runtime = runtime_source().rstrip("\n")
     parts = [
         _constants(pb, source_name),
-        [_RULE, "# Headings", static.HEADINGS.rstrip("\n")],
         _sub_roles(pb),
         _roles(pb),
         _formations(pb),
         _strategies(pb),
-        [_RULE, "# The question", static.PLAN.rstrip("\n")],
+        [_RULE, "# The question: the runtime's choice over the tables above", _QUESTION],
     ]
     generated = "\n\n\n".join("\n".join(p) for p in parts) + "\n"
     _check_no_shadowing(runtime, generated)
