@@ -29,10 +29,12 @@ from playbook.positions import POSITION_TYPES, Sample, Samples, triangulate
 from web.editor import document as docs
 from web.editor.drag import Dragger, MoveHandler
 from web.editor.handles import HandleSet
+from web.editor.notes import Notes
 from web.editor.preview import PreviewView
 from web.editor.quick import patch_position
 from web.editor.state import EditorState
 from web.markup import plain
+from web.typed import Bound, PairBox
 
 Point = tuple[float, float]
 EDIT = (225, 30, 200)  # magenta: what a drag changes
@@ -78,6 +80,7 @@ class ModelView:
         state: EditorState,
         preview: PreviewView,
         dragger: Dragger,
+        notes: Notes | None = None,
     ) -> None:
         self._server = server
         self._scene = server.scene
@@ -96,8 +99,7 @@ class ModelView:
             "Box variant", docs.BALL_OFFSET_VARIANTS, initial_value="box"
         )
         self.variant.on_update(lambda e: e.client is not None and self._change_variant())
-        self.value = gui.add_vector2("Point / offset (m)", initial_value=(0.0, 0.0), step=0.01)
-        self.value.on_update(lambda e: e.client is not None and self._typed_value())
+        self.value = PairBox(gui, "Point / offset (m)", self._value_bounds, self._typed_value)
         self.sample = gui.add_dropdown("Sample", ("",), initial_value="")
         self.sample_actions = gui.add_button_group(
             "Samples", ("Record", "Replace", "Delete", "Go to")
@@ -105,7 +107,13 @@ class ModelView:
         self.sample_actions.on_click(lambda e: self._sample_action(e.target.value))
         self.mirror = gui.add_checkbox("Mirror in y", initial_value=False)
         self.mirror.on_update(lambda e: e.client is not None and self._toggle_mirror())
+        if notes is not None:
+            notes.add(gui, "position")
         self.refresh()
+
+    def _edit(self, label: str, change: Callable[[Any], Any], **how: Any) -> bool:
+        """An edit whose refusal is shown under this part of the panel."""
+        return self.state.edit(label, change, place="position", **how)
 
     # --- the model being edited ------------------------------------------------------------
 
@@ -143,7 +151,7 @@ class ModelView:
                 if phase == "start":
                     self._drags += 1
                 gesture = f"drag#{self._drags}"
-            self.state.edit(
+            self._edit(
                 label, lambda d: apply(d, xy), gesture=gesture,
                 quick=lambda pb, d: patch_position(pb, d, name),
             )  # fmt: skip
@@ -163,34 +171,49 @@ class ModelView:
     def _change_type(self) -> None:
         name, kind = self.sub_role, self.kind.value
         if name is None or kind not in docs.NEW_POSITION_TYPES:
-            self.state.say(f"a sub-role can be made a {', '.join(docs.NEW_POSITION_TYPES)} here")
+            self.state.say(
+                f"a sub-role can be made a {', '.join(docs.NEW_POSITION_TYPES)} here", "position"
+            )
             self.refresh()
             return
         at = self._target(self.state.playbook, name) or (0.0, 0.0)
         if kind == "ball_offset":
             ball = self._ball()
             at = (at[0] - ball[0], at[1] - ball[1])
-        self.state.edit(f"{name}: make {kind}", lambda d: docs.set_position_type(d, name, kind, at))
+        self._edit(f"{name}: make {kind}", lambda d: docs.set_position_type(d, name, kind, at))
 
     def _change_variant(self) -> None:
         name, variant = self.sub_role, self.variant.value
         if name is not None:
-            self.state.edit(f"{name}: make {variant}", lambda d: docs.set_variant(d, name, variant))
+            self._edit(f"{name}: make {variant}", lambda d: docs.set_variant(d, name, variant))
 
-    def _typed_value(self) -> None:
+    def _value_bounds(self) -> tuple[Bound, Bound]:
+        """A point stays on the field; an offset reaches at most a field's length or width
+        from the ball (as far as a drag takes it)."""
+        f = self.state.playbook.field
+        pos = self._position()
+        if pos is not None and pos.get("type") == "ball_offset":
+            return Bound(-f.length, f.length), Bound(-f.width, f.width)
+        b = f.bounds
+        return Bound(b.x_min, b.x_max), Bound(b.y_min, b.y_max)
+
+    def _typed_value(self, xy: Point) -> None:
         name, pos = self.sub_role, self._position()
         if name is None or pos is None:
-            return
-        xy = (float(self.value.value[0]), float(self.value.value[1]))
+            raise ValueError("no point or offset is selected")
         if pos.get("type") == "point":
-            self.state.edit(f"{name}: move", lambda d: docs.set_point(d, name, xy))
+            done = self._edit(f"{name}: move", lambda d: docs.set_point(d, name, xy))
         elif pos.get("type") == "ball_offset":
-            self.state.edit(f"{name}: offset", lambda d: docs.set_offset(d, name, xy))
+            done = self._edit(f"{name}: offset", lambda d: docs.set_offset(d, name, xy))
+        else:
+            raise ValueError(f"{name} is a {pos.get('type')} position: drag its handles")
+        if not done:
+            raise ValueError(self.state.message)
 
     def _toggle_mirror(self) -> None:
         name, on = self.sub_role, bool(self.mirror.value)
         if name is not None:
-            self.state.edit(
+            self._edit(
                 f"{name}: mirror {'on' if on else 'off'}", lambda d: docs.set_mirror_y(d, name, on)
             )
 
@@ -212,19 +235,19 @@ class ModelView:
             where = self._target(pb, name) or ball
         index = self._selected_sample()
         if action == "Record":
-            ok = self.state.edit(
+            ok = self._edit(
                 f"{name}: record sample", lambda d: docs.record_sample(d, name, ball, where)
             )
         elif index is None:
-            self.state.say("pick a sample first")
+            self.state.say("pick a sample first", "position")
             return
         elif action == "Replace":
-            ok = self.state.edit(
+            ok = self._edit(
                 f"{name}: replace sample {index}",
                 lambda d: docs.replace_sample(d, name, index, ball, where),
             )
         elif action == "Delete":
-            ok = self.state.edit(
+            ok = self._edit(
                 f"{name}: delete sample {index}", lambda d: docs.delete_sample(d, name, index)
             )
         else:  # Go to: put the preview ball on the sample's ball
@@ -424,8 +447,7 @@ class ModelView:
             }.get((fixed_x, fixed_y), "box")
         if kind in ("point", "ball_offset"):
             value = docs.pair(pos["at"] if kind == "point" else pos.get("offset", (0.0, 0.0)))
-            if tuple(float(v) for v in self.value.value) != value:
-                self.value.value = value
+            self.value.show(value)
         if sampled and name is not None:
             labels = tuple(
                 f"{i}: ball ({b[0]:.2f}, {b[1]:.2f}) -> ({a[0]:.2f}, {a[1]:.2f})"
