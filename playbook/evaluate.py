@@ -104,8 +104,20 @@ def tables(pb: Playbook) -> _Tables:
         return got[1]
     key = id(pb)
     t = _Tables(pb)
-    _TABLES[key] = (weakref.ref(pb, lambda _ref: _TABLES.pop(key, None)), t)
+    _TABLES[key] = (weakref.ref(pb, _forget(key)), t)
     return t
+
+
+def _forget(key: int):
+    """The weakref callback dropping ``key``'s tables, unless a newer Playbook holds the key.
+    The cache is bound now: at interpreter exit the module's globals may already be gone."""
+
+    def forget(ref: weakref.ref, cache: dict = _TABLES) -> None:
+        got = cache.get(key)
+        if got is not None and got[0] is ref:
+            del cache[key]
+
+    return forget
 
 
 def choose_strategy(pb: Playbook, situation: Situation) -> Strategy:
