@@ -68,6 +68,14 @@ def real(
     return parse
 
 
+def host_port(text: str) -> tuple[str, int]:
+    """``HOST:PORT`` as (host, port), the port in 1..65535."""
+    host, sep, port = text.rpartition(":")
+    if not sep or not host:
+        raise argparse.ArgumentTypeError(f"expected HOST:PORT, got {text!r}")
+    return host, whole(1, 65535, what="port")(port)
+
+
 def reals(count: int, *, what: str = "numbers") -> Callable[[str], tuple[float, ...]]:
     """``count`` finite numbers separated by commas, e.g. ``0.2,0,0.5``.
 

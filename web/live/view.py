@@ -171,13 +171,17 @@ def metrics_markdown(report: dict, snap: Snapshot) -> str:
 
 
 def roles_markdown(snap: Snapshot) -> str:
-    rows = ["| team | # | role | sub-role | chasing |", "|---|---|---|---|---|"]
+    """The home team's roles; with agent processes, each robot's FSA states too."""
+    fsa = any(r.fsa_state for r in snap.robots)
+    head = "| team | # | role | sub-role | chasing |" + (" FSA states |" if fsa else "")
+    rows = [head, "|---|---|---|---|---|" + ("---|" if fsa else "")]
     for r in snap.robots:
         if r.team == 0:
-            rows.append(
+            row = (
                 f"| home | {r.number} | {plain(r.role)} | {plain(r.sub_role)} | "
                 f"{'yes' if r.chasing else ''} |"
             )
+            rows.append(row + (f" {plain(r.fsa_state)} |" if fsa else ""))
     return "\n".join(rows)
 
 
@@ -284,6 +288,10 @@ class LiveView:
                     and self.runner.set_mute(int(self.robot.value), self.mute.value)
                 )
             )
+        self.agents = gui.add_checkbox("Home robots as agent processes", initial_value=False)
+        self.agents.on_update(
+            lambda e: e.client is not None and self._set_agents(self.agents.value)
+        )
         self.status = gui.add_markdown("")
         self.roles = gui.add_markdown("")
         self.plot = ChaserPlot(gui)
@@ -327,6 +335,12 @@ class LiveView:
         self.breakdown.value = False
         self._sync_robot()
         self.runner.set_speed(self.speed.value)
+
+    def _set_agents(self, on: bool) -> None:
+        self.status.content = "starting the agents..." if on else ""
+        self.runner.set_agents(on)
+        self._after_load()
+        self.status.content = ""
 
     # Named methods rather than lambdas of self.runner: the runner is made after the panel.
     def runner_speed(self, value: float) -> None:

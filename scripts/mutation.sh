@@ -1,0 +1,146 @@
+#!/usr/bin/env bash
+# Mutation testing (mutmut) of the decision, network, referee and geometry core.
+#
+#   bash scripts/mutation.sh MODULE     one module (see the table below)
+#   bash scripts/mutation.sh all        every module, one after the other
+#   bash scripts/mutation.sh list       the module names
+#   bash scripts/mutation.sh MODULE survivors
+#                                       run again only the mutants that survived the last run
+#                                       of MODULE (after adding tests), keeping the other verdicts
+#
+# Each module runs in its own scratch directory build/mutation/MODULE (mutmut reads its
+# configuration from the working directory, so the scratch directory holds a setup.cfg that
+# names the one file to mutate and the in-process tests that exercise it; the rest are
+# symlinks to this checkout). Tests that run `playbook` in a subprocess would import the
+# unmutated code, so only in-process tests are listed. Results land in
+# build/mutation/MODULE/{score.txt,survivors.txt}; build/mutation/scores.txt collects the
+# score lines. Mutants listed as equivalent in docs/testing.md are left out of the score.
+# Not part of CI (too slow): expect minutes per module on one core.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+ROOT=$(pwd)
+
+# module | files to mutate | in-process tests (space separated) | tests left out: those that
+# read the source text (mutmut rewrites it into its trampolines, so they fail on every mutant
+# alike), run the export in a subprocess (which cannot see a mutant), or only repeat a check
+# on the shipped playbooks that the fixture playbooks already make (for time)
+MODULES=$(cat <<'EOF'
+roles|coordination/roles.py|tests/coordination/test_roles.py tests/coordination/test_deciders.py tests/coordination/test_roles_oracle.py
+deciders|coordination/deciders.py|tests/coordination/test_deciders.py tests/coordination/test_deciders_oracle.py
+chase_time|coordination/chase_time.py|tests/coordination/test_chase_time.py tests/coordination/test_chase_time_oracle.py
+situational|coordination/situational.py|tests/coordination/test_situational.py tests/coordination/test_situational_oracle.py
+assignment|coordination/assignment.py|tests/coordination/test_assignment.py tests/coordination/test_assignment_oracle.py
+network|coordination/sim/network.py|tests/coordination/sim/test_network.py tests/coordination/sim/test_network_rates.py tests/coordination/sim/test_network_exact.py
+referee|coordination/sim/referee.py|tests/coordination/sim/test_sim_referee.py tests/coordination/sim/test_referee_box.py tests/coordination/sim/test_referee_script.py
+runtime|playbook/runtime.py|tests/playbook/test_runtime.py tests/playbook/test_runtime_oracle.py|tests/playbook/test_runtime.py::test_runtime_imports_only_math
+positions|playbook/positions.py|tests/playbook/test_positions.py tests/playbook/test_positions_oracle.py
+export_emit|playbook/export/literals.py playbook/export/conditions_code.py playbook/export/positions_code.py|tests/playbook/export/test_export_oracle.py tests/playbook/export/test_export_emitters.py tests/playbook/export/test_export_structure.py tests/playbook/export/test_export_injection.py tests/playbook/export/test_export_agreement.py|tests/playbook/export/test_export_structure.py::test_export_is_byte_identical_across_processes tests/playbook/export/test_export_agreement.py::test_shipped_playbook_agrees
+export_codegen|playbook/export/codegen.py playbook/export/static.py|tests/playbook/export/test_export_structure.py tests/playbook/export/test_export_injection.py tests/playbook/export/test_export_agreement.py tests/playbook/export/test_export_emitters.py|tests/playbook/export/test_export_structure.py::test_export_is_byte_identical_across_processes tests/playbook/export/test_export_agreement.py::test_shipped_playbook_agrees
+EOF
+)
+
+MUTMUT="$ROOT/.venv/bin/mutmut"
+if [ ! -x "$MUTMUT" ]; then
+  echo "scripts/mutation.sh: $MUTMUT is missing; run bash scripts/setup.sh (it installs the test extra)" >&2
+  exit 1
+fi
+
+row() { printf '%s\n' "$MODULES" | awk -F'|' -v m="$1" '$1 == m'; }
+
+run_module() {
+  local name=$1 again=${2:-} line file tests skip work existing rerun=""
+  line=$(row "$name")
+  if [ -z "$line" ]; then
+    echo "scripts/mutation.sh: unknown module '$name'; expected one of: $(printf '%s\n' "$MODULES" | cut -d'|' -f1 | tr '\n' ' ')" >&2
+    return 2
+  fi
+  file=$(printf '%s' "$line" | cut -d'|' -f2)
+  tests=$(printf '%s' "$line" | cut -d'|' -f3)
+  skip=$(printf '%s' "$line" | cut -d'|' -f4)
+  existing=""
+  for t in $tests; do
+    # A listed test file may not exist yet on an older checkout; the rest still run.
+    if [ -e "$t" ]; then existing="$existing $t"; fi
+  done
+  work="build/mutation/$name"
+  if [ -n "$again" ]; then
+    if [ ! -f "$work/results.txt" ]; then
+      echo "scripts/mutation.sh: no earlier run of $name to take the survivors from" >&2
+      return 2
+    fi
+    rerun=$(awk -F': ' '{ sub(/^ +/, "", $1) } $2 == "survived" || $2 == "no tests" || $2 == "suspicious" { print $1 }' "$work/results.txt")
+    if [ -z "$rerun" ]; then
+      echo "scripts/mutation.sh: no survivors of $name to run again" >&2
+      "$ROOT/.venv/bin/python" scripts/mutation_score.py "$name" "$work" docs/testing.md
+      return $?
+    fi
+    cp "$work/results.txt" "$work/results.before.txt"
+  else
+    rm -rf "$work"
+    mkdir -p "$work"
+    for entry in playbook coordination agent web strategies scenarios sweeps tests pyproject.toml; do
+      if [ -e "$entry" ]; then ln -s "$ROOT/$entry" "$work/$entry"; fi
+    done
+  fi
+  {
+    echo "[mutmut]"
+    echo "source_paths ="
+    echo "    playbook"
+    echo "    coordination"
+    echo "only_mutate ="
+    for f in $file; do echo "    $f"; done
+    echo "also_copy ="
+    for entry in agent web strategies scenarios sweeps; do
+      if [ -e "$entry" ]; then echo "    $entry"; fi
+    done
+    echo "pytest_add_cli_args_test_selection ="
+    for t in $existing; do echo "    $t"; done
+    echo "pytest_add_cli_args ="
+    echo "    -p"
+    echo "    no:xdist"
+    echo "    -p"
+    echo "    no:cacheprovider"
+    for t in $skip; do
+      echo "    --deselect"
+      echo "    $t"
+    done
+  } >"$work/setup.cfg"
+  echo "== mutation: $name ($file) with$existing${rerun:+ (again: $(echo $rerun | wc -w) survivors)}"
+  # shellcheck disable=SC2086  # one mutant name per word
+  (cd "$work" && CI=true nice -n 19 "$MUTMUT" run --max-children 1 $rerun >run.log 2>&1) || {
+    echo "scripts/mutation.sh: mutmut failed for $name; see $work/run.log" >&2
+    tail -n 20 "$work/run.log" >&2
+    return 1
+  }
+  (cd "$work" && "$MUTMUT" results --all true) >"$work/results.txt"
+  "$ROOT/.venv/bin/python" scripts/mutation_score.py "$name" "$work" docs/testing.md
+}
+
+case "${1:-}" in
+  "" | -h | --help)
+    sed -n 2,9p "$0" | sed 's/^# \{0,1\}//'
+    exit 2
+    ;;
+  list) printf '%s\n' "$MODULES" | cut -d'|' -f1 ;;
+  all)
+    mkdir -p build/mutation
+    : >build/mutation/scores.txt
+    status=0
+    for name in $(printf '%s\n' "$MODULES" | cut -d'|' -f1); do
+      run_module "$name" || status=1
+    done
+    cat build/mutation/scores.txt
+    exit $status
+    ;;
+  *)
+    mkdir -p build/mutation
+    case "${2:-}" in
+      "") run_module "$1" ;;
+      survivors) run_module "$1" again ;;
+      *)
+        echo "scripts/mutation.sh: expected 'survivors' or nothing after the module, got '$2'" >&2
+        exit 2
+        ;;
+    esac
+    ;;
+esac
