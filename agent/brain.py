@@ -160,12 +160,13 @@ class Brain:
 
     def _message_out(self) -> None:
         g = self.game
-        go = send_policy.should_send(
-            self.now, self._last_sent, state=g.state, rate_hz=self.agent_config.send_rate_hz,
-            budget_left=g.message_budget, secs_left=g.secs_remaining,
-            senders=max(1, len(g.info.active)),
-        )  # fmt: skip
         self._packet = None
-        if go and not g.penalised:
-            self._packet = encode(self.team.message(self.perceived, self.now))
+        if g.penalised or not send_policy.may_send(
+            self.now, self._last_sent, state=g.state, rate_hz=self.agent_config.send_rate_hz
+        ):
+            return
+        if self.team.should_send(self.perceived, g.info):
+            msg = self.team.message(self.perceived, self.now)
+            self._packet = encode(msg)
             self._last_sent = self.now
+            self.team.sent(msg, self.now)

@@ -4,6 +4,7 @@ off, how long play has run)."""
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 
@@ -58,7 +59,11 @@ class GameTracker:
             if active != self._active:
                 self._active = active
         since = now - self._kickoff_at if state == "PLAYING" else 0.0
-        info = GameInfo(now, state, since, kickoff_ours, self._active, unexpected)
+        info = GameInfo(
+            now, state, since, kickoff_ours, self._active, unexpected,
+            budget_left=math.inf if budget is None else float(budget),
+            seconds_left=secs if g is not None else math.inf,
+        )  # fmt: skip
         return GameView(state, self.player in self._penalised, info, budget, secs)
 
 

@@ -1,9 +1,9 @@
-"""When a robot sends its team message: the one call the agent makes, so that the team-play
-policy (``coordination``) can replace it without touching the agent.
-
-Today's rule is the network config's pacing (``coordination.sim.network``): at most
-``rate_hz``; with a budget, "even" pacing spreads what is left over the time left among the
-team's senders (B-Human style). Messages count only in READY, SET and PLAYING.
+"""Whether the agent may send its team message this frame: the network's own gate, as the
+simulator's network model applies it (``coordination.sim.network``): only in READY, SET and
+PLAYING (SPL counts messages only then), and at most ``rate_hz``. Whether it has something
+worth sending within the team's budget is the team brain's send policy
+(``coordination.send_policy``, through ``PlaybookBrain.should_send``), the same call the
+simulator makes.
 """
 
 from __future__ import annotations
@@ -13,23 +13,8 @@ import math
 TALKING_STATES = frozenset(("READY", "SET", "PLAYING"))
 
 
-def should_send(
-    now: float,
-    last_sent: float,
-    *,
-    state: str,
-    rate_hz: float,
-    budget_left: int | None,
-    secs_left: float,
-    senders: int,
-) -> bool:
-    """Whether to send at ``now`` (s), the last message having gone at ``last_sent``."""
+def may_send(now: float, last_sent: float, *, state: str, rate_hz: float) -> bool:
+    """Whether a message may leave at ``now`` (s), the last one having gone at ``last_sent``."""
     if state not in TALKING_STATES:
         return False
-    interval = 1.0 / rate_hz
-    if budget_left is not None:
-        if budget_left <= 0:
-            return False
-        if secs_left > 0:
-            interval = max(interval, max(1, senders) * secs_left / budget_left)
-    return now - last_sent + 1e-9 >= interval or not math.isfinite(last_sent)
+    return now - last_sent + 1e-9 >= 1.0 / rate_hz or not math.isfinite(last_sent)
