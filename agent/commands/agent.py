@@ -55,6 +55,9 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--interface", default="127.0.0.1", help="address the UDP sockets bind")
     p.add_argument("--port-offset", type=whole(0, 50000, what="offset"), default=0)
     p.add_argument("--navigator", choices=("omni", "spin-walk-spin"), default="omni")
+    p.add_argument("--walk", choices=("model", "zmp"), default="model",
+                   help="in a simulated world: 'model' lets the world's walk model move the "
+                   "robot; 'zmp' moves it by this agent's ZMP walk's own odometry")  # fmt: skip
     p.add_argument("--log", metavar="FILE", help="write a per-frame log (msgpack) to FILE")
     p.add_argument("--wait-s", type=real(0.0, what="seconds"), default=10.0,
                    help="with --world: how long to wait for packets the world announced")  # fmt: skip
@@ -150,8 +153,13 @@ def _in_world(args, playbook) -> int:
 
     team = TeamUdp(TeamUdpConfig(args.team, interface=args.interface, port=0))
     gc = Inbox(args.interface, 0)
+    walk = None
+    if args.walk == "zmp":
+        from agent.motion.odometer import WalkOdometer
+
+        walk = WalkOdometer()
     platform = SimPlatform(*args.world, team=args.team, player=args.player,
-                           team_port=team.port, gc_port=gc.port)  # fmt: skip
+                           team_port=team.port, gc_port=gc.port, walk=walk)  # fmt: skip
     c = platform.config
     config = config_from_dict({"brain": c["brain"], "navigator": args.navigator,
                                "send_rate_hz": c["send_rate_hz"]})  # fmt: skip

@@ -1,13 +1,27 @@
 """The simulator as the agent's body: a ``Platform`` over the world server's control channel
 (``coordination.sim.wire``). ``sense()`` waits for the world's next frame, with the
 simulator's perception model as the percept; ``act()`` answers it with this frame's motion
-request and what the world reports of the robot (its team decision and FSA states)."""
+request and what the world reports of the robot (its team decision and FSA states).
+
+With a ``walk`` (``agent.motion.odometer.WalkOdometer``) the body walks as the agent's own
+ZMP walk does: each frame the motion request drives that walk, and the world is asked to move
+the robot by the walk's odometry over the frame (as a walk velocity, to which the world adds
+the scenario's noise), so the simulated robot is as fast, and as slow to start, stop and turn,
+as the real walk. Without one the world's walk model carries the request out itself."""
 
 from __future__ import annotations
 
 import socket
 
-from agent.platform.base import HeadRequest, JointCommand, Leds, MotionRequest, SensorFrame
+from agent.motion.odometer import WalkOdometer
+from agent.platform.base import (
+    HeadRequest,
+    JointCommand,
+    Leds,
+    MotionKind,
+    MotionRequest,
+    SensorFrame,
+)
 from coordination.sim import wire
 
 
@@ -20,8 +34,9 @@ class SimPlatform:
 
     def __init__(
         self, host: str, port: int, *, team: int, player: int, team_port: int, gc_port: int,
-        timeout_s: float = 60.0,
+        timeout_s: float = 60.0, walk: WalkOdometer | None = None,
     ) -> None:  # fmt: skip
+        self.walk = walk
         self._conn = socket.create_connection((host, port), timeout=timeout_s)
         self._conn.settimeout(None)
         wire.send(self._conn, {"type": "hello", "team": team, "player": player,
@@ -72,6 +87,8 @@ class SimPlatform:
     ) -> None:
         if isinstance(motion, JointCommand):
             raise TypeError("the simulated body takes motion requests, not joint commands")
+        if self.walk is not None:
+            motion = self._by_walk(motion)
         target = list(motion.target) if motion.target is not None else [0.0, 0.0, 0.0]
         reply = {"frame": self.frame, "motion": [motion.kind.value, target, list(motion.velocity)],
                  **self._report}  # fmt: skip
@@ -79,6 +96,16 @@ class SimPlatform:
             wire.send(self._conn, reply)
         except wire.ChannelClosed as exc:
             raise WorldEnded(str(exc)) from None
+
+    def _by_walk(self, motion: MotionRequest) -> MotionRequest:
+        """The request as the ZMP walk carries it out over one frame: its odometry as a walk
+        velocity (a kick and the other keyframe motions stop the walk and are passed on)."""
+        assert self.walk is not None
+        dt = self.cycle_s
+        dx, dy, dh = self.walk.advance(motion, dt)
+        if motion.kind not in (MotionKind.WALK, MotionKind.WALK_TO, MotionKind.STAND):
+            return motion
+        return MotionRequest(MotionKind.WALK, velocity=(dx / dt, dy / dt, dh / dt))
 
     def close(self) -> None:
         self._conn.close()

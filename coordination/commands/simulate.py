@@ -57,6 +57,9 @@ def parser() -> argparse.ArgumentParser:
         default=10.0,
         help="how long a frame waits for a slow agent before it counts as late",
     )
+    p.add_argument("--agent-walk", choices=("model", "zmp"), default="model",
+                   help="with --agents processes: 'zmp' moves each agent's robot by the "
+                   "agent's own ZMP walk (its odometry plus the scenario's noise)")  # fmt: skip
     p.add_argument("--agent-logs", metavar="DIR", help="with --agents processes: each agent "
                    "writes its per-frame log into DIR (see 'playbook replay')")  # fmt: skip
     return p
@@ -167,8 +170,10 @@ def _with_agents(sc, args, to_stderr: bool) -> int:
     try:
         if args.agent_logs is not None and not Path(args.agent_logs).is_dir():
             raise ValueError(f"--agent-logs: not a directory: {args.agent_logs}")
-        pm = ProcessMatch(sc, ProcessMatchConfig(teams=teams, agent_wait_s=args.agent_wait,
-                                                 log_dir=args.agent_logs))  # fmt: skip
+        pm = ProcessMatch(sc, ProcessMatchConfig(
+            teams=teams, agent_wait_s=args.agent_wait, log_dir=args.agent_logs,
+            agent_args=("--walk", args.agent_walk),
+        ))  # fmt: skip
     except ValueError as exc:
         print(f"{args.scenario}: {exc}", file=sys.stderr)
         return 1
