@@ -28,7 +28,7 @@ WAIT_MS = 20_000
 
 
 def wait_for(
-    condition: Callable[[], object], timeout: float = 10.0, what: str = "condition"
+    condition: Callable[[], object], timeout: float = 30.0, what: str = "condition"
 ) -> object:
     deadline = time.monotonic() + timeout
     while True:

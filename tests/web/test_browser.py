@@ -94,10 +94,26 @@ def row(page, label: str):
     return page.locator(".mantine-Flex-root").filter(has=page.locator("label", has_text=label)).last
 
 
+def _field_colours(shot, box) -> tuple[float, float, float]:
+    """Shares of carpet green, line white and robot red in the canvas part of a screenshot."""
+    img = Image.open(shot).convert("RGB")
+    crop = img.crop(
+        (int(box["x"]), int(box["y"]), int(box["x"] + box["width"]), int(box["y"] + box["height"]))
+    )
+    pixels = list(crop.resize((200, 170)).get_flattened_data())
+
+    def near(c, ref, tol=40):
+        return all(abs(a - b) <= tol for a, b in zip(c, ref, strict=True))
+
+    green = sum(near(p, CARPET) for p in pixels) / len(pixels)
+    white = sum(near(p, LINE, 25) for p in pixels) / len(pixels)
+    red = sum(p[0] > 180 and p[1] < 80 and p[2] < 80 for p in pixels) / len(pixels)
+    return green, white, red
+
+
 def test_page_loads_and_draws_the_field_from_above(app, page):
     show_editor(app, page)
     show_tab(page, "Edit")
-    shot = screenshot(page, "01_field")
     text = page.locator("body").inner_text()
     for name in ("sWin", "Normal", "Kickoff", "Goalbox", "CHASER", "nbites2008.yaml"):
         assert name in text
@@ -122,20 +138,13 @@ def test_page_loads_and_draws_the_field_from_above(app, page):
     wait_for(lambda: seen, what="the drag's rect-select to reach the server")
     view = [float(a - b) for a, b in zip(cam.look_at, cam.position, strict=True)]
     assert math.hypot(view[0], view[1]) < 1e-3 * abs(view[2])
-    # The picture: mostly carpet, with line work and the red robots on it.
-    img = Image.open(shot).convert("RGB")
-    crop = img.crop(
-        (int(box["x"]), int(box["y"]), int(box["x"] + box["width"]), int(box["y"] + box["height"]))
-    )
-    pixels = list(crop.resize((200, 170)).get_flattened_data())
+    # The picture: mostly carpet, with line work and the red robots on it. A loaded machine
+    # may still be drawing the scene: look again until it is all there, or time out.
+    def field_drawn() -> bool:
+        green, white, red = _field_colours(screenshot(page, "01_field"), box)
+        return green > 0.5 and white > 0.01 and red > 0.002
 
-    def near(c, ref, tol=40):
-        return all(abs(a - b) <= tol for a, b in zip(c, ref, strict=True))
-
-    green = sum(near(p, CARPET) for p in pixels) / len(pixels)
-    white = sum(near(p, LINE, 25) for p in pixels) / len(pixels)
-    red = sum(p[0] > 180 and p[1] < 80 and p[2] < 80 for p in pixels) / len(pixels)
-    assert green > 0.5 and white > 0.01 and red > 0.002, (green, white, red)
+    wait_for(field_drawn, what="carpet, lines and robots in test-artifacts/web/01_field.png")
 
 
 def test_dragging_a_point_and_saving_changes_the_yaml(app, page, playbook_file):

@@ -27,7 +27,7 @@ def net(config=None, players=(1, 2), seed=0, game_seconds=600.0) -> Network:
         (lambda: NetworkConfig(jitter_s=math.inf), "latency and jitter must be >= 0: 0.0, inf"),
         (lambda: NetworkConfig(budget=-1), "budget must be >= 0 or None, got -1"),
         (lambda: NetworkConfig(pacing="lazy"),
-         r"unknown pacing 'lazy'; known: \('even', 'greedy'\)"),
+         r"unknown pacing 'lazy'; known: \('even', 'greedy', 'event'\)"),
         (lambda: NetworkConfig(send_rate_hz=math.inf), "send_rate_hz must be positive, got inf"),
         (lambda: Window(2.0, 1.0),
          r"window must not end before it starts: Window\(start_s=2.0, end_s=1.0\)"),
@@ -99,11 +99,11 @@ def test_frame_quantised_time_still_averages_the_set_rate():
     assert 719 <= sends <= 721
 
 
-def test_even_pacing_spreads_the_last_message_over_the_time_left():
-    # budget 3, two robots, a 1 s game: the first two messages go at the set rate, by 1/6 s.
-    # One is left for two senders: a robot may send once now >= anchor + 2 (1 - now), where
-    # its anchor is its first send's due time, in [0, 1/6): now >= (anchor + 2) / 3, so
-    # between 2/3 s and 13/18 s (at the set rate it would go by 1/3 s).
+def test_the_network_enforces_the_rate_and_the_budget_not_the_pacing():
+    # Pacing is the robots' send policy now (coordination.send_policy, tested there): the
+    # network only lets a robot send at its rate and stops the team at the budget. Budget 3,
+    # two robots at 6 Hz, a 1 s game: each sends at its anchor in [0, 1/6) and again 1/6 s
+    # later, so the three messages have all gone by 1/3 s and nothing goes after.
     network = net(NetworkConfig(budget=3, pacing="even"), game_seconds=1.0)
     sent = []
     for k in range(101):
@@ -112,20 +112,20 @@ def test_even_pacing_spreads_the_last_message_over_the_time_left():
             if network.send(p, now, b"m"):
                 sent.append(now)
     assert len(sent) == 3
-    assert max(sent[:2]) < 1.0 / 6.0 + 0.01
-    assert 2.0 / 3.0 <= sent[2] <= 13.0 / 18.0 + 0.01
+    assert max(sent) < 2.0 / 6.0 + 0.01
+    assert network.budget_remaining == 0
 
 
-def test_even_pacing_counts_only_robots_that_can_send():
-    # Robot 2 is mute all game: robot 1 alone spreads the 10 messages left over the time left.
-    # After its first send (due at its anchor a in [0, 1/6)) it may send again once
-    # now >= a + (10 - now) / 10, i.e. at (10 a + 10) / 11: between 10/11 s and 1.07 s.
-    # Counted as two senders it would wait until (10 a + 20) / 12, past 1.6 s.
+def test_a_mute_robot_leaves_the_budget_to_the_others():
+    # Robot 2 is mute all game: robot 1 alone spends all 11 messages, one every 1/6 s.
     cfg = NetworkConfig(budget=11, pacing="even", mute=(RobotWindow(2, Window(0.0)),))
     network = net(cfg, game_seconds=10.0)
     sent = [k * 0.01 for k in range(1000) if network.send(1, k * 0.01, b"m")]
-    assert 10.0 / 11.0 <= sent[1] <= (10.0 / 6.0 + 10.0) / 11.0 + 0.01
     assert network.stats.sent == len(sent) == 11
+    # The k-th message goes at the first 0.01 s tick at or after anchor + k/6.
+    assert sent[0] < 1.0 / 6.0 + 0.01
+    for k, at in enumerate(sent):
+        assert abs(at - sent[0] - k / 6.0) < 0.01 + 1e-9
 
 
 def test_arrival_is_latency_plus_the_fourth_draw_of_the_link():
