@@ -56,6 +56,9 @@ class FrameInput:
     percept: Percept | None
     team_packets: tuple[bytes, ...] = ()
     gc_packets: tuple[bytes, ...] = ()
+    # The body's network gate, where it has one (a simulated world's send slot); None: the
+    # agent keeps to its own send rate.
+    may_send: bool | None = None
 
 
 @dataclass(frozen=True)
@@ -161,9 +164,12 @@ class Brain:
     def _message_out(self) -> None:
         g = self.game
         self._packet = None
-        if g.penalised or not send_policy.may_send(
-            self.now, self._last_sent, state=g.state, rate_hz=self.agent_config.send_rate_hz
-        ):
+        gate = self._input.may_send if self._input is not None else None
+        if gate is None:
+            gate = send_policy.may_send(
+                self.now, self._last_sent, state=g.state, rate_hz=self.agent_config.send_rate_hz
+            )
+        if g.penalised or not gate:
             return
         if self.team.should_send(self.perceived, g.info):
             msg = self.team.message(self.perceived, self.now)

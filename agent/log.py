@@ -41,7 +41,8 @@ def config_from_dict(d: dict) -> AgentConfig:
 def _input(inp: FrameInput) -> dict:
     p = inp.percept
     return {"t": inp.time_s, "percept": None if p is None else [list(p[0]), list(p[1]), *p[2:]],
-            "team": list(inp.team_packets), "gc": list(inp.gc_packets)}  # fmt: skip
+            "team": list(inp.team_packets), "gc": list(inp.gc_packets),
+            "may_send": inp.may_send}  # fmt: skip
 
 
 def _output(out: FrameOutput) -> dict:
@@ -58,7 +59,8 @@ def _output(out: FrameOutput) -> dict:
 def _frame_input(rec: dict) -> FrameInput:
     p = rec["percept"]
     percept = None if p is None else (tuple(p[0]), tuple(p[1]), p[2], p[3], p[4])
-    return FrameInput(rec["t"], percept, tuple(rec["team"]), tuple(rec["gc"]))
+    return FrameInput(rec["t"], percept, tuple(rec["team"]), tuple(rec["gc"]),
+                      rec.get("may_send"))  # fmt: skip
 
 
 class FrameLog:

@@ -42,7 +42,7 @@ class Runner:
         p = self.platform
         team = self._packets(self.team, getattr(p, "expected_team", None))
         gc = self._packets(self.gc, getattr(p, "expected_gc", None))
-        inp = FrameInput(sensors.time_s, sensors.percept, team, gc)
+        inp = FrameInput(sensors.time_s, sensors.percept, team, gc, getattr(p, "may_send", None))
         out = self.brain.step(inp)
         if out.packet is not None:
             self.team.send(out.packet)

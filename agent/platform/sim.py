@@ -61,6 +61,8 @@ class SimPlatform:
         self.frame = msg["frame"]
         self.expected_team = int(msg["team"])
         self.expected_gc = int(msg["gc"])
+        # Whether the world's network has a send slot for this robot now (its rate limit).
+        self.may_send = bool(msg.get("may_send", True))
         percept = (tuple(msg["pose"]), tuple(msg["ball"]), float(msg["age"]),
                    int(msg["frames"]), bool(msg["fallen"]))  # fmt: skip
         return SensorFrame(time_s=float(msg["t"]), fallen=bool(msg["fallen"]), percept=percept)

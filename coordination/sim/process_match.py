@@ -93,7 +93,7 @@ class RemoteController:
             if msg is not None and seat.team_addr is not None:
                 hub.relay_send(encode(replace(msg, team=seat.team_number)), seat.team_addr)
                 seat.team_sent_to += 1
-        out = hub.exchange(seat, p, inputs.game.now)
+        out = hub.exchange(seat, p, inputs.game.now, inputs.may_send)
         if out is None:  # late or dead: it goes on as it went
             return Output(target=seat.last.target if seat.last else None, decision=seat.last)
         seat.last = out.decision
@@ -359,8 +359,11 @@ class ProcessMatch:
         self._penalised = penalised
         gc.ask(f"time {now:.6f} {self._mirrored}")
 
-    def exchange(self, seat: AgentSeat, p: Perceived, now: float) -> Output | None:
-        """One frame with one agent; None when it is late or has died."""
+    def exchange(
+        self, seat: AgentSeat, p: Perceived, now: float, may_send: bool = True
+    ) -> Output | None:
+        """One frame with one agent; None when it is late or has died. ``may_send``: the
+        network has a send slot for the robot this frame (as an in-process brain is told)."""
         assert self.gc is not None and seat.conn is not None
         frame = self.match.frame
         try:
@@ -368,6 +371,7 @@ class ProcessMatch:
                 "type": "frame", "frame": frame, "t": now, "pose": list(p.pose),
                 "ball": list(p.ball), "age": p.ball_age, "frames": p.ball_frames,
                 "fallen": p.fallen, "team": seat.team_sent_to, "gc": self.gc.sent,
+                "may_send": may_send,
             })  # fmt: skip
             reply = self._reply(seat, frame)
         except wire.ChannelClosed as exc:

@@ -143,3 +143,18 @@ def test_positioned_players_look_around_for_landmarks_now_and_then(exported_nbit
         seen.add((out.states[0], out.states[1]))
     assert ("positionForRole", "lookAround") in seen
     assert ("positionForRole", "trackBall") in seen
+
+
+def test_a_body_without_a_send_slot_keeps_the_message_back(exported_nbites):
+    # A simulated world tells the agent when its network has a send slot (as the simulator
+    # tells an in-process brain); without one nothing is sent, and the first frame with one
+    # carries the message the team brain's send policy wants out.
+    from dataclasses import replace
+
+    gc = GC()
+    b = make_brain(exported_nbites)
+    held = b.step(replace(frame(0.0, gc=gc.to("ready")), may_send=False))
+    assert held.packet is None
+    out = b.step(replace(frame(0.1), may_send=True))
+    msg = Decoder().decode(out.packet, team=17)
+    assert msg is not None and msg.player_number == 2
