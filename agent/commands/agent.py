@@ -14,6 +14,7 @@ import argparse
 import sys
 
 from playbook.argtypes import host_port, real, whole
+from playbook.commands import parse_or_exit_code
 
 SUMMARY = "run one robot's agent (behaviour FSAs, team brain, GameController, team UDP)"
 
@@ -65,10 +66,9 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    try:
-        args = parser().parse_args(argv)
-    except SystemExit as exc:
-        return exc.code if isinstance(exc.code, int) else 2
+    args = parse_or_exit_code(parser(), argv)
+    if isinstance(args, int):
+        return args
     from agent.playbook_module import ExportedPlaybook, ExportError, load_module
 
     if args.config is not None:

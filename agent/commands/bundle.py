@@ -11,6 +11,7 @@ import argparse
 import sys
 
 from playbook.argtypes import whole
+from playbook.commands import parse_or_exit_code
 
 SUMMARY = "write a deploy bundle: exported playbook, per-robot configs, start script"
 
@@ -40,10 +41,9 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    try:
-        args = parser().parse_args(argv)
-    except SystemExit as exc:
-        return exc.code if isinstance(exc.code, int) else 2
+    args = parse_or_exit_code(parser(), argv)
+    if isinstance(args, int):
+        return args
     from agent.bundle import write_bundle
     from playbook.commands import load_or_report
     from playbook.shipped import shipped_file

@@ -7,6 +7,7 @@ import argparse
 import sys
 
 from playbook.argtypes import real
+from playbook.commands import parse_or_exit_code
 
 SUMMARY = "serve a LoLA emulator on a Unix socket (run the motion loop without a Nao)"
 
@@ -26,10 +27,9 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    try:
-        args = parser().parse_args(argv)
-    except SystemExit as exc:
-        return exc.code if isinstance(exc.code, int) else 2
+    args = parse_or_exit_code(parser(), argv)
+    if isinstance(args, int):
+        return args
     from agent.platform.lola_emulator import LolaEmulator
     from agent.platform.lola_wire import LolaError
 

@@ -11,6 +11,7 @@ from dataclasses import asdict
 from pathlib import Path
 
 from playbook.argtypes import real, reals
+from playbook.commands import parse_or_exit_code
 
 SUMMARY = "run the motion engine over LoLA's socket (a Nao or the emulator) and report"
 
@@ -50,10 +51,9 @@ def _request(args):
 
 
 def main(argv: list[str] | None = None) -> int:
-    try:
-        args = parser().parse_args(argv)
-    except SystemExit as exc:
-        return exc.code if isinstance(exc.code, int) else 2
+    args = parse_or_exit_code(parser(), argv)
+    if isinstance(args, int):
+        return args
     from agent.motion.footsteps import relative
     from agent.motion.loop import run_motion_loop
     from agent.platform.base import HeadRequest, MotionKind, MotionRequest

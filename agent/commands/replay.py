@@ -10,6 +10,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from playbook.commands import parse_or_exit_code
+
 SUMMARY = "replay an agent's per-frame log offline and report frames that decide differently"
 
 
@@ -22,10 +24,9 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    try:
-        args = parser().parse_args(argv)
-    except SystemExit as exc:
-        return exc.code if isinstance(exc.code, int) else 2
+    args = parse_or_exit_code(parser(), argv)
+    if isinstance(args, int):
+        return args
     from agent.log import LogError, replay
     from agent.playbook_module import ExportError
 

@@ -17,6 +17,7 @@ from contextlib import ExitStack
 from pathlib import Path
 
 from playbook.argtypes import real, whole
+from playbook.commands import parse_or_exit_code
 
 MAX_SEED = 2**63 - 1
 SUMMARY = "play a scenario's simulated match and report its team-play measures"
@@ -101,10 +102,9 @@ def write_report(path: str, text: str) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    try:
-        args = parser().parse_args(argv)
-    except SystemExit as exc:  # argparse exits on --help and on usage errors
-        return exc.code if isinstance(exc.code, int) else 2
+    args = parse_or_exit_code(parser(), argv)
+    if isinstance(args, int):
+        return args
     from coordination.sim import scenario as scenarios
     from coordination.sim.match import Match, report_json
     from playbook.io import PlaybookError

@@ -3,11 +3,23 @@ one-line ``SUMMARY`` and ``main(argv) -> int``; heavy imports stay inside ``main
 
 from __future__ import annotations
 
+import argparse
 import sys
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
     from playbook.model import Playbook
+
+
+def parse_or_exit_code(
+    parser: argparse.ArgumentParser, argv: list[str] | None
+) -> argparse.Namespace | int:
+    """The parsed arguments, or the exit status argparse chose (0 after --help, 2 for a
+    usage error): a command's ``main`` returns its status instead of raising SystemExit."""
+    try:
+        return parser.parse_args(argv)
+    except SystemExit as exc:
+        return exc.code if isinstance(exc.code, int) else 2
 
 
 def load_or_report(path: str) -> Playbook | None:

@@ -6,6 +6,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from playbook.commands import parse_or_exit_code
+
 SUMMARY = "print the JSON Schema of the playbook format (for editor completion and checks)"
 
 
@@ -16,10 +18,9 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    try:
-        args = parser().parse_args(argv)
-    except SystemExit as exc:
-        return exc.code if isinstance(exc.code, int) else 2
+    args = parse_or_exit_code(parser(), argv)
+    if isinstance(args, int):
+        return args
     from playbook.io import write_atomic
     from playbook.schema import schema_text
 

@@ -9,6 +9,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from playbook.commands import parse_or_exit_code
+
 SUMMARY = "check playbook files, reporting every problem at its line and column"
 
 
@@ -20,10 +22,9 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    try:
-        args = parser().parse_args(argv)
-    except SystemExit as exc:  # argparse exits on --help and on usage errors
-        return exc.code if isinstance(exc.code, int) else 2
+    args = parse_or_exit_code(parser(), argv)
+    if isinstance(args, int):
+        return args
     from playbook.io import PlaybookError, load
 
     status = 0
