@@ -95,41 +95,43 @@ class ExtendedKalmanLocalizer:
     # -- one correction ----------------------------------------------------------------------
 
     def _landmark(self, obs: LandmarkObservation) -> None:
-        r = np.diag([obs.sigma_distance**2, obs.sigma_bearing**2])
         z = np.array([obs.distance, obs.bearing])
-        best = None
-        for lx, ly in obs.candidates:
-            h, jac = landmark_measurement(self.mean, lx, ly)
-            innovation = z - h
-            innovation[1] = wrap(innovation[1])
-            s = jac @ self.cov @ jac.T + r
-            d2 = float(innovation @ np.linalg.solve(s, innovation))
-            if best is None or d2 < best[0]:
-                best = (d2, innovation, jac, s)
+        r = np.diag([obs.sigma_distance**2, obs.sigma_bearing**2])
+        best = self._nearest(
+            z, r, (landmark_measurement(self.mean, lx, ly) for lx, ly in obs.candidates)
+        )
         assert best is not None
         if best[0] > self.config.gate:
             self._reject(obs)
             return
-        self._correct(best[1], best[2], best[3])
+        self._correct(*best[1:])
 
     def _line(self, obs: LineObservation) -> None:
-        r = np.diag([obs.sigma_distance**2, obs.sigma_normal**2])
         z = np.array([obs.distance, obs.normal])
+        r = np.diag([obs.sigma_distance**2, obs.sigma_normal**2])
+        lines = self._lines
+        best = self._nearest(z, r, (
+            line_measurement(self.mean, float(phi), float(rho))
+            for phi, rho in zip(lines.phi, lines.rho, strict=True)
+        ))  # fmt: skip
+        # A line alone cannot tell a kidnapping from a bad sighting: it never counts toward a
+        # reset, it is only gated.
+        if best is not None and best[0] <= self.config.gate:
+            self._correct(*best[1:])
+
+    def _nearest(self, z: np.ndarray, r: np.ndarray, predictions) -> tuple | None:
+        """(Mahalanobis distance squared, innovation, Jacobian, innovation covariance) of the
+        predicted measurement (h, Jacobian) nearest to ``z``, the first on a tie; None for
+        none. The second component is an angle."""
         best = None
-        for k in range(len(self._lines.phi)):
-            h, jac = line_measurement(
-                self.mean, float(self._lines.phi[k]), float(self._lines.rho[k])
-            )
+        for h, jac in predictions:
             innovation = z - h
             innovation[1] = wrap(innovation[1])
             s = jac @ self.cov @ jac.T + r
             d2 = float(innovation @ np.linalg.solve(s, innovation))
             if best is None or d2 < best[0]:
                 best = (d2, innovation, jac, s)
-        # A line alone cannot tell a kidnapping from a bad sighting: it never counts toward a
-        # reset, it is only gated.
-        if best is not None and best[0] <= self.config.gate:
-            self._correct(best[1], best[2], best[3])
+        return best
 
     def _correct(self, innovation: np.ndarray, jac: np.ndarray, s: np.ndarray) -> None:
         gain = self.cov @ jac.T @ np.linalg.inv(s)
