@@ -7,6 +7,8 @@ in lockstep and a seed fixes the match. On a real body it takes whatever has arr
 
 from __future__ import annotations
 
+import time
+
 from agent.brain import Brain, FrameInput
 from agent.comm.team_udp import Inbox, TeamUdp
 from agent.platform.sim import WorldEnded
@@ -15,10 +17,13 @@ from agent.platform.sim import WorldEnded
 class Runner:
     def __init__(self, brain: Brain, platform, team: TeamUdp, gc: Inbox, *, log=None,
                  wait_s: float = 10.0, ended: tuple[type[BaseException], ...] = (),
-                 returns=None) -> None:  # fmt: skip
+                 returns=None, frame_delay_s: float = 0.0) -> None:  # fmt: skip
         """``ended``: the body's exceptions that end the run (besides the world's end).
-        ``returns``: a ``ReturnSender`` answering the GameController (on a real field)."""
+        ``returns``: a ``ReturnSender`` answering the GameController (on a real field).
+        ``frame_delay_s``: each frame's answer is held back this long, to play a robot with a
+        slow CPU (how a world copes with late agents)."""
         self.returns = returns
+        self.frame_delay_s = frame_delay_s
         self._ended = (WorldEnded, *ended)
         self.brain = brain
         self.platform = platform
@@ -50,6 +55,8 @@ class Runner:
             self.returns.maybe_send(inp.time_s, self.brain.perceived)
         if hasattr(p, "report"):
             p.report(out.decision, out.states, self.team.sent)
+        if self.frame_delay_s > 0.0:
+            time.sleep(self.frame_delay_s)
         try:
             p.act(out.motion, out.head)
         except self._ended:
@@ -61,8 +68,6 @@ class Runner:
 
     def run(self, seconds: float | None = None) -> int:
         """Frames until the body or world ends (or ``seconds`` of wall time); how many ran."""
-        import time
-
         end = None if seconds is None else time.monotonic() + seconds
         while self.step():
             if end is not None and time.monotonic() >= end:

@@ -60,6 +60,8 @@ def parser() -> argparse.ArgumentParser:
                    help="in a simulated world: 'model' lets the world's walk model move the "
                    "robot; 'zmp' moves it by this agent's ZMP walk's own odometry")  # fmt: skip
     p.add_argument("--log", metavar="FILE", help="write a per-frame log (msgpack) to FILE")
+    p.add_argument("--frame-delay-s", type=real(0.0, 10.0, what="seconds"), default=0.0,
+                   help="with --world: hold each frame's answer back this long (a slow robot)")
     p.add_argument("--wait-s", type=real(0.0, what="seconds"), default=10.0,
                    help="with --world: how long to wait for packets the world announced")  # fmt: skip
     return p
@@ -172,7 +174,8 @@ def _in_world(args, playbook) -> int:
         log = FrameLog(args.log, team=args.team, player=args.player, playbook=args.playbook,
                        config=brain.agent_config)  # fmt: skip
     try:
-        Runner(brain, platform, team, gc, log=log, wait_s=args.wait_s).run(args.seconds)
+        Runner(brain, platform, team, gc, log=log, wait_s=args.wait_s,
+               frame_delay_s=args.frame_delay_s).run(args.seconds)  # fmt: skip
     finally:
         if log is not None:
             log.close()

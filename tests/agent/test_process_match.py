@@ -89,7 +89,11 @@ def test_a_killed_agent_is_reported_and_the_match_goes_on():
 
 
 def test_slow_agents_are_waited_for_then_counted_late():
-    pm = ProcessMatch(_scenario(0.1), ProcessMatchConfig(agent_wait_s=0.002))
+    # Every agent holds its answer back 50 ms and the world waits 5 ms: each is late in
+    # every frame it plays, however quiet the machine.
+    pm = ProcessMatch(_scenario(0.1), ProcessMatchConfig(
+        agent_wait_s=0.005, agent_args=("--frame-delay-s", "0.05"),
+    ))  # fmt: skip
     report = pm.run()
     assert report["sim_seconds"] >= 6.0  # the match did not stop for them
     assert pm.crashed == []
