@@ -46,6 +46,7 @@ from dataclasses import dataclass
 from types import MappingProxyType
 
 from playbook.field import FIELDS
+from playbook.records import quick
 
 MAGIC = b"NBtm"
 VERSION = 2
@@ -83,6 +84,7 @@ def role_code(role: str) -> int:
     return ROLE_CODES.get(role, ROLE_CODES["OTHER"])
 
 
+@quick
 @dataclass(frozen=True)
 class TeamMessage:
     """One robot's report. ``pose_field`` is (x m, y m, theta rad) in the field frame;

@@ -40,6 +40,7 @@ from dataclasses import dataclass
 from typing import Protocol
 
 from coordination.checks import check_nonnegative
+from playbook.records import quick
 
 CHASER = "CHASER"
 DEFENDER = "DEFENDER"
@@ -172,6 +173,7 @@ class ChaseCandidate(Protocol):
     def calling(self) -> bool: ...
 
 
+@quick
 @dataclass(frozen=True)
 class Candidate:
     """One field player as seen for the CHASER decision. chase_time in s; calling: it calls
@@ -207,6 +209,7 @@ def decide_chaser(
     )  # fmt: skip
 
 
+@quick
 @dataclass(frozen=True)
 class DefenderCandidate:
     """One non-chasing field player as seen for the DEFENDER decision."""

@@ -27,11 +27,13 @@ from dataclasses import dataclass
 from types import MappingProxyType
 
 from coordination.checks import check_nonnegative
+from playbook.records import quick
 
 Point = tuple[float, float]
 Pose = tuple[float, float, float]
 
 
+@quick
 @dataclass(frozen=True)
 class Said:
     """What a message said that teammates act on (or what the robot would say now).
@@ -45,6 +47,7 @@ class Said:
     pose: Point
 
 
+@quick
 @dataclass(frozen=True)
 class SendInputs:
     """Everything a send decision reads. now: game time, s; sent_at: when this robot's
@@ -90,6 +93,7 @@ class SendParams:
             raise ValueError(f"window must be >= 1, got {self.window}")
 
 
+@quick
 @dataclass(frozen=True)
 class Verdict:
     """Whether to send now, and why (the reason is "" when not)."""

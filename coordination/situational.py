@@ -12,6 +12,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass, replace
 
 from playbook.field import FieldGeometry
+from playbook.records import quick
 
 Point = tuple[float, float]
 
@@ -81,6 +82,7 @@ def ball_lost(
     return min(seconds_since_own_seen, seconds_since_reported_seen) >= threshold
 
 
+@quick
 @dataclass(frozen=True)
 class KickoffHold:
     """Kickoff Play: the roles set up before kickoff are held for ``hold_time_s`` after play

@@ -16,10 +16,12 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from coordination.checks import check_nonnegative
+from playbook.records import quick
 
 Point = tuple[float, float]
 
 
+@quick
 @dataclass(frozen=True)
 class Sighting:
     """One robot's ball. position: field frame (m); age_s: seconds since it was seen, now;

@@ -18,9 +18,11 @@ from playbook.positions import (
     PositionContext,
     Samples,
 )
+from playbook.records import quick
 from playbook.situation import Situation
 
 
+@quick
 @dataclass(frozen=True)
 class Target:
     role: str

@@ -6,10 +6,12 @@ import math
 from dataclasses import dataclass
 
 from playbook import runtime
+from playbook.records import quick
 
 GAME_STATES: tuple[str, ...] = ("INITIAL", "READY", "SET", "PLAYING", "FINISHED")
 
 
+@quick
 @dataclass(frozen=True)
 class Situation:
     """One question to the playbook.

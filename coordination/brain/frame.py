@@ -7,10 +7,13 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from playbook.records import quick
+
 Pose = tuple[float, float, float]
 Point = tuple[float, float]
 
 
+@quick
 @dataclass(frozen=True)
 class Perceived:
     """The robot's own world model this frame, team frame: where it believes it is, its own
@@ -24,6 +27,7 @@ class Perceived:
     fallen: bool
 
 
+@quick
 @dataclass(frozen=True)
 class GameInfo:
     """What the game controller tells every robot. ``active`` are the player numbers of the
@@ -41,6 +45,7 @@ class GameInfo:
     seconds_left: float = math.inf
 
 
+@quick
 @dataclass(frozen=True)
 class Decision:
     """What the robot does this frame. target: walk target, team frame. chasing: it plays

@@ -1,9 +1,8 @@
 """The simulator's fast path against the reference, frame by frame: every shipped scenario,
-30 s of game with the golden seed, played once as shipped (each teammate predicted part by
-part, when first read: ``coordination.brain.mates.Predicted``) and once with every teammate
-predicted whole by ``coordination.teammates.predict`` every frame (the reference,
-``predicted_by_reference``). Each frame: the same decision for every robot, and every pose
-within 1e-9 m."""
+30 s of game with the golden seed, played once as shipped and once on the reference path
+(``coordination.sim.reference.reference_path``: every speed-up off, e.g. every teammate
+predicted whole by ``coordination.teammates.predict`` every frame). Each frame: the same
+decision for every robot, and every pose within 1e-9 m."""
 
 from __future__ import annotations
 
@@ -32,10 +31,12 @@ def _frames(path):
 
 
 @pytest.mark.parametrize("path", shipped(), ids=lambda p: p.stem)
-def test_fast_path_matches_reference_frame_by_frame(path, monkeypatch):
+def test_fast_path_matches_reference_frame_by_frame(path):
+    from coordination.sim.reference import reference_path
+
     fast = _frames(path)
-    monkeypatch.setattr(mates.Heard, "predicted", mates.predicted_by_reference)
-    reference = _frames(path)
+    with reference_path():
+        reference = _frames(path)
     assert len(fast) == len(reference) > 0
     for frame, ((d_fast, p_fast, b_fast), (d_ref, p_ref, b_ref)) in enumerate(
         zip(fast, reference, strict=True)
@@ -63,3 +64,16 @@ def test_a_prediction_read_late_is_the_prediction_read_at_once():
     assert lazy.defender == ref.defender
     assert lazy.position == ref.position
     assert lazy.position != heard.position  # it walked toward its target
+
+
+def test_the_reference_path_turns_every_speed_up_off_and_back_on():
+    from coordination.brain.frame import Decision
+    from coordination.sim.reference import reference_path
+    from playbook.records import QUICKENED
+
+    fast_predicted, fast_init = mates.Heard.predicted, Decision.__init__
+    assert Decision in QUICKENED
+    with reference_path():
+        assert mates.Heard.predicted is mates.predicted_by_reference
+        assert Decision.__init__ is QUICKENED[Decision][0]
+    assert mates.Heard.predicted is fast_predicted and Decision.__init__ is fast_init
