@@ -2,25 +2,32 @@
 core, reported as wall seconds and real-time factor (simulated seconds per wall second).
 
     python benchmarks/sim_realtime.py [--scenario PATH] [--minutes M] [--seed S] [--repeat R]
-                                      [--profile N]
+                                      [--profile N] [--phases]
 
 The match is ``scenarios/five-a-side.yaml`` (SPL field, the spl7 playbook on both sides, five
 robots each, 6 messages a second per robot with 10 % loss, decisions at 30 Hz, physics at
 60 Hz). CPU seconds (``time.process_time``) are printed beside wall seconds: on a shared,
 busy machine they are the steadier figure. ``--repeat R`` plays the match R times (afresh each
 time, same seed) and reports the fastest. ``--profile N`` runs it under cProfile and prints the
-N most expensive functions.
+N most expensive functions. ``--phases`` plays it once more with a CPU timer around each phase
+of a frame (referee, perception, network, each robot's controller and within it the brain's
+decision and send policy, walk, physics, metrics) and prints each phase's share; the timers
+add their own cost, spread over the phases.
 
-The same match is then played once more on the reference path (every teammate predicted whole
-by ``coordination.teammates.predict`` every frame, ``predicted_by_reference``), in the same
-process, and the ratio of the CPU times printed (``--no-reference`` skips it).
+The same match is then played once more on the reference path
+(``coordination.sim.reference.reference_path``: every speed-up off, e.g. every teammate
+predicted whole by ``coordination.teammates.predict`` every frame), in the same process, and
+the ratio of the CPU times printed (``--no-reference`` skips it). Last, the peak resident
+memory of the process.
 """
 
 from __future__ import annotations
 
 import argparse
+import collections
 import cProfile
 import pstats
+import resource
 import sys
 import time
 from pathlib import Path
@@ -35,6 +42,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seed", type=int, default=None)
     p.add_argument("--repeat", type=int, default=1, metavar="R")
     p.add_argument("--profile", type=int, default=0, metavar="N")
+    p.add_argument("--phases", action="store_true", help="time each phase of a frame")
     p.add_argument("--no-reference", action="store_true", help="skip the reference run")
     args = p.parse_args(argv)
 
@@ -52,18 +60,18 @@ def main(argv: list[str] | None = None) -> int:
     print(f"simulated {sim:.0f} s in {wall:.2f} s wall ({cpu:.2f} s CPU): "
           f"real-time factor {sim / wall:.1f} (wall), {sim / cpu:.1f} (CPU)")  # fmt: skip
     print(f"goals {report['goals']}, chasers home {report['chasers']['home']}")
+    if args.phases:
+        _phases(sc)
     if not args.no_reference:
-        from coordination.brain.mates import Heard, predicted_by_reference
+        from coordination.sim.reference import reference_path
 
-        fast = Heard.predicted
-        Heard.predicted = predicted_by_reference
-        try:
+        with reference_path():
             (_, ref_cpu), ref_report = _play(sc, 1, 0)
-        finally:
-            Heard.predicted = fast
         same = "same report" if _comparable(ref_report) == _comparable(report) else "REPORTS DIFFER"
         print(f"reference path: {ref_cpu:.2f} s CPU, real-time factor {sim / ref_cpu:.1f} (CPU); "
               f"fast/reference speed-up {ref_cpu / cpu:.2f}x, {same}")  # fmt: skip
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # KiB on Linux
+    print(f"peak memory (resident) {peak:.0f} MB")
     return 0
 
 
@@ -93,6 +101,65 @@ def _play(sc, repeat: int, profile: int) -> tuple[tuple[float, float], dict]:
     if profile:
         pstats.Stats(prof, stream=sys.stdout).sort_stats("tottime").print_stats(profile)
     return best, report
+
+
+# (label, module, class, method): the phases of a frame, outermost first. A phase's time
+# includes the phases it calls (the brain's decision is inside the robot's controller).
+PHASES = (
+    ("referee, ball placements", "coordination.sim.match", "Match", "_judge"),
+    ("perception, ball filters", "coordination.sim.match", "Match", "_perceive"),
+    ("network delivery", "coordination.sim.match", "Match", "_deliver"),
+    ("robots (controllers, walk, sending)", "coordination.sim.match", "Match", "_decide"),
+    ("  controller (decode, brain, encode)", "coordination.sim.controller", "BrainController",
+     "step"),
+    ("    brain: decide", "coordination.brain.playbook_brain", "PlaybookBrain", "decide"),
+    ("    brain: send policy", "coordination.brain.playbook_brain", "PlaybookBrain",
+     "should_send"),
+    ("world: drive", "coordination.sim.world", "World", "drive"),
+    ("world: physics", "coordination.sim.world", "World", "step"),
+    ("world: read state", "coordination.sim.world", "World", "state"),
+    ("metrics", "coordination.sim.metrics", "Metrics", "frame"),
+)  # fmt: skip
+
+
+def _phases(sc) -> None:
+    """Play the match once with a CPU timer around every phase; print their shares."""
+    import importlib
+
+    from coordination.sim.match import Match
+
+    spent: collections.Counter[str] = collections.Counter()
+    calls: collections.Counter[str] = collections.Counter()
+    clock = time.process_time
+    saved = []
+    for label, module, cls_name, name in PHASES:
+        cls = getattr(importlib.import_module(module), cls_name)
+        fn = cls.__dict__[name]
+        saved.append((cls, name, fn))
+
+        def timed(*a, _fn=fn, _label=label, **k):
+            t0 = clock()
+            try:
+                return _fn(*a, **k)
+            finally:
+                spent[_label] += clock() - t0
+                calls[_label] += 1
+
+        setattr(cls, name, timed)
+    try:
+        match = Match(sc)
+        match.reset()
+        t0 = clock()
+        match.run()
+        total = clock() - t0
+    finally:
+        for cls, name, fn in saved:
+            setattr(cls, name, fn)
+    print(f"phases (timed run: {total:.2f} s CPU, {match.frame} frames):")
+    for label, *_ in PHASES:
+        each = 1e6 * spent[label] / max(1, calls[label])
+        print(f"  {label:38s} {spent[label]:7.2f} s {100 * spent[label] / total:5.1f} %  "
+              f"{calls[label]:8d} calls, {each:6.1f} us each")  # fmt: skip
 
 
 if __name__ == "__main__":
