@@ -18,6 +18,14 @@ need (the thresholds, and for 'nearest' the previous decision too).
   with every lined-up bonus taken back too, so the bonus alone never flips it. Two changes
   pass unguarded, so the guard never adds a chaser nor leaves the ball to nobody: letting go
   when a higher-numbered robot calls it off, and claiming a ball nobody else calls.
+- ``keeper`` (issue #10, docs/keeper-decider.md): the claim is kept. A chaser never lets go
+  on its own; it lets go only to a teammate that claims too and beats it pairwise (below).
+  A robot not chasing claims only within epsilon of the best of the robots not calling (the
+  seed's rule 1), and a called ball only when it also beats every caller by
+  ``handover_margin_s`` plus ``sigma_weight`` uncertainties of that caller's predicted time:
+  its claim then goes out at once, and the old chaser, hearing it, lets go. Two callers: B beats A when B is faster by more than
+  lambda, or within lambda and higher-numbered (the seed's call-off). It compares chase
+  times with the lined-up bonus taken back, so the bonus never flips a claim.
 
 Ties in the baselines go to the higher player number, as the seed's call-off does.
 """
@@ -139,12 +147,62 @@ def make_forecast(sigma_weight: float = 1.0) -> ChaserDecider:
     return forecast
 
 
+def _beats(b: tuple[int, float], a: tuple[int, float], lambda_: float) -> bool:
+    """Between two callers (player number, chase time): does ``b`` take the ball from ``a``?
+    Faster by more than ``lambda_``, or within it and higher-numbered. Antisymmetric when
+    both are seen alike, so two callers agree on which of them keeps it."""
+    (nb, tb), (na, ta) = b, a
+    if tb < ta - lambda_:
+        return True
+    return abs(ta - tb) <= lambda_ and nb > na
+
+
+# The keeper's defaults (coordination/params.py has the tunable copies).
+HANDOVER_MARGIN_S = 3.0
+KEEPER_SIGMA_WEIGHT = 1.0
+
+
+def make_keeper(
+    handover_margin_s: float = HANDOVER_MARGIN_S, sigma_weight: float = KEEPER_SIGMA_WEIGHT
+) -> ChaserDecider:
+    """The 'keeper' decider (docs/keeper-decider.md): a claim is kept until a teammate beats
+    it by ``handover_margin_s`` (s) plus ``sigma_weight`` of the claimer's uncertainties."""
+    for name, v in (("handover_margin_s", handover_margin_s), ("sigma_weight", sigma_weight)):
+        if not (0.0 <= v < math.inf):
+            raise ValueError(f"{name} must be finite and >= 0, got {v}")
+
+    def keeper(
+        me: Candidate,
+        mates: Sequence[Candidate],
+        *,
+        was_chasing: bool,
+        thresholds: Thresholds = DEFAULT_CHASER_THRESHOLDS,
+    ) -> bool:
+        if not me.chase_time < math.inf:
+            return False  # it cannot reach the ball, or nobody knows where it is
+        mine = (me.player_number, me.chase_time + me.lined_up_bonus)
+        callers = [(m.player_number, m.chase_time + m.lined_up_bonus, m.chase_sigma)
+                   for m in mates if m.calling]  # fmt: skip
+        if was_chasing:
+            return not any(_beats((n, t), mine, thresholds.lambda_) for n, t, _ in callers)
+        # Among the robots not calling, only one near the best may claim: two that both beat
+        # the caller would otherwise both take the ball over, and one of them let go again.
+        best = min((m.chase_time + m.lined_up_bonus for m in mates if not m.calling),
+                   default=math.inf)  # fmt: skip
+        if mine[1] - min(best, mine[1]) >= thresholds.epsilon:
+            return False
+        return all(mine[1] < t - handover_margin_s - sigma_weight * s for _, t, s in callers)
+
+    return keeper
+
+
 DECIDERS: Mapping[str, ChaserDecider] = MappingProxyType(
     {
         "seed": decide_chaser,
         "nearest": nearest_chases,
         "stay_bonus": make_stay_bonus(),
         "forecast": make_forecast(),
+        "keeper": make_keeper(),
     }
 )
 
@@ -152,6 +210,20 @@ DECIDERS: Mapping[str, ChaserDecider] = MappingProxyType(
 # Deciders whose team applies the same respect for the current holder to the DEFENDER
 # decision (``roles.incumbent_claim`` on distance to own goal) instead of the seed's rule.
 INCUMBENT_DEFENDER = frozenset({"forecast"})
+# Deciders whose team keeps the claim in the brain too: a CHASER stays CHASER (and calls)
+# while the ball is where a field player may not play it (deep in the own goal box, or the
+# goalie calls it there), and the slots off the ball, DEFENDER's included, are shared out by
+# least distance with the stay bonus (a robot keeps its slot unless a new share-out is better
+# by more than the bonus), instead of the seed's DEFENDER rule.
+KEEPS_CLAIM = frozenset({"keeper"})
+
+
+def configured_decider(name: str, *, handover_margin_s: float = HANDOVER_MARGIN_S,
+                       sigma_weight: float = KEEPER_SIGMA_WEIGHT) -> ChaserDecider:  # fmt: skip
+    """The decider ``name``, made with a team's settings where it has any ('keeper')."""
+    if name == "keeper":
+        return make_keeper(handover_margin_s, sigma_weight)
+    return get_decider(name)
 
 
 def get_decider(name: str) -> ChaserDecider:

@@ -29,7 +29,7 @@ import sys
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-from coordination.deciders import DECIDERS
+from coordination.deciders import DECIDERS, HANDOVER_MARGIN_S
 from coordination.roles import DEFAULT_CHASER_THRESHOLDS
 from coordination.send_policy import SEND_POLICIES
 from coordination.situational import COMM_TIMEOUT_S, FAIL_SAFES
@@ -194,6 +194,9 @@ PARAMS: tuple[Param, ...] = (
     Param("team_ball", bool, "", False, (False, True),
           "with its own sighting too old, play by the ball fused from the teammates' reports "
           "(coordination.team_ball) instead of the freshest report", "brain", sweep=False),
+    Param("handover_margin_s", float, "s", HANDOVER_MARGIN_S, (0.0, _S),
+          "the 'keeper' decider: a robot takes a called ball over only when its chase time "
+          "beats the caller's predicted one by this much plus one uncertainty of it", "brain"),
 )
 # fmt: on
 

@@ -17,6 +17,8 @@ budget_left`` (B-Human paces its budget the same way).
   happens: the last ``window`` messages must span ``window`` paces before another goes out,
   so news comes early but never spends a teammate's share. What is not spent shortens the
   pace later, so the budget lasts the game and is used.
+- ``urgent``: ``event``, but a changed claim or a claim conflict goes out past the window
+  (the 'keeper' decider hands the ball over by a claim that must be heard at once).
 """
 
 from __future__ import annotations
@@ -175,16 +177,34 @@ def event_reason(inputs: SendInputs, params: SendParams) -> str:
 
 def event(inputs: SendInputs, params: SendParams) -> Verdict:
     """Send on news (at most every ``event_fraction`` of the pace), else keep alive."""
+    return _event(inputs, params, urgent=())
+
+
+# What the ``urgent`` policy sends past the window: a claim that changed, and a claim that
+# conflicts with a teammate's. Both are rare once the claim is kept ('keeper' decider), and
+# both leave the team with two chasers or none until they are heard.
+URGENT_REASONS = ("claim", "conflict")
+
+
+def urgent(inputs: SendInputs, params: SendParams) -> Verdict:
+    """``event``, except that a changed or conflicting claim goes out past the window (still
+    no sooner than ``event_fraction`` of the pace after the last message)."""
+    return _event(inputs, params, urgent=URGENT_REASONS)
+
+
+def _event(inputs: SendInputs, params: SendParams, urgent: tuple[str, ...]) -> Verdict:
     if inputs.budget_left <= 0:
         return NOT_NOW
     since = _since(inputs)
     if since < inputs.min_interval_s:
         return NOT_NOW
     pace = pace_s(inputs)
+    reason = event_reason(inputs, params)
+    if reason in urgent and since >= params.event_fraction * pace:
+        return Verdict(True, reason)
     k = params.window
     if len(inputs.sent_at) >= k and inputs.now - inputs.sent_at[-k] < k * pace:
         return NOT_NOW  # the last k messages came faster than the budget affords
-    reason = event_reason(inputs, params)
     if reason and since >= params.event_fraction * pace:
         return Verdict(True, reason)
     if since >= keep_alive_s(pace, params):
@@ -195,7 +215,7 @@ def event(inputs: SendInputs, params: SendParams) -> Verdict:
 SendPolicy = Callable[[SendInputs, SendParams], Verdict]
 
 SEND_POLICIES: Mapping[str, SendPolicy] = MappingProxyType(
-    {"even": even, "greedy": greedy, "event": event}
+    {"even": even, "greedy": greedy, "event": event, "urgent": urgent}
 )
 # When a budget is set and the network config names no policy: the best one measured.
 DEFAULT_BUDGET_POLICY = "event"

@@ -39,7 +39,7 @@ from coordination.brain.mates import Heard, Teammates
 from coordination.brain.plan import LibraryPlaybook, PlanAnswer, PlaybookSource
 from coordination.brain.skills import BallSkills
 from coordination.chase_time import chase_time, is_lined_up
-from coordination.deciders import INCUMBENT_DEFENDER, get_decider
+from coordination.deciders import INCUMBENT_DEFENDER, KEEPS_CLAIM, configured_decider
 from coordination.messages import NO_SLOT, Decoder, TeamMessage
 from coordination.roles import Candidate, DefenderCandidate, decide_defender, incumbent_claim
 from coordination.send_policy import (
@@ -124,8 +124,13 @@ class PlaybookBrain:
         # The goalie's number, when the playbook plans a goalie.
         self._goalie = self.playbook.goalie_number
         self.is_goalie = number == self._goalie
-        self._decider = get_decider(self.config.decider)
+        self._decider = configured_decider(
+            self.config.decider, handover_margin_s=self.config.handover_margin_s
+        )
         self._incumbent_defender = self.config.decider in INCUMBENT_DEFENDER
+        self._keeps_claim = self.config.decider in KEEPS_CLAIM
+        self._claim = False  # it holds the on-ball slot of a chase_time formation
+        self._was_claim = False  # it called the ball after its last decision
         self._send_policy = get_send_policy(self.config.send_policy)
         self._sent: TeamMessage | None = None  # the last message sent, and when (below)
         self._sent_at: tuple[float, ...] = ()
@@ -197,7 +202,7 @@ class PlaybookBrain:
             chase_time_s=self._chase_time,
             distance_to_own_goal_m=math.dist((x, y), self._own_goal),
             role=d.role if d is not None else "NONE",
-            calling=d.chasing if d is not None else False,
+            calling=self._calls(d),
             fallen=p.fallen,
             sequence=self._sequence,
             target_field=d.target[:2] if d is not None else None,
@@ -205,6 +210,13 @@ class PlaybookBrain:
             lined_up=self._lined_up,
             slot=self._slot,
         )
+
+    def _calls(self, d: Decision | None) -> bool:
+        """Whether it calls the ball: it plays it, or (a team that keeps the claim) it holds
+        the CHASER slot while the ball is where it may not play it."""
+        if d is None:
+            return False
+        return d.chasing or (self._keeps_claim and self._claim)
 
     def sent(self, msg: TeamMessage, now: float) -> None:
         """``msg`` left this robot at ``now``: what teammates now believe of it."""
@@ -225,14 +237,14 @@ class PlaybookBrain:
             return False
         x, y, _ = p.pose
         ball = p.ball if math.isfinite(p.ball_age) else None
-        current = Said(d.role, d.chasing, self._slot, ball, (x, y))
+        current = Said(d.role, self._calls(d), self._slot, ball, (x, y))
         last = None
         if self._sent is not None:
             m = self._sent
             since = g.now - self._sent_at[-1]
             last = Said(m.role, m.calling, m.slot, reported_ball(m), predicted_pose(m, since)[:2])
         since_sent = self._sent_at[-1] if self._sent_at else -math.inf
-        conflict = d.chasing and any(
+        conflict = self._calls(d) and any(
             h.msg.calling and h.at > since_sent
             for h in self.mates.recent(g.now, g.active, self._dead_period(g)).values()
         )
@@ -281,6 +293,7 @@ class PlaybookBrain:
 
     def decide(self, p: Perceived, g: GameInfo) -> Decision:
         cfg = self.config
+        self._was_claim, self._claim = self._calls(self.last), False
         mates = self.mates.recent(g.now, g.active, self._dead_period(g))
         ball, lost_for, frames = self._belief(p, mates, g.now)
         known = math.isfinite(lost_for)
@@ -450,6 +463,9 @@ class PlaybookBrain:
         t = f.plan.target(index)
         on_ball = math.hypot(t.x - f.ball[0], t.y - f.ball[1]) < ON_BALL_M
         chasing = f.known and on_ball and field_player_may_chase(f.ball, self.field)
+        self._claim = f.known and on_ball and f.plan.assign == "chase_time"
+        if self._claim and not chasing:
+            return self._outside_box(t.x, t.y, t.heading), t.role, t.sub_role, False
         return (t.x, t.y, t.heading), t.role, t.sub_role, chasing
 
     def _debounced_slot(self, f: _Frame, index: int) -> int:
@@ -507,16 +523,25 @@ class PlaybookBrain:
             return self._share_out(f, f.mates, first=0)
         field_mates = [h for n, h in f.mates.items() if n != self._goalie]
         bonus = self.config.chase.lined_up_bonus_s if self._lined_up else 0.0
-        me = Candidate(self.number, self._chase_time, self._chasing,
+        was = self._was_claim if self._keeps_claim else self._chasing
+        me = Candidate(self.number, self._chase_time, was,
                        _dist(f.p.pose, f.ball) if f.known else math.inf, 0.0, bonus)  # fmt: skip
         chasing = self._decider(
-            me, [h.chaser for h in field_mates], was_chasing=self._chasing,
+            me, [h.chaser for h in field_mates], was_chasing=was,
             thresholds=self.config.chaser_thresholds,
         )  # fmt: skip
-        if chasing and f.known and field_player_may_chase(f.ball, self.field):
+        if (
+            chasing
+            and f.known
+            and (self._keeps_claim or field_player_may_chase(f.ball, self.field))
+        ):
             return 0
         if n_slots < 2:
             return 0
+        if self._keeps_claim:
+            # Every slot off the ball, DEFENDER's too, by least distance with the stay bonus.
+            pool = {h.msg.player_number: h for h in field_mates if not h.msg.calling}
+            return self._share_out(f, pool, first=1)
         # Only the second slot is the seed's DEFENDER, whatever the roles of the later ones.
         self._in_defender_slot = self._last_slot == ("chase_time", 1)
         me_d = DefenderCandidate(self.number, _dist(f.p.pose, self._own_goal),

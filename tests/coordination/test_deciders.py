@@ -10,8 +10,10 @@ from hypothesis import strategies as st
 
 from coordination.deciders import (
     DECIDERS,
+    configured_decider,
     get_decider,
     make_forecast,
+    make_keeper,
     make_stay_bonus,
     nearest_chases,
 )
@@ -23,16 +25,16 @@ def c(number, chase_time, calling=False, ball_distance=math.inf):
 
 
 def test_registry_names():
-    assert set(DECIDERS) == {"seed", "nearest", "stay_bonus", "forecast"}
+    assert set(DECIDERS) == {"seed", "nearest", "stay_bonus", "forecast", "keeper"}
     assert get_decider("seed") is decide_chaser
 
 
 def test_unknown_decider_names_the_known_ones():
-    with pytest.raises(KeyError, match="seed, nearest, stay_bonus, forecast"):
+    with pytest.raises(KeyError, match="seed, nearest, stay_bonus, forecast, keeper"):
         get_decider("telepathy")
 
 
-@pytest.mark.parametrize("name", ["seed", "nearest", "stay_bonus", "forecast"])
+@pytest.mark.parametrize("name", ["seed", "nearest", "stay_bonus", "forecast", "keeper"])
 def test_same_call_signature(name):
     decide = get_decider(name)
     me, mates = c(2, 1.0, ball_distance=0.5), [c(3, 4.0, ball_distance=2.0)]
@@ -138,12 +140,61 @@ def test_forecast_is_the_seed_rule_on_fresh_unbonused_data_without_lower_chasers
             assert FORECAST(me, mates, was_chasing=was) == decide_chaser(me, mates, was_chasing=was)
 
 
+KEEPER = make_keeper(handover_margin_s=3.0, sigma_weight=1.0)
+
+
+# Default thresholds: epsilon 0.5, lambda 1.0; a takeover needs 3 s plus one sigma.
+@pytest.mark.parametrize(
+    ("why", "me", "mates", "was_chasing", "expected"),
+    [
+        ("nobody calls: the seed's rule 1", f(2, 2.0), [f(3, 2.3)], False, True),
+        ("nobody calls, not near the best", f(2, 3.0), [f(3, 2.3)], False, False),
+        # 2.0 vs 4.9: the seed's rule 3 (lambda 1) would take it; the keeper needs 3 s.
+        ("a caller is kept under the margin", f(2, 2.0), [f(3, 4.9, True)], False, False),
+        ("...and taken over past it", f(2, 1.0), [f(3, 4.1, True)], False, True),
+        # 1.0 < 5.1 - 3 - 1.5 = 0.6 fails: an old claim needs a larger lead.
+        ("an old claim needs more", f(2, 1.0), [f(3, 5.1, True, sigma=1.5)], False, False),
+        ("...and gets it", f(2, 0.5), [f(3, 5.1, True, sigma=1.5)], False, True),
+        # Both 2 and 4 beat the caller; only the one near the best of them claims.
+        ("two could take over: the better", f(2, 1.0), [f(3, 9.0, True), f(4, 2.0)], False, True),
+        ("...not the worse", f(4, 2.0), [f(3, 9.0, True), f(2, 1.0)], False, False),
+        # A chaser never lets go on its own, however far behind a robot not calling.
+        ("a chaser keeps it", f(2, 9.0, True), [f(3, 1.0)], True, True),
+        # Two callers: faster by more than lambda wins, within lambda the higher number.
+        ("two callers: much faster keeps", f(2, 1.0, True), [f(3, 2.5, True)], True, True),
+        ("two callers: much slower lets go", f(3, 2.5, True), [f(2, 1.0, True)], True, False),
+        ("two callers, a tie: higher keeps", f(3, 2.0, True), [f(2, 1.5, True)], True, True),
+        ("two callers, a tie: lower lets go", f(2, 1.5, True), [f(3, 2.0, True)], True, False),
+        # The lined-up bonus is taken back: 1.5 + 1.0 against 2.0 is a tie, so 3 keeps.
+        ("the bonus decides nothing", f(2, 1.5, True, bonus=1.0), [f(3, 2.0, True)], True, False),
+        ("...nor starts a takeover", f(2, 0.5, bonus=1.0), [f(3, 4.0, True)], False, False),
+        ("it cannot reach the ball", f(2, math.inf, True), [f(3, 9.0)], True, False),
+    ],
+)
+def test_keeper(why, me, mates, was_chasing, expected):
+    assert KEEPER(me, mates, was_chasing=was_chasing) is expected, why
+
+
+def test_keeper_rejects_bad_settings():
+    with pytest.raises(ValueError):
+        make_keeper(handover_margin_s=-1.0)
+    with pytest.raises(ValueError):
+        make_keeper(sigma_weight=math.inf)
+
+
+def test_configured_decider_applies_the_margin():
+    me, mates = f(2, 1.0), [f(3, 2.5, True)]
+    assert configured_decider("keeper", handover_margin_s=1.0)(me, mates, was_chasing=False)
+    assert not configured_decider("keeper")(me, mates, was_chasing=False)
+    assert configured_decider("seed") is decide_chaser
+
+
 def test_forecast_rejects_bad_weight():
     with pytest.raises(ValueError):
         make_forecast(-1.0)
 
 
-@pytest.mark.parametrize("name", ["seed", "forecast"])
+@pytest.mark.parametrize("name", ["seed", "forecast", "keeper"])
 @settings(max_examples=200, deadline=None)
 @given(
     times=st.lists(st.floats(0.0, 20.0), min_size=1, max_size=6),

@@ -13,10 +13,12 @@ from coordination.send_policy import (
     Said,
     SendInputs,
     SendParams,
+    Verdict,
     default_policy,
     event,
     get_send_policy,
     pace_s,
+    urgent,
 )
 
 PARAMS = SendParams(ball_moved_m=0.5, pose_moved_m=0.5, event_fraction=0.3,
@@ -132,11 +134,25 @@ def test_the_window_holds_back_a_burst():
     assert event(replace(burst, sent_at=(92.0, 98.0, 99.0)), PARAMS).send
 
 
+def test_urgent_sends_a_claim_past_the_window():
+    """'urgent' is 'event' except that a changed or conflicting claim jumps the window, still
+    no sooner than event_fraction (0.75 s) of the pace after the last message."""
+    burst = replace(inputs(conflict=True), sent_at=(97.0, 98.0, 99.0))
+    assert urgent(burst, PARAMS) == Verdict(True, "conflict")
+    claim = replace(burst, conflict=False, current=replace(SAID, calling=True))
+    assert urgent(claim, PARAMS) == Verdict(True, "claim")
+    assert not urgent(replace(claim, sent_at=(97.0, 98.0, 99.5)), PARAMS).send  # 0.5 s ago
+    # Other news waits for the window, as with 'event'.
+    ball = replace(burst, conflict=False, current=replace(SAID, ball=(9.0, 0.0)))
+    assert not urgent(ball, PARAMS).send
+    assert not urgent(replace(claim, budget_left=0.0), PARAMS).send
+
+
 def test_registry_and_defaults():
-    assert set(SEND_POLICIES) == {"even", "greedy", "event"}
+    assert set(SEND_POLICIES) == {"even", "greedy", "event", "urgent"}
     assert default_policy(None) == "even"
     assert default_policy(1200) == DEFAULT_BUDGET_POLICY == "event"
-    with pytest.raises(KeyError, match="even, greedy, event"):
+    with pytest.raises(KeyError, match="even, greedy, event, urgent"):
         get_send_policy("carrier-pigeon")
     with pytest.raises(ValueError):
         SendParams(event_fraction=-0.1)
