@@ -147,29 +147,59 @@ def make_forecast(sigma_weight: float = 1.0) -> ChaserDecider:
     return forecast
 
 
-def _beats(b: tuple[int, float], a: tuple[int, float], lambda_: float) -> bool:
+def _beats(b: tuple[int, float], a: tuple[int, float], lambda_: float,
+           newer: bool | None = None) -> bool:  # fmt: skip
     """Between two callers (player number, chase time): does ``b`` take the ball from ``a``?
-    Faster by more than ``lambda_``, or within it and higher-numbered. Antisymmetric when
-    both are seen alike, so two callers agree on which of them keeps it."""
+    Faster by more than ``lambda_``; or within it, the newer claim (``newer``: True when
+    ``b``'s is, None when neither is clearly newer) or else the higher number. Antisymmetric
+    when both are seen alike, so two callers agree on which of them keeps it."""
     (nb, tb), (na, ta) = b, a
     if tb < ta - lambda_:
         return True
-    return abs(ta - tb) <= lambda_ and nb > na
+    if abs(ta - tb) > lambda_:
+        return False
+    return newer if newer is not None else nb > na
 
 
 # The keeper's defaults (coordination/params.py has the tunable copies).
-HANDOVER_MARGIN_S = 3.0
+HANDOVER_MARGIN_S = 5.0
+HANDOVER_RATIO = 0.25
+CLAIM_HOLD_S = 10.0
+CLAIM_ORDER_S = 2.0
 KEEPER_SIGMA_WEIGHT = 1.0
 
 
+def _newer(b: float, a: float, order_s: float) -> bool | None:
+    """Is a claim ``b`` s old newer than one ``a`` s old? None when they are less than
+    ``order_s`` apart (an unknown age, ``math.inf``, is older than any known one)."""
+    if a == b:
+        return None
+    if math.isinf(a) or math.isinf(b) or abs(a - b) > order_s:
+        return b < a
+    return None
+
+
 def make_keeper(
-    handover_margin_s: float = HANDOVER_MARGIN_S, sigma_weight: float = KEEPER_SIGMA_WEIGHT
+    handover_margin_s: float = HANDOVER_MARGIN_S,
+    sigma_weight: float = KEEPER_SIGMA_WEIGHT,
+    handover_ratio: float = HANDOVER_RATIO,
+    claim_hold_s: float = CLAIM_HOLD_S,
+    claim_order_s: float = CLAIM_ORDER_S,
 ) -> ChaserDecider:
     """The 'keeper' decider (docs/keeper-decider.md): a claim is kept until a teammate beats
-    it by ``handover_margin_s`` (s) plus ``sigma_weight`` of the claimer's uncertainties."""
-    for name, v in (("handover_margin_s", handover_margin_s), ("sigma_weight", sigma_weight)):
+    it by ``handover_margin_s`` (s) plus ``sigma_weight`` of the claimer's uncertainties,
+    needing at most ``handover_ratio`` of the claimer's time, and never in the first
+    ``claim_hold_s`` (s) of a claim. Two callers within lambda of each other: the newer
+    claim keeps it when they differ in age by more than ``claim_order_s`` (s) (it was made
+    by beating the older), else the higher number."""
+    for name, v in (("handover_margin_s", handover_margin_s), ("sigma_weight", sigma_weight),
+                    ("claim_hold_s", claim_hold_s)):  # fmt: skip
         if not (0.0 <= v < math.inf):
             raise ValueError(f"{name} must be finite and >= 0, got {v}")
+    if not claim_order_s >= 0.0:
+        raise ValueError(f"claim_order_s must be >= 0, got {claim_order_s}")
+    if not 0.0 < handover_ratio <= 1.0:
+        raise ValueError(f"handover_ratio must be > 0 and <= 1, got {handover_ratio}")
 
     def keeper(
         me: Candidate,
@@ -181,17 +211,25 @@ def make_keeper(
         if not me.chase_time < math.inf:
             return False  # it cannot reach the ball, or nobody knows where it is
         mine = (me.player_number, me.chase_time + me.lined_up_bonus)
-        callers = [(m.player_number, m.chase_time + m.lined_up_bonus, m.chase_sigma)
-                   for m in mates if m.calling]  # fmt: skip
+        callers = [(m.player_number, m.chase_time + m.lined_up_bonus, m.chase_sigma,
+                    m.claim_age) for m in mates if m.calling]  # fmt: skip
         if was_chasing:
-            return not any(_beats((n, t), mine, thresholds.lambda_) for n, t, _ in callers)
+            return not any(
+                _beats((n, t), mine, thresholds.lambda_,
+                       newer=_newer(age, me.claim_age, claim_order_s))
+                for n, t, _, age in callers
+            )  # fmt: skip
         # Among the robots not calling, only one near the best may claim: two that both beat
         # the caller would otherwise both take the ball over, and one of them let go again.
         best = min((m.chase_time + m.lined_up_bonus for m in mates if not m.calling),
                    default=math.inf)  # fmt: skip
         if mine[1] - min(best, mine[1]) >= thresholds.epsilon:
             return False
-        return all(mine[1] < t - handover_margin_s - sigma_weight * s for _, t, s in callers)
+        return all(
+            mine[1] < t - handover_margin_s - sigma_weight * s and mine[1] < handover_ratio * t
+            and age >= claim_hold_s
+            for _, t, s, age in callers
+        )  # fmt: skip
 
     return keeper
 
@@ -219,10 +257,13 @@ KEEPS_CLAIM = frozenset({"keeper"})
 
 
 def configured_decider(name: str, *, handover_margin_s: float = HANDOVER_MARGIN_S,
-                       sigma_weight: float = KEEPER_SIGMA_WEIGHT) -> ChaserDecider:  # fmt: skip
+                       handover_ratio: float = HANDOVER_RATIO,
+                       claim_hold_s: float = CLAIM_HOLD_S,
+                       claim_order_s: float = CLAIM_ORDER_S) -> ChaserDecider:  # fmt: skip
     """The decider ``name``, made with a team's settings where it has any ('keeper')."""
     if name == "keeper":
-        return make_keeper(handover_margin_s, sigma_weight)
+        return make_keeper(handover_margin_s, handover_ratio=handover_ratio,
+                           claim_hold_s=claim_hold_s, claim_order_s=claim_order_s)  # fmt: skip
     return get_decider(name)
 
 

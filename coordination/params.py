@@ -29,7 +29,13 @@ import sys
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-from coordination.deciders import DECIDERS, HANDOVER_MARGIN_S
+from coordination.deciders import (
+    CLAIM_HOLD_S,
+    CLAIM_ORDER_S,
+    DECIDERS,
+    HANDOVER_MARGIN_S,
+    HANDOVER_RATIO,
+)
 from coordination.roles import DEFAULT_CHASER_THRESHOLDS
 from coordination.send_policy import SEND_POLICIES
 from coordination.situational import COMM_TIMEOUT_S, FAIL_SAFES
@@ -197,6 +203,15 @@ PARAMS: tuple[Param, ...] = (
     Param("handover_margin_s", float, "s", HANDOVER_MARGIN_S, (0.0, _S),
           "the 'keeper' decider: a robot takes a called ball over only when its chase time "
           "beats the caller's predicted one by this much plus one uncertainty of it", "brain"),
+    Param("handover_ratio", float, "", HANDOVER_RATIO, (0.0, 1.0),
+          "the 'keeper' decider: ... and is at most this fraction of the caller's", "brain",
+          lo_open=True),
+    Param("claim_hold_s", float, "s", CLAIM_HOLD_S, (0.0, _S),
+          "the 'keeper' decider: nobody takes a claim over in its first this many seconds "
+          "(as heard)", "brain"),
+    Param("claim_order_s", float, "s", CLAIM_ORDER_S, (0.0, _S),
+          "the 'keeper' decider: of two callers whose claims differ in age by more than this, "
+          "the newer keeps the ball when they are within lambda", "brain"),
 )
 # fmt: on
 

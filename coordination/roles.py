@@ -178,7 +178,9 @@ class Candidate:
     the ball (it is chasing). ball_distance (m) is only read by the 'nearest' baseline
     decider; ``math.inf`` means unknown. Read only by the 'forecast' decider: chase_sigma
     (s), the uncertainty of a predicted chase time, and lined_up_bonus (s), the lined-up
-    bonus already taken off chase_time (0 when it is not lined up)."""
+    bonus already taken off chase_time (0 when it is not lined up). Read only by the
+    'keeper' decider: claim_age (s), how long the deciding robot has heard it call the ball
+    (``math.inf``: longer than anyone remembers, or not known)."""
 
     player_number: int
     chase_time: float
@@ -186,6 +188,7 @@ class Candidate:
     ball_distance: float = math.inf
     chase_sigma: float = 0.0
     lined_up_bonus: float = 0.0
+    claim_age: float = math.inf
 
 
 def decide_chaser(

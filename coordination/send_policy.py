@@ -17,7 +17,7 @@ budget_left`` (B-Human paces its budget the same way).
   happens: the last ``window`` messages must span ``window`` paces before another goes out,
   so news comes early but never spends a teammate's share. What is not spent shortens the
   pace later, so the budget lasts the game and is used.
-- ``urgent``: ``event``, but a changed claim or a claim conflict goes out past the window
+- ``urgent``: ``event``, but a changed claim or slot or a claim conflict goes out past the window
   (the 'keeper' decider hands the ball over by a claim that must be heard at once).
 """
 
@@ -180,15 +180,15 @@ def event(inputs: SendInputs, params: SendParams) -> Verdict:
     return _event(inputs, params, urgent=())
 
 
-# What the ``urgent`` policy sends past the window: a claim that changed, and a claim that
-# conflicts with a teammate's. Both are rare once the claim is kept ('keeper' decider), and
-# both leave the team with two chasers or none until they are heard.
-URGENT_REASONS = ("claim", "conflict")
+# What the ``urgent`` policy sends past the window: a claim or slot that changed, and a claim
+# that conflicts with a teammate's. All are rare once the claim is kept ('keeper' decider),
+# and each leaves teammates deciding on a role that is no longer held until it is heard.
+URGENT_REASONS = ("claim", "role", "conflict")
 
 
 def urgent(inputs: SendInputs, params: SendParams) -> Verdict:
-    """``event``, except that a changed or conflicting claim goes out past the window (still
-    no sooner than ``event_fraction`` of the pace after the last message)."""
+    """``event``, except that a changed claim or slot, or a conflicting claim, goes out past
+    the window (still no sooner than ``event_fraction`` of the pace after the last one)."""
     return _event(inputs, params, urgent=URGENT_REASONS)
 
 

@@ -28,17 +28,20 @@ class Heard:
     DEFENDER decisions and its position, as the message said them (worked out once when it
     arrives) or as predicted at some moment (``predicted``)."""
 
-    __slots__ = ("msg", "at", "ball", "chaser", "defender", "position")
+    __slots__ = ("msg", "at", "called_at", "ball", "chaser", "defender", "position")
 
-    def __init__(self, msg: TeamMessage, at: float) -> None:
+    def __init__(self, msg: TeamMessage, at: float, called_at: float = math.inf) -> None:
         self.msg = msg
         self.at = at
+        # When this robot first heard the call it is still making (inf: it does not call).
+        self.called_at = called_at if msg.calling else math.inf
         x, y, th = msg.pose_field
         bx, by = msg.ball_relative
         c, s = math.cos(th), math.sin(th)
         self.ball = (x + c * bx - s * by, y + s * bx + c * by)
         self.chaser = Candidate(msg.player_number, msg.chase_time_s, msg.calling,
-                                math.hypot(bx, by) if msg.ball_seen else math.inf)  # fmt: skip
+                                math.hypot(bx, by) if msg.ball_seen else math.inf,
+                                claim_age=_claim_age(at, self.called_at))  # fmt: skip
         self.defender = DefenderCandidate(
             msg.player_number, msg.distance_to_own_goal_m, msg.role == DEFENDER
         )
@@ -62,12 +65,14 @@ class Predicted(Heard):
     holding its kick-off slot never reads the chase time, and a robot keeping its share of
     the slots never reads the position."""
 
-    __slots__ = ("_args", "_age", "_pose", "_chaser", "_defender")
+    __slots__ = ("_args", "_age", "_now", "_pose", "_chaser", "_defender")
 
     def __init__(self, heard: Heard, now: float, ball: Point | None, *args: object) -> None:
         self.msg, self.at, self.ball = heard.msg, heard.at, heard.ball
+        self.called_at = heard.called_at
         self._args = (ball, heard.defender.claims_defender, *args)
         self._age = max(0.0, now - heard.at)
+        self._now = now
         self._pose = self._chaser = self._defender = None
 
     @property
@@ -96,7 +101,8 @@ class Predicted(Heard):
             distance = math.hypot(ball[0] - x, ball[1] - y) if ball is not None else math.inf
             bonus = lined_up_bonus_s if msg.lined_up else 0.0
             self._chaser = Candidate(msg.player_number, ct, msg.calling, distance,
-                                     chase_sigma(params, age), bonus)  # fmt: skip
+                                     chase_sigma(params, age), bonus,
+                                     _claim_age(self._now, self.called_at))  # fmt: skip
         return self._chaser
 
 
@@ -112,14 +118,21 @@ def predicted_by_reference(
                 robot=robot, params=params)  # fmt: skip
     out = Heard.__new__(Heard)
     out.msg, out.at, out.ball = heard.msg, heard.at, heard.ball
+    out.called_at = heard.called_at
     x, y = out.position = p.pose[:2]
     distance = math.hypot(ball[0] - x, ball[1] - y) if ball is not None else math.inf
     bonus = lined_up_bonus_s if heard.msg.lined_up else 0.0
     out.chaser = Candidate(heard.msg.player_number, p.chase_time_s, heard.msg.calling,
-                           distance, p.chase_sigma_s, bonus)  # fmt: skip
+                           distance, p.chase_sigma_s, bonus,
+                           _claim_age(now, heard.called_at))  # fmt: skip
     out.defender = DefenderCandidate(heard.msg.player_number, math.dist(out.position, own_goal),
                                      heard.defender.claims_defender)  # fmt: skip
     return out
+
+
+def _claim_age(now: float, called_at: float) -> float:
+    """How long a call heard first at ``called_at`` has gone on at ``now`` (inf: no call)."""
+    return max(0.0, now - called_at) if math.isfinite(called_at) else math.inf
 
 
 class Teammates:
@@ -140,7 +153,9 @@ class Teammates:
             old = self.heard.get(msg.player_number)
             # Sequence numbers wrap at 2**16: newer is "ahead by less than half the range".
             if old is None or (msg.sequence - old.msg.sequence) % 0x10000 < 0x8000:
-                self.heard[msg.player_number] = Heard(msg, now)
+                # A call goes on from the message that started it.
+                called_at = old.called_at if old is not None and old.msg.calling else now
+                self.heard[msg.player_number] = Heard(msg, now, called_at)
             self.last_heard = now
 
     def recent(self, now: float, active: frozenset[int], timeout_s: float) -> dict[int, Heard]:

@@ -125,12 +125,15 @@ class PlaybookBrain:
         self._goalie = self.playbook.goalie_number
         self.is_goalie = number == self._goalie
         self._decider = configured_decider(
-            self.config.decider, handover_margin_s=self.config.handover_margin_s
-        )
+            self.config.decider, handover_margin_s=self.config.handover_margin_s,
+            handover_ratio=self.config.handover_ratio, claim_hold_s=self.config.claim_hold_s,
+            claim_order_s=self.config.claim_order_s,
+        )  # fmt: skip
         self._incumbent_defender = self.config.decider in INCUMBENT_DEFENDER
         self._keeps_claim = self.config.decider in KEEPS_CLAIM
         self._claim = False  # it holds the on-ball slot of a chase_time formation
         self._was_claim = False  # it called the ball after its last decision
+        self._claim_since = math.inf  # when its current call began
         self._send_policy = get_send_policy(self.config.send_policy)
         self._sent: TeamMessage | None = None  # the last message sent, and when (below)
         self._sent_at: tuple[float, ...] = ()
@@ -294,6 +297,10 @@ class PlaybookBrain:
     def decide(self, p: Perceived, g: GameInfo) -> Decision:
         cfg = self.config
         self._was_claim, self._claim = self._calls(self.last), False
+        if not self._was_claim:
+            self._claim_since = math.inf
+        elif math.isinf(self._claim_since):
+            self._claim_since = g.now
         mates = self.mates.recent(g.now, g.active, self._dead_period(g))
         ball, lost_for, frames = self._belief(p, mates, g.now)
         known = math.isfinite(lost_for)
@@ -463,7 +470,9 @@ class PlaybookBrain:
         t = f.plan.target(index)
         on_ball = math.hypot(t.x - f.ball[0], t.y - f.ball[1]) < ON_BALL_M
         chasing = f.known and on_ball and field_player_may_chase(f.ball, self.field)
-        self._claim = f.known and on_ball and f.plan.assign == "chase_time"
+        # Slot 0 of a chase_time formation is the ball's, wherever the playbook puts its
+        # target (out of the goal box, say).
+        self._claim = f.known and index == 0 and f.plan.assign == "chase_time"
         if self._claim and not chasing:
             return self._outside_box(t.x, t.y, t.heading), t.role, t.sub_role, False
         return (t.x, t.y, t.heading), t.role, t.sub_role, chasing
@@ -524,12 +533,18 @@ class PlaybookBrain:
         field_mates = [h for n, h in f.mates.items() if n != self._goalie]
         bonus = self.config.chase.lined_up_bonus_s if self._lined_up else 0.0
         was = self._was_claim if self._keeps_claim else self._chasing
+        age = f.g.now - self._claim_since if was else math.inf
         me = Candidate(self.number, self._chase_time, was,
-                       _dist(f.p.pose, f.ball) if f.known else math.inf, 0.0, bonus)  # fmt: skip
-        chasing = self._decider(
-            me, [h.chaser for h in field_mates], was_chasing=was,
-            thresholds=self.config.chaser_thresholds,
-        )  # fmt: skip
+                       _dist(f.p.pose, f.ball) if f.known else math.inf, 0.0, bonus, age)  # fmt: skip
+        if self._keeps_claim and self._goalie_calls(f):
+            # The goalie plays the ball in its area: the field claim stands still meanwhile
+            # (the chase times of a ball being cleared would hand it round for nothing).
+            chasing = was and math.isfinite(self._chase_time)
+        else:
+            chasing = self._decider(
+                me, [h.chaser for h in field_mates], was_chasing=was,
+                thresholds=self.config.chaser_thresholds,
+            )  # fmt: skip
         if (
             chasing
             and f.known

@@ -140,7 +140,8 @@ def test_forecast_is_the_seed_rule_on_fresh_unbonused_data_without_lower_chasers
             assert FORECAST(me, mates, was_chasing=was) == decide_chaser(me, mates, was_chasing=was)
 
 
-KEEPER = make_keeper(handover_margin_s=3.0, sigma_weight=1.0)
+KEEPER = make_keeper(handover_margin_s=3.0, sigma_weight=1.0, handover_ratio=1.0,
+                     claim_hold_s=0.0, claim_order_s=2.0)  # fmt: skip
 
 
 # Default thresholds: epsilon 0.5, lambda 1.0; a takeover needs 3 s plus one sigma.
@@ -175,16 +176,50 @@ def test_keeper(why, me, mates, was_chasing, expected):
     assert KEEPER(me, mates, was_chasing=was_chasing) is expected, why
 
 
+def k(number, chase_time, calling=False, age=math.inf):
+    return Candidate(number, chase_time, calling, claim_age=age)
+
+
+# The claim's age: within lambda (1 s) of each other, the newer claim (by more than 2 s)
+# keeps it; a claim younger than the hold (10 s) is never taken over; a takeover needs at
+# most a quarter of the caller's time.
+STRICT = make_keeper(handover_margin_s=3.0, handover_ratio=0.25, claim_hold_s=10.0,
+                     claim_order_s=2.0)  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    ("why", "me", "mates", "was_chasing", "expected"),
+    [
+        ("a tie, my claim newer", k(2, 2.0, True, 1.0), [k(3, 1.5, True, 30.0)], True, True),
+        ("a tie, its claim newer", k(3, 1.5, True, 30.0), [k(2, 2.0, True, 1.0)], True, False),
+        ("a tie, as old: the number", k(2, 2.0, True, 5.0), [k(3, 1.5, True, 6.0)], True, False),
+        ("newer but slower by lambda", k(2, 3.0, True, 1.0), [k(3, 1.5, True, 30.0)], True, False),
+        ("a known age is newer than none", k(2, 2.0, True, 30.0), [k(3, 1.5, True)], True, True),
+        ("past margin and ratio, old claim", k(2, 2.0), [k(3, 9.0, True, 11.0)], False, True),
+        ("a claim in its hold", k(2, 2.0), [k(3, 9.0, True, 9.0)], False, False),
+        ("past the margin, not the ratio", k(2, 2.0), [k(3, 6.0, True, 60.0)], False, False),
+    ],
+)
+def test_keeper_claim_age_and_ratio(why, me, mates, was_chasing, expected):
+    assert STRICT(me, mates, was_chasing=was_chasing) is expected, why
+
+
 def test_keeper_rejects_bad_settings():
     with pytest.raises(ValueError):
         make_keeper(handover_margin_s=-1.0)
     with pytest.raises(ValueError):
         make_keeper(sigma_weight=math.inf)
+    with pytest.raises(ValueError):
+        make_keeper(handover_ratio=0.0)
+    with pytest.raises(ValueError):
+        make_keeper(claim_order_s=-1.0)
 
 
 def test_configured_decider_applies_the_margin():
     me, mates = f(2, 1.0), [f(3, 2.5, True)]
-    assert configured_decider("keeper", handover_margin_s=1.0)(me, mates, was_chasing=False)
+    loose = configured_decider("keeper", handover_margin_s=1.0, handover_ratio=1.0,
+                               claim_hold_s=0.0)  # fmt: skip
+    assert loose(me, mates, was_chasing=False)
     assert not configured_decider("keeper")(me, mates, was_chasing=False)
     assert configured_decider("seed") is decide_chaser
 
