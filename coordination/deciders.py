@@ -162,8 +162,8 @@ def _beats(b: tuple[int, float], a: tuple[int, float], lambda_: float,
 
 
 # The keeper's defaults (coordination/params.py has the tunable copies).
-HANDOVER_MARGIN_S = 5.0
-HANDOVER_RATIO = 0.25
+HANDOVER_MARGIN_S = 6.0
+HANDOVER_RATIO = 0.2
 CLAIM_HOLD_S = 10.0
 CLAIM_ORDER_S = 2.0
 KEEPER_SIGMA_WEIGHT = 1.0

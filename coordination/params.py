@@ -183,7 +183,7 @@ PARAMS: tuple[Param, ...] = (
           "perception", sweep=False),
     # -- issue #10: team play under the message budget --
     Param("pacing", str, "", None, tuple(SEND_POLICIES),
-          "the robots' send policy (coordination.send_policy); null: event with a budget, "
+          "the robots' send policy (coordination.send_policy); null: urgent with a budget, "
           "even without", "network", nullable=True),
     Param("fail_safe", str, "", "zones", FAIL_SAFES,
           "the communication fail-safe: the seed's backup positions clearing the back third, "

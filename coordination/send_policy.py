@@ -218,7 +218,7 @@ SEND_POLICIES: Mapping[str, SendPolicy] = MappingProxyType(
     {"even": even, "greedy": greedy, "event": event, "urgent": urgent}
 )
 # When a budget is set and the network config names no policy: the best one measured.
-DEFAULT_BUDGET_POLICY = "event"
+DEFAULT_BUDGET_POLICY = "urgent"
 # Without a budget: the seed era's fixed rate.
 DEFAULT_POLICY = "even"
 

@@ -158,10 +158,12 @@ def backup_should_chase(ball: Point, field: FieldGeometry) -> bool:
 
 # Beyond the seed (issue #10): in a total breakdown each field player also owns the part of
 # the field nearest its backup position and chases the ball there, so that with no messages
-# at all one robot still goes to the ball. A robot already chasing keeps the ball until
-# another backup position is nearer to it by this margin (m), so a ball on a zone's edge is
-# not dropped and taken up frame after frame.
-ZONE_KEEP_MARGIN_M = 0.3
+# at all one robot still goes to the ball. A robot already chasing may keep the ball until
+# another backup position is nearer to it by a margin (m). The default is none: every robot
+# judges the edge on its own ball estimate, so a margin makes two robots chase whenever the
+# ball is near an edge (total-breakdown, 3 min, seeds 4-5: one chaser 0.75 with 0.3 m, 0.87
+# with none), while a ball dropped at an edge is taken up by the neighbour at once.
+ZONE_KEEP_MARGIN_M = 0.0
 # The fail-safes by name: the seed's (backup positions, clear the back third) and zones.
 FAIL_SAFES = ("seed", "zones")
 
@@ -215,13 +217,19 @@ def fail_safe_should_chase(
     field: FieldGeometry,
     *,
     chasing: bool,
+    goalie: bool = False,
 ) -> bool:
     """Whether a field player in the fail-safe ``kind`` chases: 'seed' clears balls in the
     back third; 'zones' also owns its zone (see ``zone_should_chase``) and clears the back
-    third only in its own zone."""
+    third only in its own zone, and with a goalie on the field (``goalie``) leaves it the
+    ball within ``GOALIE_NEAR_MARGIN_M`` of the goal box: a goalie that hears no field
+    player claim chases there (``goalie_should_chase``)."""
     if kind == "seed":
         return backup_should_chase(ball, field)
     if kind == "zones":
+        x, y = _check_point(ball)
+        if goalie and field.region("own_goal_box").contains(x, y, margin=GOALIE_NEAR_MARGIN_M):
+            return False
         return zone_should_chase(number, ball, players, field, chasing=chasing)
     raise ValueError(f"unknown fail-safe {kind!r}; known: {', '.join(FAIL_SAFES)}")
 

@@ -456,9 +456,12 @@ class PlaybookBrain:
         self._slot = NO_SLOT
         bx, by = backup_position(self.number, self.field)
         field_players = [n for n in f.g.active if n != self._goalie]
-        chasing = f.known and fail_safe_should_chase(
+        # A zone is played by what the robot sees: with nobody to hear from, a ball it last
+        # saw long ago is where it was, not where it is (the seed's fail-safe as it was).
+        fresh = self.config.fail_safe == "seed" or f.lost_for <= self.config.search_after_s
+        chasing = f.known and fresh and fail_safe_should_chase(
             self.config.fail_safe, self.number, f.ball, field_players, self.field,
-            chasing=self._chasing,
+            chasing=self._chasing, goalie=self._goalie_active,
         )  # fmt: skip
         return (bx, by, math.atan2(f.ball[1] - by, f.ball[0] - bx)), BACKUP, "", chasing
 
@@ -554,8 +557,13 @@ class PlaybookBrain:
         if n_slots < 2:
             return 0
         if self._keeps_claim:
-            # Every slot off the ball, DEFENDER's too, by least distance with the stay bonus.
-            pool = {h.msg.player_number: h for h in field_mates if not h.msg.calling}
+            # Every slot off the ball, DEFENDER's too, by least distance with the stay bonus,
+            # among all but one caller: while a takeover is heard, the old chaser (the older
+            # claim) is about to let go, and counting it out would leave a slot to fill now
+            # and one too many a moment later.
+            callers = [h for h in field_mates if h.msg.calling]
+            keeper = min(callers, key=lambda h: h.chaser.claim_age, default=None)
+            pool = {h.msg.player_number: h for h in field_mates if h is not keeper}
             return self._share_out(f, pool, first=1)
         # Only the second slot is the seed's DEFENDER, whatever the roles of the later ones.
         self._in_defender_slot = self._last_slot == ("chase_time", 1)

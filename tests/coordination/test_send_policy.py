@@ -151,7 +151,7 @@ def test_urgent_sends_a_claim_past_the_window():
 def test_registry_and_defaults():
     assert set(SEND_POLICIES) == {"even", "greedy", "event", "urgent"}
     assert default_policy(None) == "even"
-    assert default_policy(1200) == DEFAULT_BUDGET_POLICY == "event"
+    assert default_policy(1200) == DEFAULT_BUDGET_POLICY == "urgent"
     with pytest.raises(KeyError, match="even, greedy, event, urgent"):
         get_send_policy("carrier-pigeon")
     with pytest.raises(ValueError):

@@ -190,14 +190,21 @@ def test_zone_owner(ball, players, owner):
     [
         ("its zone", 3, (-2.5, 1.0), False, True),
         ("not its zone", 2, (-2.5, 1.0), False, False),
-        # 2: |(-2.5, 0.8) - (-2.475, 0)| = 0.80; 3: 0.55. Within the 0.3 m keep margin.
+        # 2: |(-2.5, 0.8) - (-2.475, 0)| = 0.80; 3: 0.55. Within a 0.3 m keep margin.
         ("keeps a ball just over its edge", 2, (-2.5, 0.8), True, True),
         ("lets go further over", 2, (-2.5, 1.0), True, False),
         ("never deep in its goal box", 2, (-4.3, 0.0), False, False),
     ],
 )
 def test_zone_should_chase(why, number, ball, chasing, chases):
-    assert zone_should_chase(number, ball, [2, 3, 4], SPL, chasing=chasing) is chases, why
+    got = zone_should_chase(number, ball, [2, 3, 4], SPL, chasing=chasing, keep_margin_m=0.3)
+    assert got is chases, why
+
+
+def test_zones_keep_no_margin_by_default():
+    """By default a chasing robot lets go at its zone's edge (ZONE_KEEP_MARGIN_M = 0)."""
+    assert not zone_should_chase(2, (-2.5, 0.8), [2, 3, 4], SPL, chasing=True)
+    assert zone_should_chase(3, (-2.5, 0.8), [2, 3, 4], SPL, chasing=False)
 
 
 def test_with_zones_exactly_one_field_player_owns_every_ball():
@@ -217,6 +224,13 @@ def test_fail_safe_by_name():
     assert not fail_safe_should_chase("zones", 2, back_third_ball, [2, 3], SPL, chasing=False)
     assert not fail_safe_should_chase("seed", 2, (3.0, 0.0), [2, 3], SPL, chasing=False)
     assert fail_safe_should_chase("zones", 2, (3.0, 0.0), [2, 3], SPL, chasing=False)
+    # With a goalie on the field a zone leaves it the ball near the goal box (within 0.5 m
+    # of the box, x from -4.5 to -3.9 on the SPL field; -3.3 is outside that).
+    near_box = (-3.6, 0.0)
+    assert fail_safe_should_chase("zones", 2, near_box, [2, 3], SPL, chasing=True)
+    assert not fail_safe_should_chase("zones", 2, near_box, [2, 3], SPL, chasing=True, goalie=True)
+    assert fail_safe_should_chase("zones", 2, (-3.3, 0.0), [2, 3], SPL, chasing=True, goalie=True)
+    assert fail_safe_should_chase("seed", 2, near_box, [2, 3], SPL, chasing=False, goalie=True)
     assert set(FAIL_SAFES) == {"seed", "zones"}
     with pytest.raises(ValueError, match="seed, zones"):
         fail_safe_should_chase("hope", 2, (0.0, 0.0), [2], SPL, chasing=False)
