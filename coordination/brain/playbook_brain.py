@@ -70,6 +70,8 @@ from playbook.situation import Situation
 
 GOALIE = "GOALIE"
 BACKUP = "BACKUP"  # the fail-safe role; the wire carries it as OTHER
+# A robot that has not decided for this long (s) was off the field (penalised).
+RESUME_AFTER_S = 1.0
 # A target this close to the ball means "play the ball" (chase): the on-ball slot of a
 # chase_time formation, a ball_offset sub-role with no offset.
 ON_BALL_M = 0.05
@@ -134,6 +136,7 @@ class PlaybookBrain:
         self._claim = False  # it holds the on-ball slot of a chase_time formation
         self._was_claim = False  # it called the ball after its last decision
         self._claim_since = math.inf  # when its current call began
+        self._decided_at = math.inf  # when it last decided
         self._send_policy = get_send_policy(self.config.send_policy)
         self._sent: TeamMessage | None = None  # the last message sent, and when (below)
         self._sent_at: tuple[float, ...] = ()
@@ -297,6 +300,12 @@ class PlaybookBrain:
     def decide(self, p: Perceived, g: GameInfo) -> Decision:
         cfg = self.config
         self._was_claim, self._claim = self._calls(self.last), False
+        if g.now - self._decided_at > RESUME_AFTER_S:
+            # Back from a penalty (or a pause): listen afresh, as at the start, rather than
+            # take the silence while away for a breakdown, and claim nothing from before.
+            self.mates.last_heard = max(self.mates.last_heard, g.now)
+            self._was_claim = self._chasing = False
+        self._decided_at = g.now
         if not self._was_claim:
             self._claim_since = math.inf
         elif math.isinf(self._claim_since):
