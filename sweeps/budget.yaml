@@ -13,7 +13,7 @@ seeds: 2
 minutes: 2
 scenarios: [spl-message-budget]
 grid:
-  decider: [seed, nearest, stay_bonus, forecast]
-  pacing: [even, event]
+  decider: [seed, nearest, stay_bonus, keeper]
+  pacing: [even, urgent]
   budget: [300, 600, 1200, 2400, null]
 plots: [budget]

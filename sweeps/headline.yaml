@@ -1,8 +1,8 @@
 # The headline figure: fraction of playing time with exactly one chaser against packet loss
-# (0-90 %), one curve per decider: the seed's rule (scenario thresholds), nearest-chases,
-# time-to-reach-ball with a 1 s stay bonus, and 'forecast' (issue #10: the seed's thresholds
-# on predicted chase times, respecting the chaser's claim; docs/forecast-decider.md).
-# 80 two-minute matches, about ten minutes on one core:
+# (0-80 %), one curve per decider: the seed's rule (scenario thresholds), nearest-chases,
+# time-to-reach-ball with a 1 s stay bonus, and 'keeper' (issue #10: the claim is kept until
+# a teammate beats it by a wide margin; docs/keeper-decider.md).
+# 48 two-minute matches, about ten minutes on one core:
 #   playbook sweep sweeps/headline.yaml --workers 1   ->  sweep-results/headline/headline.png
 format: 1
 name: headline
@@ -12,6 +12,6 @@ seeds: 2
 minutes: 2
 scenarios: [loss-30]
 grid:
-  decider: [seed, nearest, stay_bonus, forecast]
-  loss: [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
+  decider: [seed, nearest, stay_bonus, keeper]
+  loss: [0.0, 0.2, 0.4, 0.5, 0.6, 0.8]
 plots: [headline]

@@ -40,6 +40,7 @@ DECIDER_LABELS = {
     "nearest": "nearest chases",
     "stay_bonus": "time to reach ball + 1 s stay bonus",
     "forecast": "forecast (seed thresholds on predicted chase times)",
+    "keeper": "keeper (the claim kept; handover by a wide margin)",
 }
 
 
