@@ -70,6 +70,8 @@ from playbook.situation import Situation
 
 GOALIE = "GOALIE"
 BACKUP = "BACKUP"  # the fail-safe role; the wire carries it as OTHER
+# A robot that has not decided for this long (s) was off the field (penalised).
+RESUME_AFTER_S = 1.0
 # A target this close to the ball means "play the ball" (chase): the on-ball slot of a
 # chase_time formation, a ball_offset sub-role with no offset.
 ON_BALL_M = 0.05
@@ -134,6 +136,7 @@ class PlaybookBrain:
         self._claim = False  # it holds the on-ball slot of a chase_time formation
         self._was_claim = False  # it called the ball after its last decision
         self._claim_since = math.inf  # when its current call began
+        self._decided_at = math.inf  # when it last decided
         self._send_policy = get_send_policy(self.config.send_policy)
         self._sent: TeamMessage | None = None  # the last message sent, and when (below)
         self._sent_at: tuple[float, ...] = ()
@@ -297,6 +300,12 @@ class PlaybookBrain:
     def decide(self, p: Perceived, g: GameInfo) -> Decision:
         cfg = self.config
         self._was_claim, self._claim = self._calls(self.last), False
+        if g.now - self._decided_at > RESUME_AFTER_S:
+            # Back from a penalty (or a pause): listen afresh, as at the start, rather than
+            # take the silence while away for a breakdown, and claim nothing from before.
+            self.mates.last_heard = max(self.mates.last_heard, g.now)
+            self._was_claim = self._chasing = False
+        self._decided_at = g.now
         if not self._was_claim:
             self._claim_since = math.inf
         elif math.isinf(self._claim_since):
@@ -456,9 +465,12 @@ class PlaybookBrain:
         self._slot = NO_SLOT
         bx, by = backup_position(self.number, self.field)
         field_players = [n for n in f.g.active if n != self._goalie]
-        chasing = f.known and fail_safe_should_chase(
+        # A zone is played by what the robot sees: with nobody to hear from, a ball it last
+        # saw long ago is where it was, not where it is (the seed's fail-safe as it was).
+        fresh = self.config.fail_safe == "seed" or f.lost_for <= self.config.search_after_s
+        chasing = f.known and fresh and fail_safe_should_chase(
             self.config.fail_safe, self.number, f.ball, field_players, self.field,
-            chasing=self._chasing,
+            chasing=self._chasing, goalie=self._goalie_active,
         )  # fmt: skip
         return (bx, by, math.atan2(f.ball[1] - by, f.ball[0] - bx)), BACKUP, "", chasing
 
@@ -554,8 +566,13 @@ class PlaybookBrain:
         if n_slots < 2:
             return 0
         if self._keeps_claim:
-            # Every slot off the ball, DEFENDER's too, by least distance with the stay bonus.
-            pool = {h.msg.player_number: h for h in field_mates if not h.msg.calling}
+            # Every slot off the ball, DEFENDER's too, by least distance with the stay bonus,
+            # among all but one caller: while a takeover is heard, the old chaser (the older
+            # claim) is about to let go, and counting it out would leave a slot to fill now
+            # and one too many a moment later.
+            callers = [h for h in field_mates if h.msg.calling]
+            keeper = min(callers, key=lambda h: h.chaser.claim_age, default=None)
+            pool = {h.msg.player_number: h for h in field_mates if h is not keeper}
             return self._share_out(f, pool, first=1)
         # Only the second slot is the seed's DEFENDER, whatever the roles of the later ones.
         self._in_defender_slot = self._last_slot == ("chase_time", 1)
