@@ -101,3 +101,14 @@ class _KeywordOnly:
 def test_refuses_what_it_cannot_make_the_same(cls):
     with pytest.raises(TypeError):
         quick(cls)
+
+
+def test_every_quick_record_of_the_simulator_keeps_its_dataclass_signature():
+    import coordination.sim.match  # noqa: F401  (defines every record the simulator makes)
+
+    simulator = [c for c in QUICKENED if c.__module__.startswith(("coordination", "playbook."))]
+    assert len(simulator) >= 10
+    for cls in simulator:
+        own, fast = QUICKENED[cls]
+        assert cls.__init__ is fast
+        assert inspect.signature(fast) == inspect.signature(own), cls.__name__
