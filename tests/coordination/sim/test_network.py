@@ -152,7 +152,7 @@ def test_the_network_enforces_the_budget_and_leaves_pacing_to_the_robots():
     ("budget", "pacing", "policy"),
     [
         (None, None, "even"),
-        (1200, None, "event"),
+        (1200, None, "urgent"),
         (1200, "even", "even"),
         (None, "greedy", "greedy"),
     ],

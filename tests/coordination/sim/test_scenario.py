@@ -213,7 +213,7 @@ def test_send_policy_and_fail_safe_keys_reach_the_model():
         "seed", "forecast", 0.2, False)  # fmt: skip
     default = load(GOOD)
     # No policy named and a budget set: the best one; no fail-safe named: zones.
-    assert default.home.network.policy == "event" and default.home.brain.fail_safe == "zones"
+    assert default.home.network.policy == "urgent" and default.home.brain.fail_safe == "zones"
 
 
 def test_a_shorter_match_gets_its_share_of_the_budget():
