@@ -1,12 +1,12 @@
 """Frozen dataclasses that are quick to make.
 
 A frozen dataclass's generated ``__init__`` stores each field through ``object.__setattr__``
-(its own ``__setattr__`` refuses), about a tenth of a microsecond a field; the simulator makes hundreds of
-thousands of these records a match (decisions, perceptions, candidates, situations). ``quick``
-gives a frozen dataclass an ``__init__`` with the same signature, defaults and
-``__post_init__`` call that writes the fields straight into the instance's ``__dict__``: the
-same object, made in a half to two thirds of the time (0.4-0.6 µs less a record, some
-2-3 % of a simulated match). The class stays a frozen dataclass in every other
+(its own ``__setattr__`` refuses), about a tenth of a microsecond a field; the simulator makes
+hundreds of thousands of these records a match (decisions, perceptions, candidates,
+situations). ``quick`` gives a frozen dataclass an ``__init__`` with the same signature,
+defaults and ``__post_init__`` call that writes the fields straight into the instance's
+``__dict__``: the same object, made in a half to two thirds of the time (0.4-0.6 µs less a
+record, some 2-3 % of a simulated match). The class stays a frozen dataclass in every other
 respect (equality, hashing, ``repr``, ``dataclasses.replace``, immutability).
 """
 
