@@ -25,6 +25,26 @@ from agent.platform.base import (
 from coordination.sim import wire
 
 
+def decision_report(decision, states: tuple[str, str, str], sent: int) -> dict:
+    """What a frame's answer tells the world of the robot besides its motion: the team
+    decision (for the match's measures), the FSA states and the team packets sent so far."""
+    return {
+        "decision": {
+            "role": decision.role, "sub_role": decision.sub_role,
+            "formation": decision.formation, "chasing": decision.chasing,
+            "backup": decision.backup, "ball": list(decision.ball),
+            "ball_lost_for": decision.ball_lost_for, "chase_time": decision.chase_time,
+        },
+        "states": list(states), "sent": sent,
+    }  # fmt: skip
+
+
+def motion_to_wire(motion: MotionRequest) -> list:
+    """A motion request as the world reads it: [kind, target (robot frame), velocity]."""
+    target = list(motion.target) if motion.target is not None else [0.0, 0.0, 0.0]
+    return [motion.kind.value, target, list(motion.velocity)]
+
+
 class WorldEnded(Exception):
     """The world ended the match (or went away)."""
 
@@ -70,15 +90,7 @@ class SimPlatform:
     def report(self, decision, states: tuple[str, str, str], sent: int) -> None:
         """What goes back with the next ``act()``: the team decision (for the match's
         measures), the FSA states (for the live view) and how many team packets were sent."""
-        self._report = {
-            "decision": {
-                "role": decision.role, "sub_role": decision.sub_role,
-                "formation": decision.formation, "chasing": decision.chasing,
-                "backup": decision.backup, "ball": list(decision.ball),
-                "ball_lost_for": decision.ball_lost_for, "chase_time": decision.chase_time,
-            },
-            "states": list(states), "sent": sent,
-        }  # fmt: skip
+        self._report = decision_report(decision, states, sent)
 
     def act(
         self,
@@ -91,9 +103,7 @@ class SimPlatform:
             raise TypeError("the simulated body takes motion requests, not joint commands")
         if self.walk is not None:
             motion = self._by_walk(motion)
-        target = list(motion.target) if motion.target is not None else [0.0, 0.0, 0.0]
-        reply = {"frame": self.frame, "motion": [motion.kind.value, target, list(motion.velocity)],
-                 **self._report}  # fmt: skip
+        reply = {"frame": self.frame, "motion": motion_to_wire(motion), **self._report}
         try:
             wire.send(self._conn, reply)
         except wire.ChannelClosed as exc:

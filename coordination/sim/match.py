@@ -64,8 +64,9 @@ _TALKING_STATES = frozenset(("READY", "SET", "PLAYING"))  # SPL counts messages 
 _STILL = (0.0, 0.0, 0.0)
 
 
-def _with_send(team: TeamSpec):
-    """The team's brain settings with the send policy and rate its network config names."""
+def team_brain_config(team: TeamSpec):
+    """The team's brain settings with the send policy and rate its network config names: what
+    every robot of the team decides by, in process or as an agent process."""
     net = team.network
     return replace(team.brain, send_policy=net.policy, send_rate_hz=net.send_rate_hz)
 
@@ -192,7 +193,7 @@ class Match:
             elif team.policy == "playbook":
                 assert team.playbook is not None
                 brain = PlaybookBrain(
-                    s.team, s.number, team.playbook, _with_send(team), skills=SIM_SKILLS
+                    s.team, s.number, team.playbook, team_brain_config(team), skills=SIM_SKILLS
                 )
                 out.append(BrainController(brain, decoders[s.team]))
             else:

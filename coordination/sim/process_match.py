@@ -32,7 +32,7 @@ from coordination.brain import Decision, Perceived
 from coordination.messages import Decoder, encode
 from coordination.sim import wire
 from coordination.sim.controller import Inputs, Output
-from coordination.sim.match import Match
+from coordination.sim.match import Match, team_brain_config
 from coordination.sim.processes import PLAYBOOK, Child, DrivenGameController
 from coordination.sim.referee import RemoveRobot
 from coordination.sim.scenario import Scenario
@@ -278,16 +278,11 @@ class ProcessMatch:
             s.crashed = f"did not join within {self.config.start_s} s:\n{s.child.stderr_tail()}"
 
     def _start_gamecontroller(self) -> None:
-        sc = self.scenario
-        # One budget for the game, as the GameController has: the agent teams' (the tightest
-        # when both teams are agents and differ).
-        budgets = [sc.teams[t].network.budget for t in self.config.teams]
-        budget = min((b for b in budgets if b is not None), default=NO_BUDGET)
-        players = max(len(t.players) for t in sc.teams)
-        args = ["--teams", f"{TEAM_NUMBERS[0]},{TEAM_NUMBERS[1]}", "--players", str(players),
-                "--half-seconds", str(max(1, math.ceil(sc.match.seconds))),
-                "--penalty-seconds", str(min(255, math.ceil(sc.match.penalty_seconds))),
-                "--budget", str(min(budget, NO_BUDGET)), "--team-port", "0", "--team-port", "0", "--return-port", "0",
+        g = gamecontroller_settings(self.scenario, self.config.teams)
+        args = ["--teams", f"{TEAM_NUMBERS[0]},{TEAM_NUMBERS[1]}", "--players", str(g["players"]),
+                "--half-seconds", str(g["half_seconds"]),
+                "--penalty-seconds", str(g["penalty_seconds"]),
+                "--budget", str(g["budget"]), "--team-port", "0", "--team-port", "0", "--return-port", "0",
                 "--wait-s", str(self.config.agent_wait_s)]  # fmt: skip
         for host, gc_port in self._gc_addrs:
             args += ["--dest", f"{host}:{gc_port}"]
@@ -302,7 +297,9 @@ class ProcessMatch:
             "type": "config", "relay": list(self._relay.getsockname()),
             "decision_hz": self.scenario.match.decision_hz,
             "send_rate_hz": net.send_rate_hz if net is not None else 6.0,
-            "brain": wire.brain_to_wire(team.brain),
+            # The brain settings an in-process robot of the team gets (its network's send
+            # policy and rate among them), so that both kinds of match decide alike.
+            "brain": wire.brain_to_wire(team_brain_config(team)),
         })  # fmt: skip
 
     def close(self) -> None:
@@ -346,17 +343,11 @@ class ProcessMatch:
                 s.removed = True
                 m._apply([RemoveRobot(s.index)])
         self._drain_relay(0.0)
-        gc, ref = self.gc, m.referee
+        gc = self.gc
         assert gc is not None
-        secs = max(0.0, self.scenario.match.seconds - now)
-        kicking = TEAM_NUMBERS[ref.kickoff_team]
-        gc.ask(f"sync {ref.state} {kicking} {ref.score[0]} {ref.score[1]} {secs:.3f}")
-        penalised = {i for i, p in enumerate(ref.penalized(now).tolist()) if p}
-        for i in sorted(penalised ^ self._penalised):
-            spec = m.robots[i]
-            verb = "penalise" if i in penalised else "unpenalise"
-            gc.ask(f"{verb} {spec.number} {TEAM_NUMBERS[spec.team]}")
-        self._penalised = penalised
+        lines, self._penalised = referee_commands(m, now, self._penalised)
+        for line in lines:
+            gc.ask(line)
         gc.ask(f"time {now:.6f} {self._mirrored}")
 
     def exchange(
@@ -385,7 +376,7 @@ class ProcessMatch:
             return None
         self._await_packets(seat, int(reply.get("sent", 0)))
         seat.states = tuple(reply.get("states", ("", "", "")))[:3]
-        return _output(p, reply)
+        return reply_output(p, reply)
 
     def _reply(self, seat: AgentSeat, frame: int) -> dict | None:
         deadline = time.monotonic() + self.config.agent_wait_s
@@ -456,7 +447,39 @@ class ProcessMatch:
         self._relay.setblocking(True)
 
 
-def _output(p: Perceived, reply: dict) -> Output:
+def gamecontroller_settings(scenario: Scenario, teams: tuple[int, ...]) -> dict[str, int]:
+    """What a match's GameController runs with: players per team, the half's and a
+    penalty's seconds, and one message budget for the game, as the GameController has: the
+    agent teams' (the tightest when both teams are agents and differ)."""
+    budgets = [scenario.teams[t].network.budget for t in teams]
+    budget = min((b for b in budgets if b is not None), default=NO_BUDGET)
+    m = scenario.match
+    return {
+        "players": max(len(t.players) for t in scenario.teams),
+        "half_seconds": max(1, math.ceil(m.seconds)),
+        "penalty_seconds": min(255, math.ceil(m.penalty_seconds)),
+        "budget": min(budget, NO_BUDGET),
+    }
+
+
+def referee_commands(match: Match, now: float, penalised: set[int]) -> tuple[list[str], set[int]]:
+    """The GameController commands (driven mode's words) that tell it what the simulator's
+    referee decided at ``now``: the game state, kick-off, score and time left, and who was
+    penalised or came back since ``penalised`` (robot indices); returns them and who is
+    penalised now."""
+    ref = match.referee
+    secs = max(0.0, match.scenario.match.seconds - now)
+    kicking = TEAM_NUMBERS[ref.kickoff_team]
+    lines = [f"sync {ref.state} {kicking} {ref.score[0]} {ref.score[1]} {secs:.3f}"]
+    now_penalised = {i for i, p in enumerate(ref.penalized(now).tolist()) if p}
+    for i in sorted(now_penalised ^ penalised):
+        spec = match.robots[i]
+        verb = "penalise" if i in now_penalised else "unpenalise"
+        lines.append(f"{verb} {spec.number} {TEAM_NUMBERS[spec.team]}")
+    return lines, now_penalised
+
+
+def reply_output(p: Perceived, reply: dict) -> Output:
     """The agent's answer as a controller's Output: its motion request as a walk target
     (team frame), a walk velocity or a kick, with the team decision it made."""
     d = reply["decision"]
