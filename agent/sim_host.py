@@ -27,6 +27,7 @@ from agent.gamecontroller.core import GameControllerCore, GCConfig
 from agent.gamecontroller.server import SEND_PERIOD_S
 from agent.platform.sim import decision_report, motion_to_wire
 from agent.playbook_module import ExportedPlaybook, load_module
+from coordination.brain import Perceived
 from coordination.messages import Decoder
 from coordination.messages import encode as encode_msg
 from coordination.sim.controller import Inputs, Output
@@ -36,6 +37,7 @@ from coordination.sim.process_match import (
     gamecontroller_settings,
     referee_commands,
     reply_output,
+    sideline_percept,
 )
 from coordination.sim.scenario import Scenario
 from coordination.sim.wire import brain_from_wire, brain_to_wire
@@ -58,9 +60,10 @@ class _GameController:
         self._next_send = 0.0
         self._frame = -1
 
-    def frame(self, match: Match, now: float) -> None:
+    def frame(self, match: Match, now: float) -> bool:
+        """Once per frame (True the first time it is called in a frame)."""
         if self._frame == match.frame:
-            return
+            return False
         self._frame = match.frame
         core = self.core
         lines, self._penalised = referee_commands(match, now, self._penalised)
@@ -78,6 +81,11 @@ class _GameController:
         while self._next_send <= now + 1e-9:
             self.packets.append(encode(core.data()))
             self._next_send += SEND_PERIOD_S
+        return True
+
+    @property
+    def penalised(self) -> set[int]:
+        return self._penalised
 
 
 class _AgentController:
@@ -95,33 +103,37 @@ class _AgentController:
         self._gc_seen = 0
         self._sent = 0
         self.states = ("", "", "")
+        self.perceived = None  # its last percept on the field
 
     @property
     def fsa_state(self) -> str:
         return " / ".join(x for x in self.states if x)
 
     def step(self, inputs: Inputs) -> Output:
+        self.host.frame_begin(inputs.game.now)
+        self.perceived = inputs.perceived
+        return self.decide(inputs.game.now, inputs.perceived, inputs.heard, inputs.may_send)
+
+    def decide(self, now: float, p: Perceived, heard: tuple[bytes, ...], may_send: bool) -> Output:
+        """One agent frame, as an agent process would have it."""
         gc = self.host.gc
-        gc.frame(self.host.match, inputs.game.now)
         team = []
-        for packet in inputs.heard:
+        for packet in heard:
             msg = self._in.decode(packet, team=self.team)
             if msg is not None:
                 team.append(encode_msg(replace(msg, team=self.team_number)))
-        p = inputs.perceived
         percept = (tuple(p.pose), tuple(p.ball), float(p.ball_age), int(p.ball_frames),
                    bool(p.fallen))  # fmt: skip
         new_gc = tuple(gc.packets[self._gc_seen :])
         self._gc_seen = len(gc.packets)
-        out = self.brain.step(FrameInput(float(inputs.game.now), percept, tuple(team), new_gc,
-                                         inputs.may_send))  # fmt: skip
+        out = self.brain.step(FrameInput(float(now), percept, tuple(team), new_gc, may_send))
         self.states = out.states
         message = None
         if out.packet is not None:
             self._sent += 1
             gc.heard.append(self.team_number)  # the GameController hears the team port
             msg = self._out.decode(out.packet, team=self.team_number)
-            if msg is not None and inputs.may_send:
+            if msg is not None and may_send:
                 message = encode_msg(replace(msg, team=self.team))
         reply = {"motion": motion_to_wire(out.motion),
                  **decision_report(out.decision, out.states, self._sent)}  # fmt: skip
@@ -150,6 +162,17 @@ class AgentsInProcess:
         factories = {(t, n): self._controller for t in teams for n in scenario.teams[t].players}
         self.match = Match(scenario, controllers=factories)
         self.gc = _GameController(scenario, teams)
+
+    def frame_begin(self, now: float) -> None:
+        """As a match of agent processes does: the GameController first, then the agents of
+        penalised robots (off the field) get their frame."""
+        if not self.gc.frame(self.match, now):
+            return
+        m = self.match
+        for i in sorted(self.gc.penalised):
+            c = m.controllers[i]
+            if isinstance(c, _AgentController):
+                c.decide(now, sideline_percept(c.perceived), (), False)
 
     def _controller(self, team: int, number: int) -> _AgentController:
         return _AgentController(self, team, number, self._modules[team])

@@ -58,6 +58,7 @@ class AgentSeat:
     crashed: str | None = None  # why, with the tail of its stderr
     late: int = 0
     states: tuple[str, str, str] = ("", "", "")
+    perceived: Perceived | None = None  # its last percept on the field
     last: Decision | None = None
     removed: bool = False
 
@@ -86,6 +87,7 @@ class RemoteController:
     def step(self, inputs: Inputs) -> Output:
         hub, seat, p = self.hub, self.seat, inputs.perceived
         hub.frame_begin(inputs.game.now)
+        seat.perceived = p
         if seat.crashed:
             return Output(decision=seat.last)
         for packet in inputs.heard:
@@ -333,7 +335,9 @@ class ProcessMatch:
 
     def frame_begin(self, now: float) -> None:
         """Once per frame, before the first agent decides: take crashed robots off, tell the
-        GameController what the referee decided and advance it to ``now``."""
+        GameController what the referee decided and advance it to ``now``; the agents of
+        penalised robots (off the field, so not asked by the match) get their frame too, so
+        that they hear the GameController and stand penalised as the rules say."""
         m = self.match
         if self._frame_synced == m.frame:
             return
@@ -349,6 +353,9 @@ class ProcessMatch:
         for line in lines:
             gc.ask(line)
         gc.ask(f"time {now:.6f} {self._mirrored}")
+        for s in self.seats:
+            if s.index in self._penalised and s.conn is not None and not s.crashed:
+                self.exchange(s, sideline_percept(s.perceived), now, False)
 
     def exchange(
         self, seat: AgentSeat, p: Perceived, now: float, may_send: bool = True
@@ -445,6 +452,13 @@ class ProcessMatch:
             self._mirrored += 1
             self._relay.setblocking(False)
         self._relay.setblocking(True)
+
+
+def sideline_percept(last: Perceived | None) -> Perceived:
+    """What the agent of a penalised robot, off the field, is told it perceives: where it
+    last believed it was, no ball."""
+    pose = last.pose if last is not None else (0.0, 0.0, 0.0)
+    return Perceived(pose, (0.0, 0.0), math.inf, 0, False)
 
 
 def gamecontroller_settings(scenario: Scenario, teams: tuple[int, ...]) -> dict[str, int]:
