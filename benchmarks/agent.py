@@ -5,8 +5,13 @@ agent processes against the same match in process, with their one-chaser fractio
     python benchmarks/agent.py [--frames N] [--scenario FILE] [--minutes M] [--seeds 1,2]
 
 Prints microseconds per frame (median and 95th percentile), then per seed: the wall time
-and real-time factor of the agent-process match (process start-up included) and of the
-in-process match, and the home team's one-chaser fraction in each.
+and real-time factor of the agent-process match (process start-up included), of the same
+agents hosted in process (``agent.sim_host``) and of the in-process match, and the
+one-chaser fractions of each: the home team's difference split into what the processes
+change (agent processes against the same agents in process: zero when the comm path is
+transparent) and what the agent's behaviour changes (its FSAs and ball skills against the
+simulator's brain); the away team, in process in all three, shows how much a different
+course of the match alone moves the figure.
 """
 
 from __future__ import annotations
@@ -65,26 +70,40 @@ def frame_time(frames: int) -> tuple[float, float]:
 
 
 def matches(scenario: str, minutes: float, seeds: list[int]) -> None:
+    from agent.sim_host import AgentsInProcess
     from coordination.sim import scenario as scenarios
     from coordination.sim.match import Match
     from coordination.sim.process_match import ProcessMatch
 
+    gaps = []
     for seed in seeds:
         sc = scenarios.load(scenario).with_minutes(minutes).with_seed(seed)
         t0 = time.perf_counter()
         procs = ProcessMatch(sc).run()
         wall_p = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        hosted = AgentsInProcess(sc).run()
+        wall_h = time.perf_counter() - t0
         m = Match(sc)
         m.reset()
         t0 = time.perf_counter()
         inproc = m.run()
         wall_i = time.perf_counter() - t0
         sim = procs["sim_seconds"]
-        one_p, one_i = procs["chasers"]["home"]["1"], inproc["chasers"]["home"]["1"]
+        one = [r["chasers"]["home"]["1"] for r in (procs, hosted, inproc)]
+        away = [r["chasers"]["away"]["1"] for r in (procs, hosted, inproc)]
+        gaps.append((one[0] - one[2], one[0] - one[1], one[1] - one[2], away[0] - away[2]))
         print(f"seed {seed}: agent processes {wall_p:6.2f} s wall, {sim / wall_p:5.1f} x real "
-              f"time (stepping alone {procs['realtime_factor']:.1f} x); in process "
-              f"{wall_i:5.2f} s, {sim / wall_i:5.1f} x; one chaser {one_p:.3f} vs {one_i:.3f} "
-              f"(difference {one_p - one_i:+.3f})")  # fmt: skip
+              f"time (stepping alone {procs['realtime_factor']:.1f} x); agents in process "
+              f"{wall_h:5.2f} s, {sim / wall_h:5.1f} x; in process {wall_i:5.2f} s, "
+              f"{sim / wall_i:5.1f} x")  # fmt: skip
+        print(f"  one chaser, home: processes {one[0]:.3f}, agents in process {one[1]:.3f}, "
+              f"in process {one[2]:.3f} (difference {one[0] - one[2]:+.3f}: processes "
+              f"{one[0] - one[1]:+.3f}, agent behaviour {one[1] - one[2]:+.3f}); away (in "
+              f"process in all three): {away[0]:.3f} / {away[1]:.3f} / {away[2]:.3f}")  # fmt: skip
+    mean = [statistics.fmean(g[k] for g in gaps) for k in range(4)]
+    print(f"mean over {len(seeds)} seeds: home {mean[0]:+.3f} (processes {mean[1]:+.3f}, agent "
+          f"behaviour {mean[2]:+.3f}); away {mean[3]:+.3f}")  # fmt: skip
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -1,6 +1,6 @@
 """Matches of agent processes: a one-minute match twice (same report), no process left
-behind, one agent killed mid-match while the match goes on, and agreement with the
-in-process match on the one-chaser fraction."""
+behind, one agent killed mid-match while the match goes on. What must agree with the
+in-process match is in test_sim_host.py."""
 
 import psutil
 import pytest
