@@ -41,6 +41,7 @@ from coordination.sim.process_match import (
 )
 from coordination.sim.scenario import Scenario
 from coordination.sim.wire import brain_from_wire, brain_to_wire
+from playbook.export import export_source
 
 
 class _GameController:
@@ -91,12 +92,12 @@ class _GameController:
 class _AgentController:
     """One robot's agent Brain as the simulator's ``Controller``."""
 
-    def __init__(self, host: AgentsInProcess, team: int, number: int, module: Path) -> None:
+    def __init__(self, host: AgentsInProcess, team: int, number: int, module) -> None:
         self.host, self.team, self.number = host, team, number
         self.team_number = TEAM_NUMBERS[team]
         net = host.scenario.teams[team].network
         brain = brain_from_wire(brain_to_wire(team_brain_config(host.scenario.teams[team])))
-        self.brain = Brain(self.team_number, number, ExportedPlaybook(load_module(module)),
+        self.brain = Brain(self.team_number, number, ExportedPlaybook(module),
                            AgentConfig(brain=brain, send_rate_hz=net.send_rate_hz))  # fmt: skip
         self._in = Decoder()
         self._out = Decoder()
@@ -150,15 +151,14 @@ class AgentsInProcess:
                 raise ValueError(f"team {t} plays the simple policy: no playbook for agents")
         self.scenario = scenario
         self.teams = teams
-        self._dir = tempfile.TemporaryDirectory(prefix="nbplaybook-host-")
+        # The module each agent process would import, exported as the processes' is.
         self._modules = {}
-        from playbook.export import export_source
-
-        for t in teams:
-            path = Path(self._dir.name) / f"team{TEAM_NUMBERS[t]}.py"
-            source = export_source(scenario.teams[t].playbook, f"{scenario.name} team {t}")
-            path.write_text(source, encoding="utf-8")
-            self._modules[t] = path
+        with tempfile.TemporaryDirectory(prefix="nbplaybook-host-") as folder:
+            for t in teams:
+                path = Path(folder) / f"team{TEAM_NUMBERS[t]}.py"
+                source = export_source(scenario.teams[t].playbook, f"{scenario.name} team {t}")
+                path.write_text(source, encoding="utf-8")
+                self._modules[t] = load_module(path)
         factories = {(t, n): self._controller for t in teams for n in scenario.teams[t].players}
         self.match = Match(scenario, controllers=factories)
         self.gc = _GameController(scenario, teams)
@@ -182,10 +182,8 @@ class AgentsInProcess:
         return self.match.reset(seed)
 
     def run(self) -> dict:
-        try:
-            self.reset()
-            while not self.match.step():
-                pass
-            return self.match.report()
-        finally:
-            self._dir.cleanup()
+        """Play the whole match afresh; returns the report."""
+        self.reset()
+        while not self.match.step():
+            pass
+        return self.match.report()

@@ -63,3 +63,9 @@ def test_a_penalised_agent_stands_penalised_and_plays_again_when_back(matches):
     assert set(during) == {"gamePenalized"}
     assert "gamePenalized" not in after
     assert all(s not in ("gameInitial", "gameReady", "gameSet") for s in after)
+
+
+def test_a_team_without_a_playbook_cannot_be_agents():
+    sc = scenarios.load("scenarios/perfect-comm.yaml")  # the away team plays the simple policy
+    with pytest.raises(ValueError, match="simple policy"):
+        AgentsInProcess(sc, teams=(1,))
