@@ -15,6 +15,7 @@ from typing import Any
 import viser
 
 from web.editor.drag import Dragger
+from web.editor.extras import EditorExtras
 from web.editor.files import FilesPanel
 from web.editor.model_view import ModelView
 from web.editor.notes import Notes
@@ -24,9 +25,11 @@ from web.editor.tree import TreePanel
 from web.editor.watch import FileWatcher
 from web.field_view import FieldView
 from web.guard import Guard, guarding, new_token, tokened_url
+from web.panel_tabs import PanelTabs
 from web.uploads import MAX_MESSAGE_BYTES, limit_uploads
 
 VIEWS = ("Editor", "Live simulator")
+TABS = ("Edit", "Preview", "Live")
 
 
 @dataclass
@@ -66,23 +69,27 @@ class EditorApp:
         gui.set_panel_label(f"playbook edit: {Path(path).name}")
         self.field = FieldView(server, pb.field)
 
-        self.view = gui.add_button_group("Field shows", VIEWS)
-        self.view.on_click(lambda e: self.show(e.target.value))
-        tabs = gui.add_tab_group()
+        # Choosing the Live tab shows the match on the field; Edit and Preview the editor.
+        self.tabs = tabs = PanelTabs(
+            gui, TABS if live else TABS[:2], lambda tab: self.show(VIEWS[tab == TABS[2]])
+        )
         with tabs.add_tab("Edit", viser.Icon.PENCIL):
             self.notes = Notes(self.state)
             self.files = FilesPanel(gui, self.state, self.notes)
             with gui.add_folder("Tree"):
                 self.tree = TreePanel(gui, self.state, self.notes)
+                tree_box = gui.add_folder("Choices and slots", expand_by_default=False)
             with gui.add_folder("Sub-role"):
                 # The model view needs the preview's ball, the preview sits in its own tab.
                 model_box = gui.add_folder("Position", expand_by_default=True)
+                sub_role_box = gui.add_folder("Heading, flags and roles", expand_by_default=False)
         with tabs.add_tab("Preview", viser.Icon.PLAYER_PLAY):
             self.preview = PreviewView(server, gui, self.dragger, lambda: self.state.playbook)
         with model_box:
             self.model_view = ModelView(
                 server, gui, self.state, self.preview, self.dragger, self.notes
             )
+        self.extras = EditorExtras(self, tree_box, model_box, sub_role_box)
         self.live: Any = None
         if live:
             with tabs.add_tab("Live", viser.Icon.BALL_FOOTBALL):
@@ -132,6 +139,10 @@ class EditorApp:
         if view not in VIEWS or view == self.mode:
             return
         self.mode = view
+        live_tab = self.tabs.chosen == TABS[2]
+        if live_tab != (view == VIEWS[1]) and TABS[2] in self.tabs.labels:
+            # Shown from elsewhere (Play, a script): the panel follows the field.
+            self.tabs.choose(TABS[2] if view == VIEWS[1] else TABS[0])
         if view == "Editor":
             if self.live is not None:
                 self.live.hide()

@@ -1,8 +1,9 @@
 """Robots and the ball as scene nodes that only send what changed.
 
 A robot is a disc in its colour with a white tick for its heading, its player number on it
-and a caption (role and sub-role) under it. Updates compare with what was last sent, so a
-view can call ``set`` every frame and the browser receives only the moves.
+and a caption (role and sub-role) beside it, placed so that captions of robots standing
+close do not stack (``web.captions``). Updates compare with what was last sent, so a view
+can call ``set`` every frame and the browser receives only the moves.
 """
 
 from __future__ import annotations
@@ -13,6 +14,8 @@ from dataclasses import dataclass
 
 import numpy as np
 import viser
+
+from web.captions import CAPTION_HEIGHT, Placement, place
 
 Colour = tuple[int, int, int]
 
@@ -70,10 +73,12 @@ class RobotMarker:
             f"{name}/number", "", position=(0.0, 0.0, 0.08), anchor="center-center",
             font_screen_scale=1.1,
         )  # fmt: skip
+        # Sized in field units, so how much of the field a caption covers is known.
         self.caption = scene.add_label(
             f"{name}/caption", "", position=(0.0, -ROBOT_RADIUS - 0.04, 0.08),
-            anchor="top-center", font_screen_scale=0.7,
+            anchor="top-center", font_size_mode="scene", font_scene_height=CAPTION_HEIGHT,
         )  # fmt: skip
+        self.placement: Placement | None = None
 
     def set(self, look: RobotLook) -> None:
         old = self._look
@@ -93,9 +98,20 @@ class RobotMarker:
                 self.ring.color = look.ring
         if old is None or old.number != look.number:
             self.number.text = str(look.number)
-        if old is None or old.caption != look.caption:
-            self.caption.text = look.caption
         self._look = look
+
+    def place_caption(self, p: Placement) -> None:
+        old = self.placement
+        if old == p:
+            return
+        if old is None or old.text != p.text:
+            self.caption.text = p.text
+            self.caption.visible = bool(p.text)
+        if old is None or old.offset != p.offset:
+            self.caption.position = (p.offset[0], p.offset[1], 0.08)
+        if old is None or old.anchor != p.anchor:
+            self.caption.anchor = p.anchor  # type: ignore[assignment]
+        self.placement = p
 
     def hide(self) -> None:
         if self._look is not None and self._look.visible:
@@ -138,6 +154,17 @@ class RobotPool:
             self.markers.append(RobotMarker(self._scene, f"{self._prefix}/r{i}", on_click=click))
         for marker, look in zip(self.markers, looks, strict=False):
             marker.set(look)
+        shown = [(m, look) for m, look in zip(self.markers, looks, strict=False) if look.visible]
+        ringed = next((k for k, (_, look) in enumerate(shown) if look.ring is not None), None)
+        placements = place(
+            [(look.x, look.y) for _, look in shown],
+            [look.caption for _, look in shown],
+            ROBOT_RADIUS,
+            first=ringed,
+            previous=[m.placement.spot if m.placement else None for m, _ in shown],
+        )
+        for (marker, _), p in zip(shown, placements, strict=True):
+            marker.place_caption(p)
         for marker in self.markers[len(looks) :]:
             marker.hide()
 

@@ -146,3 +146,50 @@ def checked_slider(
         apply(float(value))
 
     handle.on_update(on_update)
+
+
+class NumberBox:
+    """``PairBox`` for one number: a text box, a Set button and a note under them."""
+
+    def __init__(
+        self,
+        gui: viser.GuiApi,
+        label: str,
+        bound: Callable[[], Bound],
+        apply: Callable[[float], None],
+        *,
+        hint: str = "a number; press Set",
+    ) -> None:
+        self.label = label
+        self._bound = bound
+        self._apply = apply
+        self.in_use: float | None = None
+        self.text = gui.add_text(label, initial_value="0", hint=hint)
+        self.set = gui.add_button(f"Set {label.split(' (')[0].lower()}")
+        self.set.on_click(lambda e: e.client is not None and self.typed(self.text.value))
+        self.note = gui.add_markdown("")
+
+    @property
+    def visible(self) -> bool:
+        return self.text.visible
+
+    @visible.setter
+    def visible(self, on: bool) -> None:
+        self.text.visible = self.set.visible = self.note.visible = on
+
+    def typed(self, text: str) -> bool:
+        b = self._bound()
+        try:
+            value = parse_number(text, b.lo, b.hi, self.label)
+            self._apply(value)
+        except ValueError as err:
+            self.note.content = refusal(str(err), f"{self.in_use or 0.0:g}")
+            self.text.value = f"{self.in_use or 0.0:g}"
+            return False
+        self.note.content = ""
+        return True
+
+    def show(self, value: float) -> None:
+        if value != self.in_use:
+            self.in_use = float(value)
+            self.text.value = f"{value:g}"

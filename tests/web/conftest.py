@@ -57,7 +57,7 @@ def open_tab(browser, app, before_load: Callable[[object], None] | None = None):
     if before_load is not None:
         before_load(page)
     page.goto(app.url, timeout=WAIT_MS)
-    page.get_by_text("Field shows").wait_for(timeout=WAIT_MS)
+    page.get_by_role("button", name="Preview", exact=True).wait_for(timeout=WAIT_MS)
     new = wait_for(lambda: set(app.server.get_clients()) - before, what="the tab to connect")
     client_id = min(new)
     wait_for(lambda: client_id in app.field._fitted, what="the camera to be fitted")

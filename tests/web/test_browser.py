@@ -81,11 +81,14 @@ def tap(page, locator) -> None:
 
 
 def show_tab(page, name: str) -> None:
-    tap(page, page.get_by_role("tab", name=name))
+    """Chooses a tab of the panel (web.panel_tabs: a row of buttons)."""
+    tap(page, page.get_by_role("button", name=name, exact=True))
 
 
 def show_editor(app, page) -> None:
-    tap(page, page.get_by_role("button", name="Editor", exact=True))
+    """The editor on the field: the Edit tab unless Edit or Preview is open already."""
+    if app.mode != "Editor":
+        show_tab(page, "Edit")
     wait_for(lambda: app.mode == "Editor", what="the editor view")
 
 

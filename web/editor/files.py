@@ -19,6 +19,7 @@ from playbook.io.helios import HeliosError, parse, to_sub_roles
 from playbook.io.yamlsafe import MAX_NODES
 from playbook.positions import Samples
 from web.editor import document as docs
+from web.editor.extras import imported_notice, select_imported
 from web.editor.notes import Notes
 from web.editor.state import EditorState
 from web.markup import code, plain, shorten
@@ -178,9 +179,12 @@ class FilesPanel:
             self.state.say(str(err), "upload")
             return
         # Off the lock: a large formation takes seconds to convert and check.
-        self.state.edit_off_lock(
-            f"import HELIOS {name}", lambda d: import_helios(d, text, name, players)
-        )
+        names: list[str] = []
+        if self.state.edit_off_lock(
+            f"import HELIOS {name}", lambda d: names.extend(import_helios(d, text, name, players))
+        ):
+            select_imported(self.state, names)
+            self.state.say(imported_notice(self.state.document, name, names), "upload")
 
     def refresh(self) -> None:
         self.status.content = status_markdown(self.state)

@@ -7,6 +7,7 @@ them, so a drag in progress keeps its node and the browser receives only moves.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import viser
@@ -35,6 +36,10 @@ class HandleSet:
         self._where: dict[str, Point] = {}
         self._handlers: dict[str, MoveHandler] = {}
         self._put: set[str] = set()
+        # Hooks for the snapping and the typed fields (web.editor.extras): where a drag to a
+        # point lands, and which handle was just taken hold of.
+        self.snap: Callable[[str, Point], Point] | None = None
+        self.on_grab: Callable[[str], None] | None = None
 
     def begin(self) -> None:
         self._put = set()
@@ -69,8 +74,11 @@ class HandleSet:
         # Looked up at call time: a redraw may have bound the key to a new edit since.
         def on_move(phase: str, xy: Point) -> None:
             handler = self._handlers.get(key)
-            if handler is not None:
-                handler(phase, xy)
+            if handler is None:
+                return
+            if phase == "start" and self.on_grab is not None:
+                self.on_grab(key)
+            handler(phase, xy if self.snap is None else self.snap(key, xy))
 
         return on_move
 
@@ -97,6 +105,10 @@ class HandleSet:
     def clear(self) -> None:
         self.begin()
         self.end()
+
+    def where(self) -> dict[str, Point]:
+        """Every handle's place, by key."""
+        return dict(self._where)
 
     def node(self, key: str) -> viser.SceneNodeHandle | None:
         return self._nodes.get(key)

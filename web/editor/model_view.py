@@ -5,8 +5,8 @@
   a handle on its min and max corners; an x-line or y-line is drawn as a line with a handle
   on each end, a point as one handle. A ring marks the clipped target.
 - ``samples``: every sample's ball (orange) joined to where the sub-role stands for it
-  (a handle: drag to move it), the Delaunay triangulation of the ball positions (mirror
-  images fainter), and a robot handle at the position for the preview ball: drag it where it
+  (a handle: drag to move it), the Delaunay triangulation of the ball positions (violet
+  dashes, unlike any field line; mirror images fainter), and a robot handle at the position for the preview ball: drag it where it
   belongs and Record stores the sample.
 - ``path``: the waypoints as handles and the path through them.
 - ``mirror``: the target only; the original is where to edit it.
@@ -40,7 +40,9 @@ Point = tuple[float, float]
 EDIT = (225, 30, 200)  # magenta: what a drag changes
 CORNER = (0, 190, 230)
 SAMPLE_BALL = (255, 150, 30)
-GUIDE = (250, 250, 250)
+# Violet and dashed: the field's own lines are white and solid, a guide must not pass for one.
+TRIANGULATION = (175, 120, 255)
+DASH, DASH_GAP = 0.08, 0.06  # m
 Z_GUIDE = 0.012
 TYPES = tuple(POSITION_TYPES)  # the library's table, in its order
 
@@ -58,6 +60,25 @@ def box_outline(lo: Point, hi: Point) -> list[tuple[Point, Point]]:
     if x0 == x1 or y0 == y1:
         return [(lo, hi)]
     return [((x0, y0), (x1, y0)), ((x1, y0), (x1, y1)), ((x1, y1), (x0, y1)), ((x0, y1), (x0, y0))]
+
+
+def dashed(
+    pairs: list[tuple[Point, Point]], dash: float = DASH, gap: float = DASH_GAP
+) -> list[tuple[Point, Point]]:
+    """Each segment cut into dashes ``dash`` long with ``gap`` between them."""
+    out = []
+    for a, b in pairs:
+        length = float(np.hypot(b[0] - a[0], b[1] - a[1]))
+        if length <= dash:
+            out.append((a, b))
+            continue
+        ux, uy = (b[0] - a[0]) / length, (b[1] - a[1]) / length
+        s = 0.0
+        while s < length:
+            e = min(s + dash, length)
+            out.append(((a[0] + ux * s, a[1] + uy * s), (a[0] + ux * e, a[1] + uy * e)))
+            s = e + gap
+    return out
 
 
 def triangulation_edges(balls: list[Point]) -> list[tuple[Point, Point]]:
@@ -393,7 +414,7 @@ class ModelView:
         model = Samples(tuple(Sample(b, a) for b, a in written), bool(pos.get("mirror_y", False)))
         balls = [s.ball for s in model.effective]
         mirrored = [(s.ball, s.target) for s in model.effective[len(written) :]]
-        self._lines("triangulation", triangulation_edges(balls), GUIDE, 0.012)
+        self._lines("triangulation", dashed(triangulation_edges(balls)), TRIANGULATION, 0.012)
         self._lines("samples", [(b, a) for b, a in written], SAMPLE_BALL, 0.012)
         self._lines("mirrored", [(b, a) for b, a in mirrored], (150, 150, 150), 0.008)
         drawn |= {"triangulation", "samples", "mirrored"}

@@ -131,6 +131,7 @@ class PreviewView:
         self.listeners: list[Callable[[PreviewSettings], None]] = []
         self.plan: Plan | None = None
         self.highlight: str | None = None  # the sub-role being edited
+        self.snap: Callable[[Point], Point] | None = None  # where a dragged ball lands
 
         pb = playbook()
         self.ball = BallMarker(server.scene, "/preview/ball", pb.field.ball_diameter)
@@ -190,6 +191,8 @@ class PreviewView:
         self.on_pick(plan.strategy, plan.formation, plan.targets[index])
 
     def _on_ball_drag(self, phase: str, xy: Point) -> None:
+        if self.snap is not None:
+            xy = self.snap(xy)
         self.update(ball=(round(xy[0], 3), round(xy[1], 3)))
 
     # --- drawing ---------------------------------------------------------------------------

@@ -139,11 +139,11 @@ class LiveRunner:
             self.playing = False
         self.redraw()
 
-    def step(self) -> None:
-        """One decision frame, paused."""
+    def step(self, frames: int = 1) -> None:
+        """``frames`` decision frames, paused."""
         with self._lock:
             self.playing = False
-            self._advance(1)
+            self._advance(frames)
             self._owed = 0.0
         self.redraw()
 

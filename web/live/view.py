@@ -1,7 +1,8 @@
 """The live simulator view: a scenario played on the field, with its controls and measures.
 
-Robots are coloured by role (the away team in its own colour), the chaser ringed, and each
-delivered team message drawn for a moment as a line from sender to receiver. The panel has
+Robots are in their team's colour, plainly (home red, away blue: a match read at a glance),
+their roles in the captions, the chaser ringed, and each delivered team message drawn for
+a moment as a line from sender to receiver. The panel has
 play / pause / step, speed, the scenario, the network knobs (packet loss, total breakdown, a
 deaf or mute robot), a plot of the number of chasers over time and the running measures of
 the ``playbook simulate`` report.
@@ -28,19 +29,10 @@ from playbook.shipped import shipped_files
 from web.editor.state import EditorState
 from web.field_view import FieldView
 from web.live.runner import Frame, LiveRunner
-from web.markers import BallMarker, RobotLook, RobotPool
+from web.markers import OPPONENTS, TEAM, BallMarker, RobotLook, RobotPool
 from web.markup import code, plain
 from web.typed import checked_slider
 
-ROLE_COLOURS: dict[str, tuple[int, int, int]] = {
-    "CHASER": (230, 70, 30),
-    "DEFENDER": (40, 100, 220),
-    "ATTACKER": (30, 160, 60),
-    "GOALIE": (40, 40, 40),
-    "SEARCHER": (150, 70, 200),
-}
-OTHER_ROLE = (130, 130, 130)
-AWAY = (235, 235, 235)
 CHASER_RING = (255, 230, 0)
 MESSAGE = {0: (255, 255, 120), 1: (160, 220, 255)}
 PLOT_SECONDS = 60.0
@@ -100,22 +92,16 @@ def scenario_choices(state: EditorState) -> list[ScenarioChoice]:
     return choices
 
 
-def _lighter(c: tuple[int, int, int]) -> tuple[int, int, int]:
-    return (
-        int(c[0] + (255 - c[0]) * 0.55),
-        int(c[1] + (255 - c[1]) * 0.55),
-        int(c[2] + (255 - c[2]) * 0.55),
-    )
+TEAM_COLOURS = {0: TEAM, 1: OPPONENTS}
+# Step moves the match on by this much, paused: one decision frame (33 ms) moves a robot
+# about a centimetre, too little to see.
+STEP_SECONDS = 0.5
 
 
 def robot_looks(snap: Snapshot, poses: tuple[tuple[float, float, float], ...]) -> list[RobotLook]:
-    """Both teams coloured by role, the away team in lighter shades; the chaser ringed."""
+    """Each robot in its team's colour, its role in the caption; the chaser ringed."""
     looks = []
     for r, pose in zip(snap.robots, poses, strict=True):
-        home = r.team == 0
-        colour = ROLE_COLOURS.get(r.role, OTHER_ROLE)
-        if not home:
-            colour = _lighter(colour) if r.role else AWAY
         caption = f"{r.role} · {r.sub_role}" if r.sub_role else r.role
         if r.penalized:
             caption = "penalized"
@@ -126,7 +112,7 @@ def robot_looks(snap: Snapshot, poses: tuple[tuple[float, float, float], ...]) -
                 pose[2],
                 r.number,
                 caption,
-                colour,
+                TEAM_COLOURS.get(r.team, OPPONENTS),
                 ring=CHASER_RING if r.chasing else None,
             )  # fmt: skip
         )
@@ -370,7 +356,8 @@ class LiveView:
         elif action == "Step":
             if self.on_play is not None:
                 self.on_play()
-            self.runner.step()
+            hz = self.runner.scenario.match.decision_hz
+            self.runner.step(max(1, round(STEP_SECONDS * hz)))
         elif action == "Reset":
             self.runner.reset()
             self.plot.clear()

@@ -7,7 +7,8 @@ import pytest
 
 from coordination.sim.scenario import loads
 from web.live.runner import Frame, LiveRunner, blend
-from web.live.view import BUILTIN_5V5, CHASER_RING, ROLE_COLOURS, message_segments, robot_looks
+from web.live.view import BUILTIN_5V5, CHASER_RING, message_segments, robot_looks
+from web.markers import OPPONENTS, TEAM
 
 
 @pytest.fixture(scope="module")
@@ -109,14 +110,13 @@ def test_blend_goes_part_way_and_the_short_way_round(runner):
     assert abs(abs(_lerp_angle(3.1, -3.1, 0.5)) - math.pi) < 0.05
 
 
-def test_looks_colour_roles_and_ring_the_chaser(runner):
+def test_looks_colour_teams_plainly_and_ring_the_chaser(runner):
     for _ in range(420):
         runner.step()
     f = runner.frame()
     looks = robot_looks(f.snapshot, f.poses)
     for look, r in zip(looks, f.snapshot.robots, strict=True):
-        if r.team == 0:
-            assert look.colour == ROLE_COLOURS.get(r.role, look.colour)
+        assert look.colour == (TEAM if r.team == 0 else OPPONENTS)
         assert r.role in look.caption
         assert (look.ring == CHASER_RING) == r.chasing
     pts, cols = message_segments(f.snapshot, f.poses, [(0, 2, 3)])
