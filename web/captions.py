@@ -48,6 +48,9 @@ class Box:
     def overlaps(self, o: Box) -> bool:
         return self.x0 < o.x1 and o.x0 < self.x1 and self.y0 < o.y1 and o.y0 < self.y1
 
+    def holds(self, o: Box) -> bool:
+        return self.x0 <= o.x0 and o.x1 <= self.x1 and self.y0 <= o.y0 and o.y1 <= self.y1
+
 
 def offset(spot: str, radius: float) -> Point:
     d = radius + GAP
@@ -82,16 +85,18 @@ def place(
     *,
     first: int | None = None,
     previous: Sequence[str | None] = (),
+    area: Box | None = None,
 ) -> list[Placement]:
     """A placement for each robot's caption. ``first``: the robot placed before the others
-    (the one being edited); ``previous``: each robot's spot last time, tried first."""
+    (the one being edited); ``previous``: each robot's spot last time, tried first;
+    ``area``: where captions must stay (the carpet: past it a caption leaves the picture)."""
     n = len(centres)
     discs = [_disc(c, radius) for c in centres]
     order = sorted(range(n), key=lambda i: (i != first, i))
     taken: list[Box] = []
     out: list[Placement | None] = [None] * n
     for i in order:
-        out[i] = _place_one(i, centres, texts[i], radius, discs, taken, previous)
+        out[i] = _place_one(i, centres, texts[i], radius, discs, taken, previous, area)
     return [p for p in out if p is not None]
 
 
@@ -103,6 +108,7 @@ def _place_one(
     discs: list[Box],
     taken: list[Box],
     previous: Sequence[str | None],
+    area: Box | None,
 ) -> Placement:
     last = previous[i] if i < len(previous) else None
     spots = ([last] if last in SPOTS else []) + [s for s in SPOTS if s != last]
@@ -112,6 +118,8 @@ def _place_one(
             break
         for spot in spots:
             box = caption_box(centres[i], candidate, spot, radius)
+            if area is not None and not area.holds(box):
+                continue
             if not any(box.overlaps(o) for o in taken + others):
                 taken.append(box)
                 return Placement(candidate, spot, offset(spot, radius), ANCHORS[spot])

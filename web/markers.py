@@ -15,7 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 import viser
 
-from web.captions import CAPTION_HEIGHT, Placement, place
+from playbook.field import FieldGeometry
+from web.captions import CAPTION_HEIGHT, Box, Placement, place
 
 Colour = tuple[int, int, int]
 
@@ -133,6 +134,11 @@ def _ring(r_in: float, r_out: float, n: int = 40) -> tuple[np.ndarray, np.ndarra
     return np.concatenate([inner, outer]).astype(np.float32), np.array(faces, dtype=np.uint32)
 
 
+def carpet_box(field: FieldGeometry) -> Box:
+    c = field.carpet
+    return Box(c.x_min, c.y_min, c.x_max, c.y_max)
+
+
 class RobotPool:
     """As many markers as there are robots to draw, made on demand and hidden when unused."""
 
@@ -146,6 +152,7 @@ class RobotPool:
         self._prefix = prefix
         self._on_click = on_click  # told which robot (its place in ``show``'s list) was clicked
         self.markers: list[RobotMarker] = []
+        self.area: Box | None = None  # where captions must stay (the views set the carpet)
 
     def show(self, looks: list[RobotLook]) -> None:
         while len(self.markers) < len(looks):
@@ -162,6 +169,7 @@ class RobotPool:
             ROBOT_RADIUS,
             first=ringed,
             previous=[m.placement.spot if m.placement else None for m, _ in shown],
+            area=self.area,
         )
         for (marker, _), p in zip(shown, placements, strict=True):
             marker.place_caption(p)

@@ -51,3 +51,14 @@ def test_a_robot_keeps_its_spot_while_it_is_free():
     centres = [(0.0, 0.0), (3.0, 0.0)]
     ps = place(centres, ["A · B", "C · D"], R, previous=["right", "left"])
     assert [p.spot for p in ps] == ["right", "left"]
+
+
+def test_captions_stay_on_the_carpet():
+    from web.captions import Box
+
+    carpet = Box(-3.7, -2.7, 3.7, 2.7)
+    # At the left edge: to the left would leave the carpet, so the caption goes elsewhere.
+    ps = place([(-3.5, 0.0)], ["GOALIE · GOALIE_NORMAL"], R, previous=["left"], area=carpet)
+    assert ps[0].spot != "left" and carpet.holds(
+        caption_box((-3.5, 0.0), ps[0].text, ps[0].spot, R)
+    )

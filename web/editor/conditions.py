@@ -70,7 +70,7 @@ class ConditionsPanel:
         self.template.on_update(lambda e: e.client is not None and self._template())
         self.set_when = gui.add_button("Set when")
         self.set_when.on_click(lambda e: e.client is not None and self.typed(self.when.value))
-        self.actions = gui.add_button_group("Order", ("Up", "Down", "Always"))
+        self.actions = gui.add_button_group("Order", ("Choice up", "Choice down", "Always"))
         self.actions.on_click(lambda e: e.client is not None and self._act(e.target.value))
         self.note = gui.add_markdown("")
         if notes is not None:
@@ -150,9 +150,9 @@ class ConditionsPanel:
                 f"{name}: choice {index} always", lambda d: st.set_when(d, kind, name, index, None)
             )
             return
-        delta = -1 if action == "Up" else 1
+        delta = -1 if action == "Choice up" else 1
         if self._edit(
-            f"{name}: move choice {index} {action.lower()}",
+            f"{name}: move choice {index} {'up' if delta < 0 else 'down'}",
             lambda d: st.move_choice(d, kind, name, index, delta),
         ):
             with self._lock:

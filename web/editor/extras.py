@@ -7,6 +7,7 @@ so the app needs only a few lines for all of them.
 from __future__ import annotations
 
 from collections.abc import MutableMapping
+from dataclasses import replace
 from typing import TYPE_CHECKING
 
 import viser
@@ -63,6 +64,10 @@ class EditorExtras:
         return out
 
     def _put(self, role: str, index: int) -> None:
+        """After a sub-role is put into a role: that role selected, its new choice shown
+        under Conditions, to be given a condition."""
+        state = self.app.state
+        state.select(replace(state.selection, role=role))
         self.conditions.pick("role", role, index)
 
     def _on_change(self, change: Change) -> None:

@@ -52,7 +52,7 @@ class FormationPanel:
         self.slots_note = gui.add_markdown("")
         self.slot = gui.add_dropdown("Slot", ("",), initial_value="")
         self.slot.on_update(lambda e: e.client is not None and self._picked_slot())
-        self.order = gui.add_button_group("Slot order", ("Up", "Down"))
+        self.order = gui.add_button_group("Slot order", ("Slot up", "Slot down"))
         self.order.on_click(lambda e: e.client is not None and self._move(e.target.value))
         self.count = gui.add_text("Field players", initial_value="1", hint="for roles_by_players")
         self.by_players = gui.add_button_group("Slots by players", ("Add list", "Remove list"))
@@ -118,9 +118,9 @@ class FormationPanel:
         name, players, index = self.name, self.players, self._index
         if name is None:
             return
-        delta = -1 if action == "Up" else 1
+        delta = -1 if action == "Slot up" else 1
         if self._edit(
-            f"{name}: move slot {index} {action.lower()}",
+            f"{name}: move slot {index} {'up' if delta < 0 else 'down'}",
             lambda d: st.move_slot(d, name, players, index, delta),
         ):
             self._index = index + delta

@@ -97,9 +97,9 @@ class HandleFields:
         self._lock = threading.Lock()
         self._entries: list[HandleEntry] = []
         self.picked: str | None = None  # the key of the handle shown
-        self.handle = gui.add_dropdown("Handle", ("",), initial_value="")
+        self.handle = gui.add_dropdown("Which handle", ("",), initial_value="")
         self.handle.on_update(lambda e: e.client is not None and self._picked_label())
-        self.box = PairBox(gui, "Handle (m)", self._bounds, self._typed)
+        self.box = PairBox(gui, "Handle at (m)", self._bounds, self._typed)
         self.refresh()
 
     def _picked_label(self) -> None:

@@ -19,7 +19,7 @@ from playbook.evaluate import Plan, Target, evaluate
 from playbook.model import Playbook
 from playbook.situation import GAME_STATES, Situation
 from web.editor.drag import Dragger
-from web.markers import TEAM, BallMarker, RobotLook, RobotPool
+from web.markers import TEAM, BallMarker, RobotLook, RobotPool, carpet_box
 from web.markup import plain
 from web.typed import Bound, PairBox
 
@@ -206,6 +206,7 @@ class PreviewView:
             with self._server.atomic():
                 self._sync_controls(pb, s)
                 self.ball.set(*s.ball)
+                self.robots.area = carpet_box(pb.field)
                 self.robots.show(robot_looks(pb, self.plan, s.goalie_active, self.highlight))
                 self.table.content = plan_markdown(
                     self.plan, player_numbers(pb, self.plan, s.goalie_active), s.ball

@@ -112,13 +112,13 @@ class SubRolePanel:
         if self._edit(
             f"put {name} into {role}", lambda d: where.append(st.put_into_role(d, role, name))
         ):
+            if self.on_put is not None and where:
+                self.on_put(role, where[0])
             self.state.say(
                 f"{name} is now a choice of {role}, before its fallback, with a condition that "
                 "never holds: set its when under Conditions",
                 "sub_role",
             )
-            if self.on_put is not None and where:
-                self.on_put(role, where[0])
 
     def refresh(self) -> None:
         with self.state.lock:

@@ -29,7 +29,7 @@ from playbook.shipped import shipped_files
 from web.editor.state import EditorState
 from web.field_view import FieldView
 from web.live.runner import Frame, LiveRunner
-from web.markers import OPPONENTS, TEAM, BallMarker, RobotLook, RobotPool
+from web.markers import OPPONENTS, TEAM, BallMarker, RobotLook, RobotPool, carpet_box
 from web.markup import code, plain
 from web.typed import checked_slider
 
@@ -380,6 +380,7 @@ class LiveView:
                 if snap.robots and self._field_name != self.runner.scenario.field.name:
                     self._field_name = self.runner.scenario.field.name
                     self._field_view.draw(self.runner.scenario.field)
+                self.robots.area = carpet_box(self.runner.scenario.field)
                 self.robots.show(robot_looks(snap, frame.poses))
                 self.ball.set(*frame.ball)
                 pts, cols = message_segments(snap, frame.poses, frame.messages)
