@@ -17,6 +17,7 @@ from playbook.positions import (
     FixedPoint,
     PositionContext,
     Samples,
+    TeamSamples,
 )
 from playbook.situation import Situation
 
@@ -144,7 +145,7 @@ def resolve_situation(pb: Playbook, situation: Situation) -> Situation:
 
 
 # Position models whose answer depends on the ball alone, never on the context.
-_CONTEXT_FREE = frozenset((FixedPoint, BallOffset, Samples))
+_CONTEXT_FREE = frozenset((FixedPoint, BallOffset, Samples, TeamSamples))
 _NO_CONTEXT: PositionContext = None  # type: ignore[assignment]
 
 

@@ -107,6 +107,18 @@ class Slot:
 
 
 @dataclass(frozen=True)
+class TeamSample:
+    """One whole-team sample of a formation: the ball, and where each robot stands for it,
+    by sub-role name (every sample of a formation names the same sub-roles)."""
+
+    ball: tuple[float, float]
+    positions: Mapping[str, tuple[float, float]]
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "positions", _frozen(self.positions))
+
+
+@dataclass(frozen=True)
 class Formation:
     """Roles to fill in priority order. With n active field players the first n of ``roles``
     are filled, unless ``roles_by_players`` gives its own list for n (the seed's Kickoff
@@ -119,6 +131,8 @@ class Formation:
     roles_by_players: Mapping[int, tuple[Slot, ...]] = field(default_factory=dict)
     hold: float = 0.0
     goalie: Slot | None = None
+    # Whole-team samples; their sub-roles' positions are ``team_samples`` of this formation.
+    samples: tuple[TeamSample, ...] = ()
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "roles_by_players", _frozen(self.roles_by_players))

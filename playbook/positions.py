@@ -134,6 +134,18 @@ class Samples:
 
 
 @dataclass(frozen=True)
+class TeamSamples(Samples):
+    """A sub-role's share of its formation's whole-team samples (fedit2's model): each of the
+    formation's samples places the ball and every robot, and this sub-role stands where the
+    samples put it. The formation is named so the file says where the numbers live; the
+    loader copies this sub-role's column of them into ``samples``. Every sub-role of one
+    formation has the same ball positions, so they share one triangulation."""
+
+    formation: str = ""
+    kind: ClassVar[str] = "team_samples"
+
+
+@dataclass(frozen=True)
 class Triangulation:
     triangles: tuple[tuple[int, int, int], ...]
     edges: tuple[tuple[int, int], ...]
@@ -194,7 +206,7 @@ class Mirror:
 
 
 POSITION_TYPES: dict[str, type] = {
-    m.kind: m for m in (FixedPoint, BallOffset, Samples, Path, Mirror)
+    m.kind: m for m in (FixedPoint, BallOffset, Samples, TeamSamples, Path, Mirror)
 }
 
 

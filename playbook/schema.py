@@ -36,6 +36,7 @@ from playbook.io.build import (
     STRATEGY_KEYS,
     SUB_ROLE_CHOICE_KEYS,
     SUB_ROLE_KEYS,
+    TEAM_SAMPLE_KEYS,
 )
 from playbook.model import ASSIGNMENTS, FORMAT_VERSION, NAME_PATTERN
 from playbook.positions import FLAGS, HEADING_TYPES, POSITION_TYPES
@@ -118,6 +119,25 @@ def _entry_defs() -> Schema:
                 "roles": _ref("slots"),
                 "roles_by_players": _by_players(_ref("slots")),
                 "goalie": _ref("slot"),
+                "samples": {
+                    **_list(
+                        _object(
+                            TEAM_SAMPLE_KEYS,
+                            {
+                                "ball": _ref("point"),
+                                "positions": {
+                                    "type": "object",
+                                    "minProperties": 1,
+                                    "propertyNames": _ref("name"),
+                                    "additionalProperties": _ref("point"),
+                                    "description": "sub-role -> where it stands for this ball",
+                                },
+                            },
+                        )
+                    ),
+                    "description": "whole-team samples: the ball and every robot, one sample "
+                    "each; their sub-roles have position {type: team_samples, formation: ...}",
+                },
             },
         ),
         "role": _object(
@@ -263,6 +283,7 @@ def _position_values() -> dict[str, dict[str, Schema]]:
             "speed": {"type": "number", "minimum": 0, "description": "m/s"},
             "closed": {"type": "boolean"},
         },
+        "team_samples": {"formation": _ref("name")},
         "mirror": {"of": _ref("name")},
     }
 

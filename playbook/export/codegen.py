@@ -153,6 +153,7 @@ def _sub_roles(pb: Playbook) -> list[str]:
     check_mirrors(pb.sub_roles)
     lines = [_RULE, "# Sub-roles: where to stand, (x, y) as a function of the ball and game time"]
     table = []
+    written: set[str] = set()  # data shared by sub-roles (a formation's team samples) once
     for key, sub in _entries(pb, "sub_roles"):
         code = position_code(sub.position, key)
         for flag in sorted(sub.flags):
@@ -160,8 +161,10 @@ def _sub_roles(pb: Playbook) -> list[str]:
                 raise ValueError(f"sub_roles.{key}.flags: unknown flag {ascii(flag)}")
         heading, angle = heading_code(sub.heading, key)
         fn = sub_role_function(key)
-        if code.data:
-            lines += ["", "", "\n\n".join(code.data)]
+        data = [d for d in code.data if d not in written]
+        written.update(data)
+        if data:
+            lines += ["", "", "\n\n".join(data)]
         lines += ["", "", f"def {fn}(bx, by, game_time):", f'    """{code.doc}"""']
         lines += [f"    {line}" for line in code.body]
         avoid = "True" if "avoid_own_goal_box" in sub.flags else "False"

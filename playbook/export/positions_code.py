@@ -85,6 +85,34 @@ def _samples(model: p.Samples, sub: str) -> PositionCode:
     return PositionCode(doc, body, data)
 
 
+def _team_samples(model: p.TeamSamples, sub: str) -> PositionCode:
+    """The formation's ball positions and triangulation are one set of literals that all its
+    sub-roles share (codegen writes a line of data once); each sub-role has its targets."""
+    where = sub + ".position"
+    if not model.samples:
+        raise ValueError(f"{where}: at least one sample is needed")
+    formation = name(model.formation, where + ".formation")
+    tri = model.triangulation
+    balls, triangles, edges = (f"_TEAM_{k}_{formation}" for k in ("BALLS", "TRIANGLES", "EDGES"))
+    targets = f"_TARGETS_{sub}"
+    data = (
+        f"{balls} = {tuple_block(point(s.ball, where) for s in model.samples)}",
+        f"{triangles} = {tuple_packed(tuple_literal(number(i, where) for i in t) for t in tri.triangles)}",
+        f"{edges} = {tuple_packed(tuple_literal(number(i, where) for i in e) for e in tri.edges)}",
+        f"{targets} = {tuple_block(point(s.target, where) for s in model.samples)}",
+    )
+    doc = (
+        f"team_samples: this sub-role's place in the {len(model.samples)} whole-team samples "
+        f"of formation {formation}, blended over their {len(tri.triangles)} Delaunay triangles."
+    )
+    body = (
+        "return interpolate(",
+        f"    bx, by, {balls}, {targets}, {triangles}, {edges}",
+        ")",
+    )
+    return PositionCode(doc, body, data)
+
+
 def _path(model: p.Path, sub: str) -> PositionCode:
     where = sub + ".path"
     if not model.waypoints:
@@ -117,6 +145,7 @@ _POSITIONS: dict[type, Callable[..., PositionCode]] = {
     p.FixedPoint: _fixed_point,
     p.BallOffset: _ball_offset,
     p.Samples: _samples,
+    p.TeamSamples: _team_samples,
     p.Path: _path,
     p.Mirror: _mirror,
 }

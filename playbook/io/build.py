@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
+from dataclasses import replace
 from typing import Any, TypeVar
 
 from playbook.conditions import (
@@ -45,6 +46,7 @@ from playbook.model import (
     Strategy,
     SubRole,
     SubRoleChoice,
+    TeamSample,
     is_name,
 )
 from playbook.positions import (
@@ -61,6 +63,7 @@ from playbook.positions import (
     PositionModel,
     Sample,
     Samples,
+    TeamSamples,
 )
 from playbook.situation import GAME_STATES
 
@@ -96,7 +99,9 @@ FORMATION_KEYS = {
     "roles": True,
     "roles_by_players": False,
     "goalie": False,
+    "samples": False,
 }
+TEAM_SAMPLE_KEYS = {"ball": True, "positions": True}
 SLOT_KEYS = {"role": True, "sub_role": False}
 ROLE_KEYS = {"sub_roles": True}
 SUB_ROLE_CHOICE_KEYS = {"sub_role": True, "when": False}
@@ -106,6 +111,7 @@ POSITION_KEYS: dict[str, dict[str, bool]] = {
     "point": {"at": True},
     "ball_offset": {"offset": True, "min": False, "max": False},
     "samples": {"samples": True, "mirror_y": False},
+    "team_samples": {"formation": True},
     "path": {"waypoints": True, "speed": False, "closed": False},
     "mirror": {"of": True},
 }
@@ -144,12 +150,12 @@ def build(parsed: Parsed) -> Playbook:
 def read_position(data: Any, field: FieldGeometry) -> PositionModel | None:
     """A sub-role's position from plain data (an editor's document rather than a file), read
     and checked by the same reader as a file's; None when it has any problem or is a mirror
-    (which needs the whole playbook)."""
+    or a formation's team samples (which need the whole playbook)."""
     b = _Builder("<position>")
     b.field = field
     b.names["sub_roles"] = None  # no table to check a mirror's reference against
     model = b.position(located(data), "position", "")
-    return None if b.problems or isinstance(model, Mirror) else model
+    return None if b.problems or isinstance(model, Mirror | TeamSamples) else model
 
 
 def _count(n: int, noun: str) -> str:
@@ -170,6 +176,12 @@ class _Builder(Checker):
         self.names: dict[str, dict[str, Scalar] | None] = {}
         self.role_sub_roles: dict[str, tuple[str, ...]] = {}
         self.mirrors: dict[str, tuple[str | None, Node, str]] = {}
+        # Sub-roles whose position is team_samples: sub-role -> (formation, its node, path).
+        self.team_refs: dict[str, tuple[str | None, Node, str]] = {}
+        # Formations whose samples have problems (their sub-roles are not told again), and
+        # sub-roles already told they are not team_samples.
+        self.bad_team_samples: set[str] = set()
+        self.told_not_team: set[str] = set()
 
     # -- the playbook -------------------------------------------------------------------
 
@@ -212,6 +224,7 @@ class _Builder(Checker):
         self.check_mirror_cycles()
         roles = self.table(top.get("roles"), "roles", self.role)
         formations = self.table(top.get("formations"), "formations", self.formation)
+        self.fill_team_samples(sub_roles, formations)
         strategies = self.table(top.get("strategies"), "strategies", self.strategy)
         goalie = self.slot(top["goalie"], "goalie") if self.has_goalie else None
         default = (
@@ -350,6 +363,9 @@ class _Builder(Checker):
                     m["goalie"], join(path, "goalie"),
                     "the playbook has no goalie; give one at the top level (goalie:) first",
                 )  # fmt: skip
+        samples: tuple[TeamSample, ...] = ()
+        if "samples" in m:
+            samples = self.team_samples(m["samples"], join(path, "samples"), name)
         top = self.max_field_players
         if "roles" in m and roles and top is not None:
             missing = [n for n in range(1, top + 1) if n not in by_players and len(roles) < n]
@@ -366,7 +382,115 @@ class _Builder(Checker):
             roles_by_players=by_players,  # type: ignore[arg-type]
             hold=hold or 0.0,
             goalie=goalie,
+            samples=samples,
         )
+
+    def team_samples(self, node: Node, path: str, formation: str) -> tuple[TeamSample, ...]:
+        """A formation's whole-team samples: each the ball and a point for every robot, by
+        sub-role; every sample places the same sub-roles, each one whose position is
+        ``{type: team_samples, formation: <this formation>}``."""
+        out: list[TeamSample] = []
+        seen: dict[Point, int] = {}
+        first: tuple[str, ...] | None = None
+        before = len(self.problems)
+        items = self.seq(node, path)
+        for i, item in enumerate(items):
+            ipath = f"{path}[{i}]"
+            s = self.mapping(item, ipath, TEAM_SAMPLE_KEYS)
+            if s is None or len(s) < 2:
+                continue
+            ball = self.point(s["ball"], join(ipath, "ball"))
+            if ball is not None and ball in seen:
+                self.bad(
+                    s["ball"], join(ipath, "ball"),
+                    f"ball position ({ball[0]:g}, {ball[1]:g}) repeats samples[{seen[ball]}]",
+                )  # fmt: skip
+                ball = None
+            elif ball is not None:
+                seen[ball] = i
+            placed = self.team_positions(s["positions"], join(ipath, "positions"), formation)
+            if placed is None:
+                continue
+            if first is None:
+                first = tuple(placed)
+            elif set(placed) != set(first):
+                self.same_robots(s["positions"], join(ipath, "positions"), placed, first)
+                continue
+            if ball is not None:
+                out.append(TeamSample(ball, placed))
+        if len(self.problems) > before or not items:
+            self.bad_team_samples.add(formation)
+        return tuple(out)
+
+    def team_positions(self, node: Node, path: str, formation: str) -> dict[str, Point] | None:
+        if not isinstance(node, Map) or not node.entries:
+            self.bad(
+                node, path,
+                f"expected a mapping of sub-roles to points {{SUB_ROLE: [x, y], ...}}, "
+                f"got {describe(node)}",
+            )  # fmt: skip
+            return None
+        out: dict[str, Point] = {}
+        ok = True
+        for key, value in node.entries:
+            kpath = join(path, key.value)
+            sub = self.ref(key, kpath, "sub_roles")
+            at = self.point(value, kpath)
+            ref = self.team_refs.get(sub or "", ("",))[0]
+            if sub is not None and ref is not None and ref != formation:
+                ok = False
+                if sub in self.told_not_team:
+                    continue
+                self.told_not_team.add(sub)
+                self.bad(
+                    key, kpath,
+                    f"sub-role {sub}'s position must be {{type: team_samples, formation: "
+                    f"{formation}}} for this formation's samples to place it",
+                )  # fmt: skip
+            if sub is None or at is None:
+                ok = False
+            else:
+                out[sub] = at
+        return out if ok else None
+
+    def same_robots(
+        self, node: Node, path: str, placed: dict[str, Point], first: tuple[str, ...]
+    ) -> None:
+        """Every sample places every robot: name what this one lacks or adds."""
+        assert isinstance(node, Map)
+        for key, _ in node.entries:
+            if key.value not in first:
+                self.bad(
+                    key, join(path, key.value),
+                    f"samples[0] does not place {key.value}; every sample places the same "
+                    f"robots: {', '.join(first)}",
+                )  # fmt: skip
+        missing = [n for n in first if n not in placed]
+        if missing:
+            self.bad(
+                node, path,
+                f"no point for {', '.join(missing)}: every sample places every robot of "
+                f"samples[0] ({', '.join(first)})",
+            )  # fmt: skip
+
+    def fill_team_samples(self, sub_roles: dict, formations: dict) -> None:
+        """Each team_samples sub-role's column of its formation's samples, now that the
+        formations are read."""
+        for owner, (name, node, path) in self.team_refs.items():
+            f = formations.get(name) if name is not None else None
+            sub = sub_roles.get(owner)
+            if f is None or sub is None or name in self.bad_team_samples:
+                continue  # its problem is reported already
+            if not f.samples or owner not in f.samples[0].positions:
+                self.bad(
+                    node, path,
+                    f"formation {name}'s samples do not place {owner}: give each of its "
+                    f"samples a point for it, {{ball: [x, y], positions: {{{owner}: [x, y], "
+                    f"...}}}}",
+                )  # fmt: skip
+                continue
+            column = tuple(Sample(s.ball, s.positions[owner]) for s in f.samples)
+            sub_roles[owner] = replace(sub, position=TeamSamples(column, formation=name))
 
     def slots_for(self, node: Node, path: str, n: int) -> tuple[Slot | None, ...] | None:
         items = self.seq(node, path)
@@ -547,6 +671,15 @@ class _Builder(Checker):
         if not ok or not out or mirror_y is None:
             return None
         return Samples(tuple(out), mirror_y)
+
+    def p_team_samples(self, m: dict[str, Node], path: str, owner: str) -> PositionModel | None:
+        if "formation" not in m:
+            return None
+        fpath = join(path, "formation")
+        formation = self.ref(m["formation"], fpath, "formations")
+        self.team_refs[owner] = (formation, m["formation"], fpath)  # for fill_team_samples
+        # The samples themselves are the formation's, read later.
+        return None if formation is None else TeamSamples((), formation=formation)
 
     def check_mirror_cycles(self) -> None:
         order = {name: i for i, name in enumerate(self.mirrors)}
@@ -764,6 +897,7 @@ POSITION_BUILDERS: dict[
     FixedPoint.kind: _Builder.p_point,
     BallOffset.kind: _Builder.p_ball_offset,
     Samples.kind: _Builder.p_samples,
+    TeamSamples.kind: _Builder.p_team_samples,
     Path.kind: _Builder.p_path,
     Mirror.kind: _Builder.p_mirror,
 }

@@ -46,6 +46,7 @@ from playbook.positions import (
     Point,
     PositionModel,
     Samples,
+    TeamSamples,
 )
 
 # The relative address a shipped file in strategies/ gives its schema.
@@ -160,7 +161,24 @@ def _formation(f: Formation) -> CommentedMap:
         )
     if f.goalie is not None:
         m["goalie"] = _slot(f.goalie, flow_name=False)
+    if f.samples:
+        m["samples"] = team_samples_data(f)
     return m
+
+
+def team_samples_data(f: Formation) -> CommentedSeq:
+    """A formation's whole-team samples, one a line: the ball, then every robot's point."""
+    return _block(
+        [
+            _flow(
+                {
+                    "ball": _point(s.ball),
+                    "positions": _flow({n: _point(p) for n, p in s.positions.items()}),
+                }
+            )
+            for s in f.samples
+        ]
+    )
 
 
 def _role(r: Role) -> CommentedMap:
@@ -188,6 +206,8 @@ def position_data(p: PositionModel) -> CommentedMap:
                 "max": _point(p.maximum),
             }
         )
+    if isinstance(p, TeamSamples):  # a Samples too: its numbers are the formation's
+        return _flow({"type": p.kind, "formation": p.formation})
     if isinstance(p, Samples):
         m = CommentedMap(type=p.kind)
         if p.mirror_y:

@@ -244,10 +244,12 @@ def test_path_defaults_are_the_roaming_searcher():
 
 
 def test_the_registries_and_unknown_names():
-    assert set(POSITION_TYPES) == {"point", "ball_offset", "samples", "path", "mirror"}
+    assert set(POSITION_TYPES) == {
+        "point", "ball_offset", "samples", "team_samples", "path", "mirror"
+    }  # fmt: skip
     assert model_type("path") is Path
     with pytest.raises(
-        KeyError, match="unknown position type 'pathh'; known: point, ball_offset, samples, path"
+        KeyError, match="unknown position type 'pathh'; known: point, ball_offset, samples, team_samples, path"
     ):
         model_type("pathh")
 

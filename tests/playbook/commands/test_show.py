@@ -74,3 +74,17 @@ def test_missing_and_invalid_files(tmp_path, capsys):
     bad.write_text("format: 1\nname: x\n", encoding="utf-8")
     assert main([str(bad), "--ball", "0,0"]) == 1
     assert f"{bad}:" in capsys.readouterr().err
+
+
+TEAM = str(ROOT / "tests" / "playbook" / "io" / "good" / "team_samples.yaml")
+
+
+def test_team_samples_show_matches_library_and_hand_blend(capsys):
+    assert main([TEAM, "--ball", "1,0.5", "--json"]) == 0
+    printed = json.loads(capsys.readouterr().out)
+    assert printed == evaluate(load(TEAM), Situation(1.0, 0.5)).as_dicts()
+    # By hand: (1, 0.5) = 1/6 (0, 0) + 1/2 (2, 0) + 1/3 (0, 1.5), the samples' balls, so
+    # STRIKER stands at 1/6 (0.5, 0) + 1/2 (2, 0.5) + 1/3 (0.3, 1.2) = (1.18333, 0.65).
+    striker = next(d for d in printed if d["sub_role"] == "STRIKER")
+    assert striker["x"] == pytest.approx(0.5 / 6 + 1 + 0.1, abs=1e-12)
+    assert striker["y"] == pytest.approx(0.25 + 0.4, abs=1e-12)

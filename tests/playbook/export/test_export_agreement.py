@@ -57,3 +57,12 @@ def test_small_playbook_agrees(small_playbook):
 def test_shipped_playbook_agrees(path):
     load = yaml_loader()
     assert_agree(load(path), 2000, seed=len(path))
+
+
+def test_team_samples_playbook_agrees():
+    # Whole-team samples: the export shares one triangulation literal among the formation's
+    # sub-roles and must still answer as the library does.
+    pb = yaml_loader()(os.path.join(REPO, "tests", "playbook", "io", "good", "team_samples.yaml"))
+    source = export_source(pb, "team_samples.yaml")
+    assert source.count("_TEAM_TRIANGLES_Spread = ") == 1
+    assert_agree(pb, 3000, seed=15)

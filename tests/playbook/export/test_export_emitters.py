@@ -22,6 +22,7 @@ from playbook.positions import (
     Path,
     Sample,
     Samples,
+    TeamSamples,
 )
 
 
@@ -108,8 +109,8 @@ def forced(obj, **fields):
     ("make", "message"),
     [
         (lambda: position_code(object(), "S"),
-         "S: cannot export position type object; known: point, ball_offset, samples, path, "
-         "mirror"),
+         "S: cannot export position type object; known: point, ball_offset, samples, "
+         "team_samples, path, mirror"),
         (lambda: heading_code(object(), "S"),
          "S: cannot export heading type object; known: face_ball, fixed, face_opponent_goal"),
         (lambda: position_code(forced(FixedPoint((0, 0)), at=("a", 0)), "S"),
@@ -121,6 +122,10 @@ def forced(obj, **fields):
         (lambda: position_code(forced(BallOffset((0, 0), (0, 0), (1, 1)), maximum=(0, "a")),
                                "S"), "S.position.max: expected a number, got str"),
         (lambda: position_code(Samples(()), "S"), "S.samples: at least one sample is needed"),
+        (lambda: position_code(TeamSamples((), formation="F"), "S"),
+         "S.position: at least one sample is needed"),
+        (lambda: position_code(TeamSamples((Sample((0, 0), (0, 0)),), formation="1F"), "S"),
+         "S.position.formation: '1F' is not a name"),
         (lambda: position_code(Path(()), "S"), "S.path: at least one waypoint is needed"),
         (lambda: position_code(Path(((0, 0),), speed="x"), "S"),
          "S.path.speed: expected a number, got str"),
