@@ -25,6 +25,16 @@ The CSV form (librcsc 2021 and later)::
                                     1..n. The samples end at the end of the file or at a line
                                     ``End`` / ``End SampleData``.
 
+The JSON form (helios-base since 2022; ``playbook.io.helios_json``): ``{"method", "role":
+[...], "data": [{"index", "ball": {"x", "y"}, "1": {"x", "y"}, ...}]}``, the same numbers as
+the CSV form.
+
+The static form (``Formation Static``, a formation that ignores the ball)::
+
+    Formation Static
+    1 Goalie -50 0                  number, name, x, y: players 1..11 in order
+    ...
+
 The older block form (versions 2 and 3 of ``Formation <method> <version>``)::
 
     Formation DelaunayTriangulation 2
@@ -64,8 +74,9 @@ from pathlib import Path
 
 from playbook.field import FieldGeometry
 from playbook.io.errors import PlaybookError, Problem
-from playbook.model import SubRole, is_name
-from playbook.positions import Sample, Samples
+from playbook.io.helios_json import looks_like_json, parse_json
+from playbook.model import SubRole, TeamSample, is_name
+from playbook.positions import Sample, Samples, TeamSamples
 
 Point = tuple[float, float]
 
@@ -192,19 +203,29 @@ def parse(source: str | Path, *, name: str | None = None) -> HeliosFormation:
     else:
         text = source
         label = name or "<text>"
-    reader = _Reader(text.removeprefix("\ufeff"), label)
+    text = text.removeprefix("\ufeff")
+    if looks_like_json(text):
+        try:
+            method, names, rows = parse_json(text, label)
+        except PlaybookError as err:
+            raise HeliosError(err.problems) from None
+        samples = tuple(HeliosSample(ball, players, line) for ball, players, line in rows)
+        return HeliosFormation(method, "json", names, samples, label)
+    reader = _Reader(text, label)
     first = reader.peek()
     if first is None:
         raise reader.error(None, 1, "empty file: expected a HELIOS formation")
     head = first.text.strip()
     if "," in head or head in ("SampleData", "Begin SampleData"):
         return _parse_csv(reader)
+    if head.split() == ["Formation", "Static"]:
+        return _parse_static(reader)
     if head.split()[0] == "Formation":
         return _parse_blocks(reader)
     raise reader.error(
         first, 1,
-        "expected a HELIOS formation: 'Method,<name>' (CSV form) or "
-        "'Formation <method> <version>'",
+        "expected a HELIOS formation: 'Method,<name>' (CSV form), "
+        "'Formation <method> <version>', 'Formation Static' or a JSON object",
     )  # fmt: skip
 
 
@@ -386,6 +407,38 @@ def _parse_blocks(reader: _Reader) -> HeliosFormation:
     return HeliosFormation(method, f"v{version}", tuple(role_names), tuple(samples), reader.source)
 
 
+def _parse_static(reader: _Reader) -> HeliosFormation:
+    """'Formation Static', then one line 'number name x y' per player, 1..11 in order: every
+    player stands where it is put, wherever the ball is. Read as one sample, ball at the
+    centre spot, which a samples model answers the same for every ball."""
+    reader.expect("'Formation Static'")
+    names: list[str] = []
+    places: list[Point] = []
+    while (line := reader.next()) is not None and line.text.strip() != "End":
+        fields = _fields(line, None)
+        unum = len(names) + 1
+        if len(fields) != 4:
+            raise reader.error(line, 1, f"expected '{unum} <name> <x> <y>' (player {unum})")
+        got = _integer(reader, line, fields[0][0], fields[0][1], "player number")
+        if got != unum:
+            raise reader.error(line, fields[0][1], f"player {got} out of order, expected {unum}")
+        names.append(fields[1][0])
+        places.append(
+            (
+                _number(reader, line, fields[2][0], fields[2][1], f"player {unum} x"),
+                _number(reader, line, fields[3][0], fields[3][1], f"player {unum} y"),
+            )
+        )
+    if line is not None and (rest := reader.next()) is not None:
+        raise reader.error(rest, 1, "text after the end of the formation")
+    if len(names) != DEFAULT_PLAYERS:
+        raise reader.error(
+            None, 1, f"a static formation places {DEFAULT_PLAYERS} players, found {len(names)}"
+        )
+    sample = HeliosSample((0.0, 0.0), tuple(places), 2)
+    return HeliosFormation("Static", "static", tuple(names), (sample,), reader.source)
+
+
 def _block_roles(reader: _Reader, version: int) -> list[str]:
     """The role names between 'Begin Roles' and 'End Roles', in player order."""
     line = reader.expect("'Begin Roles'")
@@ -535,3 +588,43 @@ def to_sub_roles(
         label: SubRole(label, samples_for(formation, p, field))
         for label, p in zip(labels, chosen, strict=True)
     }
+
+
+def to_team(
+    formation: HeliosFormation,
+    field: FieldGeometry,
+    players: Iterable[int],
+    names: Sequence[str] | None = None,
+    formation_name: str = "Helios",
+) -> tuple[dict[str, SubRole], tuple[TeamSample, ...]]:
+    """The chosen players as whole-team samples of formation ``formation_name`` (HELIOS's own
+    model: one sample, every player): the samples scaled to ``field``, ball positions that
+    coincide after scaling keeping the first, and one ``team_samples`` sub-role per player,
+    named as ``to_sub_roles`` names them."""
+    chosen = list(players)
+    problems = check_selection(formation, chosen, names)
+    if not is_name(formation_name):
+        problems.append(f"{formation_name!r} is not a name for a formation")
+    if problems:
+        raise ValueError("; ".join(problems))
+    labels = list(names) if names is not None else [default_name(p) for p in chosen]
+    seen: set[Point] = set()
+    samples: list[TeamSample] = []
+    for s in formation.samples:
+        ball = to_field(s.ball, field)
+        if ball not in seen:
+            seen.add(ball)
+            places = {
+                n: to_field(s.players[p - 1], field) for n, p in zip(labels, chosen, strict=True)
+            }
+            samples.append(TeamSample(ball, places))
+    subs = {
+        n: SubRole(
+            n,
+            TeamSamples(
+                tuple(Sample(s.ball, s.positions[n]) for s in samples), formation=formation_name
+            ),
+        )
+        for n in labels
+    }
+    return subs, tuple(samples)

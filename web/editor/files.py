@@ -76,8 +76,9 @@ def import_helios(
     """Adds (or replaces) one samples sub-role per chosen HELIOS player (all but the goalie,
     player 1, when none are chosen). Returns the names."""
     if "\n" not in text:
-        # helios.parse takes a string without a newline for a path; an upload is never one.
-        raise docs.EditError(f"{filename}: not a HELIOS formation (a single line)")
+        # helios.parse takes a string without a newline for a path; an upload is never one
+        # (a JSON formation may well be written on one line).
+        text += "\n"
     try:
         formation = parse(text, name=filename)
     except HeliosError as err:
@@ -137,7 +138,7 @@ class FilesPanel:
                 "HELIOS players", initial_value="all", hint="e.g. 2,3,4,5"
             )
             self.upload = gui.add_upload_button(
-                "Upload YAML playbook or HELIOS .conf", icon=viser.Icon.UPLOAD
+                "Upload YAML playbook or HELIOS .conf / .json", icon=viser.Icon.UPLOAD
             )
             self.upload.on_upload(lambda _e: self._uploaded())
             if notes is not None:

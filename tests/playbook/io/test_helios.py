@@ -298,7 +298,5 @@ def test_command_rejects_a_bad_into_file(tmp_path, capsys):
 
 
 def test_command_usage_errors_exit_2(capsys):
-    with pytest.raises(SystemExit) as info:
-        import_helios.main([str(DATA / "v2-three.conf"), "--players", "two"])
-    assert info.value.code == 2
+    assert import_helios.main([str(DATA / "v2-three.conf"), "--players", "two"]) == 2
     assert "expected player numbers" in capsys.readouterr().err

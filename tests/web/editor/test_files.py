@@ -1,6 +1,7 @@
 """Uploads and the status line: HELIOS formations become samples sub-roles; text that is not
 one is refused without touching the document."""
 
+import json
 import shutil
 from pathlib import Path
 
@@ -58,6 +59,28 @@ def test_helios_players_become_samples_sub_roles(state):
     assert state.playbook.sub_roles["HELIOS_P2"].position.samples[0].target[1] > 0
 
 
+def test_a_helios_json_upload_on_one_line(state):
+    # helios-base's JSON form, as a one-line file: the same numbers as the block form above.
+    rows = [
+        ((0, 0), ((-50, 0), (-21, -13.6), (-21, 13.6))),
+        ((-52.5, 34), ((-50, 3.4), (-42, 6.8), (-42, 30.6))),
+        ((30, -20), ((-48, -2), (-10, -20), (-10, 5))),
+    ]
+    data = [
+        {"index": i, "ball": {"x": b[0], "y": b[1]}}
+        | {str(k + 1): {"x": p[0], "y": p[1]} for k, p in enumerate(ps)}
+        for i, (b, ps) in enumerate(rows)
+    ]
+    roles = [{"number": i + 1, "name": n} for i, n in enumerate(("Goalie", "LB", "RB"))]
+    text = json.dumps({"method": "DelaunayTriangulation", "role": roles, "data": data})
+    assert "\n" not in text
+    assert state.edit("import", lambda d: import_helios(d, text, "three.json", None))
+    from_json = state.playbook.sub_roles["HELIOS_P2"].position
+    state.undo()
+    assert state.edit("import", lambda d: import_helios(d, HELIOS, "three.conf", None))
+    assert from_json == state.playbook.sub_roles["HELIOS_P2"].position
+
+
 def test_chosen_players_only(state):
     state.edit("import", lambda d: import_helios(d, HELIOS, "three.conf", [3]))
     assert "HELIOS_P3" in state.playbook.sub_roles and "HELIOS_P2" not in state.playbook.sub_roles
@@ -65,7 +88,8 @@ def test_chosen_players_only(state):
 
 @pytest.mark.parametrize(
     ("text", "message"),
-    [("not a formation\n", "three.conf:1:"), ("/etc/passwd", "not a HELIOS formation")],
+    # A one-line upload is text too, never a path to open.
+    [("not a formation\n", "three.conf:1:"), ("/etc/passwd", "three.conf:1:1: expected a HELIOS")],
 )
 def test_not_a_formation_is_refused(state, text, message):
     before = state.yaml_text()
