@@ -20,6 +20,7 @@ from web.editor.model_view import ModelView
 from web.editor.notes import Notes
 from web.editor.preview import PreviewSettings, PreviewView
 from web.editor.state import Change, EditorState, Selection
+from web.editor.team_samples import TeamSamplesPanel
 from web.editor.tree import TreePanel
 from web.editor.watch import FileWatcher
 from web.field_view import FieldView
@@ -77,10 +78,15 @@ class EditorApp:
             with gui.add_folder("Sub-role"):
                 # The model view needs the preview's ball, the preview sits in its own tab.
                 model_box = gui.add_folder("Position", expand_by_default=True)
+            team_box = gui.add_folder("Team samples", expand_by_default=False)
         with tabs.add_tab("Preview", viser.Icon.PLAYER_PLAY):
             self.preview = PreviewView(server, gui, self.dragger, lambda: self.state.playbook)
         with model_box:
             self.model_view = ModelView(
+                server, gui, self.state, self.preview, self.dragger, self.notes
+            )
+        with team_box:
+            self.team = TeamSamplesPanel(
                 server, gui, self.state, self.preview, self.dragger, self.notes
             )
         self.live: Any = None
@@ -91,6 +97,7 @@ class EditorApp:
                 )
         self.mode = "Editor"
         self.preview.listeners.append(lambda _s: self.model_view.refresh())
+        self.preview.listeners.append(lambda _s: self.mode == "Editor" and self.team.refresh())
         self.preview.on_pick = lambda strategy, formation, t: self.state.select(
             Selection(strategy, formation, t.role, t.sub_role)
         )
@@ -124,6 +131,7 @@ class EditorApp:
                 self.preview.refresh()
             if self.mode == "Editor":
                 self.model_view.refresh()
+                self.team.refresh()
         self.files.refresh()
         self.notes.refresh()
 
@@ -137,9 +145,11 @@ class EditorApp:
                 self.live.hide()
             self.preview.refresh()
             self.model_view.refresh()
+            self.team.show()
         else:
             self.preview.hide()
             self.model_view.clear()
+            self.team.clear()
             if self.live is not None:
                 self.live.show()
 

@@ -14,7 +14,7 @@ import viser
 from web.editor.state import EditorState
 from web.markup import plain
 
-PLACES = ("file", "tree", "position", "upload")
+PLACES = ("file", "tree", "position", "upload", "team")
 
 
 def note_markdown(state: EditorState, place: str) -> str:
