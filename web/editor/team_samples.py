@@ -159,19 +159,24 @@ def move(doc: MutableMapping, formation: str, index: int, to: int) -> None:
 
 
 def table_markdown(formation: str, table: list[tuple[Point, dict[str, Point]]]) -> str:
+    """The samples one a row: the ball, then each robot, as "x, y" in metres."""
     if not table:
         return ""
     names = list(table[0][1])
-    head = "| # | ball x | ball y | " + " | ".join(f"{plain(n)} x | y" for n in names) + " |"
-    rule = "|---:|---:|---:|" + "---:|---:|" * len(names)
-    lines = [f"Team samples of **{plain(formation)}**", "", head, rule]
+    lines = [
+        f"Team samples of **{plain(formation)}** (x, y in m)",
+        "",
+        "| # | ball | " + " | ".join(plain(n) for n in names) + " |",
+        "|---:|---:|" + "---:|" * len(names),
+    ]
     for i, (ball, places) in enumerate(table):
-        cells = [f"{ball[0]:.3f}", f"{ball[1]:.3f}"]
-        for n in names:
-            p = places.get(n)
-            cells += [f"{p[0]:.3f}", f"{p[1]:.3f}"] if p else ["", ""]
+        cells = [_xy(ball)] + [_xy(places[n]) if n in places else "" for n in names]
         lines.append(f"| {i} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
+
+
+def _xy(p: Point) -> str:
+    return f"{p[0]:.3f}, {p[1]:.3f}"
 
 
 # --- the panel ------------------------------------------------------------------------------
@@ -210,9 +215,9 @@ class TeamSamplesPanel:
         self.record_button = gui.add_button("Record team sample")
         self.record_button.on_click(lambda e: e.client is not None and self._record())
         self.table = gui.add_markdown("")
-        self.row = gui.add_dropdown("Team sample", ("",), initial_value="")
+        self.row = gui.add_dropdown("Table row", ("",), initial_value="")
         self.row.on_update(lambda e: e.client is not None and self._show_row())
-        self.actions = gui.add_button_group("Team sample row", ("Go to", "Up", "Down", "Delete"))
+        self.actions = gui.add_button_group("Row action", ("Go to", "Up", "Down", "Delete"))
         self.actions.on_click(lambda e: e.client is not None and self._row_action(e.target.value))
         self._cells_folder = gui.add_folder("Row values", expand_by_default=True)
         self.cells: dict[str, PairBox] = {}
@@ -272,8 +277,9 @@ class TeamSamplesPanel:
             self.state.say(f"formation {name} has no team samples yet: start them", PLACE)
             return
         if self._edit(f"{name}: record team sample", lambda d: record(d, name, ball, places)):
+            self.row.options = self._row_options()
+            self.row.value = self.row.options[-1]
             self._forget()
-            self.row.value = self._row_options()[-1]
 
     def _forget(self) -> None:
         with self._lock:
@@ -355,7 +361,7 @@ class TeamSamplesPanel:
         self.cells = {}
         with self._cells_folder:
             for column in columns:
-                label = "Ball (m)" if column == BALL else f"{column} (m)"
+                label = "Sample ball (m)" if column == BALL else f"{column} (m)"
                 self.cells[column] = PairBox(
                     self._gui, label, self._bounds,
                     lambda p, c=column: self._set_cell(c, p),

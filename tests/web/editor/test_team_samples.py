@@ -107,5 +107,5 @@ def test_start_turns_robots_into_team_samples_and_save_writes_them(tmp_path):
 def test_table_markdown_lists_every_row():
     table = [((0.0, 0.0), {"A": (1.0, 2.0)}), ((1.0, -1.0), {"A": (0.5, 0.25)})]
     md = team.table_markdown("F", table)
-    assert "| # | ball x | ball y | A x | y |" in md
-    assert "| 1 | 1.000 | -1.000 | 0.500 | 0.250 |" in md
+    assert "| # | ball | A |" in md
+    assert "| 1 | 1.000, -1.000 | 0.500, 0.250 |" in md

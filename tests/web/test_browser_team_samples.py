@@ -1,0 +1,144 @@
+"""Whole-team samples in headless Chromium, with real mouse actions: the ball and a robot are
+dragged on the canvas, *Record team sample* is clicked, and the table's row is picked, a cell
+typed, the row moved up and deleted, undone and saved from the panel.
+
+Expected places are derived by hand from tests/playbook/io/good/team_samples.yaml: the ball
+at (1, -1) is outside the hull of the sample balls (0, 0), (2, 0), (0, 1.5), (-2, 0); its
+nearest hull point is (1, 0), halfway along the edge (0, 0)-(2, 0), so each robot stands
+halfway between its places for those two samples: STRIKER (1.25, 0.25), LEFT_WING (0, 1.25),
+RIGHT_WING (-0.5, -1).
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+from pathlib import Path
+
+import pytest
+from browser_kit import WAIT_MS, screenshot, synced, wait_for
+from conftest import open_tab
+from test_browser import mouse_drag, row, show_editor, show_tab, tap, to_screen
+
+from playbook.io import load
+
+pytestmark = pytest.mark.browser
+
+TEAM = Path(__file__).resolve().parents[1] / "playbook" / "io" / "good" / "team_samples.yaml"
+
+
+@pytest.fixture(scope="module")
+def team_file(tmp_path_factory) -> Path:
+    path = tmp_path_factory.mktemp("team") / "team.yaml"
+    shutil.copy(TEAM, path)
+    return path
+
+
+@pytest.fixture(scope="module")
+def team_app(team_file):
+    from web.app import EditorApp
+
+    a = EditorApp(str(team_file), host="127.0.0.1", port=0)
+    yield a
+    a.stop()
+
+
+@pytest.fixture(scope="module")
+def team_page(browser, team_app):
+    p = open_tab(browser, team_app)
+    yield p
+    p.close()
+
+
+def samples(app):
+    return app.state.playbook.formations["Spread"].samples
+
+
+def near(a, b, tol=0.03):
+    return math.dist(a, b) < tol
+
+
+def drag_to(app, page, node, goal, arrived, z=0.07):
+    start = (float(node.position[0]), float(node.position[1]))
+    synced(app, page)  # the node is on the page before the mouse goes for it
+    mouse_drag(page, to_screen(app, page, start, z), to_screen(app, page, goal, z), arrived)
+    wait_for(arrived, what=f"the drag to {goal}")
+    assert app.dragger.idle()
+
+
+def test_drag_the_robots_and_record_a_team_sample(team_app, team_page):
+    app, page = team_app, team_page
+    show_editor(app, page)
+    show_tab(page, "Edit")
+    tap(page, page.get_by_text("Team samples", exact=True))
+    record = page.get_by_role("button", name="Record team sample")
+    record.wait_for(timeout=WAIT_MS)
+
+    ball = (1.0, -1.0)
+    drag_to(
+        app, page, app.preview.ball.handle, ball,
+        lambda: near(app.preview.settings.ball, ball, 0.05), z=0.13,
+    )  # fmt: skip
+    ball = app.preview.settings.ball  # where the mouse left it, to the millimetre
+    striker = wait_for(lambda: app.team.handles.node("robot/STRIKER"), what="the robot handle")
+    goal = (1.6, -0.4)
+    drag_to(
+        app, page, striker, goal,
+        lambda: near(app.team.pending.places.get("STRIKER", (9, 9)), goal),
+    )  # fmt: skip
+    dragged = app.team.pending.places["STRIKER"]
+    assert len(samples(app)) == 4  # a drag is not an edit until recorded
+    tap(page, record)
+    wait_for(lambda: len(samples(app)) == 5, what="the recorded sample")
+    new = samples(app)[4]
+    assert new.ball == ball and new.positions["STRIKER"] == dragged
+    # The others stand where the playbook put them for this ball (by hand, see above; the
+    # ball is within 5 cm of (1, -1), which moves them by at most 2.5 cm).
+    assert near(new.positions["LEFT_WING"], (0.0, 1.25))
+    assert near(new.positions["RIGHT_WING"], (-0.5, -1.0))
+    # The new row is in the table and picked, its values in the row's boxes.
+    page.get_by_text(f"{ball[0]:.3f}, {ball[1]:.3f}").first.wait_for(timeout=WAIT_MS)
+    sample_ball = row(page, "Sample ball (m)").locator("input").first
+    wait_for(
+        lambda: sample_ball.input_value() == f"{ball[0]:.3f}, {ball[1]:.3f}",
+        what="the recorded row in the boxes",
+    )
+    synced(app, page)
+    screenshot(page, "15_team_sample_recorded")
+
+
+def test_the_table_edits_reorders_deletes_and_saves(team_app, team_page, team_file):
+    app, page = team_app, team_page
+    tap(page, row(page, "Table row").locator("input").first)
+    tap(page, page.get_by_role("option", name="2: ball (0.000, 1.500)"))
+    wait_for(lambda: app.team.row.value.startswith("2:"), what="row 2 to be picked")
+    box = row(page, "LEFT_WING (m)").locator("input").first
+    wait_for(lambda: box.input_value() == "-0.500, 1.800", what="row 2's values in the boxes")
+    box.fill("0.5, 1.2")
+    tap(page, page.get_by_role("button", name="Set left_wing"))
+    wait_for(lambda: samples(app)[2].positions["LEFT_WING"] == (0.5, 1.2), what="the typed cell")
+    box.fill("0.5, 9")  # off the field: refused next to the box, the value in use shown
+    tap(page, page.get_by_role("button", name="Set left_wing"))
+    page.get_by_text("is outside -2 .. 2").wait_for(timeout=WAIT_MS)
+    assert samples(app)[2].positions["LEFT_WING"] == (0.5, 1.2)
+
+    actions = row(page, "Row action")
+    tap(page, actions.get_by_role("button", name="Up"))
+    wait_for(lambda: samples(app)[1].ball == (0.0, 1.5), what="the row to move up")
+    assert [s.ball for s in samples(app)][:3] == [(0.0, 0.0), (0.0, 1.5), (2.0, 0.0)]
+    wait_for(lambda: app.team.row.value.startswith("1:"), what="the moved row to stay picked")
+    tap(page, actions.get_by_role("button", name="Delete"))
+    wait_for(lambda: len(samples(app)) == 4, what="the row to be deleted")
+    assert (0.0, 1.5) not in [s.ball for s in samples(app)]
+    tap(page, page.get_by_role("button", name="Undo"))
+    wait_for(lambda: len(samples(app)) == 5, what="undo to bring the row back")
+    page.get_by_text("Team samples of").first.scroll_into_view_if_needed(timeout=WAIT_MS)
+    synced(app, page)
+    screenshot(page, "15_team_samples_table")
+
+    tap(page, page.get_by_role("button", name="Save", exact=True))
+    wait_for(lambda: not app.state.dirty, what="the save")
+    saved = load(team_file).formations["Spread"].samples
+    assert [s.ball for s in saved] == [s.ball for s in samples(app)]
+    assert saved[1].positions["LEFT_WING"] == (0.5, 1.2)
+    assert "positions: {STRIKER:" in team_file.read_text()
