@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
 from typing import ClassVar, Protocol
 
 from playbook import runtime
@@ -144,6 +144,10 @@ class TeamSamples(Samples):
     formation: str = ""
     kind: ClassVar[str] = "team_samples"
 
+    @cached_property
+    def triangulation(self) -> Triangulation:
+        return _shared_triangulation(tuple(s.ball for s in self.samples))
+
 
 @dataclass(frozen=True)
 class Triangulation:
@@ -176,6 +180,13 @@ def triangulate(points: tuple[Point, ...]) -> Triangulation:
     triangles = tuple(sorted(tuple(int(v) for v in simplex) for simplex in d.simplices))
     edges = tuple(sorted(tuple(sorted(int(v) for v in e)) for e in d.convex_hull))
     return Triangulation(triangles, edges)  # type: ignore[arg-type]
+
+
+@lru_cache(maxsize=64)
+def _shared_triangulation(points: tuple[Point, ...]) -> Triangulation:
+    """One Delaunay for the sub-roles of a formation's team samples, whose balls are the
+    same points."""
+    return triangulate(points)
 
 
 @dataclass(frozen=True)

@@ -35,3 +35,20 @@ def load_or_report(path: str) -> Playbook | None:
     except OSError as err:
         print(f"{path}: cannot read: {err.strerror or err}", file=sys.stderr)
     return None
+
+
+def write_output(output: str | None, text: str) -> int:
+    """``text`` to standard output (``output`` None) or atomically to the file ``output``
+    (the file it replaces kept as OUTPUT.bak); the exit status, 1 after printing why it
+    could not be written."""
+    if output is None:
+        sys.stdout.write(text)
+        return 0
+    from playbook.io import write_atomic
+
+    try:
+        write_atomic(output, text)
+    except OSError as err:
+        print(f"{output}: cannot write: {err.strerror or err}", file=sys.stderr)
+        return 1
+    return 0

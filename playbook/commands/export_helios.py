@@ -14,7 +14,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from playbook.commands import load_or_report, parse_or_exit_code
+from playbook.commands import load_or_report, parse_or_exit_code, write_output
 
 SUMMARY = "write samples sub-roles or whole-team samples as a HELIOS formation (CSV or JSON)"
 
@@ -41,7 +41,6 @@ def main(argv: list[str] | None = None) -> int:
     args = parse_or_exit_code(parser(), argv)
     if isinstance(args, int):
         return args
-    from playbook.io import write_atomic
     from playbook.io.helios_export import helios_formation, team_sub_roles, to_csv, to_json
 
     pb = load_or_report(args.file)
@@ -54,13 +53,4 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{args.file}: {err}", file=sys.stderr)
         return 1
     form = args.form or ("json" if (args.output or "").endswith(".json") else "csv")
-    text = (to_json if form == "json" else to_csv)(formation)
-    if args.output is None:
-        sys.stdout.write(text)
-        return 0
-    try:
-        write_atomic(args.output, text)
-    except OSError as err:
-        print(f"{args.output}: cannot write: {err.strerror or err}", file=sys.stderr)
-        return 1
-    return 0
+    return write_output(args.output, (to_json if form == "json" else to_csv)(formation))

@@ -24,7 +24,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from playbook.commands import parse_or_exit_code
+from playbook.commands import parse_or_exit_code, write_output
 from playbook.model import is_name
 
 SUMMARY = (
@@ -170,7 +170,7 @@ def main(argv: list[str] | None = None) -> int:
     from ruamel.yaml.comments import CommentedMap
 
     from playbook.field import FIELDS
-    from playbook.io import PlaybookError, dumps_document, dumps_playbook, loads, write_atomic
+    from playbook.io import PlaybookError, dumps_document, dumps_playbook, loads
     from playbook.io.helios import check_selection, parse
 
     try:
@@ -210,12 +210,4 @@ def main(argv: list[str] | None = None) -> int:
             loads(out, args.output or "<output>")
         except PlaybookError as err:
             return _problems(err)
-
-    if args.output:
-        try:
-            write_atomic(args.output, out)  # an overwritten file is kept as OUT.bak
-        except OSError as err:
-            return _err(f"{args.output}: cannot write: {err.strerror or err}")
-    else:
-        sys.stdout.write(out)
-    return 0
+    return write_output(args.output, out)  # an overwritten file is kept as OUT.bak

@@ -399,15 +399,7 @@ class _Builder(Checker):
             s = self.mapping(item, ipath, TEAM_SAMPLE_KEYS)
             if s is None or len(s) < 2:
                 continue
-            ball = self.point(s["ball"], join(ipath, "ball"))
-            if ball is not None and ball in seen:
-                self.bad(
-                    s["ball"], join(ipath, "ball"),
-                    f"ball position ({ball[0]:g}, {ball[1]:g}) repeats samples[{seen[ball]}]",
-                )  # fmt: skip
-                ball = None
-            elif ball is not None:
-                seen[ball] = i
+            ball = self.sample_ball(s["ball"], join(ipath, "ball"), seen, i)
             placed = self.team_positions(s["positions"], join(ipath, "positions"), formation)
             if placed is None:
                 continue
@@ -490,7 +482,9 @@ class _Builder(Checker):
                 )  # fmt: skip
                 continue
             column = tuple(Sample(s.ball, s.positions[owner]) for s in f.samples)
-            sub_roles[owner] = replace(sub, position=TeamSamples(column, formation=name))
+            model = TeamSamples(column, formation=name)
+            model.triangulation  # noqa: B018 - Delaunay at load time, once per formation
+            sub_roles[owner] = replace(sub, position=model)
 
     def slots_for(self, node: Node, path: str, n: int) -> tuple[Slot | None, ...] | None:
         items = self.seq(node, path)
@@ -654,15 +648,8 @@ class _Builder(Checker):
             if s is None or len(s) < 2:
                 ok = False
                 continue
-            ball = self.point(s["ball"], join(ipath, "ball"))
+            ball = self.sample_ball(s["ball"], join(ipath, "ball"), seen, i)
             at = self.point(s["at"], join(ipath, "at"))
-            if ball is not None and ball in seen:
-                self.bad(
-                    s["ball"], join(ipath, "ball"),
-                    f"ball position ({ball[0]:g}, {ball[1]:g}) repeats samples[{seen[ball]}]",
-                )  # fmt: skip
-            elif ball is not None:
-                seen[ball] = i
             if ball is None or at is None:
                 ok = False
             else:
@@ -680,6 +667,21 @@ class _Builder(Checker):
         self.team_refs[owner] = (formation, m["formation"], fpath)  # for fill_team_samples
         # The samples themselves are the formation's, read later.
         return None if formation is None else TeamSamples((), formation=formation)
+
+    def sample_ball(self, node: Node, path: str, seen: dict[Point, int], i: int) -> Point | None:
+        """Sample ``i``'s ball: a point on the field that no earlier sample has (``seen``:
+        ball -> sample, updated)."""
+        ball = self.point(node, path)
+        if ball is not None and ball in seen:
+            self.bad(
+                node,
+                path,
+                f"ball position ({ball[0]:g}, {ball[1]:g}) repeats samples[{seen[ball]}]",
+            )
+            return None
+        if ball is not None:
+            seen[ball] = i
+        return ball
 
     def check_mirror_cycles(self) -> None:
         order = {name: i for i, name in enumerate(self.mirrors)}

@@ -39,3 +39,11 @@ def test_dump_and_load_give_the_same_playbook():
     again = loads(text, "<dumped>")
     assert again.formations["Spread"].samples == pb.formations["Spread"].samples
     assert again.sub_roles == pb.sub_roles
+
+
+def test_the_formation_sub_roles_share_one_triangulation():
+    pb = load(GOOD)
+    tris = [pb.sub_roles[n].position.triangulation for n in ("STRIKER", "LEFT_WING", "RIGHT_WING")]
+    assert tris[0] is tris[1] is tris[2]
+    # (0, 0), (2, 0), (0, 1.5) and (-2, 0): two triangles sharing the edge (0, 0)-(0, 1.5).
+    assert {frozenset(t) for t in tris[0].triangles} == {frozenset((0, 1, 2)), frozenset((0, 2, 3))}
