@@ -21,6 +21,7 @@ from web.editor.model_view import ModelView
 from web.editor.notes import Notes
 from web.editor.preview import PreviewSettings, PreviewView
 from web.editor.state import Change, EditorState, Selection
+from web.editor.team_samples import TeamSamplesPanel
 from web.editor.tree import TreePanel
 from web.editor.watch import FileWatcher
 from web.field_view import FieldView
@@ -83,10 +84,15 @@ class EditorApp:
                 # The model view needs the preview's ball, the preview sits in its own tab.
                 model_box = gui.add_folder("Position", expand_by_default=True)
                 sub_role_box = gui.add_folder("Heading, flags and roles", expand_by_default=False)
+            team_box = gui.add_folder("Team samples", expand_by_default=False)
         with tabs.add_tab("Preview", viser.Icon.PLAYER_PLAY):
             self.preview = PreviewView(server, gui, self.dragger, lambda: self.state.playbook)
         with model_box:
             self.model_view = ModelView(
+                server, gui, self.state, self.preview, self.dragger, self.notes
+            )
+        with team_box:
+            self.team = TeamSamplesPanel(
                 server, gui, self.state, self.preview, self.dragger, self.notes
             )
         self.extras = EditorExtras(self, tree_box, model_box, sub_role_box)
@@ -98,6 +104,7 @@ class EditorApp:
                 )
         self.mode = "Editor"
         self.preview.listeners.append(lambda _s: self.model_view.refresh())
+        self.preview.listeners.append(lambda _s: self.mode == "Editor" and self.team.refresh())
         self.preview.on_pick = lambda strategy, formation, t: self.state.select(
             Selection(strategy, formation, t.role, t.sub_role)
         )
@@ -131,6 +138,7 @@ class EditorApp:
                 self.preview.refresh()
             if self.mode == "Editor":
                 self.model_view.refresh()
+                self.team.refresh()
         self.files.refresh()
         self.notes.refresh()
 
@@ -148,9 +156,11 @@ class EditorApp:
                 self.live.hide()
             self.preview.refresh()
             self.model_view.refresh()
+            self.team.show()
         else:
             self.preview.hide()
             self.model_view.clear()
+            self.team.clear()
             if self.live is not None:
                 self.live.show()
 

@@ -14,7 +14,16 @@ import viser
 from web.editor.state import EditorState
 from web.markup import plain
 
-PLACES = ("file", "tree", "position", "upload", "conditions", "sub_role", "formation")
+PLACES = (
+    "file",
+    "tree",
+    "position",
+    "upload",
+    "team",
+    "conditions",
+    "sub_role",
+    "formation",
+)
 
 
 def note_markdown(state: EditorState, place: str) -> str:
