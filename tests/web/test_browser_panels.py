@@ -225,7 +225,7 @@ def test_heading_flags_and_a_helios_import_put_into_a_role(browser, fresh_app):
         panel = app.extras.sub_role
         open_folder(page, "Heading, flags and roles", "Heading")
         page.get_by_text("HELIOS_P2 is in no role").first.wait_for(timeout=WAIT_MS)
-        choose(page, "Role", "ATTACKER", panel.role)
+        choose(page, "Its role", "ATTACKER", panel.role)
         tap(page, button(page, "Put into role"))
         wait_for(
             lambda: (
@@ -251,6 +251,7 @@ def test_heading_flags_and_a_helios_import_put_into_a_role(browser, fresh_app):
             lambda: "avoid_own_goal_box" in app.state.playbook.sub_roles["HELIOS_P2"].flags,
             what="the flag",
         )
+        page.get_by_text("HELIOS_P2 is a choice of ATTACKER").first.scroll_into_view_if_needed()
         screenshot(page, "15_heading_flags_roles")
         assert app.state.save().ok
         text = app.state.path.read_text()

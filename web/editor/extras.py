@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING
 
 import viser
 
+from web.editor import document as docs
 from web.editor import structure as st
 from web.editor.conditions import ConditionsPanel
 from web.editor.formation_panel import FormationPanel
@@ -83,7 +84,7 @@ class EditorExtras:
 
 def imported_notice(doc: MutableMapping, filename: str, names: list[str]) -> str:
     """What a HELIOS import brought, and what to do with sub-roles that no role lists."""
-    table = st.docs.table(doc, "sub_role")
+    table = docs.table(doc, "sub_role")
     parts = []
     for n in names:
         pos = table.get(n, {}).get("position", {})

@@ -16,6 +16,8 @@ from typing import Any
 
 import viser
 
+from playbook.io.build import DEFAULT_ASSIGN
+from web.editor import document as docs
 from web.editor import structure as st
 from web.editor.notes import Notes
 from web.editor.state import EditorState
@@ -148,7 +150,7 @@ class FormationPanel:
             name = self.name
             doc = self.state.document
             try:
-                f = st.docs.table(doc, "formation").get(name) if name else None
+                f = docs.table(doc, "formation").get(name) if name else None
                 counts = st.slot_counts(doc, name) if f is not None else []
                 if self.players not in counts:
                     self.players = None
@@ -162,7 +164,7 @@ class FormationPanel:
         self.hold.visible = has
         if f is None:
             return
-        self.assign.value = str(f.get("assign", "min_distance"))
+        self.assign.value = str(f.get("assign", DEFAULT_ASSIGN))
         self.hold.show(float(f.get("hold", 0.0) or 0.0))
         labels = tuple(list_label(p) for p in [None, *counts])
         if tuple(self.lists.options) != labels:

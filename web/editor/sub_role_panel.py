@@ -16,6 +16,7 @@ from typing import Any
 import viser
 
 from playbook.positions import FLAGS
+from web.editor import document as docs
 from web.editor import structure as st
 from web.editor.notes import Notes
 from web.editor.state import EditorState
@@ -32,7 +33,7 @@ HEADING_LABELS = {
 def membership_markdown(name: str, roles: list[str]) -> str:
     if not roles:
         return (
-            f"**{plain(name)}** is in no role, so no plan uses it: pick a role and press "
+            f"**{plain(name)}** is in no role, so no plan uses it: pick *Its role* and press "
             "*Put into role*."
         )
     return f"**{plain(name)}** is a choice of " + ", ".join(f"**{plain(r)}**" for r in roles)
@@ -62,7 +63,7 @@ class SubRolePanel:
             box.on_update(lambda e, f=flag: e.client is not None and self._flag(f))
             self.flags[flag] = box
         self.membership = gui.add_markdown("")
-        self.role = gui.add_dropdown("Role", ("",), initial_value="")
+        self.role = gui.add_dropdown("Its role", ("",), initial_value="")
         self.role_actions = gui.add_button_group("Sub-role in role", ("Put into role", "Take out"))
         self.role_actions.on_click(
             lambda e: e.client is not None and self._role_action(e.target.value)
@@ -130,7 +131,7 @@ class SubRolePanel:
                 roles = st.roles_of(doc, name) if name else []
             except st.EditError:
                 name = None
-            all_roles = tuple(str(r) for r in st.docs.names(doc, "role"))
+            all_roles = tuple(str(r) for r in docs.names(doc, "role"))
         has = name is not None
         for h in (
             self.heading,
