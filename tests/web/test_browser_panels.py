@@ -222,6 +222,8 @@ def test_heading_flags_and_a_helios_import_put_into_a_role(browser, fresh_app):
         page.get_by_text(re.compile(r"imported from v2-three\.conf: HELIOS_P2 \(\d+ samples\)"))\
             .first.wait_for(timeout=WAIT_MS)  # fmt: skip
         assert app.state.selection.sub_role == "HELIOS_P2"
+        wait_for(lambda: app.tree.dropdowns["sub_role"].value == "HELIOS_P2 (in no role)",
+                 what="the tree to say it is in no role")  # fmt: skip
         panel = app.extras.sub_role
         open_folder(page, "Heading, flags and roles", "Heading")
         page.get_by_text("HELIOS_P2 is in no role").first.wait_for(timeout=WAIT_MS)

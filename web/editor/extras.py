@@ -17,6 +17,7 @@ from web.editor import structure as st
 from web.editor.conditions import ConditionsPanel
 from web.editor.formation_panel import FormationPanel
 from web.editor.handle_fields import HandleFields
+from web.editor.handles import HandleSet
 from web.editor.snapping import SnapPanel
 from web.editor.state import Change, Selection
 from web.editor.sub_role_panel import SubRolePanel
@@ -25,6 +26,7 @@ if TYPE_CHECKING:
     from web.app import EditorApp
 
 Point = tuple[float, float]
+TEAM_ROBOT = "robot/"  # web.editor.team_samples keys its robots' handles robot/SUB_ROLE
 
 
 class EditorExtras:
@@ -50,17 +52,25 @@ class EditorExtras:
             self.sub_role = SubRolePanel(gui, state, notes, on_put=self._put)
         handles = app.model_view.handles
         handles.on_grab = self.handle_fields.pick
-        handles.snap = lambda key, xy: self.snap.apply(xy, self.partners(key))
-        app.preview.snap = lambda xy: self.snap.apply(xy, self.partners(None))
+        handles.snap = lambda key, xy: self.snap.apply(xy, self.partners(handles, key))
+        app.preview.snap = lambda xy: self.snap.apply(xy, self.partners(handles, None))
+        team = getattr(app, "team", None)  # the whole-team samples' robots snap the same way
+        if team is not None:
+            team_handles = team.handles
+            team_handles.snap = lambda key, xy: self.snap.apply(
+                xy, self.partners(team_handles, key)
+            )
         state.subscribe(self._on_change)
 
-    def partners(self, key: str | None) -> list[Point]:
-        """What a handle ``key`` (None: the ball) may be the mirror image of: the other
-        handles and the preview robots other than the selected sub-role's."""
-        out = [p for k, p in self.app.model_view.handles.where().items() if k != key]
+    def partners(self, handles: HandleSet, key: str | None) -> list[Point]:
+        """What handle ``key`` of ``handles`` (None: the ball) may be the mirror image of:
+        the other handles and the preview robots other than the selected sub-role's."""
+        out = [p for k, p in handles.where().items() if k != key]
         plan = self.app.preview.plan
         if plan is not None:
             edited = self.app.state.selection.sub_role if key is not None else None
+            if key is not None and key.startswith(TEAM_ROBOT):
+                edited = key[len(TEAM_ROBOT) :]  # a team-sample robot stands for its sub-role
             out += [(t.x, t.y) for t in plan.targets if t.sub_role != edited]
         return out
 

@@ -22,6 +22,7 @@ from web.editor.notes import Notes
 from web.editor.state import EditorState, Selection
 
 UNLISTED = " (not listed here)"
+IN_NO_ROLE = " (in no role)"  # no role lists it and no slot pins it: no plan uses it
 LABELS = {"strategy": "Strategy", "formation": "Formation", "role": "Role", "sub_role": "Sub-role"}
 PARENT = {"formation": "strategy", "role": "formation", "sub_role": "role"}
 
@@ -135,12 +136,26 @@ def node_label(node: Node) -> str:
     return f"{INDENT * node.depth}{LABELS[node.kind]}: {node.name}"
 
 
-def _label(name: str, listed: bool) -> str:
-    return name if listed else name + UNLISTED
+def _label(name: str, listed: bool, unused: bool = False) -> str:
+    return name if listed else name + (IN_NO_ROLE if unused else UNLISTED)
 
 
 def _name(label: str) -> str:
-    return label[: -len(UNLISTED)] if label.endswith(UNLISTED) else label
+    for suffix in (UNLISTED, IN_NO_ROLE):
+        if label.endswith(suffix):
+            return label[: -len(suffix)]
+    return label
+
+
+def unused_sub_roles(doc: Mapping) -> set[str]:
+    """Sub-roles no role lists and no slot pins (a HELIOS import arrives so)."""
+    used: set[Any] = set()
+    for body in _table(doc, "role").values():
+        choices = body.get("sub_roles") if isinstance(body, Mapping) else None
+        used |= {c.get("sub_role") for c in choices or [] if isinstance(c, Mapping)}
+    for f in _table(doc, "formation"):
+        used |= {_slot_names(s)[1] for s in _slots(doc, str(f))}
+    return {str(n) for n in _table(doc, "sub_role")} - used
 
 
 class TreePanel:
@@ -241,9 +256,12 @@ class TreePanel:
         self._show_outline(tree_nodes(doc, sel))
         for kind, dd in self.dropdowns.items():
             listed, rest = options(doc, kind, sel)
-            labels = tuple([_label(n, True) for n in listed] + [_label(n, False) for n in rest])
+            unused = unused_sub_roles(doc) if kind == "sub_role" else set()
+            labels = tuple(
+                [_label(n, True) for n in listed] + [_label(n, False, n in unused) for n in rest]
+            )
             current = getattr(sel, kind)
-            value = "" if current is None else _label(current, current in listed)
+            value = "" if current is None else _label(current, current in listed, current in unused)
             if not labels:
                 labels = ("",)
             if value not in labels:

@@ -46,3 +46,30 @@ def test_symmetry_wins_over_the_grid():
     both = SnapSettings(grid_on=True, grid=0.05, symmetry_on=True)
     assert snap((-1.76, 0.66), both, [(-1.813, -0.702)]) == (-1.813, 0.702)
     assert snap((0.52, 0.06), both) == (0.5, 0.0)
+
+
+def test_the_editor_snaps_every_dragged_handle_and_the_ball(tmp_path):
+    """Wired in the app: the handles of the position, the team-sample robots and the ball."""
+    import shutil
+
+    from web.app import EditorApp
+    from web.commands.edit import default_playbook
+    from web.editor.state import Selection
+
+    path = tmp_path / "nb.yaml"
+    shutil.copy(default_playbook(), path)
+    app = EditorApp(str(path), port=0, live=False)
+    try:
+        app.extras.snap.typed("0.25")
+        app.extras.snap.grid_on.value = True
+        app.extras.snap._toggled()
+        app.state.select(Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
+        app.model_view.handles._dispatch("point")("start", (0.61, -0.38))
+        app.model_view.handles._dispatch("point")("end", (0.61, -0.38))
+        assert app.state.playbook.sub_roles["MIDFIELD_WAIT"].position.at == (0.5, -0.5)
+        app.preview._on_ball_drag("update", (1.13, 0.88))
+        assert app.preview.settings.ball == (1.25, 1.0)
+        assert app.team.handles.snap is not None
+        assert app.team.handles.snap("robot/X", (0.13, 0.2)) == (0.25, 0.25)
+    finally:
+        app.stop()

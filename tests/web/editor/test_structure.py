@@ -183,3 +183,15 @@ def test_every_condition_template_loads(state):
         assert edit(state, key, lambda d, w=when: st.set_when(d, "strategy", "sWin", 3, w)), key
         loaded = saved(state).strategies["sWin"].formations[3].when
         assert isinstance(loaded, CONDITION_TYPES[key]), (key, loaded)
+
+
+def test_the_tree_says_a_sub_role_is_in_no_role_until_put_into_one(state):
+    from web.editor import document as docs
+    from web.editor.tree import unused_sub_roles
+
+    assert state.edit("new", lambda d: docs.create(d, "sub_role", "LONELY"))
+    assert unused_sub_roles(state.document) == {"LONELY"}
+    # KICKOFF_WING is pinned by Kickoff's slots and listed by ATTACKER: used.
+    assert "KICKOFF_WING" not in unused_sub_roles(state.document)
+    assert edit(state, "put", lambda d: st.put_into_role(d, "ATTACKER", "LONELY"))
+    assert unused_sub_roles(state.document) == set()
