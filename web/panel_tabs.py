@@ -4,6 +4,7 @@ viser's own tab group is switched in the browser alone: the server never learns 
 is open, so it could not make the field follow. Here a tab is a folder and the row of
 buttons shows one folder and hides the others, and the app is told which was chosen: the
 Live tab takes over the field with the match, Edit and Preview give it back to the editor.
+Like the field, the chosen tab is the server's: every browser tab on the editor shows it.
 """
 
 from __future__ import annotations

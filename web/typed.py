@@ -21,6 +21,7 @@ import math
 import re
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Generic, TypeVar
 
 import viser
 
@@ -30,6 +31,7 @@ from web.markup import plain
 # hex, underscores or a second point, which float() would take or the browser would merge.
 NUMBER = re.compile(r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?\Z")
 WARN = "\u26a0"
+V = TypeVar("V")
 
 
 @dataclass(frozen=True)
@@ -67,59 +69,6 @@ def refusal(message: str, in_use: str) -> str:
     return f"{WARN} {plain(message)}; still {plain(in_use)}"
 
 
-class PairBox:
-    """A text box for "x, y", a Set button and a note under them. The box sends every
-    keystroke, so nothing is read until Set. ``apply`` takes the parsed pair (or raises
-    ValueError with what to say); ``bounds`` gives the ranges when Set is pressed, since
-    they follow the field. The box is rewritten only when the pair in use changes, so an
-    edit elsewhere does not wipe what is being typed."""
-
-    def __init__(
-        self,
-        gui: viser.GuiApi,
-        label: str,
-        bounds: Callable[[], tuple[Bound, Bound]],
-        apply: Callable[[tuple[float, float]], None],
-        *,
-        hint: str = "x, y in metres; press Set",
-    ) -> None:
-        self.label = label
-        self._bounds = bounds
-        self._apply = apply
-        self.in_use: tuple[float, float] | None = None
-        self.text = gui.add_text(label, initial_value=show_pair((0.0, 0.0)), hint=hint)
-        self.set = gui.add_button(f"Set {label.split(' (')[0].lower()}")
-        self.set.on_click(lambda e: e.client is not None and self.typed(self.text.value))
-        self.note = gui.add_markdown("")
-
-    @property
-    def visible(self) -> bool:
-        return self.text.visible
-
-    @visible.setter
-    def visible(self, on: bool) -> None:
-        self.text.visible = self.set.visible = self.note.visible = on
-
-    def typed(self, text: str) -> bool:
-        try:
-            value = parse_pair(text, *self._bounds(), self.label)
-            self._apply(value)
-        except ValueError as err:
-            self.note.content = refusal(str(err), show_pair(self.in_use or (0.0, 0.0)))
-            self.text.value = show_pair(self.in_use or (0.0, 0.0))
-            return False
-        self.note.content = ""
-        return True
-
-    def show(self, p: tuple[float, float]) -> None:
-        """The pair in use (after an edit, a drag, an undo), written into the box if it
-        changed."""
-        pair = (float(p[0]), float(p[1]))
-        if pair != self.in_use:
-            self.in_use = pair
-            self.text.value = show_pair(pair)
-
-
 def checked_slider(
     handle: viser.GuiSliderHandle,
     note: viser.GuiMarkdownHandle,
@@ -148,23 +97,29 @@ def checked_slider(
     handle.on_update(on_update)
 
 
-class NumberBox:
-    """``PairBox`` for one number: a text box, a Set button and a note under them."""
+class _TypedBox(Generic[V]):
+    """A text box, a Set button and a note under them. The box sends every keystroke, so
+    nothing is read until Set. ``parse`` reads the text (or raises ValueError with what to
+    say), ``apply`` takes the value (or raises ValueError). The box is rewritten only when
+    the value in use changes, so an edit elsewhere does not wipe what is being typed."""
 
     def __init__(
         self,
         gui: viser.GuiApi,
         label: str,
-        bound: Callable[[], Bound],
-        apply: Callable[[float], None],
-        *,
-        hint: str = "a number; press Set",
+        parse: Callable[[str], V],
+        apply: Callable[[V], None],
+        show: Callable[[V], str],
+        zero: V,
+        hint: str,
     ) -> None:
         self.label = label
-        self._bound = bound
+        self._parse = parse
         self._apply = apply
-        self.in_use: float | None = None
-        self.text = gui.add_text(label, initial_value="0", hint=hint)
+        self._show = show
+        self._zero = zero
+        self.in_use: V | None = None
+        self.text = gui.add_text(label, initial_value=show(zero), hint=hint)
         self.set = gui.add_button(f"Set {label.split(' (')[0].lower()}")
         self.set.on_click(lambda e: e.client is not None and self.typed(self.text.value))
         self.note = gui.add_markdown("")
@@ -178,18 +133,63 @@ class NumberBox:
         self.text.visible = self.set.visible = self.note.visible = on
 
     def typed(self, text: str) -> bool:
-        b = self._bound()
+        in_use = self._show(self.in_use if self.in_use is not None else self._zero)
         try:
-            value = parse_number(text, b.lo, b.hi, self.label)
-            self._apply(value)
+            self._apply(self._parse(text))
         except ValueError as err:
-            self.note.content = refusal(str(err), f"{self.in_use or 0.0:g}")
-            self.text.value = f"{self.in_use or 0.0:g}"
+            self.note.content = refusal(str(err), in_use)
+            self.text.value = in_use
             return False
         self.note.content = ""
         return True
 
-    def show(self, value: float) -> None:
+    def _written(self, value: V) -> None:
+        """The value in use (after an edit, a drag, an undo), written into the box if it
+        changed."""
         if value != self.in_use:
-            self.in_use = float(value)
-            self.text.value = f"{value:g}"
+            self.in_use = value
+            self.text.value = self._show(value)
+
+
+class PairBox(_TypedBox[tuple[float, float]]):
+    """A box for "x, y"; ``bounds`` gives the ranges when Set is pressed, since they follow
+    the field."""
+
+    def __init__(
+        self,
+        gui: viser.GuiApi,
+        label: str,
+        bounds: Callable[[], tuple[Bound, Bound]],
+        apply: Callable[[tuple[float, float]], None],
+        *,
+        hint: str = "x, y in metres; press Set",
+    ) -> None:
+        super().__init__(
+            gui, label, lambda t: parse_pair(t, *bounds(), label), apply, show_pair, (0.0, 0.0),
+            hint,
+        )  # fmt: skip
+
+    def show(self, p: tuple[float, float]) -> None:
+        self._written((float(p[0]), float(p[1])))
+
+
+class NumberBox(_TypedBox[float]):
+    """A box for one number inside ``bound()``."""
+
+    def __init__(
+        self,
+        gui: viser.GuiApi,
+        label: str,
+        bound: Callable[[], Bound],
+        apply: Callable[[float], None],
+        *,
+        hint: str = "a number; press Set",
+    ) -> None:
+        def parse(text: str) -> float:
+            b = bound()
+            return parse_number(text, b.lo, b.hi, label)
+
+        super().__init__(gui, label, parse, apply, lambda v: f"{v:g}", 0.0, hint)
+
+    def show(self, value: float) -> None:
+        self._written(float(value))
