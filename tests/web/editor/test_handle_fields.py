@@ -77,3 +77,25 @@ def test_typed_sample_place_and_ball(state):
         other = docs.samples(state.document, name)[1][0]
         assert not state.edit("dup", lambda d: apply(d, name, "ball0", other))
         assert "already has the ball" in state.message
+
+
+def test_typed_waypoint_and_point(tmp_path):
+    from web.commands.edit import default_playbook
+
+    p = tmp_path / "nb.yaml"
+    shutil.copy(default_playbook(), p)
+    state = EditorState.open(p)
+    path = next(
+        n for n, sr in state.document["sub_roles"].items() if sr["position"]["type"] == "path"
+    )
+    keys = [e.key for e in entries(state.document, path)]
+    assert keys == [
+        f"wp{i}" for i in range(len(state.document["sub_roles"][path]["position"]["waypoints"]))
+    ]
+    assert state.edit("wp", lambda d: apply(d, path, "wp2", (1.5, -1.0)))
+    assert state.playbook.sub_roles[path].position.waypoints[2] == (1.5, -1.0)
+    assert state.edit("pt", lambda d: apply(d, "MIDFIELD_WAIT", "point", (-0.5, 0.25)))
+    assert state.playbook.sub_roles["MIDFIELD_WAIT"].position.at == (-0.5, 0.25)
+    state.undo()
+    state.undo()
+    assert state.playbook.sub_roles["MIDFIELD_WAIT"].position.at == (-0.2, 0.0)
