@@ -82,8 +82,11 @@ class EditorExtras:
         self.conditions.pick("role", role, index)
 
     def _on_change(self, change: Change) -> None:
-        if change.model or change.selection:
+        if change.selection or (change.model and not self.app.state.needs_check):
             self.refresh()
+        elif change.model:
+            # A drag under way moves handles only: the rest follows at its end.
+            self.handle_fields.refresh()
 
     def refresh(self) -> None:
         self.handle_fields.refresh()
