@@ -19,7 +19,7 @@ import viser
 
 from playbook.conditions import CONDITION_TYPES
 from web.editor import structure as st
-from web.editor.notes import Notes
+from web.editor.notes import Notes, take
 from web.editor.state import EditorState
 from web.typed import refusal
 
@@ -130,7 +130,7 @@ class ConditionsPanel:
             f"{name}: when of choice {index}", lambda d: st.set_when(d, kind, name, index, when)
         )
         if not done:
-            self._refused(self.state.message)
+            self._refused(take(self.state, "conditions"))
             return False
         self.note.content = ""
         return True

@@ -19,7 +19,7 @@ import viser
 from playbook.io.build import DEFAULT_ASSIGN
 from web.editor import document as docs
 from web.editor import structure as st
-from web.editor.notes import Notes
+from web.editor.notes import Notes, take
 from web.editor.state import EditorState
 from web.typed import Bound, NumberBox, parse_number, refusal
 
@@ -82,7 +82,7 @@ class FormationPanel:
         if name is None:
             raise ValueError("no formation is selected")
         if not self._edit(f"{name}: hold {seconds:g}", lambda d: st.set_hold(d, name, seconds)):
-            raise ValueError(self.state.message.splitlines()[0])
+            raise ValueError(take(self.state, "formation").splitlines()[0])
 
     def _picked_list(self) -> None:
         v = self.lists.value
@@ -105,7 +105,7 @@ class FormationPanel:
             self._refused(str(err))
             return False
         if not self._edit(f"{name}: slots", lambda d: st.set_slots(d, name, players, slots)):
-            self._refused(self.state.message)
+            self._refused(take(self.state, "formation"))
             return False
         self.slots_note.content = ""
         return True

@@ -17,6 +17,7 @@ from typing import Any
 import viser
 
 from web.editor import document as docs
+from web.editor.notes import take
 from web.editor.state import EditorState
 from web.typed import Bound, PairBox
 
@@ -129,7 +130,7 @@ class HandleFields:
             raise ValueError("no handle is picked")
         change: Callable[[Any], None] = lambda d: apply(d, name, e.key, p)  # noqa: E731
         if not self.state.edit(f"{name}: {e.label}", change, place="position"):
-            raise ValueError(self.state.message.splitlines()[0])
+            raise ValueError(take(self.state, "position").splitlines()[0])
 
     def refresh(self) -> None:
         with self.state.lock:

@@ -52,3 +52,12 @@ class Notes:
     def shown(self, place: str) -> str:
         box = self._boxes.get(place)
         return box.content if box is not None else ""
+
+
+def take(state: EditorState, place: str) -> str:
+    """The message just said in ``place``, taken from there: a typed box shows it under
+    itself instead, so it is not said twice."""
+    text = state.message
+    if text and state.message_place == place:
+        state.say("", place)
+    return text

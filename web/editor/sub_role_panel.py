@@ -18,7 +18,7 @@ import viser
 from playbook.positions import FLAGS
 from web.editor import document as docs
 from web.editor import structure as st
-from web.editor.notes import Notes
+from web.editor.notes import Notes, take
 from web.editor.state import EditorState
 from web.markup import plain
 from web.typed import Bound, NumberBox
@@ -92,7 +92,7 @@ class SubRolePanel:
         if name is None:
             raise ValueError("no sub-role is selected")
         if not self._edit(f"{name}: angle", lambda d: st.set_heading(d, name, "fixed", angle)):
-            raise ValueError(self.state.message.splitlines()[0])
+            raise ValueError(take(self.state, "sub_role").splitlines()[0])
 
     def _flag(self, flag: str) -> None:
         name, on = self.name, bool(self.flags[flag].value)
