@@ -18,13 +18,14 @@ from pathlib import Path
 import pytest
 from browser_kit import WAIT_MS, screenshot, synced, wait_for
 from conftest import open_tab
-from test_browser import mouse_drag, row, show_editor, show_tab, tap, to_screen
+from test_browser import _upload, mouse_drag, row, show_editor, show_tab, tap, to_screen
 
 from playbook.io import load
 
 pytestmark = pytest.mark.browser
 
 TEAM = Path(__file__).resolve().parents[1] / "playbook" / "io" / "good" / "team_samples.yaml"
+EXAMPLE = Path(__file__).resolve().parents[2] / "strategies" / "helios" / "five-a-side.json"
 
 
 @pytest.fixture(scope="module")
@@ -142,3 +143,15 @@ def test_the_table_edits_reorders_deletes_and_saves(team_app, team_page, team_fi
     assert [s.ball for s in saved] == [s.ball for s in samples(app)]
     assert saved[1].positions["LEFT_WING"] == (0.5, 1.2)
     assert "positions: {STRIKER:" in team_file.read_text()
+
+
+def test_upload_the_shipped_helios_json_example(team_app, team_page):
+    app, page = team_app, team_page
+    _upload(page, EXAMPLE)
+    wait_for(lambda: "HELIOS_P5" in app.state.playbook.sub_roles, what="the JSON's sub-roles")
+    forward = app.state.playbook.sub_roles["HELIOS_P5"].position
+    assert forward.kind == "samples" and len(forward.samples) == 9
+    # Sample 6 of the file: ball (50, 0), the forward at (44, 0); on nao2008 x * 6/105.
+    assert ((2.857, 0.0), (2.514, 0.0)) in [(s.ball, s.target) for s in forward.samples]
+    synced(app, page)
+    screenshot(page, "15_upload_helios_json")
