@@ -21,6 +21,7 @@ from ruamel.yaml.comments import CommentedMap, CommentedSeq
 from playbook.field import FIELDS, FieldGeometry, Rect
 from playbook.model import is_name
 from playbook.positions import BallOffset
+from web.editor import team_refs
 
 Point = tuple[float, float]
 
@@ -435,6 +436,7 @@ def rename(doc: MutableMapping, kind: str, old: str, new: str) -> None:
             if isinstance(pos, MutableMapping) and pos.get("type") == "mirror":
                 if pos.get("of") == old:
                     pos["of"] = new
+    team_refs.rename(doc, kind, old, new)
 
 
 def _slot_names(s: Any) -> tuple[Any, Any]:
@@ -475,6 +477,9 @@ def delete(doc: MutableMapping, kind: str, name: str) -> None:
                 raise EditError(
                     f"{name} is the only choice of a list that needs one; add another first"
                 )
+    refused = team_refs.refusal(doc, kind, name)
+    if refused:
+        raise EditError(refused)
     # Every refusal is checked above, so the document changes only when the delete goes through.
     if kind == "strategy":
         sbp = doc.get("strategy_by_players")
@@ -501,4 +506,5 @@ def delete(doc: MutableMapping, kind: str, name: str) -> None:
         for g in _goalie_slots(doc):
             if g.get("sub_role") == name:
                 del g["sub_role"]
+    team_refs.delete(doc, kind, name)
     del t[name]

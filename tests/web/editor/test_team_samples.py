@@ -109,3 +109,28 @@ def test_table_markdown_lists_every_row():
     md = team.table_markdown("F", table)
     assert "| # | ball | A |" in md
     assert "| 1 | 1.000, -1.000 | 0.500, 0.250 |" in md
+
+
+def test_renames_follow_team_samples(state):
+    assert state.edit("r", lambda d: docs.rename(d, "formation", "Spread", "Wide"))
+    assert state.edit("r", lambda d: docs.rename(d, "sub_role", "LEFT_WING", "LW"))
+    assert state.valid, state.problems
+    pb = state.playbook
+    assert pb.sub_roles["LW"].position.formation == "Wide"
+    assert list(pb.formations["Wide"].samples[0].positions) == ["STRIKER", "LW", "RIGHT_WING"]
+
+
+def test_deletes_keep_team_samples_whole(tmp_path):
+    p = tmp_path / "edit_me.yaml"
+    shutil.copy(EDIT_ME, p)
+    state = EditorState.open(p)
+    places = {"LEFT_BACK": (-2.5, 1.0), "RIGHT_BACK": (-2.5, -1.0)}
+    assert state.edit("start", lambda d: team.start(d, "Back", (-1.0, 0.0), places))
+    assert not state.edit("del", lambda d: docs.delete(d, "formation", "Back"))
+    assert "RIGHT_BACK, LEFT_BACK stand where Back's team samples put them" in state.message
+    assert state.edit("del", lambda d: docs.delete(d, "sub_role", "LEFT_BACK"))
+    assert state.valid, state.problems
+    assert team.robots(state.document, "Back") == ["RIGHT_BACK"]
+    assert state.edit("del", lambda d: docs.delete(d, "sub_role", "RIGHT_BACK"))
+    assert state.valid, state.problems
+    assert "samples" not in state.document["formations"]["Back"]
