@@ -155,3 +155,33 @@ def test_upload_the_shipped_helios_json_example(team_app, team_page):
     assert ((2.857, 0.0), (2.514, 0.0)) in [(s.ball, s.target) for s in forward.samples]
     synced(app, page)
     screenshot(page, "15_upload_helios_json")
+
+
+def test_start_team_samples_from_the_preview(browser, tmp_path):
+    from web.app import EditorApp
+
+    path = tmp_path / "edit_me.yaml"
+    shutil.copy(Path(__file__).resolve().parent / "data" / "edit_me.yaml", path)
+    app = EditorApp(str(path), host="127.0.0.1", port=0)
+    page = open_tab(browser, app)
+    try:
+        show_tab(page, "Edit")
+        tap(page, page.get_by_text("Team samples", exact=True))
+        start = page.get_by_role("button", name="Start team samples from the preview")
+        tap(page, start)
+        wait_for(lambda: app.state.playbook.formations["Normal"].samples, what="the first sample")
+        formation = app.state.playbook.formations["Normal"]
+        (first,) = formation.samples
+        # The ball at the centre spot: the chaser stands on it, the others where the preview
+        # showed them (DEFEND's own sample for this ball is (-1.5, 0); SUPPORT was offset).
+        shown = {t.sub_role: (round(t.x, 3), round(t.y, 3)) for t in app.preview.plan.targets}
+        assert first.ball == (0.0, 0.0)
+        assert dict(first.positions) == {n: shown[n] for n in first.positions}
+        assert first.positions["CHASE"] == (0.0, 0.0) and first.positions["DEFEND"] == (-1.5, 0.0)
+        assert app.state.playbook.sub_roles["DEFEND"].position.kind == "team_samples"
+        page.get_by_role("button", name="Record team sample").wait_for(timeout=WAIT_MS)
+        synced(app, page)
+        screenshot(page, "15_team_samples_started")
+    finally:
+        page.close()
+        app.stop()

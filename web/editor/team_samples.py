@@ -105,7 +105,13 @@ def start(doc: MutableMapping, formation: str, ball: Point, places: dict[str, Po
     if not places:
         raise docs.EditError(f"formation {formation} shows no robots to sample")
     for name in places:
-        docs.position(doc, name)  # it must exist
+        pos = docs.position(doc, name)  # it must exist
+        if pos.get("type") == "team_samples" and pos.get("formation") != formation:
+            raise docs.EditError(
+                f"{name} stands where formation {pos.get('formation')}'s team samples put it; "
+                "a sub-role is in one formation's team samples"
+            )
+    for name in places:
         docs.table(doc, "sub_role")[name]["position"] = docs.flow_map(
             type="team_samples", formation=formation
         )

@@ -266,3 +266,22 @@ def test_exported_example_loads_as_yaml_too():
     subs, samples = to_team(parse(EXAMPLE), SPL, [1, 2, 3, 4, 5])
     pb = full_playbook(subs, SPL, "x", samples)
     assert loads(dumps_playbook(pb)) == pb
+
+
+def test_team_import_into_a_playbook_adds_formation_roles_and_sub_roles(tmp_path, capsys):
+    target = tmp_path / "team.yaml"
+    target.write_text(TEAM.read_text())
+    argv = [DATA / "v2-three.conf", "--field", "nao2008", "--players", "1,2,3", "--team",
+            "--into", target, "-o", target]  # fmt: skip
+    code, out, err = run(import_helios.main, argv, capsys)
+    assert (code, err) == (0, "")
+    pb = load(target)
+    helios = pb.formations["Helios"]
+    assert [slot.role for slot in helios.roles] == ["HELIOS_P1", "HELIOS_P2", "HELIOS_P3"]
+    # v2-three.conf's sample 1 by hand on nao2008 (x * 6/105, -y * 4/68): ball (-52.5, 34)
+    # -> (-3, -2); player 3 (-42, 30.6) -> (-2.4, -1.8).
+    assert helios.samples[1].ball == (-3.0, -2.0)
+    assert helios.samples[1].positions["HELIOS_P3"] == (-2.4, -1.8)
+    assert pb.formations["Spread"].samples == load(TEAM).formations["Spread"].samples
+    code, _, err = run(import_helios.main, argv, capsys)
+    assert code == 1 and "formations already has Helios" in err

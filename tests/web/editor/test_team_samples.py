@@ -54,9 +54,12 @@ def test_record_appends_the_ball_and_every_robot(state):
         (lambda d: team.set_value(d, "Spread", 0, "KEEPER", (0, 0)), "sample 0 places no KEEPER"),
         (lambda d: team.start(d, "Spread", (0, 0), {"STRIKER": (0, 0)}), "has team samples already"),
         (lambda d: team.record(d, "Nope", (0, 0), {}), "unknown formation 'Nope'"),
+        (lambda d: team.start(d, "Other", (0, 0), {"STRIKER": (0, 0)}),
+         "STRIKER stands where formation Spread's team samples put it"),
     ],
 )  # fmt: skip
 def test_refusals_leave_the_document_alone(state, change, message):
+    state.document["formations"]["Other"] = {"roles": ["FORWARD"]}
     before = state.yaml_text()
     assert not state.edit("x", change, place=team.PLACE)
     assert message in state.message and state.message_place == team.PLACE
