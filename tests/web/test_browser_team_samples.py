@@ -172,12 +172,13 @@ def test_start_team_samples_from_the_preview(browser, tmp_path):
         wait_for(lambda: app.state.playbook.formations["Normal"].samples, what="the first sample")
         formation = app.state.playbook.formations["Normal"]
         (first,) = formation.samples
-        # The ball at the centre spot: the chaser stands on it, the others where the preview
-        # showed them (DEFEND's own sample for this ball is (-1.5, 0); SUPPORT was offset).
+        # The ball at the centre spot; the robots where the preview showed them (DEFEND's own
+        # sample for this ball is (-1.5, 0)), but the chaser, whose target is the ball anyway.
         shown = {t.sub_role: (round(t.x, 3), round(t.y, 3)) for t in app.preview.plan.targets}
         assert first.ball == (0.0, 0.0)
+        assert list(first.positions) == ["DEFEND", "SUPPORT"]
         assert dict(first.positions) == {n: shown[n] for n in first.positions}
-        assert first.positions["CHASE"] == (0.0, 0.0) and first.positions["DEFEND"] == (-1.5, 0.0)
+        assert first.positions["DEFEND"] == (-1.5, 0.0)
         assert app.state.playbook.sub_roles["DEFEND"].position.kind == "team_samples"
         page.get_by_role("button", name="Record team sample").wait_for(timeout=WAIT_MS)
         synced(app, page)

@@ -240,13 +240,18 @@ class TeamSamplesPanel:
         return None if plan is None else plan.formation
 
     def _field_targets(self, plan: Plan) -> dict[str, Point]:
-        """The preview's field robots by sub-role (the goalie left out: fedit2 samples the
-        goalie too, but ours has its own sub-role shared by every formation)."""
+        """The preview's field robots by sub-role, but for the chaser of a chase_time
+        formation, whose target is the ball whatever its position says, and the goalie
+        (fedit2 samples the goalie too, but ours has its own sub-role in every formation)."""
         pb = self.state.playbook
         f = pb.formations[plan.formation]
         goalie = self.preview.settings.goalie_active and (f.goalie or pb.goalie) is not None
         targets = plan.targets[:-1] if goalie else plan.targets
-        return {t.sub_role: (round(t.x, 3), round(t.y, 3)) for t in targets}
+        return {
+            t.sub_role: (round(t.x, 3), round(t.y, 3))
+            for i, t in enumerate(targets)
+            if not f.on_ball(i)
+        }
 
     def places(self) -> dict[str, Point]:
         """Where every team-sampled robot stands now: dragged, else where the playbook puts
@@ -427,6 +432,7 @@ def _summary(formation: str | None, table: list) -> str:
             "the preview shows into team samples of it, recording where they stand now."
         )
     return (
-        f"Formation **{plain(formation)}**: {len(table)} team samples. Drag the magenta robots "
+        f"Formation **{plain(formation)}**: {len(table)} team "
+        f"sample{'' if len(table) == 1 else 's'}. Drag the magenta robots "
         "and the ball, then *Record team sample*."
     )
