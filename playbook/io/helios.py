@@ -25,6 +25,9 @@ The CSV form (librcsc 2021 and later)::
                                     1..n. The samples end at the end of the file or at a line
                                     ``End`` / ``End SampleData``.
 
+A static formation in the CSV form (``Method,Static``) has, after RoleName, one line
+``Position,x1,y1,...,x11,y11`` instead of the samples: one sample, the ball on the centre spot.
+
 The JSON form (helios-base since 2022; ``playbook.io.helios_json``): ``{"method", "role":
 [...], "data": [{"index", "ball": {"x", "y"}, "1": {"x", "y"}, ...}]}``, the same numbers as
 the CSV form.
@@ -242,6 +245,9 @@ def _csv_header(reader: _Reader) -> tuple[str, tuple[str, ...], int]:
             break
         fields = _fields(line, ",")
         key = fields[0][0]
+        if key == "Position":  # a static formation's one line of places, read by _parse_csv
+            reader.pos -= 1
+            break
         values = [f for f in fields[1:]]
         if key == "Method":
             if len(values) != 1 or not values[0][0]:
@@ -271,13 +277,36 @@ def _csv_header(reader: _Reader) -> tuple[str, tuple[str, ...], int]:
 
 def _parse_csv(reader: _Reader) -> HeliosFormation:
     method, role_names, players = _csv_header(reader)
-    samples = _csv_samples(reader, players)
+    first = reader.peek()
+    if first is not None and _fields(first, ",")[0][0] == "Position":
+        samples = [_csv_static(reader, players)]
+        if (end := reader.peek()) is not None and end.text.strip() == "End":
+            reader.next()
+    else:
+        samples = _csv_samples(reader, players)
     rest = reader.next()
     if rest is not None:
         raise reader.error(rest, 1, "text after the end of the samples")
     if not samples:
         raise reader.error(None, 1, "no samples: a formation needs at least one sample row")
     return HeliosFormation(method or "unknown", "csv", role_names, tuple(samples), reader.source)
+
+
+def _csv_static(reader: _Reader, players: int) -> HeliosSample:
+    """'Position,x1,y1,...': where each player of a static formation (Method,Static) stands,
+    wherever the ball is; read as one sample with the ball on the centre spot."""
+    line = reader.expect("'Position,<x1>,<y1>,...'")
+    values = _fields(line, ",")[1:]
+    if len(values) != 2 * players:
+        raise reader.error(
+            line, 1, f"Position: {len(values)} values, expected {2 * players} (x and y of "
+            f"{players} players)",
+        )  # fmt: skip
+    nums = [
+        _number(reader, line, v, col, f"player {i // 2 + 1}") for i, (v, col) in enumerate(values)
+    ]
+    places = tuple((nums[i], nums[i + 1]) for i in range(0, len(nums), 2))
+    return HeliosSample((0.0, 0.0), places, line.number)
 
 
 def _csv_samples(reader: _Reader, players: int) -> list[HeliosSample]:

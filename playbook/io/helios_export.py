@@ -1,8 +1,11 @@
 """A playbook's samples written as a HELIOS formation (CSV or JSON form), so a formation goes
 both ways between this project and fedit2 / helios-base.
 
-The players are the chosen sub-roles in order (player 1 first), named by their sub-role. A
-HELIOS sample holds every player, so the samples are the union of the chosen sub-roles' ball
+The players are the chosen sub-roles in order (player 1 first), named by their sub-role.
+HELIOS formations hold 11 players (librcsc reads exactly 11), so players after ours are
+spares, ``Spare<n>``, standing still on the 2D pitch's own goal line; every player is written
+as a midfielder (``MF``) without a symmetry partner, as the import does not carry HELIOS's role
+types over. A HELIOS sample holds every player, so the samples are the union of the chosen sub-roles' ball
 positions (in order of first appearance), and each player stands where its sub-role's
 position puts it for that ball: for a formation's whole-team samples that is the samples
 themselves; for ``samples`` sub-roles drawn at other balls it is their blend there.
@@ -19,11 +22,19 @@ import json
 from collections.abc import Sequence
 
 from playbook.field import FieldGeometry
-from playbook.io.helios import PITCH_LENGTH, PITCH_WIDTH, HeliosFormation, HeliosSample
+from playbook.io.helios import (
+    DEFAULT_PLAYERS,
+    PITCH_LENGTH,
+    PITCH_WIDTH,
+    HeliosFormation,
+    HeliosSample,
+)
 from playbook.model import Playbook
 from playbook.positions import Point, Samples
 
 METHOD = "DelaunayTriangulation"
+PLAYERS = DEFAULT_PLAYERS  # in every formation librcsc reads
+ROLE_TYPE = "MF"
 DECIMALS = 4  # of a pitch metre: 0.1 mm
 
 
@@ -56,7 +67,14 @@ def check_sub_roles(pb: Playbook, names: Sequence[str]) -> list[str]:
     dup = sorted({n for n in names if list(names).count(n) > 1})
     if dup:
         problems.append(f"sub-roles chosen twice: {', '.join(dup)}")
+    if len(names) > PLAYERS:
+        problems.append(f"{len(names)} sub-roles: a HELIOS formation holds {PLAYERS} players")
     return problems
+
+
+def spare(player: int) -> Point:
+    """Where spare player ``player`` (after ours) stands: on the own goal line, 5 m apart."""
+    return (-50.0, 5.0 * (player - 6))
 
 
 def team_sub_roles(pb: Playbook, formation: str) -> list[str]:
@@ -80,14 +98,17 @@ def helios_formation(pb: Playbook, names: Sequence[str]) -> HeliosFormation:
     for m in models:
         for s in m.samples:  # type: ignore[attr-defined]
             balls.setdefault(s.ball)
+    spares = tuple(spare(p) for p in range(len(names) + 1, PLAYERS + 1))
     samples = tuple(
         HeliosSample(
             from_field(ball, pb.field),
-            tuple(from_field(m.position(ball, None), pb.field) for m in models),  # type: ignore[arg-type]
+            tuple(from_field(m.position(ball, None), pb.field) for m in models)  # type: ignore[arg-type]
+            + spares,
         )
         for ball in balls
     )
-    return HeliosFormation(METHOD, "export", tuple(names), samples, pb.name)
+    labels = (*names, *(f"Spare{p}" for p in range(len(names) + 1, PLAYERS + 1)))
+    return HeliosFormation(METHOD, "export", labels, samples, pb.name)
 
 
 def _num(v: float) -> int | float:
@@ -106,6 +127,10 @@ def to_csv(formation: HeliosFormation) -> str:
         f"Method,{formation.method}",
         "RoleNumber," + ",".join(str(i + 1) for i in range(n)),
         "RoleName," + ",".join(formation.role_names),
+        "RoleType," + ",".join([ROLE_TYPE] * n),
+        "SymmetryNumber," + ",".join(["0"] * n),  # 0: no partner
+        "Marker," + ",".join(["0"] * n),
+        "SetplayMarker," + ",".join(["0"] * n),
         "SampleData",
         f"Size,{len(formation.samples)}",
         "idx,ballX,ballY," + ",".join(f"{i + 1}X,{i + 1}Y" for i in range(n)),
@@ -119,7 +144,10 @@ def to_csv(formation: HeliosFormation) -> str:
 
 def to_json(formation: HeliosFormation) -> str:
     """The JSON form (helios-base since 2022): one sample a line."""
-    roles = [{"number": i + 1, "name": name} for i, name in enumerate(formation.role_names)]
+    roles = [
+        {"number": i + 1, "name": name, "type": ROLE_TYPE, "side": "C", "pair": 0}
+        for i, name in enumerate(formation.role_names)
+    ]
 
     def xy(p: Point) -> dict[str, int | float]:
         return {"x": _num(p[0]), "y": _num(p[1])}

@@ -99,6 +99,16 @@ def test_json_command_errors_exit_1_with_the_place(tmp_path, capsys):
 # --------------------------------------------------------------------------- Formation Static
 
 
+def test_csv_static_formation_is_one_sample():
+    f = parse(DATA / "csv-static.conf")
+    assert (f.form, f.method, f.role_names) == ("csv", "Static", ("Goalie", "Back", "Forward"))
+    (s,) = f.samples
+    assert s.ball == (0.0, 0.0) and s.players == ((-50.0, 0.0), (-30.0, -10.2), (20.0, 3.4))
+    with pytest.raises(HeliosError) as info:
+        parse("Method,Static\nRoleNumber,1,2\nPosition,1,2,3\n")
+    assert "Position: 3 values, expected 4" in str(info.value)
+
+
 def test_static_formation_stands_still():
     f = parse(DATA / "static.conf")
     assert (f.form, f.method, f.players) == ("static", "Static", 11)
@@ -130,18 +140,24 @@ def test_malformed_static_is_located(text, line, message):
 
 # team_samples.yaml's formation Spread by hand, (17.5 x, -17 y): ball (2, 0) -> (35, 0);
 # STRIKER (2, 0.5) -> (35, -8.5), LEFT_WING (1, 1.5) -> (17.5, -25.5), RIGHT_WING (0, -1) ->
-# (0, 17); ball (0, 1.5) -> (0, -25.5), STRIKER (0.3, 1.2) -> (5.25, -20.4), ...
-GOLDEN_CSV = """\
+# (0, 17); ball (0, 1.5) -> (0, -25.5), STRIKER (0.3, 1.2) -> (5.25, -20.4), ... HELIOS
+# formations hold 11 players: spares 4..11 stand at (-50, 5 (n - 6)), -10 to 25.
+SPARES = ",-50,-10,-50,-5,-50,0,-50,5,-50,10,-50,15,-50,20,-50,25"
+GOLDEN_CSV = f"""\
 Method,DelaunayTriangulation
-RoleNumber,1,2,3
-RoleName,STRIKER,LEFT_WING,RIGHT_WING
+RoleNumber,1,2,3,4,5,6,7,8,9,10,11
+RoleName,STRIKER,LEFT_WING,RIGHT_WING,Spare4,Spare5,Spare6,Spare7,Spare8,Spare9,Spare10,Spare11
+RoleType,MF,MF,MF,MF,MF,MF,MF,MF,MF,MF,MF
+SymmetryNumber,0,0,0,0,0,0,0,0,0,0,0
+Marker,0,0,0,0,0,0,0,0,0,0,0
+SetplayMarker,0,0,0,0,0,0,0,0,0,0,0
 SampleData
 Size,4
-idx,ballX,ballY,1X,1Y,2X,2Y,3X,3Y
-0,0,0,8.75,0,-17.5,-17,-17.5,17
-1,35,0,35,-8.5,17.5,-25.5,0,17
-2,0,-25.5,5.25,-20.4,-8.75,-30.6,-26.25,0
-3,-35,0,-26.25,0,-35,-17,-35,17
+idx,ballX,ballY,1X,1Y,2X,2Y,3X,3Y,4X,4Y,5X,5Y,6X,6Y,7X,7Y,8X,8Y,9X,9Y,10X,10Y,11X,11Y
+0,0,0,8.75,0,-17.5,-17,-17.5,17{SPARES}
+1,35,0,35,-8.5,17.5,-25.5,0,17{SPARES}
+2,0,-25.5,5.25,-20.4,-8.75,-30.6,-26.25,0{SPARES}
+3,-35,0,-26.25,0,-35,-17,-35,17{SPARES}
 End
 """
 
@@ -157,11 +173,17 @@ def test_export_json_is_the_same_formation(tmp_path, capsys):
     assert run(export_helios.main, [TEAM, "--formation", "Spread", "-o", out], capsys)[0] == 0
     data = json.loads(out.read_text())
     assert data["method"] == "DelaunayTriangulation"
-    assert [r["name"] for r in data["role"]] == ["STRIKER", "LEFT_WING", "RIGHT_WING"]
-    assert data["data"][1] == {
-        "index": 1, "ball": {"x": 35, "y": 0},
-        "1": {"x": 35, "y": -8.5}, "2": {"x": 17.5, "y": -25.5}, "3": {"x": 0, "y": 17},
+    assert [r["name"] for r in data["role"]][:4] == ["STRIKER", "LEFT_WING", "RIGHT_WING", "Spare4"]
+    # What helios-base's reader asks of every role: number 1..11, name, type, side, pair.
+    assert data["role"][10] == {
+        "number": 11, "name": "Spare11", "type": "MF", "side": "C", "pair": 0
     }  # fmt: skip
+    row = data["data"][1]
+    assert {k: row[k] for k in ("index", "ball", "1", "2", "3", "11")} == {
+        "index": 1, "ball": {"x": 35, "y": 0}, "1": {"x": 35, "y": -8.5},
+        "2": {"x": 17.5, "y": -25.5}, "3": {"x": 0, "y": 17}, "11": {"x": -50, "y": 25},
+    }  # fmt: skip
+    assert len(row) == 2 + 11
     csv = parse(GOLDEN_CSV)
     assert [(s.ball, s.players) for s in parse(out).samples] == [
         (s.ball, s.players) for s in csv.samples
@@ -239,6 +261,7 @@ def test_samples_sub_roles_export_at_the_union_of_their_balls(tmp_path, capsys):
         (["--sub-roles", "KEEPER"], "sub-role KEEPER is a ball_offset"),
         (["--sub-roles", "STRIKER,STRIKER"], "sub-roles chosen twice: STRIKER"),
         (["--sub-roles", "GHOST"], "no sub-role 'GHOST'"),
+        (["--sub-roles", ",".join(["STRIKER"] * 12)], "a HELIOS formation holds 11 players"),
     ],
 )
 def test_export_refusals_exit_1(argv, fragment, capsys):
