@@ -567,8 +567,7 @@ def check_selection(
     for p in players:
         if not 1 <= p <= formation.players:
             problems.append(f"player {p} is not in the formation (players 1..{formation.players})")
-    dup = sorted({p for p in players if list(players).count(p) > 1})
-    if dup:
+    if dup := repeated(players):
         problems.append(f"players chosen twice: {', '.join(map(str, dup))}")
     if names is not None:
         if len(names) != len(players):
@@ -579,10 +578,14 @@ def check_selection(
                     f"{n!r} is not a name (a letter or '_', then letters, digits or '_', "
                     "at most 64 characters)"
                 )
-        dup_n = sorted({n for n in names if list(names).count(n) > 1})
-        if dup_n:
+        if dup_n := repeated(names):
             problems.append(f"names given twice: {', '.join(dup_n)}")
     return problems
+
+
+def repeated(items: Sequence) -> list:
+    """The items that occur more than once, sorted."""
+    return sorted({i for i in items if list(items).count(i) > 1})
 
 
 def samples_for(formation: HeliosFormation, player: int, field: FieldGeometry) -> Samples:

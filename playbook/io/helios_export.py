@@ -28,6 +28,7 @@ from playbook.io.helios import (
     PITCH_WIDTH,
     HeliosFormation,
     HeliosSample,
+    repeated,
 )
 from playbook.model import Playbook
 from playbook.positions import Point, Samples
@@ -64,8 +65,7 @@ def check_sub_roles(pb: Playbook, names: Sequence[str]) -> list[str]:
                 f"sub-role {n} is a {sub.position.kind}: HELIOS formations hold samples "
                 "(samples or team_samples sub-roles)"
             )
-    dup = sorted({n for n in names if list(names).count(n) > 1})
-    if dup:
+    if dup := repeated(names):
         problems.append(f"sub-roles chosen twice: {', '.join(dup)}")
     if len(names) > PLAYERS:
         problems.append(f"{len(names)} sub-roles: a HELIOS formation holds {PLAYERS} players")
