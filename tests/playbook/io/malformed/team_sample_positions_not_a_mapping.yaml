@@ -1,4 +1,5 @@
-# expect: 16:35: expected a mapping of sub-roles to points {SUB_ROLE: [x, y],
+# expect: 17:35: expected a mapping of sub-roles to points {SUB_ROLE: [x, y],
+# schema: reject
 format: 1
 name: Team samples
 field: nao2008

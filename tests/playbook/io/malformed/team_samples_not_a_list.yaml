@@ -1,4 +1,5 @@
-# expect: 15:14: expected a list, got a mapping
+# expect: 16:14: expected a list, got a mapping
+# schema: reject
 format: 1
 name: Team samples
 field: nao2008
