@@ -24,6 +24,7 @@ import viser
 from ruamel.yaml.comments import CommentedMap, CommentedSeq
 
 from playbook.evaluate import Plan
+from playbook.positions import Samples
 from web.editor import document as docs
 from web.editor.drag import Dragger
 from web.editor.handles import HandleSet
@@ -254,17 +255,26 @@ class TeamSamplesPanel:
         }
 
     def places(self) -> dict[str, Point]:
-        """Where every team-sampled robot stands now: dragged, else where the playbook puts
-        it for the preview ball."""
-        name, plan = self.formation, self.preview.plan
-        if name is None or plan is None:
+        """Where every team-sampled robot stands now: dragged, else where its samples put it
+        for the preview ball (also when the preview's slots do not show it: fewer players,
+        or its role choosing another sub-role for this ball)."""
+        name = self.formation
+        if name is None:
             return {}
-        team = robots(self.state.document, name)
-        shown = {t.sub_role: (round(t.x, 3), round(t.y, 3)) for t in plan.targets}
+        ball = self.preview.settings.ball
         with self._lock:
             p = self.pending
-            moved = p.places if (p.formation, p.ball) == (name, self.preview.settings.ball) else {}
-        return {n: moved.get(n, shown.get(n, (0.0, 0.0))) for n in team}
+            moved = p.places if (p.formation, p.ball) == (name, ball) else {}
+        return {
+            n: moved.get(n) or self._modelled(n, ball) for n in robots(self.state.document, name)
+        }
+
+    def _modelled(self, sub_role: str, ball: Point) -> Point:
+        sub = self.state.playbook.sub_roles.get(sub_role)
+        if sub is None or not isinstance(sub.position, Samples):
+            return ball  # a half-edited document: the robot waits on the ball
+        x, y = sub.position.position(ball, None)  # type: ignore[arg-type]
+        return (round(x, 3), round(y, 3))
 
     # --- actions ----------------------------------------------------------------------------
 
