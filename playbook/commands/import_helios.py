@@ -61,9 +61,14 @@ def parser() -> argparse.ArgumentParser:
         "--players", type=_players, required=True, metavar="N,N,...",
         help="player numbers of the formation to import (1 is HELIOS's goalie)",
     )  # fmt: skip
-    p.add_argument(
+    names = p.add_mutually_exclusive_group()
+    names.add_argument(
         "--names", type=_names, metavar="NAME,...",
         help="sub-role names, one per player (default HELIOS_P<n>)",
+    )  # fmt: skip
+    names.add_argument(
+        "--role-names", action="store_true",
+        help="name the sub-roles by the file's role names (what export-helios writes)",
     )  # fmt: skip
     p.add_argument(
         "--team", action="store_true",
@@ -179,6 +184,11 @@ def main(argv: list[str] | None = None) -> int:
         return _problems(err)
     except OSError as err:
         return _err(f"{args.file}: cannot read: {err.strerror or err}")
+    if args.role_names:
+        if not formation.role_names:
+            return _err(f"{args.file}: the formation names no roles; give --names")
+        known = range(1, len(formation.role_names) + 1)
+        args.names = [formation.role_names[p - 1] if p in known else f"#{p}" for p in args.players]
     problems = check_selection(formation, args.players, args.names)
     if args.team and not is_name(args.formation_name):
         problems.append(f"--formation-name {args.formation_name!r} is not a name")

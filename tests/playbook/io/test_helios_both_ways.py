@@ -208,8 +208,9 @@ def test_import_of_export_is_the_playbook(form, tmp_path, capsys):
     out = tmp_path / f"spread.{form}"
     assert run(export_helios.main, [TEAM, "--formation", "Spread", "-o", out], capsys)[0] == 0
     back = tmp_path / "back.yaml"
+    # The file's role names are the sub-roles' names (player 1 STRIKER, ...).
     argv = [out, "--field", "nao2008", "--players", "1,2,3", "--team", "--full", "-o", back,
-            "--names", "STRIKER,LEFT_WING,RIGHT_WING", "--formation-name", "Spread"]  # fmt: skip
+            "--role-names", "--formation-name", "Spread"]  # fmt: skip
     assert run(import_helios.main, argv, capsys)[0] == 0
     pb, again = load(TEAM), load(back)
     _same_team(pb, "Spread", again, "Spread")
@@ -242,7 +243,7 @@ def test_samples_sub_roles_export_at_the_union_of_their_balls(tmp_path, capsys):
     argv = [frag, "--sub-roles", "HELIOS_P2,HELIOS_P3", "-o", out]
     assert run(export_helios.main, argv, capsys)[0] == 0
     back = tmp_path / "back.yaml"
-    argv = [out, "--players", "1,2", "--names", "HELIOS_P2,HELIOS_P3", "--full", "-o", back]
+    argv = [out, "--players", "1,2", "--role-names", "--full", "-o", back]
     assert run(import_helios.main, argv, capsys)[0] == 0
     a, b = load(frag), load(back)
     for n in ("HELIOS_P2", "HELIOS_P3"):
@@ -308,3 +309,13 @@ def test_team_import_into_a_playbook_adds_formation_roles_and_sub_roles(tmp_path
     assert pb.formations["Spread"].samples == load(TEAM).formations["Spread"].samples
     code, _, err = run(import_helios.main, argv, capsys)
     assert code == 1 and "formations already has Helios" in err
+
+
+def test_role_names_must_be_names(capsys):
+    # json-three.json's roles are Goalie, LeftBack, RightBack: names; a player past them is not.
+    code, out, err = run(import_helios.main, [DATA / "json-three.json", "--players", "2",
+                                              "--role-names"], capsys)  # fmt: skip
+    assert code == 0 and "LeftBack:" in out
+    code, _, err = run(import_helios.main, [DATA / "csv-rows-only.conf", "--players", "1",
+                                            "--role-names"], capsys)  # fmt: skip
+    assert code == 1 and "names no roles" in err
