@@ -18,13 +18,14 @@ from pathlib import Path
 import pytest
 from browser_kit import WAIT_MS, screenshot, synced, wait_for
 from conftest import open_tab
-from test_browser import mouse_drag, row, show_editor, show_tab, tap, to_screen
+from test_browser import _upload, mouse_drag, row, show_editor, show_tab, tap, to_screen
 
 from playbook.io import load
 
 pytestmark = pytest.mark.browser
 
 TEAM = Path(__file__).resolve().parents[1] / "playbook" / "io" / "good" / "team_samples.yaml"
+EXAMPLE = Path(__file__).resolve().parents[2] / "strategies" / "helios" / "five-a-side.json"
 
 
 @pytest.fixture(scope="module")
@@ -142,3 +143,46 @@ def test_the_table_edits_reorders_deletes_and_saves(team_app, team_page, team_fi
     assert [s.ball for s in saved] == [s.ball for s in samples(app)]
     assert saved[1].positions["LEFT_WING"] == (0.5, 1.2)
     assert "positions: {STRIKER:" in team_file.read_text()
+
+
+def test_upload_the_shipped_helios_json_example(team_app, team_page):
+    app, page = team_app, team_page
+    _upload(page, EXAMPLE)
+    wait_for(lambda: "HELIOS_P5" in app.state.playbook.sub_roles, what="the JSON's sub-roles")
+    forward = app.state.playbook.sub_roles["HELIOS_P5"].position
+    assert forward.kind == "samples" and len(forward.samples) == 9
+    # Sample 6 of the file: ball (50, 0), the forward at (44, 0); on nao2008 x * 6/105.
+    assert ((2.857, 0.0), (2.514, 0.0)) in [(s.ball, s.target) for s in forward.samples]
+    synced(app, page)
+    screenshot(page, "15_upload_helios_json")
+
+
+def test_start_team_samples_from_the_preview(browser, tmp_path):
+    from web.app import EditorApp
+
+    path = tmp_path / "edit_me.yaml"
+    shutil.copy(Path(__file__).resolve().parent / "data" / "edit_me.yaml", path)
+    app = EditorApp(str(path), host="127.0.0.1", port=0)
+    page = open_tab(browser, app)
+    try:
+        show_tab(page, "Edit")
+        tap(page, page.get_by_text("Team samples", exact=True))
+        start = page.get_by_role("button", name="Start team samples from the preview")
+        tap(page, start)
+        wait_for(lambda: app.state.playbook.formations["Normal"].samples, what="the first sample")
+        formation = app.state.playbook.formations["Normal"]
+        (first,) = formation.samples
+        # The ball at the centre spot; the robots where the preview showed them (DEFEND's own
+        # sample for this ball is (-1.5, 0)), but the chaser, whose target is the ball anyway.
+        shown = {t.sub_role: (round(t.x, 3), round(t.y, 3)) for t in app.preview.plan.targets}
+        assert first.ball == (0.0, 0.0)
+        assert list(first.positions) == ["DEFEND", "SUPPORT"]
+        assert dict(first.positions) == {n: shown[n] for n in first.positions}
+        assert first.positions["DEFEND"] == (-1.5, 0.0)
+        assert app.state.playbook.sub_roles["DEFEND"].position.kind == "team_samples"
+        page.get_by_role("button", name="Record team sample").wait_for(timeout=WAIT_MS)
+        synced(app, page)
+        screenshot(page, "15_team_samples_started")
+    finally:
+        page.close()
+        app.stop()

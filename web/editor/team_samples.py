@@ -24,6 +24,7 @@ import viser
 from ruamel.yaml.comments import CommentedMap, CommentedSeq
 
 from playbook.evaluate import Plan
+from playbook.positions import Samples
 from web.editor import document as docs
 from web.editor.drag import Dragger
 from web.editor.handles import HandleSet
@@ -105,7 +106,13 @@ def start(doc: MutableMapping, formation: str, ball: Point, places: dict[str, Po
     if not places:
         raise docs.EditError(f"formation {formation} shows no robots to sample")
     for name in places:
-        docs.position(doc, name)  # it must exist
+        pos = docs.position(doc, name)  # it must exist
+        if pos.get("type") == "team_samples" and pos.get("formation") != formation:
+            raise docs.EditError(
+                f"{name} stands where formation {pos.get('formation')}'s team samples put it; "
+                "a sub-role is in one formation's team samples"
+            )
+    for name in places:
         docs.table(doc, "sub_role")[name]["position"] = docs.flow_map(
             type="team_samples", formation=formation
         )
@@ -234,26 +241,40 @@ class TeamSamplesPanel:
         return None if plan is None else plan.formation
 
     def _field_targets(self, plan: Plan) -> dict[str, Point]:
-        """The preview's field robots by sub-role (the goalie left out: fedit2 samples the
-        goalie too, but ours has its own sub-role shared by every formation)."""
+        """The preview's field robots by sub-role, but for the chaser of a chase_time
+        formation, whose target is the ball whatever its position says, and the goalie
+        (fedit2 samples the goalie too, but ours has its own sub-role in every formation)."""
         pb = self.state.playbook
         f = pb.formations[plan.formation]
         goalie = self.preview.settings.goalie_active and (f.goalie or pb.goalie) is not None
         targets = plan.targets[:-1] if goalie else plan.targets
-        return {t.sub_role: (round(t.x, 3), round(t.y, 3)) for t in targets}
+        return {
+            t.sub_role: (round(t.x, 3), round(t.y, 3))
+            for i, t in enumerate(targets)
+            if not f.on_ball(i)
+        }
 
     def places(self) -> dict[str, Point]:
-        """Where every team-sampled robot stands now: dragged, else where the playbook puts
-        it for the preview ball."""
-        name, plan = self.formation, self.preview.plan
-        if name is None or plan is None:
+        """Where every team-sampled robot stands now: dragged, else where its samples put it
+        for the preview ball (also when the preview's slots do not show it: fewer players,
+        or its role choosing another sub-role for this ball)."""
+        name = self.formation
+        if name is None:
             return {}
-        team = robots(self.state.document, name)
-        shown = {t.sub_role: (round(t.x, 3), round(t.y, 3)) for t in plan.targets}
+        ball = self.preview.settings.ball
         with self._lock:
             p = self.pending
-            moved = p.places if (p.formation, p.ball) == (name, self.preview.settings.ball) else {}
-        return {n: moved.get(n, shown.get(n, (0.0, 0.0))) for n in team}
+            moved = p.places if (p.formation, p.ball) == (name, ball) else {}
+        return {
+            n: moved.get(n) or self._modelled(n, ball) for n in robots(self.state.document, name)
+        }
+
+    def _modelled(self, sub_role: str, ball: Point) -> Point:
+        sub = self.state.playbook.sub_roles.get(sub_role)
+        if sub is None or not isinstance(sub.position, Samples):
+            return ball  # a half-edited document: the robot waits on the ball
+        x, y = sub.position.position(ball, None)  # type: ignore[arg-type]
+        return (round(x, 3), round(y, 3))
 
     # --- actions ----------------------------------------------------------------------------
 
@@ -421,6 +442,7 @@ def _summary(formation: str | None, table: list) -> str:
             "the preview shows into team samples of it, recording where they stand now."
         )
     return (
-        f"Formation **{plain(formation)}**: {len(table)} team samples. Drag the magenta robots "
+        f"Formation **{plain(formation)}**: {len(table)} team "
+        f"sample{'' if len(table) == 1 else 's'}. Drag the magenta robots "
         "and the ball, then *Record team sample*."
     )
