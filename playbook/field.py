@@ -8,6 +8,7 @@ area are the same rectangle).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
 from types import MappingProxyType
@@ -44,14 +45,26 @@ class GoalPost:
     y: float
 
 
+Direction = tuple[float, float]
+
+
 @dataclass(frozen=True)
 class ConcreteCorner:
-    """A line intersection on the field. kind: "L" or "T"."""
+    """A line intersection on the field. kind: "L" or "T". ``lines`` names the two
+    ConcreteLines that meet there and ``arms`` holds a unit direction along each, away from
+    the corner, in the same order; for a T the stem comes first (its one arm), then the bar
+    (the arm toward the bar's first end)."""
 
     name: str
     kind: str
     x: float
     y: float
+    lines: tuple[str, str]
+    arms: tuple[Direction, Direction]
+
+    @property
+    def position(self) -> tuple[float, float]:
+        return (self.x, self.y)
 
 
 @dataclass(frozen=True)
@@ -195,17 +208,40 @@ def _boxes(field: FieldGeometry) -> tuple[tuple[str, float, float], ...]:
 
 def _corners(field: FieldGeometry) -> tuple[ConcreteCorner, ...]:
     hl, hw = field.half_length, field.half_width
-    out = []
+    places = []
     for side, end in _END.items():
         x = side * hl
-        out += [ConcreteCorner(f"{end}_field_{s}", "L", x, k * hw) for s, k in _SIDES]
+        places += [(f"{end}_field_{s}", "L", x, k * hw) for s, k in _SIDES]
         for box, depth, width in _boxes(field):
             for s, k in _SIDES:
                 y = k * width / 2.0
-                out.append(ConcreteCorner(f"{end}_{box}_goal_line_{s}", "T", x, y))
-                out.append(ConcreteCorner(f"{end}_{box}_front_{s}", "L", x - side * depth, y))
-    out += [ConcreteCorner(f"centre_line_{s}", "T", 0.0, k * hw) for s, k in _SIDES]
-    return tuple(out)
+                places.append((f"{end}_{box}_goal_line_{s}", "T", x, y))
+                places.append((f"{end}_{box}_front_{s}", "L", x - side * depth, y))
+    places += [(f"centre_line_{s}", "T", 0.0, k * hw) for s, k in _SIDES]
+    lines = _lines(field)
+    return tuple(ConcreteCorner(n, k, x, y, *_meeting(lines, k, x, y)) for n, k, x, y in places)
+
+
+def _meeting(lines: tuple[ConcreteLine, ...], kind: str, x: float, y: float):
+    """(line names, arms) of the two lines through (x, y): each line's arms are the
+    directions to its ends that are not the point itself."""
+    through = []
+    for line in lines:
+        ends = ((line.x1, line.y1), (line.x2, line.y2))
+        length = math.dist(*ends)
+        if abs(math.dist(ends[0], (x, y)) + math.dist((x, y), ends[1]) - length) > 1e-9:
+            continue
+        arms = [
+            ((ex - x) / d, (ey - y) / d)
+            for ex, ey in ends
+            if (d := math.hypot(ex - x, ey - y)) > 1e-9
+        ]
+        through.append((len(arms), line.name, arms[0]))
+    if len(through) != 2 or sorted(n for n, _, _ in through) != ([1, 2] if kind == "T" else [1, 1]):
+        raise AssertionError(f"no {kind} of two lines at ({x}, {y})")  # the tables disagree
+    through.sort(key=lambda t: t[0])  # a T's stem (one arm) first; stable for an L
+    (_, a, arm_a), (_, b, arm_b) = through
+    return (a, b), (arm_a, arm_b)
 
 
 def _lines(field: FieldGeometry) -> tuple[ConcreteLine, ...]:

@@ -16,19 +16,16 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import lru_cache
 
-from agent.localization.landmarks import post_candidates
+from agent.localization.landmarks import corner_candidates, post_candidates
 from agent.localization.observations import (
     LandmarkFrame,
     LandmarkObservation,
     LineObservation,
-    Point,
     View,
 )
 from agent.vision.camera import Camera
 from agent.vision.goals import Certainty
-from agent.vision.objects import concrete_corners
 from agent.vision.process import FrameResult
 from playbook.field import FieldGeometry
 
@@ -51,11 +48,6 @@ class VisionErrors:
 def camera_yaw(camera: Camera) -> float:
     """The optical axis's direction in the robot's ground frame, rad."""
     return math.atan2(float(camera.pose[1, 0]), float(camera.pose[0, 0]))
-
-
-@lru_cache(maxsize=8)
-def _corner_table(field: FieldGeometry) -> dict[str, tuple[str, Point]]:
-    return {c.name: (c.shape.value, c.position) for c in concrete_corners(field)}
 
 
 def landmarks_from_vision(
@@ -84,12 +76,8 @@ def landmarks_from_vision(
                 goal,
             )
         )
-    table = _corner_table(field)
     for c in result.corners:
-        shape = c.shape.value
-        cand = [table[n][1] for n in c.candidates if n in table and table[n][0] == shape]
-        if not cand:
-            cand = [pos for s, pos in table.values() if s == shape]
+        cand = corner_candidates(field, c.shape.value, c.candidates)
         d = math.hypot(*c.position)
         a, b = errors.corner
         bearing = math.atan2(c.position[1], c.position[0])

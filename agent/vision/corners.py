@@ -14,10 +14,10 @@ import numpy as np
 from agent.vision.colors import Color, lut, scan_classes
 from agent.vision.goals import Certainty, PostPercept
 from agent.vision.lines import VisualLine
-from agent.vision.objects import ConcreteCorner, CornerShape, concrete_corners, seen_as_inner
+from agent.vision.objects import CornerShape, seen_as_inner
 from agent.vision.params import VisionParams
 from agent.vision.scan import classify_box
-from playbook.field import FieldGeometry
+from playbook.field import ConcreteCorner, FieldGeometry
 
 _GREEN = lut(scan_classes(Color.GREEN))
 
@@ -163,8 +163,8 @@ def _inner_outer_possible(field: FieldGeometry) -> dict[str, tuple[bool, bool]]:
     xs = np.linspace(c.x_min, c.x_max, 41)
     ys = np.linspace(c.y_min, c.y_max, 29)
     out = {}
-    for corner in concrete_corners(field):
-        if corner.shape is not CornerShape.L:
+    for corner in field.concrete_corners:
+        if corner.kind != CornerShape.L.value:
             continue
         seen = {seen_as_inner(corner, (x, y)) for x in xs for y in ys}
         out[corner.name] = (True in seen, False in seen)
@@ -196,8 +196,8 @@ def identify(corners: list[VisualCorner], posts, p: VisionParams) -> list[Visual
     out = []
     for vc in corners:
         pool: list[ConcreteCorner] = [
-            c for c in concrete_corners(field)
-            if c.shape is vc.shape
+            c for c in field.concrete_corners
+            if c.kind == vc.shape.value
             and (vc.shape is CornerShape.T or possible[c.name][0 if vc.inner else 1])
         ]  # fmt: skip
         left = [c for c in pool if _fits_posts(vc, c, known, p)]
@@ -220,7 +220,7 @@ def _fits_posts(vc: VisualCorner, c: ConcreteCorner, known, p: VisionParams) -> 
 def line_candidates(lines: list[VisualLine], corners: list[VisualCorner], field: FieldGeometry):
     """ConcreteLine names each VisualLine may be, from the corners it makes (empty: any).
     A T's stem is the concrete T's stem; either line of an L may be either of its lines."""
-    by_name = {c.name: c for c in concrete_corners(field)}
+    by_name = {c.name: c for c in field.concrete_corners}
     out = []
     for k, line in enumerate(lines):
         names: set[str] | None = None

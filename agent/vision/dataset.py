@@ -17,7 +17,6 @@ from pathlib import Path
 import numpy as np
 
 from agent.vision.camera import Camera, Intrinsics, planar_pose
-from agent.vision.objects import concrete_corners
 from agent.vision.render import ID_BALL, ID_LINE, ID_POST0, Rendered, Scene
 
 FORMAT = "nbplaybook-vision-frame-1"
@@ -126,7 +125,7 @@ def truth_of(scene: Scene, robot_pose, rendered: Rendered) -> Truth:
             )
     corners = []
     h, w = ids.shape
-    for c in concrete_corners(f):
+    for c in f.concrete_corners:
         u, v, front = cam_f.project(np.array([[c.position[0], c.position[1], 0.0]]))
         if not front[0] or not (3 <= u[0] < w - 3 and 3 <= v[0] < h - 3):
             continue
@@ -136,7 +135,7 @@ def truth_of(scene: Scene, robot_pose, rendered: Rendered) -> Truth:
         corners.append(
             CornerTruth(
                 c.name,
-                c.shape.value,
+                c.kind,
                 (float(u[0]), float(v[0])),
                 _relative(robot_pose, *c.position),
             )

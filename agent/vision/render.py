@@ -1,8 +1,8 @@
 """The synthetic camera: the simulated world as a Nao camera sees it, one YUYV frame.
 
 Vectorised ray casting in numpy: a ray per pixel (or per pixel of an object's screen box) is
-met with the ground plane (carpet, white lines from ``objects.concrete_lines`` and the centre
-circle), the ball's sphere, the goal posts' and robots' upright cylinders and the crossbars'
+met with the ground plane (carpet, white lines from ``FieldGeometry.concrete_lines`` and the
+centre circle), the ball's sphere, the goal posts' and robots' upright cylinders and the crossbars'
 boxes; the nearest hit paints the pixel with a little shading. Then, optionally, uneven light,
 blur, sensor noise, 4:2:2 chroma subsampling and the camera faults of the seed's section 2.7.2
 (U and V swapped; a black frame).
@@ -25,7 +25,6 @@ from agent.vision.objects import (
     ROBOT_BAND,
     ROBOT_HEIGHT,
     ROBOT_RADIUS,
-    concrete_lines,
     goal_colours,
 )
 from agent.vision.palette import GOAL_MATERIAL, MATERIALS, TEAM_MATERIAL
@@ -119,8 +118,8 @@ def _ground(h: _Hits, o, d, scene: Scene) -> None:
     on_carpet = (np.abs(gx) <= carpet.x_max) & (np.abs(gy) <= carpet.y_max)
     half = f.line_width / 2.0
     on_line = np.zeros(len(down), dtype=bool)
-    for line in concrete_lines(f):
-        (ax, ay), (bx, by) = line.a, line.b
+    for line in f.concrete_lines:
+        ax, ay, bx, by = line.x1, line.y1, line.x2, line.y2
         ex, ey = bx - ax, by - ay
         s = np.clip(((gx - ax) * ex + (gy - ay) * ey) / (ex * ex + ey * ey), 0.0, 1.0)
         on_line |= np.hypot(gx - ax - s * ex, gy - ay - s * ey) <= half

@@ -62,3 +62,47 @@ def test_spl_has_goal_area_and_penalty_area_corners():
     kinds = [c.kind for c in SPL.concrete_corners]
     assert kinds.count("T") == 2 + 2 * 2 * 2 and kinds.count("L") == 4 + 2 * 2 * 2
     assert ("L", 4.5 - 1.65, 2.0) in {(c.kind, c.x, c.y) for c in SPL.concrete_corners}
+
+
+def test_corner_lines_and_arms_from_the_spl_layout():
+    """DESIGN.md: 9 x 6 m, goal area 0.6 x 2.2 m, penalty area 1.65 x 4.0 m. Each corner names
+    the two lines that meet there and the directions along them away from the corner, worked
+    out by hand from that layout; a T's stem comes first."""
+    by_name = {c.name: c for c in SPL.concrete_corners}
+    expected = {
+        # The field corner at the own goal's +y end: the side line runs on toward +x, the
+        # goal line back toward -y.
+        "own_field_plus_y": ("L", (-4.5, 3.0), ("side_line_plus_y", "own_goal_line"),
+                             ((1.0, 0.0), (0.0, -1.0))),
+        # The penalty area's front +y corner of the opponent end, x = 4.5 - 1.65.
+        "opponent_penalty_area_front_plus_y": (
+            "L", (2.85, 2.0), ("opponent_penalty_area_front", "opponent_penalty_area_side_plus_y"),
+            ((0.0, -1.0), (1.0, 0.0))),
+        # The goal area's side meets the own goal line at y = -1.1: the stem runs into the field.
+        "own_goal_area_goal_line_minus_y": (
+            "T", (-4.5, -1.1), ("own_goal_area_side_minus_y", "own_goal_line"),
+            ((1.0, 0.0), (0.0, -1.0))),
+        # The centre line meets the -y side line: the stem runs toward +y.
+        "centre_line_minus_y": ("T", (0.0, -3.0), ("centre_line", "side_line_minus_y"),
+                                ((0.0, 1.0), (-1.0, 0.0))),
+    }  # fmt: skip
+    for name, (kind, at, lines, arms) in expected.items():
+        c = by_name[name]
+        assert (c.kind, c.lines) == (kind, lines)
+        assert c.position == pytest.approx(at)
+        assert [a for arm in c.arms for a in arm] == pytest.approx([a for arm in arms for a in arm])
+
+
+def test_every_corner_arm_runs_along_its_line():
+    for f in FIELDS.values():
+        lines = {ln.name: ln for ln in f.concrete_lines}
+        for c in f.concrete_corners:
+            (ax, ay), (bx, by) = c.arms
+            assert abs(ax * bx + ay * by) < 1e-12  # the field's lines meet at right angles
+            for name, (dx, dy) in zip(c.lines, c.arms, strict=True):
+                ln = lines[name]
+                px, py = c.x + 0.1 * dx, c.y + 0.1 * dy  # 10 cm along the arm: still on the line
+                cross = (ln.x2 - ln.x1) * (py - ln.y1) - (ln.y2 - ln.y1) * (px - ln.x1)
+                assert abs(cross) < 1e-9
+                assert min(ln.x1, ln.x2) - 1e-9 <= px <= max(ln.x1, ln.x2) + 1e-9
+                assert min(ln.y1, ln.y2) - 1e-9 <= py <= max(ln.y1, ln.y2) + 1e-9

@@ -53,7 +53,7 @@ def test_posts_name_their_goal_and_side():
 
 
 def test_corners_take_their_candidates_or_every_corner_of_the_shape():
-    named = VisualCorner((0, 0), CornerShape.T, None, (1.0, 1.0), (0, 1), ("halfway/side_left",))
+    named = VisualCorner((0, 0), CornerShape.T, None, (1.0, 1.0), (0, 1), ("centre_line_plus_y",))
     unnamed = VisualCorner((0, 0), CornerShape.T, None, (1.0, -1.0), (0, 1), ())
     frame = landmarks_from_vision(result(corners=[named, unnamed]), CAMERA, NAO2008, GOALS)
     a, b = frame.landmarks

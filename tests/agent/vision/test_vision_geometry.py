@@ -8,10 +8,10 @@ from vision_kit import CLEAN, level_camera, view
 
 from agent.vision.camera import Camera, Intrinsics, look_pose
 from agent.vision.dataset import load_frame, save_frame, truth_of
-from agent.vision.objects import concrete_corners, seen_as_inner
+from agent.vision.objects import seen_as_inner
 from agent.vision.render import ID_BALL, Effects, Scene, render
 from agent.vision.yuv import swap_uv
-from playbook.field import NAO2008, SPL
+from playbook.field import NAO2008
 
 
 def test_focal_length_from_the_nao_field_of_view():
@@ -46,19 +46,8 @@ def test_a_camera_looking_up_does_not_see_the_ground_above_the_horizon():
     assert np.isnan(x)
 
 
-def test_concrete_corners_of_both_fields():
-    def count(f):
-        shapes = [c.shape.value for c in concrete_corners(f)]
-        return shapes.count("L"), shapes.count("T")
-
-    assert count(NAO2008) == (8, 6)  # "if the corner is a T, then there are 6 possible corners"
-    assert count(SPL) == (12, 10)  # 4 field + 4 goal area + 4 penalty area Ls; 2 + 4 + 4 Ts
-    t = {c.name: c for c in concrete_corners(NAO2008)}["halfway/side_left"]
-    assert t.position == (0.0, 2.0) and t.lines[0] == "halfway"  # the stem first
-
-
 def test_goalie_in_its_box_sees_the_box_corners_as_inner():
-    box = {c.name: c for c in concrete_corners(NAO2008)}["box_front_own/box_left_own"]
+    box = {c.name: c for c in NAO2008.concrete_corners}["own_goal_area_front_plus_y"]
     assert box.position == (-2.4, 1.5)
     assert seen_as_inner(box, (-2.8, 0.0))  # the goalie, inside the box
     assert not seen_as_inner(box, (0.0, 0.0))  # an attacker at the centre

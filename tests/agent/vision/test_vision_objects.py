@@ -204,7 +204,7 @@ def test_box_corners_found_and_identified_with_a_post():
     res = process(r.frame, r.camera)
     names = {n for c in res.corners for n in c.candidates}
     assert res.corners, "no corner found"
-    assert "box_front_own/box_left_own" in names or "goal_line_own/box_left_own" in names
+    assert "own_goal_area_front_plus_y" in names or "own_goal_area_goal_line_plus_y" in names
 
 
 def test_centre_circle_chords_make_the_vision_drop_corners():
