@@ -11,10 +11,10 @@ import numpy as np
 from scipy import ndimage
 
 from agent.vision.camera import Camera
-from agent.vision.colors import SOFT, Color, lut, scan_classes
+from agent.vision.colors import SOFT, Color, lut, member, scan_classes
 from agent.vision.geometry import expected_radius_px, fit_circle, point_on_plane, sphere_from_size
 from agent.vision.params import VisionParams
-from agent.vision.scan import Scan, classify_box
+from agent.vision.scan import Scan, box_of, classify_box
 from agent.vision.table import ColorTable
 
 _ORANGEISH = lut(scan_classes(Color.ORANGE))
@@ -50,12 +50,12 @@ class Blob:
 
 def find_ball(frame, camera: Camera, table: ColorTable, scan: Scan, p: VisionParams):
     """(BallPercept or None, the candidate blobs examined)."""
-    mask = _ORANGEISH[scan.classes]
-    if not mask.any():
+    mask = member(scan.classes, _ORANGEISH)
+    box = box_of(mask)
+    if box is None:
         return None, ()
-    labels, n = ndimage.label(mask, structure=_EIGHT)
-    if n == 0:
-        return None, ()
+    br, _, bc, _ = box  # the blobs are found in the block of the mask that holds them
+    labels, n = ndimage.label(mask[box[0] : box[1], box[2] : box[3]], structure=_EIGHT)
     sizes = np.bincount(labels.ravel())[1:]
     slices = ndimage.find_objects(labels)
     order = [i for i in np.argsort(-sizes, kind="stable") if sizes[i] >= p.ball_min_pixels]
@@ -63,10 +63,11 @@ def find_ball(frame, camera: Camera, table: ColorTable, scan: Scan, p: VisionPar
     for i in order[:5]:
         sl = slices[i]
         seed_r, seed_j = np.argwhere(labels[sl] == i + 1)[0]
-        seed = (int(sl[0].start + seed_r), int(scan.cols[sl[1].start + seed_j]))
-        u0 = int(scan.cols[sl[1].start]) - int(p.column_step)
-        u1 = int(scan.cols[sl[1].stop - 1]) + int(p.column_step)
-        found, blob = _examine(frame, camera, table, p, seed, (sl[0].start, sl[0].stop, u0, u1))
+        r0, c0 = br + sl[0].start, bc + sl[1].start
+        seed = (int(r0 + seed_r), int(scan.cols[c0 + seed_j]))
+        u0 = int(scan.cols[c0]) - int(p.column_step)
+        u1 = int(scan.cols[bc + sl[1].stop - 1]) + int(p.column_step)
+        found, blob = _examine(frame, camera, table, p, seed, (r0, br + sl[0].stop, u0, u1))
         blobs.append(blob)
         if found is not None:
             return found, tuple(blobs)

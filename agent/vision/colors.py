@@ -99,6 +99,16 @@ def lut(classes: frozenset[Color] | set[Color]) -> np.ndarray:
     return table
 
 
+_BIT = (1 << np.arange(COUNT)).astype(np.uint16)
+
+
+def member(classes: np.ndarray, table: np.ndarray) -> np.ndarray:
+    """``table[classes]`` for a boolean ``lut`` over class numbers, by bit tests: on
+    scanline-sized arrays a gather through the table takes some twenty times longer."""
+    bits = np.uint16(_BIT[table].sum())
+    return (np.left_shift(np.uint16(1), classes, dtype=np.uint16) & bits) != 0
+
+
 def display_palette() -> np.ndarray:
     """(COUNT, 3) uint8: the display colour of each class number."""
     return np.array([DISPLAY_RGB[c] for c in Color], dtype=np.uint8)

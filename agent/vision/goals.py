@@ -12,14 +12,13 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import ndimage
 
 from agent.vision.camera import Camera
-from agent.vision.colors import SOFT, Color, lut, scan_classes
+from agent.vision.colors import SOFT, Color, lut, member, scan_classes
 from agent.vision.geometry import point_on_plane
 from agent.vision.objects import GOAL_HEIGHT
 from agent.vision.params import VisionParams
-from agent.vision.scan import Scan, classify_box, classify_points, runs
+from agent.vision.scan import Scan, classify_box, classify_points, label, runs
 from agent.vision.table import ColorTable
 
 GOAL_CLASS = {"yellow": Color.YELLOW, "blue": Color.BLUE, "white": Color.WHITE}
@@ -84,8 +83,7 @@ def find_posts(frame, camera: Camera, table: ColorTable, scan: Scan, p: VisionPa
 
 
 def _posts_of(frame, camera, table, scan, p, colour):
-    member = _MEMBER[colour]
-    mask = member[scan.classes]
+    mask = member(scan.classes, _MEMBER[colour])
     if colour == "white":  # white posts stand above the field; white below it is lines
         rows = np.arange(scan.height)[:, None]
         mask &= rows < scan.field_edge[None, :]
@@ -94,8 +92,8 @@ def _posts_of(frame, camera, table, scan, p, colour):
     r = runs(mask, min_length=max(3, int(p.post_min_height) // 2))
     if len(r) == 0:
         return []
-    blobs, _ = ndimage.label(mask, structure=np.ones((3, 3), dtype=bool))
-    ctx = _Colour(colour, member, mask, blobs, r)
+    blobs, _ = label(mask)
+    ctx = _Colour(colour, _MEMBER[colour], mask, blobs, r)
     first = _post_from_runs(frame, camera, table, scan, p, ctx, None)
     if first is None:
         return []

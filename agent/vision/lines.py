@@ -14,9 +14,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from agent.vision.camera import Camera
-from agent.vision.colors import Color, lut, scan_classes
+from agent.vision.colors import Color, lut, member, scan_classes
 from agent.vision.params import VisionParams
-from agent.vision.scan import Scan, classify_points
+from agent.vision.scan import Scan, classify_points, classify_rows
 from agent.vision.table import ColorTable
 
 _GREEN = lut(scan_classes(Color.GREEN))
@@ -126,13 +126,12 @@ def _checked(classes: np.ndarray, line, s, e) -> np.ndarray:
     n, length = classes.shape
     ok = (s - 3 >= 0) & (e + 3 < length)
     line, s, e = line[ok], s[ok], e[ok]
-    white = _WHITE[classes]
+    white = member(classes, _WHITE)
     cw = np.zeros((n, length + 1), dtype=np.int32)
     np.cumsum(white, axis=1, out=cw[:, 1:])
     frac = (cw[line, e + 1] - cw[line, s]) / (e - s + 1)
-    green = _GREEN[classes]
-    before = green[line, s - 2] | green[line, s - 3]
-    after = green[line, e + 2] | green[line, e + 3]
+    before = _GREEN[classes[line, s - 2]] | _GREEN[classes[line, s - 3]]
+    after = _GREEN[classes[line, e + 2]] | _GREEN[classes[line, e + 3]]
     good = np.zeros(len(ok), dtype=bool)
     good[np.flatnonzero(ok)] = (frac >= 0.6) & before & after
     return good
@@ -163,9 +162,7 @@ def _horizontal_points(frame, table, scan: Scan, p: VisionParams, max_len: int):
         return np.zeros(0), np.zeros(0)
     used = np.unique(line)
     classes = np.zeros((len(rows), w), dtype=np.uint8)
-    rr = np.repeat(rows[used], w)
-    cc = np.tile(np.arange(w), len(used))
-    classes[used] = classify_points(frame, table, rr, cc).reshape(len(used), w)
+    classes[used] = classify_rows(frame[rows[used]], table)
     good = _checked(classes, line, s, e)
     line, s, e = line[good], s[good], e[good]
     return (s + e) / 2.0 + 0.5, rows[line] + 0.5

@@ -15,7 +15,7 @@ from agent.vision.colors import Color, lut
 from agent.vision.geometry import point_on_plane
 from agent.vision.objects import ROBOT_BAND, ROBOT_RADIUS
 from agent.vision.params import VisionParams
-from agent.vision.scan import Scan, classify_points
+from agent.vision.scan import Scan, box_of, classify_points
 from agent.vision.table import ColorTable
 
 TEAMS = {"red": Color.RED, "blue": Color.NAVY}
@@ -38,18 +38,18 @@ def find_robots(frame, camera: Camera, table: ColorTable, scan: Scan, p: VisionP
     h = frame.shape[0]
     for team, colour in TEAMS.items():
         mask = scan.classes == colour
-        if not mask.any():
+        box = box_of(mask)
+        if box is None:
             continue
-        labels, n = ndimage.label(mask, structure=_EIGHT)
-        if n == 0:
-            continue
+        br, _, bc, _ = box  # the blobs are found in the block of the mask that holds them
+        labels, n = ndimage.label(mask[box[0] : box[1], box[2] : box[3]], structure=_EIGHT)
         sizes = np.bincount(labels.ravel())[1:]
         for k, sl in enumerate(ndimage.find_objects(labels)):
             if sizes[k] < p.robot_min_pixels:
                 continue
-            top, bottom = sl[0].start, sl[0].stop - 1
-            left = int(scan.cols[sl[1].start])
-            right = int(scan.cols[sl[1].stop - 1])
+            top, bottom = br + sl[0].start, br + sl[0].stop - 1
+            left = int(scan.cols[bc + sl[1].start])
+            right = int(scan.cols[bc + sl[1].stop - 1])
             u = (left + right) / 2.0 + 0.5
             feet = _feet_row(frame, table, int(u), bottom, h)
             if feet is not None:

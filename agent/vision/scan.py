@@ -11,12 +11,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy import ndimage
 
 from agent.vision.camera import Camera
-from agent.vision.colors import Color, lut, scan_classes
+from agent.vision.colors import Color, lut, member, scan_classes
 from agent.vision.table import ColorTable
 
 _GREENISH = lut(scan_classes(Color.GREEN))
+_EIGHT = np.ones((3, 3), dtype=bool)
 
 
 @dataclass(frozen=True, eq=False)
@@ -53,21 +55,29 @@ def classify_points(frame: np.ndarray, table: ColorTable, rows, cols) -> np.ndar
     rows = np.asarray(rows)
     cols = np.asarray(cols)
     even = cols & ~1
-    y = frame[rows, cols, 0].astype(np.uint16)
     words = _words(frame)
-    yu = (words[rows, even] & 0xFF00) | y
+    yu = (words[rows, even] & 0xFF00) | (words[rows, cols] & 0xFF)
     return table.classify_words(yu, words[rows, even + 1])
 
 
 def classify_box(frame: np.ndarray, table: ColorTable, r0: int, r1: int, c0: int, c1: int):
-    """Classes (r1-r0, c1-c0) of a rectangle of the frame (clipped to it by the caller)."""
+    """Classes of a rectangle of the frame (clipped to it by the caller) and the rectangle's
+    first column: rows r0..r1-1, columns from c0 rounded down to even up to c1-1."""
     c0 &= ~1
-    block = frame[r0:r1, c0 : c1 + (c1 - c0) % 2]
-    y = block[..., 0]
-    u = np.repeat(block[:, 0::2, 1], 2, axis=1)
-    v = np.repeat(block[:, 1::2, 1], 2, axis=1)
-    out = table.classify(y, u, v)
+    out = classify_rows(frame[r0:r1, c0 : c1 + (c1 - c0) % 2], table)
     return out[:, : c1 - c0], c0
+
+
+def classify_rows(frame: np.ndarray, table: ColorTable) -> np.ndarray:
+    """Classes of every pixel of a YUYV frame (or a block of it starting at an even column):
+    an even column's pixel is its own word (Y | U << 8) with the next word's V, an odd
+    column's is its Y with the U before it."""
+    words = _words(frame)
+    even, odd = words[:, 0::2], words[:, 1::2]
+    out = np.empty(words.shape, dtype=np.uint8)
+    out[:, 0::2] = table.classify_words(even, odd)
+    out[:, 1::2] = table.classify_words((even & 0xFF00) | (odd & 0xFF), odd)
+    return out
 
 
 def scan(frame: np.ndarray, camera: Camera, table: ColorTable, step: int) -> Scan:
@@ -83,33 +93,58 @@ def scan(frame: np.ndarray, camera: Camera, table: ColorTable, step: int) -> Sca
 def _words(frame: np.ndarray) -> np.ndarray:
     """The frame as (H, W) little-endian 16-bit words: Y | U << 8 at even columns,
     Y | V << 8 at odd ones."""
-    f = np.ascontiguousarray(frame)
-    words = f.view("<u2").reshape(f.shape[0], f.shape[1])
-    return words
+    if frame.strides[1:] != (2, 1):  # a view the words cannot be read from in place
+        frame = np.ascontiguousarray(frame)
+    return frame.view("<u2").reshape(frame.shape[0], frame.shape[1])
 
 
 def _field_edge(classes: np.ndarray, window: int = 8, need: int = 5) -> np.ndarray:
     """Topmost row at each scanline where ``need`` of ``window`` pixels below are green."""
     h = classes.shape[0]
-    green = _GREENISH[classes].astype(np.int16)
+    green = member(classes, _GREENISH)
     c = np.zeros((h + 1, classes.shape[1]), dtype=np.int16)
     np.cumsum(green, axis=0, out=c[1:])
-    rows = np.arange(h - window + 1)
-    count = c[rows + window] - c[rows]
-    ok = (count >= need) & (green[rows] > 0)
+    ok = (c[window:] - c[:-window] >= need) & green[: h - window + 1]
     first = np.argmax(ok, axis=0)
-    return np.where(ok.any(axis=0), first, h)
+    return np.where(ok[first, np.arange(ok.shape[1])], first, h)
+
+
+def box_of(mask: np.ndarray) -> tuple[int, int, int, int] | None:
+    """(r0, r1, c0, c1): the smallest block ``mask[r0:r1, c0:c1]`` holding all its True, or
+    None. Objects cover a little of a frame; their work is done on this block."""
+    rows = np.flatnonzero(mask.any(axis=1))
+    if len(rows) == 0:
+        return None
+    cols = np.flatnonzero(mask[rows[0] : rows[-1] + 1].any(axis=0))
+    return int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
+
+
+def label(mask: np.ndarray) -> tuple[np.ndarray, int]:
+    """8-connected blobs of ``mask`` (``scipy.ndimage.label``), labelled on the block that
+    holds them: (labels of mask's shape, count)."""
+    labels = np.zeros(mask.shape, dtype=np.int32)
+    box = box_of(mask)
+    if box is None:
+        return labels, 0
+    r0, r1, c0, c1 = box
+    n = ndimage.label(mask[r0:r1, c0:c1], structure=_EIGHT, output=labels[r0:r1, c0:c1])
+    return labels, int(n)
 
 
 def runs(mask: np.ndarray, min_length: int = 1) -> Runs:
     """Runs of True down each column of ``mask`` (H, nc), one-pixel gaps bridged."""
-    m = mask.copy()
-    m[1:-1] |= mask[:-2] & mask[2:]
-    t = m.T  # (nc, H): runs along rows of t
-    padded = np.zeros((t.shape[0], t.shape[1] + 2), dtype=np.int8)
-    padded[:, 1:-1] = t
-    d = np.diff(padded, axis=1)
+    box = box_of(mask)
+    if box is None:
+        empty = np.zeros(0, dtype=np.intp)
+        return Runs(empty, empty, empty)
+    r0, r1, c0, c1 = box
+    sub = mask[r0:r1, c0:c1]
+    # Padded by a row of False above and below, so every run has a start and an end.
+    m = np.zeros((c1 - c0, r1 - r0 + 2), dtype=np.int8)  # (scanline, row): runs along rows
+    m[:, 1:-1] = sub.T
+    m[:, 2:-2] |= sub[:-2].T & sub[2:].T
+    d = np.diff(m, axis=1)
     sc, st = np.nonzero(d == 1)
-    ec, en = np.nonzero(d == -1)
+    _, en = np.nonzero(d == -1)
     keep = (en - st) >= min_length
-    return Runs(sc[keep], st[keep], en[keep] - 1)
+    return Runs(sc[keep] + c0, st[keep] + r0, en[keep] - 1 + r0)

@@ -49,12 +49,13 @@ class ColorTable:
 
     def classify(self, y, u, v) -> np.ndarray:
         """Class numbers of pixel values (integer arrays of one shape, 0..255)."""
-        return self._flat[index(y, u, v)]
+        return self._flat.take(index(y, u, v))
 
     def classify_words(self, yu: np.ndarray, yv: np.ndarray) -> np.ndarray:
         """Classes from a YUYV frame read as little-endian 16-bit words: ``yu`` the words at
         even columns (Y | U << 8), ``yv`` those at the odd column after (Y' | V << 8)."""
-        return self._flat[_YU_INDEX[yu] | (yv >> 9)]
+        # ``take`` rather than fancy indexing: the same gather, about twice as fast.
+        return self._flat.take(_YU_INDEX.take(yu) | (yv >> 9))
 
     def swapped(self) -> ColorTable:
         """The table for a camera that delivers V where U belongs (section 2.7.2): reading the
