@@ -18,7 +18,7 @@ from agent.vision.colors import SOFT, Color, lut, member, scan_classes
 from agent.vision.geometry import point_on_plane
 from agent.vision.objects import GOAL_HEIGHT
 from agent.vision.params import VisionParams
-from agent.vision.scan import Scan, classify_box, classify_points, label, runs
+from agent.vision.scan import Scan, classify_box, classify_points, label, nonzero, runs
 from agent.vision.table import ColorTable
 
 GOAL_CLASS = {"yellow": Color.YELLOW, "blue": Color.BLUE, "white": Color.WHITE}
@@ -48,12 +48,23 @@ class PostPercept:
     axis: tuple[float, float] | None = None  # centre column = a * row + b, when fitted
 
 
-def _last_good(good: np.ndarray, bad_limit: int) -> int:
-    """Index of the last good element before ``bad_limit`` bad ones were seen (-1 if none)."""
-    bad = np.cumsum(~good)
-    stop = np.searchsorted(bad, bad_limit)  # first index where the limit is reached
-    idx = np.flatnonzero(good[:stop])
-    return int(idx[-1]) if len(idx) else -1
+def _last_good(frame, table, member, rows, cols, bad_limit: int) -> int:
+    """Index of the last ``member`` pixel of the path (rows, cols) before ``bad_limit`` pixels
+    of the wrong colour were seen (-1 if none). The path is classified piece by piece, and
+    only as far as the scan goes."""
+    last, bad_before, start, size = -1, 0, 0, 32
+    while start < len(rows):
+        stop = min(len(rows), start + size)
+        good = member[classify_points(frame, table, rows[start:stop], cols[start:stop])]
+        bad = np.cumsum(~good) + bad_before
+        k = int(np.searchsorted(bad, bad_limit))  # first index where the limit is reached
+        idx = np.flatnonzero(good[:k])
+        if len(idx):
+            last = start + int(idx[-1])
+        if k < len(good):
+            break
+        bad_before, start, size = int(bad[-1]), stop, 2 * size
+    return last
 
 
 def vertical_scan(frame, table, member, x: int, y: int, step: int, bad_limit: int) -> int:
@@ -61,8 +72,7 @@ def vertical_scan(frame, table, member, x: int, y: int, step: int, bad_limit: in
     ``bad_limit`` pixels of the wrong colour were counted."""
     h = frame.shape[0]
     rows = np.arange(y, -1, -1) if step < 0 else np.arange(y, h)
-    good = member[classify_points(frame, table, rows, np.full(len(rows), x))]
-    k = _last_good(good, bad_limit)
+    k = _last_good(frame, table, member, rows, np.full(len(rows), x), bad_limit)
     return int(rows[max(k, 0)])
 
 
@@ -70,8 +80,7 @@ def horizontal_scan(frame, table, member, x: int, y: int, step: int, bad_limit: 
     """Column of the last ``member`` pixel scanning from (x, y) left (-1) or right (+1)."""
     w = frame.shape[1]
     cols = np.arange(x, -1, -1) if step < 0 else np.arange(x, w)
-    good = member[classify_points(frame, table, np.full(len(cols), y), cols)]
-    k = _last_good(good, bad_limit)
+    k = _last_good(frame, table, member, np.full(len(cols), y), cols, bad_limit)
     return int(cols[max(k, 0)])
 
 
@@ -250,7 +259,7 @@ def _identify(scan: Scan, ctx: _Colour, blob: int, rect, cut_top: bool):
     if axis is not None:
         centre = (float(axis[0][0] + axis[1][0]) / 2.0, float(axis[0][1] + axis[1][1]) / 2.0)
     span = (left - pw, right + pw)
-    _, cols = np.nonzero(comp)
+    _, cols = nonzero(comp)
     if len(cols):
         span = (int(scan.cols[cols].min()) - pw, int(scan.cols[cols].max()) + pw)
     if ext is not None and not cut_top:

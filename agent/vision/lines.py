@@ -16,7 +16,7 @@ import numpy as np
 from agent.vision.camera import Camera
 from agent.vision.colors import Color, lut, member, scan_classes
 from agent.vision.params import VisionParams
-from agent.vision.scan import Scan, classify_points, classify_rows
+from agent.vision.scan import Scan, classify_points, classify_rows, nonzero
 from agent.vision.table import ColorTable
 
 _GREEN = lut(scan_classes(Color.GREEN))
@@ -60,9 +60,8 @@ def make_line(xs, ys, camera: Camera | None = None) -> VisualLine:
     xs = np.asarray(xs, dtype=np.float64)
     ys = np.asarray(ys, dtype=np.float64)
     cx, cy = float(xs.mean()), float(ys.mean())
-    cov = np.cov(np.stack([xs - cx, ys - cy])) if len(xs) > 1 else np.eye(2)
-    evals, evecs = np.linalg.eigh(cov)
-    dx, dy = evecs[:, int(np.argmax(evals))]
+    x, y = xs - cx, ys - cy
+    dx, dy = _principal_axis(float(x @ x), float(x @ y), float(y @ y))
     if dx < 0 or (abs(dx) < 1e-12 and dy < 0):
         dx, dy = -dx, -dy
     t = (xs - cx) * dx + (ys - cy) * dy
@@ -75,6 +74,14 @@ def make_line(xs, ys, camera: Camera | None = None) -> VisualLine:
         if np.all(np.isfinite(gx)):
             ground = ((float(gx[0]), float(gy[0])), (float(gx[1]), float(gy[1])))
     return VisualLine(xs, ys, (cx, cy), (float(dx), float(dy)), t0, t1, ground)
+
+
+def _principal_axis(sxx: float, sxy: float, syy: float) -> tuple[float, float]:
+    """Unit direction of largest spread of points with second central moments sxx, sxy, syy
+    (any common scale): the 2x2 covariance's leading eigenvector in closed form; along x
+    for a single point."""
+    theta = 0.5 * math.atan2(2.0 * sxy, sxx - syy)
+    return math.cos(theta), math.sin(theta)
 
 
 # -- line points ---------------------------------------------------------------------------
@@ -91,8 +98,8 @@ def pairs(dd: np.ndarray, limit: np.ndarray, threshold: int, max_len: int):
     """
     n, length = dd.shape
     valid = np.arange(length)[None, :] < (limit[:, None] - 1)
-    ui, uk = np.nonzero((dd > threshold) & valid)
-    di, dk = np.nonzero((dd < -threshold) & valid)
+    ui, uk = nonzero((dd > threshold) & valid)
+    di, dk = nonzero((dd < -threshold) & valid)
     if len(ui) == 0 or len(di) == 0:
         empty = np.zeros(0, dtype=np.int64)
         return empty, empty, empty
@@ -126,10 +133,10 @@ def _checked(classes: np.ndarray, line, s, e) -> np.ndarray:
     n, length = classes.shape
     ok = (s - 3 >= 0) & (e + 3 < length)
     line, s, e = line[ok], s[ok], e[ok]
-    white = member(classes, _WHITE)
-    cw = np.zeros((n, length + 1), dtype=np.int32)
-    np.cumsum(white, axis=1, out=cw[:, 1:])
-    frac = (cw[line, e + 1] - cw[line, s]) / (e - s + 1)
+    used, at = np.unique(line, return_inverse=True)  # white counted on these scanlines only
+    cw = np.zeros((len(used), length + 1), dtype=np.int16)
+    np.cumsum(member(classes[used], _WHITE), axis=1, out=cw[:, 1:])
+    frac = (cw[at, e + 1] - cw[at, s]) / (e - s + 1)
     before = _GREEN[classes[line, s - 2]] | _GREEN[classes[line, s - 3]]
     after = _GREEN[classes[line, e + 2]] | _GREEN[classes[line, e + 3]]
     good = np.zeros(len(ok), dtype=bool)
@@ -190,8 +197,10 @@ class _Fit:
     def __init__(self, x: float, y: float):
         self.n, self.sx, self.sy = 1, x, y
         self.sxx, self.syy, self.sxy = x * x, y * y, x * y
+        self._line: tuple[float, float, float, float] | None = None  # centre and direction
 
     def add(self, x: float, y: float) -> None:
+        self._line = None
         self.n += 1
         self.sx += x
         self.sy += y
@@ -200,23 +209,25 @@ class _Fit:
         self.sxy += x * y
 
     def distance(self, x: float, y: float) -> float:
-        n = self.n
-        mx, my = self.sx / n, self.sy / n
-        a = self.sxx / n - mx * mx
-        b = self.sxy / n - mx * my
-        c = self.syy / n - my * my
-        theta = 0.5 * math.atan2(2 * b, a - c)
-        dx, dy = math.cos(theta), math.sin(theta)
+        if self._line is None:
+            n = self.n
+            mx, my = self.sx / n, self.sy / n
+            a = self.sxx / n - mx * mx
+            b = self.sxy / n - mx * my
+            c = self.syy / n - my * my
+            self._line = (mx, my, *_principal_axis(a, b, c))
+        mx, my, dx, dy = self._line
         return abs((x - mx) * dy - (y - my) * dx)
 
 
 def create_lines(xs, ys, p: VisionParams, width: int):
     """Greedy line building (section 2.6.3). Returns (lists of point indices, unused mask)."""
     n = len(xs)
-    used = np.zeros(n, dtype=bool)
+    used = [False] * n
     gap = p.scaled(width, 3 * max(p.line_column_step, p.line_row_step))
     tol = p.scaled(width, p.line_fit_px)
     groups = []
+    xs, ys = np.asarray(xs, dtype=float).tolist(), np.asarray(ys, dtype=float).tolist()  # floats
     for i in range(n):
         if used[i]:
             continue
@@ -236,9 +247,10 @@ def create_lines(xs, ys, p: VisionParams, width: int):
             fit.add(xs[j], ys[j])
             last = j
         if len(members) >= p.line_min_points:
-            used[members] = True
+            for j in members:
+                used[j] = True
             groups.append(members)
-    return groups, ~used
+    return groups, ~np.array(used, dtype=bool)
 
 
 def join_lines(lines: list[VisualLine], p: VisionParams, width: int, camera) -> list[VisualLine]:

@@ -82,10 +82,11 @@ def classify_rows(frame: np.ndarray, table: ColorTable) -> np.ndarray:
 
 def scan(frame: np.ndarray, camera: Camera, table: ColorTable, step: int) -> Scan:
     h, w, _ = frame.shape
-    cols = np.arange(step // 2 & ~1, w, step)
+    first = step // 2 & ~1
+    cols = np.arange(first, w, step)
     words = _words(frame)
-    yu = words[:, cols]
-    classes = table.classify_words(yu, words[:, cols + 1])
+    yu = words[:, first::step]  # slices, not gathers: the scanlines are evenly spaced
+    classes = table.classify_words(yu, words[:, first + 1 :: step])
     horizon = camera.horizon_rows(cols + 0.5)
     return Scan(cols, classes, (yu & 0xFF).astype(np.int16), horizon, _field_edge(classes))
 
@@ -101,12 +102,19 @@ def _words(frame: np.ndarray) -> np.ndarray:
 def _field_edge(classes: np.ndarray, window: int = 8, need: int = 5) -> np.ndarray:
     """Topmost row at each scanline where ``need`` of ``window`` pixels below are green."""
     h = classes.shape[0]
-    green = member(classes, _GREENISH)
-    c = np.zeros((h + 1, classes.shape[1]), dtype=np.int16)
-    np.cumsum(green, axis=0, out=c[1:])
-    ok = (c[window:] - c[:-window] >= need) & green[: h - window + 1]
+    green = member(classes, _GREENISH).view(np.uint8)
+    n = h - window + 1
+    count = green[:n].copy()  # green pixels in rows r .. r + window - 1, by shifted sums
+    for k in range(1, window):  # (a cumulative sum down the columns is several times slower)
+        count += green[k : k + n]
+    ok = (count >= need) & green[:n].view(bool)
     first = np.argmax(ok, axis=0)
     return np.where(ok[first, np.arange(ok.shape[1])], first, h)
+
+
+def nonzero(mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``np.nonzero`` of a 2-D mask, from the flat indices: several times faster."""
+    return np.divmod(np.flatnonzero(mask), mask.shape[1])
 
 
 def box_of(mask: np.ndarray) -> tuple[int, int, int, int] | None:
@@ -144,7 +152,7 @@ def runs(mask: np.ndarray, min_length: int = 1) -> Runs:
     m[:, 1:-1] = sub.T
     m[:, 2:-2] |= sub[:-2].T & sub[2:].T
     d = np.diff(m, axis=1)
-    sc, st = np.nonzero(d == 1)
-    _, en = np.nonzero(d == -1)
+    sc, st = nonzero(d == 1)
+    _, en = nonzero(d == -1)
     keep = (en - st) >= min_length
     return Runs(sc[keep] + c0, st[keep] + r0, en[keep] - 1 + r0)
