@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from agent.vision.calibration import relabel
-from agent.vision.colors import SOFT, Color, scan_classes, soft_of, strict_classes
+from agent.vision.colors import SOFT, Color, lut, member, scan_classes, soft_of, strict_classes
+from agent.vision.scan import classify_box, classify_points, classify_rows
 from agent.vision.table import SIZE, ColorTable, default_table, index, shipped_table
 from agent.vision.yuv import as_frame, pack_yuyv, swap_uv, unpack_yuyv
 
@@ -112,3 +113,28 @@ def test_yuyv_layout():
         as_frame(np.zeros((2, 6), dtype=np.uint8))
     with pytest.raises(ValueError):
         as_frame(np.zeros((2, 4, 2), dtype=np.float32))
+
+
+def test_membership_by_bits_is_the_lookup():
+    classes = np.random.default_rng(3).integers(0, len(Color), (40, 9)).astype(np.uint8)
+    for c in Color:
+        table = lut(scan_classes(c))
+        assert np.array_equal(member(classes, table), table[classes])
+
+
+def test_blocks_and_points_classify_as_the_pixel_values_say():
+    """Pixel (r, c) of a YUYV frame is (Y[r, c], U of its pair, V of its pair); the frame's
+    reading by blocks (any column to start from) and by points gives the table's class of it."""
+    rng = np.random.default_rng(4)
+    frame = rng.integers(0, 256, (6, 10, 2)).astype(np.uint8)
+    y = frame[..., 0].astype(int)
+    u = np.repeat(frame[:, 0::2, 1], 2, axis=1).astype(int)
+    v = np.repeat(frame[:, 1::2, 1], 2, axis=1).astype(int)
+    data = np.random.default_rng(5).integers(0, len(Color), (SIZE,) * 3).astype(np.uint8)
+    t = ColorTable(data)
+    want = data[y >> 1, u >> 1, v >> 1]
+    assert np.array_equal(classify_rows(frame, t), want)
+    block, c0 = classify_box(frame, t, 1, 5, 3, 8)
+    assert c0 == 2 and np.array_equal(block, want[1:5, 2:8])
+    rows, cols = np.nonzero(np.ones((6, 10), dtype=bool))
+    assert np.array_equal(classify_points(frame, t, rows, cols), want[rows, cols])

@@ -8,14 +8,14 @@ from vision_kit import CLEAN, H, W, level_camera, paint, view
 
 from agent.vision.ball import find_ball
 from agent.vision.camera import planar_pose
-from agent.vision.colors import Color
+from agent.vision.colors import Color, lut
 from agent.vision.goals import Certainty, _last_good, find_posts
 from agent.vision.lines import create_lines, find_lines, make_line, pairs
 from agent.vision.params import VisionParams
 from agent.vision.process import Vision, process
 from agent.vision.render import Effects, Scene, SceneRobot
 from agent.vision.scan import runs, scan
-from agent.vision.table import shipped_table
+from agent.vision.table import ColorTable, shipped_table
 
 P = VisionParams()
 T = shipped_table()
@@ -118,9 +118,20 @@ def test_ball_cut_by_the_frame_is_fitted_as_a_circle():
 
 
 def test_last_good_stops_at_the_bad_limit():
-    good = np.array([1, 1, 0, 1, 0, 0, 1, 1], dtype=bool)
-    assert _last_good(good, 3) == 3  # the third bad pixel is at 5: last good before it is 3
-    assert _last_good(good, 1) == 1
+    # A table that makes Y = 100 yellow and everything else undefined, and one column of a
+    # frame: yellow but for rows 40, 61 and 62 (the path runs past the first piece classified).
+    data = ColorTable.empty().data.copy()
+    data[100 >> 1] = Color.YELLOW
+    table = ColorTable(data)
+    frame = np.zeros((100, 2, 2), dtype=np.uint8)
+    frame[:, 0, 0] = 100
+    frame[[40, 61, 62], 0, 0] = 0
+    member = lut({Color.YELLOW})
+    rows, cols = np.arange(100), np.zeros(100, dtype=int)
+    assert _last_good(frame, table, member, rows, cols, 3) == 60  # the third bad pixel is 62
+    assert _last_good(frame, table, member, rows, cols, 1) == 39
+    assert _last_good(frame, table, member, rows, cols, 4) == 99  # never stopped
+    assert _last_good(frame, table, member, rows[40:], cols[40:], 1) == -1
 
 
 def test_both_posts_of_the_goal_ahead_with_sides_and_distances():
