@@ -159,6 +159,21 @@ def _occlusion_scan(comp, cls, cu, cv, origin, size):
     return reach, tuple(blockers)
 
 
+def grow(mask: np.ndarray, k: int) -> np.ndarray:
+    """``mask`` dilated ``k`` times by 8-connectivity, outside counting as False (what
+    ``ndimage.binary_dilation`` with a 3x3 square gives): a (2k+1)-square dilation, done as
+    shifted ors along each axis, which is much quicker on a ball's small window."""
+    h, w = mask.shape
+    rows = np.zeros((h + 2 * k, w), dtype=bool)
+    for d in range(2 * k + 1):
+        rows[d : d + h] |= mask
+    rows = rows[k : k + h]
+    out = np.zeros((h, w + 2 * k), dtype=bool)
+    for d in range(2 * k + 1):
+        out[:, d : d + w] |= rows
+    return out[:, k : k + w]
+
+
 def _fit_visible_edge(comp, cls, origin, size):
     """Circle through the blob's edge pixels that border the background it lies on (green,
     white), not the frame's edge or an occluder."""
@@ -167,9 +182,9 @@ def _fit_visible_edge(comp, cls, origin, size):
     yy, xx = np.nonzero(edge)
     gx, gy = origin[1] + xx, origin[0] + yy
     inside = (gx > 0) & (gy > 0) & (gx < size[1] - 1) & (gy < size[0] - 1)
-    ring = ndimage.binary_dilation(comp, structure=_EIGHT, iterations=2) & ~comp
+    ring = grow(comp, 2) & ~comp
     ground = ring & _GROUND[cls]
-    near_ground = ndimage.binary_dilation(ground, structure=_EIGHT, iterations=2)[yy, xx]
+    near_ground = grow(ground, 2)[yy, xx]
     keep = inside & near_ground
     if keep.sum() < 6:
         return None
@@ -204,9 +219,7 @@ def _filters(camera, p, cls, comp, centre_w, u, v, radius, count, soft, occluded
         if not (0.6 <= fill <= 1.35) or not (0.6 <= aspect <= 1.65):
             return f"not round (fill {fill:.2f}, aspect {aspect:.2f})"
     # What surrounds it? Evidence against a red uniform: green, and little red.
-    ring = ndimage.binary_dilation(comp, structure=_EIGHT, iterations=3) & ~ndimage.binary_dilation(
-        comp, structure=_EIGHT, iterations=1
-    )
+    ring = grow(comp, 3) & ~grow(comp, 1)
     around = cls[ring]
     if len(around):
         red = float(_RED[around].mean())

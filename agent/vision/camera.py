@@ -87,9 +87,9 @@ class Camera:
         v = np.asarray(v, dtype=np.float64)
         d = self.rays(u, v)
         o = self.position
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t = (height - o[2]) / d[..., 2]
-        t = np.where(t > 0, t, np.nan)
+        dz, rise = d[..., 2], height - o[2]
+        # t = rise / dz where that is positive (the ray comes to the plane), NaN elsewhere.
+        t = np.divide(rise, dz, out=np.full(dz.shape, np.nan), where=dz * rise > 0)
         return o[0] + t * d[..., 0], o[1] + t * d[..., 1]
 
     def project(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -296,18 +296,36 @@ def _identify(scan: Scan, ctx: _Colour, blob: int, rect, cut_top: bool):
     return "unknown", Certainty.NONE, centre
 
 
-def _segment_at(row: np.ndarray, cols: np.ndarray, lo: float, hi: float):
-    """(left, right) pixel columns of the run of True in ``row`` (one row of scanline
-    classes) that overlaps [lo, hi], widest overlap first; None if none does."""
-    d = np.diff(row.view(np.int8), prepend=np.int8(0), append=np.int8(0))
-    starts, ends = np.flatnonzero(d == 1), np.flatnonzero(d == -1) - 1
-    best = None
-    for s0, e0 in zip(starts.tolist(), ends.tolist(), strict=True):
-        a, b = int(cols[s0]), int(cols[e0])
-        overlap = min(b, hi) - max(a, lo)
-        if overlap >= -4 and (best is None or overlap > best[0]):
-            best = (overlap, a, b)
-    return None if best is None else (best[1], best[2])
+def _segments_at(comp: np.ndarray, rows, cols: np.ndarray, lo, hi):
+    """For each of ``rows`` of ``comp`` (scanline classes) and its span [lo, hi] of pixel
+    columns: the (left, right) pixel columns of the run of True that overlaps the span most
+    (the leftmost of equals; a gap of up to 4 px counts as touching). Returns (found, left,
+    right) arrays, one entry per row."""
+    rows = np.asarray(rows)
+    lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+    m = np.zeros((len(rows), comp.shape[1] + 2), dtype=np.int8)
+    m[:, 1:-1] = comp[rows]
+    d = np.diff(m, axis=1)
+    k, s0 = nonzero(d == 1)
+    _, e0 = nonzero(d == -1)
+    a, b = cols[s0], cols[e0 - 1]
+    overlap = np.minimum(b, hi[k]) - np.maximum(a, lo[k])
+    ok = overlap >= -4
+    k, a, b, overlap = k[ok], a[ok], b[ok], overlap[ok]
+    best = np.lexsort((a, -overlap, k))  # by row, then most overlap, then leftmost
+    first = best[np.r_[True, k[best][1:] != k[best][:-1]]] if len(best) else best
+    found = np.zeros(len(rows), dtype=bool)
+    left, right = np.zeros(len(rows), dtype=int), np.zeros(len(rows), dtype=int)
+    found[k[first]], left[k[first]], right[k[first]] = True, a[first], b[first]
+    return found, left, right
+
+
+def _line_fit(x: np.ndarray, y: np.ndarray) -> tuple[float, float]:
+    """(slope, intercept) of the least-squares line y = slope * x + intercept."""
+    mx, my = float(x.mean()), float(y.mean())
+    dx = x - mx
+    slope = float(dx @ (y - my)) / float(dx @ dx)
+    return slope, my - slope * mx
 
 
 def scan_width(scan: Scan) -> int:
@@ -316,20 +334,18 @@ def scan_width(scan: Scan) -> int:
 
 def post_axis(comp: np.ndarray, cols: np.ndarray, rect, pw: int, step: int):
     """Fits of the post's left and right edge columns against the row, from rows of the lower
-    part of the post (``np.polyfit`` coefficients), or None."""
+    part of the post ((slope, intercept) of column against row), or None."""
     left, top, right, bottom = rect
     height = bottom - top + 1
     fit_rows = np.linspace(top + 0.45 * height, bottom - 1, 8).astype(int)
     centre = (left + right) / 2.0
-    pts = []
-    for r in fit_rows:
-        seg = _segment_at(comp[r], cols, centre - pw, centre + pw)
-        if seg is not None and seg[1] - seg[0] <= 3 * pw + 2 * step:
-            pts.append((r, seg[0], seg[1]))
-    if len(pts) < 3:
+    n = len(fit_rows)
+    found, segl, segr = _segments_at(comp, fit_rows, cols, [centre - pw] * n, [centre + pw] * n)
+    keep = found & (segr - segl <= 3 * pw + 2 * step)
+    if keep.sum() < 3:
         return None
-    pr = np.array(pts, dtype=float)
-    return np.polyfit(pr[:, 0], pr[:, 1], 1), np.polyfit(pr[:, 0], pr[:, 2], 1)
+    r = fit_rows[keep].astype(float)
+    return _line_fit(r, segl[keep].astype(float)), _line_fit(r, segr[keep].astype(float))
 
 
 def _reach_beyond_post(comp: np.ndarray, cols: np.ndarray, rect, axis):
@@ -341,15 +357,14 @@ def _reach_beyond_post(comp: np.ndarray, cols: np.ndarray, rect, axis):
     ext_l = ext_r = 0.0
     edge_l = edge_r = False
     last = min(bottom, top + max(4, 2 * pw))
-    for r in np.unique(np.linspace(top, last, min(12, last - top + 1)).astype(int)).tolist():
-        lo, hi = a_l[0] * r + a_l[1], a_r[0] * r + a_r[1]
-        seg = _segment_at(comp[r], cols, lo, hi)
-        if seg is None:
-            continue
-        if lo - seg[0] > ext_l:
-            ext_l, edge_l = lo - seg[0], seg[0] <= cols[0]
-        if seg[1] - hi > ext_r:
-            ext_r, edge_r = seg[1] - hi, seg[1] >= cols[-1]
+    rows = np.unique(np.linspace(top, last, min(12, last - top + 1)).astype(int))
+    lo, hi = a_l[0] * rows + a_l[1], a_r[0] * rows + a_r[1]
+    found, segl, segr = _segments_at(comp, rows, cols, lo, hi)
+    for k in np.flatnonzero(found).tolist():
+        if lo[k] - segl[k] > ext_l:
+            ext_l, edge_l = float(lo[k] - segl[k]), bool(segl[k] <= cols[0])
+        if segr[k] - hi[k] > ext_r:
+            ext_r, edge_r = float(segr[k] - hi[k]), bool(segr[k] >= cols[-1])
     return ext_l, ext_r, edge_l, edge_r
 
 

@@ -14,9 +14,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from agent.vision.camera import Camera
-from agent.vision.colors import Color, lut, member, scan_classes
+from agent.vision.colors import Color, lut, scan_classes
 from agent.vision.params import VisionParams
-from agent.vision.scan import Scan, classify_points, classify_rows, nonzero
+from agent.vision.scan import Scan, classify_points, nonzero
 from agent.vision.table import ColorTable
 
 _GREEN = lut(scan_classes(Color.GREEN))
@@ -127,16 +127,24 @@ def pairs(dd: np.ndarray, limit: np.ndarray, threshold: int, max_len: int):
     return line, up_key[keep] - line * span, end[keep] - line * span
 
 
+def _spans(start: np.ndarray, n: np.ndarray) -> np.ndarray:
+    """Positions start[i] .. start[i] + n[i] - 1 of every span i, one after another."""
+    first = np.cumsum(n) - n
+    return np.arange(int(n.sum())) - np.repeat(first - start, n)
+
+
 def _checked(classes: np.ndarray, line, s, e) -> np.ndarray:
     """Mask of crossings (scanline, s, e) that are mostly white inside with green beyond both
     ends; ``classes[i, k]``: class at position k of scanline i in scan order."""
     n, length = classes.shape
     ok = (s - 3 >= 0) & (e + 3 < length)
     line, s, e = line[ok], s[ok], e[ok]
-    used, at = np.unique(line, return_inverse=True)  # white counted on these scanlines only
-    cw = np.zeros((len(used), length + 1), dtype=np.int16)
-    np.cumsum(member(classes[used], _WHITE), axis=1, out=cw[:, 1:])
-    frac = (cw[at, e + 1] - cw[at, s]) / (e - s + 1)
+    if len(line) == 0:
+        return np.zeros(len(ok), dtype=bool)
+    n = e - s + 1  # white counted over each crossing's own pixels only
+    first = np.cumsum(n) - n
+    white = _WHITE[classes[np.repeat(line, n), _spans(s, n)]].astype(np.int32)
+    frac = np.add.reduceat(white, first) / n
     before = _GREEN[classes[line, s - 2]] | _GREEN[classes[line, s - 3]]
     after = _GREEN[classes[line, e + 2]] | _GREEN[classes[line, e + 3]]
     good = np.zeros(len(ok), dtype=bool)
@@ -167,9 +175,12 @@ def _horizontal_points(frame, table, scan: Scan, p: VisionParams, max_len: int):
     line, s, e = pairs(luma[:, 1:] - luma[:, :-1], np.full(len(rows), w), p.edge_threshold, max_len)
     if len(line) == 0:
         return np.zeros(0), np.zeros(0)
-    used = np.unique(line)
+    # Only the pixels the checks look at are classified: each crossing and 3 px beyond it.
+    lo, hi = np.maximum(s - 3, 0), np.minimum(e + 3, w - 1)
+    n = hi - lo + 1
+    at, col = np.repeat(line, n), _spans(lo, n)
     classes = np.zeros((len(rows), w), dtype=np.uint8)
-    classes[used] = classify_rows(frame[rows[used]], table)
+    classes[at, col] = classify_points(frame, table, rows[at], col)
     good = _checked(classes, line, s, e)
     line, s, e = line[good], s[good], e[good]
     return (s + e) / 2.0 + 0.5, rows[line] + 0.5

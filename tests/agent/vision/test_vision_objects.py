@@ -263,3 +263,16 @@ def test_process_takes_a_bare_pose_and_rejects_a_bad_frame():
     assert process(r.frame, r.camera.pose).ball is not None
     with pytest.raises(ValueError):
         process(r.frame[:, :5], r.camera.pose)
+
+
+def test_grow_is_the_eight_connected_dilation():
+    from scipy import ndimage
+
+    from agent.vision.ball import grow
+
+    rng = np.random.default_rng(7)
+    for _ in range(50):
+        mask = rng.random(tuple(rng.integers(1, 25, 2))) < 0.1
+        for k in (1, 2, 3):
+            want = ndimage.binary_dilation(mask, structure=np.ones((3, 3), bool), iterations=k)
+            assert np.array_equal(grow(mask, k), want)
