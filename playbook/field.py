@@ -138,6 +138,15 @@ class FieldGeometry:
         y = self.goal_width / 2.0 + self.goal_post_diameter / 2.0
         return ((x, y), (x, -y))
 
+    def goal_post_seen(self, side: int, seen: str) -> tuple[float, float]:
+        """Centre of the post of the goal at ``side`` that a robot on the field facing that
+        goal has on its ``seen`` hand ("left" or "right"): facing +x left is +y, facing -x
+        left is -y."""
+        if seen not in ("left", "right"):
+            raise ValueError(f"a post is seen 'left' or 'right', not {seen!r}")
+        plus_y, minus_y = self.goal_post_centres(side)
+        return plus_y if (seen == "left") == (side > 0) else minus_y
+
     @cached_property
     def goal_posts(self) -> tuple[GoalPost, ...]:
         """The four posts, own goal first; on each goal the +y post first."""

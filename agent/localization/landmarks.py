@@ -27,10 +27,7 @@ def post_candidates(field: FieldGeometry, goal: int, side: str | None) -> tuple[
         raise ValueError(f"goal must be -1 (own) or +1 (opponent), got {goal!r}")
     if side is None:
         return tuple(posts)
-    # Facing the opponent goal (+x) left is +y; facing the own goal (-x) left is -y.
-    left_is_plus_y = goal > 0
-    want_plus_y = (side == "left") == left_is_plus_y
-    return tuple(p for p in posts if (p[1] > 0) == want_plus_y)
+    return (field.goal_post_seen(goal, side),)
 
 
 def corner_candidates(

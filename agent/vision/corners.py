@@ -178,11 +178,9 @@ def _post_positions(field: FieldGeometry, goals: dict[int, str], post: PostPerce
     if len(sides) != 1:
         return ()
     s = sides[0]
-    a, b = field.goal_post_centres(s)  # (+y, -y)
     if post.side not in ("left", "right") or post.id_certainty < Certainty.LIKELY:
-        return (a, b)
-    # Facing the goal at +x, left is +y; facing the goal at -x, left is -y.
-    return (a,) if (post.side == "left") == (s > 0) else (b,)
+        return field.goal_post_centres(s)
+    return (field.goal_post_seen(s, post.side),)
 
 
 def identify(corners: list[VisualCorner], posts, p: VisionParams) -> list[VisualCorner]:

@@ -110,8 +110,7 @@ def truth_of(scene: Scene, robot_pose, rendered: Rendered) -> Truth:
             n = int((ids == obj).sum())
             if n == 0:
                 continue
-            # Facing the goal at +x, its +y post is the left one; at -x, the -y post.
-            seen_left = (k == 0) == (side > 0)
+            seen_left = (x, y) == f.goal_post_seen(side, "left")
             rel = _relative(robot_pose, x, y)
             posts.append(
                 PostTruth(

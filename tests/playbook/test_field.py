@@ -106,3 +106,14 @@ def test_every_corner_arm_runs_along_its_line():
                 assert abs(cross) < 1e-9
                 assert min(ln.x1, ln.x2) - 1e-9 <= px <= max(ln.x1, ln.x2) + 1e-9
                 assert min(ln.y1, ln.y2) - 1e-9 <= py <= max(ln.y1, ln.y2) + 1e-9
+
+
+def test_the_post_seen_on_the_left_facing_each_goal():
+    # Facing the opponent goal (+x) a robot's left is +y; facing its own goal (-x), -y. The
+    # posts' centres are 0.7 + 0.05 m off the axis on the 2008 field.
+    assert NAO2008.goal_post_seen(1, "left") == (3.0, 0.75)
+    assert NAO2008.goal_post_seen(1, "right") == (3.0, -0.75)
+    assert NAO2008.goal_post_seen(-1, "left") == (-3.0, -0.75)
+    assert NAO2008.goal_post_seen(-1, "right") == (-3.0, 0.75)
+    with pytest.raises(ValueError, match="'left' or 'right'"):
+        NAO2008.goal_post_seen(1, "middle")
