@@ -131,29 +131,28 @@ def _occlusion_scan(comp, cls, cu, cv, origin, size):
     """How far the blob reaches from its centre in each of eight directions (px), and what
     stops it there: a class name, "frame" at the image's edge, "open" inside the window."""
     hh, ww = comp.shape
+    steps = np.arange(1, hh + ww + 2)
     reach = np.zeros(8)
     blockers = []
     for i, (dx, dy) in enumerate(_DIRECTIONS):
-        x, y = cu - 0.5, cv - 0.5
-        n, misses, what = 0, 0, "open"
-        while True:
-            x += dx
-            y += dy
-            xi, yi = int(round(x)), int(round(y))
-            if not (0 <= xi < ww and 0 <= yi < hh):
-                gx, gy = origin[1] + xi, origin[0] + yi
-                if not (0 <= gx < size[1] and 0 <= gy < size[0]):
-                    what = "frame"
-                break
-            if comp[yi, xi]:
-                n += 1 + misses
-                misses = 0
-                continue
-            misses += 1
-            if misses == 1:
-                what = Color(int(cls[yi, xi])).name
-            if misses >= 2:
-                break
+        # The pixels the ray from the centre passes, up to the window's edge (rounded as
+        # Python rounds, half to even, which is what np.rint does).
+        xs = np.rint(cu - 0.5 + dx * steps).astype(int)
+        ys = np.rint(cv - 0.5 + dy * steps).astype(int)
+        inside = (xs >= 0) & (xs < ww) & (ys >= 0) & (ys < hh)
+        k_out = int(np.argmin(inside))  # the first step out of the window
+        hit = comp[ys[:k_out], xs[:k_out]]
+        # The ray stops at the first two misses in a row; a single miss is bridged.
+        double = np.flatnonzero(~hit[:-1] & ~hit[1:])
+        stop = int(double[0]) if len(double) else k_out
+        hits = np.flatnonzero(hit[:stop])
+        n = int(hits[-1]) + 1 if len(hits) else 0
+        misses = np.flatnonzero(~hit[: stop + 1])
+        what = Color(int(cls[ys[misses[-1]], xs[misses[-1]]])).name if len(misses) else "open"
+        if not len(double):
+            gx, gy = origin[1] + xs[k_out], origin[0] + ys[k_out]
+            if not (0 <= gx < size[1] and 0 <= gy < size[0]):
+                what = "frame"
         reach[i] = n * math.hypot(dx, dy)
         blockers.append(what)
     return reach, tuple(blockers)
