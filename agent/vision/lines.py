@@ -312,35 +312,38 @@ def fit_unused(lines, xs, ys, unused, p: VisionParams, width: int, camera):
 def extend_lines(frame, table, lines, p: VisionParams, camera):
     """For the goalie: trace somewhat upright lines beyond their ends while the line's pixel
     is white with green on one side, adding those points (section 2.6.6)."""
-    h, w, _ = frame.shape
-    step = p.scaled(w, 4)
-    side = p.scaled(w, 5)
     out = []
     for line in lines:
-        dx, dy = line.direction
-        if abs(dy) < 0.7:
+        if abs(line.direction[1]) < 0.7:
             out.append(line)
             continue
-        new_x, new_y = [], []
-        for sign, t_end in ((-1, line.t0), (1, line.t1)):
-            t = t_end
-            for _ in range(int(p.scaled(w, 120) / step)):
-                t += sign * step
-                x, y = line.centre[0] + t * dx, line.centre[1] + t * dy
-                xi, yi = int(x), int(y)
-                sx = [int(x - side * dy), int(x + side * dy)]
-                sy = [int(y + side * dx), int(y - side * dx)]
-                if not (all(0 <= a < w for a in [xi, *sx]) and all(0 <= b < h for b in [yi, *sy])):
-                    break
-                c = classify_points(frame, table, np.array([yi, *sy]), np.array([xi, *sx]))
-                if not (_WHITE[c[0]] and (_GREEN[c[1]] or _GREEN[c[2]])):
-                    break
-                new_x.append(x)
-                new_y.append(y)
+        ends = [_trace(frame, table, line, sign, p) for sign in (-1, 1)]
+        new_x = np.concatenate([x for x, _ in ends])
+        new_y = np.concatenate([y for _, y in ends])
         out.append(
-            make_line(np.r_[line.xs, new_x], np.r_[line.ys, new_y], camera) if new_x else line
+            make_line(np.r_[line.xs, new_x], np.r_[line.ys, new_y], camera) if len(new_x) else line
         )
     return out
+
+
+def _trace(frame, table, line: VisualLine, sign: int, p: VisionParams):
+    """Points beyond one end of ``line`` (sign -1: before t0, +1: after t1), every 4 px, for
+    as long as the line's pixel is white with green on one side and all are in the frame."""
+    h, w, _ = frame.shape
+    step, side = p.scaled(w, 4), p.scaled(w, 5)
+    (cx, cy), (dx, dy) = line.centre, line.direction
+    t = (line.t0 if sign < 0 else line.t1) + sign * step * np.arange(
+        1, int(p.scaled(w, 120) / step) + 1
+    )
+    x, y = cx + t * dx, cy + t * dy
+    cols = np.stack([x, x - side * dy, x + side * dy]).astype(int)  # the line's pixel, its sides
+    rows = np.stack([y, y + side * dx, y - side * dx]).astype(int)
+    inside = ((cols >= 0) & (cols < w) & (rows >= 0) & (rows < h)).all(axis=0)
+    n = int(np.argmin(inside)) if not inside.all() else len(t)
+    c = classify_points(frame, table, rows[:, :n], cols[:, :n])
+    ok = _WHITE[c[0]] & (_GREEN[c[1]] | _GREEN[c[2]])
+    n = int(np.argmin(ok)) if not ok.all() else n
+    return x[:n], y[:n]
 
 
 def find_lines(frame, camera: Camera, table: ColorTable, scan: Scan, p: VisionParams):

@@ -1,6 +1,7 @@
 """Each stage of the pipeline on rendered and hand-made frames."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -10,7 +11,7 @@ from agent.vision.ball import find_ball
 from agent.vision.camera import planar_pose
 from agent.vision.colors import Color, lut
 from agent.vision.goals import Certainty, _last_good, find_posts
-from agent.vision.lines import create_lines, find_lines, make_line, pairs
+from agent.vision.lines import create_lines, extend_lines, find_lines, make_line, pairs
 from agent.vision.params import VisionParams
 from agent.vision.process import Vision, process
 from agent.vision.render import Effects, Scene, SceneRobot
@@ -276,3 +277,20 @@ def test_grow_is_the_eight_connected_dilation():
         for k in (1, 2, 3):
             want = ndimage.binary_dilation(mask, structure=np.ones((3, 3), bool), iterations=k)
             assert np.array_equal(grow(mask, k), want)
+
+
+def test_goalie_extends_an_upright_line_along_its_white_tape():
+    # White tape 6 px wide from row 150 to 349 on green; the line was found from rows 220-280
+    # only. Traced every 4 px while the pixel is white with green 5 px to a side, it reaches
+    # within a step of both ends of the tape and no further.
+    m = np.zeros((480, 640), dtype=int)
+    m[150:350, 300:306] = 1
+    frame = paint(m, ["carpet", "line"])
+    ys = np.arange(220.0, 281.0, 12.0)
+    line = make_line(np.full(len(ys), 303.0), ys)
+    (out,) = extend_lines(frame, T, [line], replace(P, goalie=True), None)
+    assert 150 <= out.ys.min() < 154 and 346 <= out.ys.max() < 350
+    up, down = np.arange(216.0, 149.0, -4.0), np.arange(284.0, 350.0, 4.0)
+    assert sorted(out.ys) == sorted([*ys, *up, *down])
+    flat = make_line(np.arange(100.0, 160.0, 12.0), np.full(5, 200.0))
+    assert extend_lines(frame, T, [flat], P, None) == [flat]  # not upright: left alone
