@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -33,19 +34,21 @@ class Intrinsics:
     hfov: float = NAO_HFOV
     vfov: float = NAO_VFOV
 
-    @property
+    # Asked for per pixel query all through a frame, so worked out once per instance
+    # (``cached_property`` writes the instance dict; equality and hashing see the fields).
+    @cached_property
     def fx(self) -> float:
         return (self.width / 2.0) / math.tan(self.hfov / 2.0)
 
-    @property
+    @cached_property
     def fy(self) -> float:
         return (self.height / 2.0) / math.tan(self.vfov / 2.0)
 
-    @property
+    @cached_property
     def cx(self) -> float:
         return self.width / 2.0
 
-    @property
+    @cached_property
     def cy(self) -> float:
         return self.height / 2.0
 
