@@ -51,8 +51,8 @@ class PostPercept:
 def _last_good(frame, table, member, rows, cols, bad_limit: int) -> int:
     """Index of the last ``member`` pixel of the path (rows, cols) before ``bad_limit`` pixels
     of the wrong colour were seen (-1 if none). The path is classified piece by piece, and
-    only as far as the scan goes."""
-    last, bad_before, start, size = -1, 0, 0, 32
+    only as far as the scan goes (a piece holds most posts: each costs a few calls)."""
+    last, bad_before, start, size = -1, 0, 0, 128
     while start < len(rows):
         stop = min(len(rows), start + size)
         good = member[classify_points(frame, table, rows[start:stop], cols[start:stop])]

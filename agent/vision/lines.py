@@ -97,9 +97,13 @@ def pairs(dd: np.ndarray, limit: np.ndarray, threshold: int, max_len: int):
     of several uphill edges before one downhill edge, the first.
     """
     n, length = dd.shape
-    valid = np.arange(length)[None, :] < (limit[:, None] - 1)
-    ui, uk = nonzero((dd > threshold) & valid)
-    di, dk = nonzero((dd < -threshold) & valid)
+    up, down = dd > threshold, dd < -threshold
+    if (limit - 1 < length).any():  # some scanlines end early (at the field's edge)
+        valid = np.arange(length)[None, :] < (limit[:, None] - 1)
+        up &= valid
+        down &= valid
+    ui, uk = nonzero(up)
+    di, dk = nonzero(down)
     if len(ui) == 0 or len(di) == 0:
         empty = np.zeros(0, dtype=np.int64)
         return empty, empty, empty

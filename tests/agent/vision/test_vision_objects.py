@@ -120,19 +120,21 @@ def test_ball_cut_by_the_frame_is_fitted_as_a_circle():
 
 def test_last_good_stops_at_the_bad_limit():
     # A table that makes Y = 100 yellow and everything else undefined, and one column of a
-    # frame: yellow but for rows 40, 61 and 62 (the path runs past the first piece classified).
+    # frame: yellow but for rows 40, 200 and 201 (the path runs past the first piece
+    # classified, 128 px).
     data = ColorTable.empty().data.copy()
     data[100 >> 1] = Color.YELLOW
     table = ColorTable(data)
-    frame = np.zeros((100, 2, 2), dtype=np.uint8)
+    frame = np.zeros((300, 2, 2), dtype=np.uint8)
     frame[:, 0, 0] = 100
-    frame[[40, 61, 62], 0, 0] = 0
+    frame[[40, 200, 201], 0, 0] = 0
     member = lut({Color.YELLOW})
-    rows, cols = np.arange(100), np.zeros(100, dtype=int)
-    assert _last_good(frame, table, member, rows, cols, 3) == 60  # the third bad pixel is 62
+    rows, cols = np.arange(300), np.zeros(300, dtype=int)
+    assert _last_good(frame, table, member, rows, cols, 3) == 199  # the third bad one is 201
     assert _last_good(frame, table, member, rows, cols, 1) == 39
-    assert _last_good(frame, table, member, rows, cols, 4) == 99  # never stopped
+    assert _last_good(frame, table, member, rows, cols, 4) == 299  # never stopped
     assert _last_good(frame, table, member, rows[40:], cols[40:], 1) == -1
+    assert _last_good(frame, table, member, rows[::-1], cols, 2) == 97  # up from 299: row 202
 
 
 def test_both_posts_of_the_goal_ahead_with_sides_and_distances():
