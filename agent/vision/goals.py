@@ -321,10 +321,12 @@ def _segments_at(comp: np.ndarray, rows, cols: np.ndarray, lo, hi):
 
 
 def _line_fit(x: np.ndarray, y: np.ndarray) -> tuple[float, float]:
-    """(slope, intercept) of the least-squares line y = slope * x + intercept."""
+    """(slope, intercept) of the least-squares line y = slope * x + intercept; level at the
+    mean when every x is the same (a post a few rows tall in a small frame)."""
     mx, my = float(x.mean()), float(y.mean())
     dx = x - mx
-    slope = float(dx @ (y - my)) / float(dx @ dx)
+    sxx = float(dx @ dx)
+    slope = float(dx @ (y - my)) / sxx if sxx > 0 else 0.0
     return slope, my - slope * mx
 
 

@@ -296,3 +296,13 @@ def test_goalie_extends_an_upright_line_along_its_white_tape():
     assert sorted(out.ys) == sorted([*ys, *up, *down])
     flat = make_line(np.arange(100.0, 160.0, 12.0), np.full(5, 200.0))
     assert extend_lines(frame, T, [flat], P, None) == [flat]  # not upright: left alone
+
+
+def test_post_edge_fit_is_least_squares_and_survives_one_row():
+    from agent.vision.goals import _line_fit
+
+    # Points on column = 0.5 * row + 3 (hand-computed): the fit gives that line back.
+    rows = np.array([10.0, 12.0, 14.0, 20.0])
+    assert _line_fit(rows, 0.5 * rows + 3.0) == pytest.approx((0.5, 3.0))
+    # Every sample on one row: level through the mean column rather than a division by zero.
+    assert _line_fit(np.full(3, 7.0), np.array([1.0, 2.0, 6.0])) == (0.0, 3.0)
