@@ -64,7 +64,7 @@ def make_line(xs, ys, camera: Camera | None = None) -> VisualLine:
     dx, dy = _principal_axis(float(x @ x), float(x @ y), float(y @ y))
     if dx < 0 or (abs(dx) < 1e-12 and dy < 0):
         dx, dy = -dx, -dy
-    t = (xs - cx) * dx + (ys - cy) * dy
+    t = x * dx + y * dy
     t0, t1 = float(t.min()), float(t.max())
     ground = None
     if camera is not None:
@@ -140,7 +140,7 @@ def _spans(start: np.ndarray, n: np.ndarray) -> np.ndarray:
 def _checked(classes: np.ndarray, line, s, e) -> np.ndarray:
     """Mask of crossings (scanline, s, e) that are mostly white inside with green beyond both
     ends; ``classes[i, k]``: class at position k of scanline i in scan order."""
-    n, length = classes.shape
+    length = classes.shape[1]
     ok = (s - 3 >= 0) & (e + 3 < length)
     line, s, e = line[ok], s[ok], e[ok]
     if len(line) == 0:
