@@ -11,10 +11,10 @@ import numpy as np
 from scipy import ndimage
 
 from agent.vision.camera import Camera
-from agent.vision.colors import SOFT, Color, lut, scan_classes
+from agent.vision.colors import SOFT, Color, lut, member, scan_classes
 from agent.vision.geometry import expected_radius_px, fit_circle, point_on_plane, sphere_from_size
 from agent.vision.params import VisionParams
-from agent.vision.scan import Scan, classify_box
+from agent.vision.scan import Scan, box_of, classify_box
 from agent.vision.table import ColorTable
 
 _ORANGEISH = lut(scan_classes(Color.ORANGE))
@@ -50,12 +50,12 @@ class Blob:
 
 def find_ball(frame, camera: Camera, table: ColorTable, scan: Scan, p: VisionParams):
     """(BallPercept or None, the candidate blobs examined)."""
-    mask = _ORANGEISH[scan.classes]
-    if not mask.any():
+    mask = member(scan.classes, _ORANGEISH)
+    box = box_of(mask)
+    if box is None:
         return None, ()
-    labels, n = ndimage.label(mask, structure=_EIGHT)
-    if n == 0:
-        return None, ()
+    br, _, bc, _ = box  # the blobs are found in the block of the mask that holds them
+    labels, n = ndimage.label(mask[box[0] : box[1], box[2] : box[3]], structure=_EIGHT)
     sizes = np.bincount(labels.ravel())[1:]
     slices = ndimage.find_objects(labels)
     order = [i for i in np.argsort(-sizes, kind="stable") if sizes[i] >= p.ball_min_pixels]
@@ -63,10 +63,11 @@ def find_ball(frame, camera: Camera, table: ColorTable, scan: Scan, p: VisionPar
     for i in order[:5]:
         sl = slices[i]
         seed_r, seed_j = np.argwhere(labels[sl] == i + 1)[0]
-        seed = (int(sl[0].start + seed_r), int(scan.cols[sl[1].start + seed_j]))
-        u0 = int(scan.cols[sl[1].start]) - int(p.column_step)
-        u1 = int(scan.cols[sl[1].stop - 1]) + int(p.column_step)
-        found, blob = _examine(frame, camera, table, p, seed, (sl[0].start, sl[0].stop, u0, u1))
+        r0, c0 = br + sl[0].start, bc + sl[1].start
+        seed = (int(r0 + seed_r), int(scan.cols[c0 + seed_j]))
+        u0 = int(scan.cols[c0]) - int(p.column_step)
+        u1 = int(scan.cols[bc + sl[1].stop - 1]) + int(p.column_step)
+        found, blob = _examine(frame, camera, table, p, seed, (r0, br + sl[0].stop, u0, u1))
         blobs.append(blob)
         if found is not None:
             return found, tuple(blobs)
@@ -130,32 +131,46 @@ def _occlusion_scan(comp, cls, cu, cv, origin, size):
     """How far the blob reaches from its centre in each of eight directions (px), and what
     stops it there: a class name, "frame" at the image's edge, "open" inside the window."""
     hh, ww = comp.shape
+    steps = np.arange(1, hh + ww + 2)
     reach = np.zeros(8)
     blockers = []
     for i, (dx, dy) in enumerate(_DIRECTIONS):
-        x, y = cu - 0.5, cv - 0.5
-        n, misses, what = 0, 0, "open"
-        while True:
-            x += dx
-            y += dy
-            xi, yi = int(round(x)), int(round(y))
-            if not (0 <= xi < ww and 0 <= yi < hh):
-                gx, gy = origin[1] + xi, origin[0] + yi
-                if not (0 <= gx < size[1] and 0 <= gy < size[0]):
-                    what = "frame"
-                break
-            if comp[yi, xi]:
-                n += 1 + misses
-                misses = 0
-                continue
-            misses += 1
-            if misses == 1:
-                what = Color(int(cls[yi, xi])).name
-            if misses >= 2:
-                break
+        # The pixels the ray from the centre passes, up to the window's edge (rounded as
+        # Python rounds, half to even, which is what np.rint does).
+        xs = np.rint(cu - 0.5 + dx * steps).astype(int)
+        ys = np.rint(cv - 0.5 + dy * steps).astype(int)
+        inside = (xs >= 0) & (xs < ww) & (ys >= 0) & (ys < hh)
+        k_out = int(np.argmin(inside))  # the first step out of the window
+        hit = comp[ys[:k_out], xs[:k_out]]
+        # The ray stops at the first two misses in a row; a single miss is bridged.
+        double = np.flatnonzero(~hit[:-1] & ~hit[1:])
+        stop = int(double[0]) if len(double) else k_out
+        hits = np.flatnonzero(hit[:stop])
+        n = int(hits[-1]) + 1 if len(hits) else 0
+        misses = np.flatnonzero(~hit[: stop + 1])
+        what = Color(int(cls[ys[misses[-1]], xs[misses[-1]]])).name if len(misses) else "open"
+        if not len(double):
+            gx, gy = origin[1] + xs[k_out], origin[0] + ys[k_out]
+            if not (0 <= gx < size[1] and 0 <= gy < size[0]):
+                what = "frame"
         reach[i] = n * math.hypot(dx, dy)
         blockers.append(what)
     return reach, tuple(blockers)
+
+
+def grow(mask: np.ndarray, k: int) -> np.ndarray:
+    """``mask`` dilated ``k`` times by 8-connectivity, outside counting as False (what
+    ``ndimage.binary_dilation`` with a 3x3 square gives): a (2k+1)-square dilation, done as
+    shifted ors along each axis, which is much quicker on a ball's small window."""
+    h, w = mask.shape
+    rows = np.zeros((h + 2 * k, w), dtype=bool)
+    for d in range(2 * k + 1):
+        rows[d : d + h] |= mask
+    rows = rows[k : k + h]
+    out = np.zeros((h, w + 2 * k), dtype=bool)
+    for d in range(2 * k + 1):
+        out[:, d : d + w] |= rows
+    return out[:, k : k + w]
 
 
 def _fit_visible_edge(comp, cls, origin, size):
@@ -166,9 +181,9 @@ def _fit_visible_edge(comp, cls, origin, size):
     yy, xx = np.nonzero(edge)
     gx, gy = origin[1] + xx, origin[0] + yy
     inside = (gx > 0) & (gy > 0) & (gx < size[1] - 1) & (gy < size[0] - 1)
-    ring = ndimage.binary_dilation(comp, structure=_EIGHT, iterations=2) & ~comp
+    ring = grow(comp, 2) & ~comp
     ground = ring & _GROUND[cls]
-    near_ground = ndimage.binary_dilation(ground, structure=_EIGHT, iterations=2)[yy, xx]
+    near_ground = grow(ground, 2)[yy, xx]
     keep = inside & near_ground
     if keep.sum() < 6:
         return None
@@ -203,9 +218,7 @@ def _filters(camera, p, cls, comp, centre_w, u, v, radius, count, soft, occluded
         if not (0.6 <= fill <= 1.35) or not (0.6 <= aspect <= 1.65):
             return f"not round (fill {fill:.2f}, aspect {aspect:.2f})"
     # What surrounds it? Evidence against a red uniform: green, and little red.
-    ring = ndimage.binary_dilation(comp, structure=_EIGHT, iterations=3) & ~ndimage.binary_dilation(
-        comp, structure=_EIGHT, iterations=1
-    )
+    ring = grow(comp, 3) & ~grow(comp, 1)
     around = cls[ring]
     if len(around):
         red = float(_RED[around].mean())

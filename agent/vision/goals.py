@@ -12,14 +12,13 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import ndimage
 
 from agent.vision.camera import Camera
-from agent.vision.colors import SOFT, Color, lut, scan_classes
+from agent.vision.colors import SOFT, Color, lut, member, scan_classes
 from agent.vision.geometry import point_on_plane
 from agent.vision.objects import GOAL_HEIGHT
 from agent.vision.params import VisionParams
-from agent.vision.scan import Scan, classify_box, classify_points, runs
+from agent.vision.scan import Scan, classify_box, classify_points, label, nonzero, runs
 from agent.vision.table import ColorTable
 
 GOAL_CLASS = {"yellow": Color.YELLOW, "blue": Color.BLUE, "white": Color.WHITE}
@@ -49,12 +48,23 @@ class PostPercept:
     axis: tuple[float, float] | None = None  # centre column = a * row + b, when fitted
 
 
-def _last_good(good: np.ndarray, bad_limit: int) -> int:
-    """Index of the last good element before ``bad_limit`` bad ones were seen (-1 if none)."""
-    bad = np.cumsum(~good)
-    stop = np.searchsorted(bad, bad_limit)  # first index where the limit is reached
-    idx = np.flatnonzero(good[:stop])
-    return int(idx[-1]) if len(idx) else -1
+def _last_good(frame, table, member, rows, cols, bad_limit: int) -> int:
+    """Index of the last ``member`` pixel of the path (rows, cols) before ``bad_limit`` pixels
+    of the wrong colour were seen (-1 if none). The path is classified piece by piece, and
+    only as far as the scan goes (a piece holds most posts: each costs a few calls)."""
+    last, bad_before, start, size = -1, 0, 0, 128
+    while start < len(rows):
+        stop = min(len(rows), start + size)
+        good = member[classify_points(frame, table, rows[start:stop], cols[start:stop])]
+        bad = np.cumsum(~good) + bad_before
+        k = int(np.searchsorted(bad, bad_limit))  # first index where the limit is reached
+        idx = np.flatnonzero(good[:k])
+        if len(idx):
+            last = start + int(idx[-1])
+        if k < len(good):
+            break
+        bad_before, start, size = int(bad[-1]), stop, 2 * size
+    return last
 
 
 def vertical_scan(frame, table, member, x: int, y: int, step: int, bad_limit: int) -> int:
@@ -62,8 +72,7 @@ def vertical_scan(frame, table, member, x: int, y: int, step: int, bad_limit: in
     ``bad_limit`` pixels of the wrong colour were counted."""
     h = frame.shape[0]
     rows = np.arange(y, -1, -1) if step < 0 else np.arange(y, h)
-    good = member[classify_points(frame, table, rows, np.full(len(rows), x))]
-    k = _last_good(good, bad_limit)
+    k = _last_good(frame, table, member, rows, np.full(len(rows), x), bad_limit)
     return int(rows[max(k, 0)])
 
 
@@ -71,8 +80,7 @@ def horizontal_scan(frame, table, member, x: int, y: int, step: int, bad_limit: 
     """Column of the last ``member`` pixel scanning from (x, y) left (-1) or right (+1)."""
     w = frame.shape[1]
     cols = np.arange(x, -1, -1) if step < 0 else np.arange(x, w)
-    good = member[classify_points(frame, table, np.full(len(cols), y), cols)]
-    k = _last_good(good, bad_limit)
+    k = _last_good(frame, table, member, np.full(len(cols), y), cols, bad_limit)
     return int(cols[max(k, 0)])
 
 
@@ -84,8 +92,7 @@ def find_posts(frame, camera: Camera, table: ColorTable, scan: Scan, p: VisionPa
 
 
 def _posts_of(frame, camera, table, scan, p, colour):
-    member = _MEMBER[colour]
-    mask = member[scan.classes]
+    mask = member(scan.classes, _MEMBER[colour])
     if colour == "white":  # white posts stand above the field; white below it is lines
         rows = np.arange(scan.height)[:, None]
         mask &= rows < scan.field_edge[None, :]
@@ -94,8 +101,8 @@ def _posts_of(frame, camera, table, scan, p, colour):
     r = runs(mask, min_length=max(3, int(p.post_min_height) // 2))
     if len(r) == 0:
         return []
-    blobs, _ = ndimage.label(mask, structure=np.ones((3, 3), dtype=bool))
-    ctx = _Colour(colour, member, mask, blobs, r)
+    blobs, _ = label(mask)
+    ctx = _Colour(colour, _MEMBER[colour], mask, blobs, r)
     first = _post_from_runs(frame, camera, table, scan, p, ctx, None)
     if first is None:
         return []
@@ -252,7 +259,7 @@ def _identify(scan: Scan, ctx: _Colour, blob: int, rect, cut_top: bool):
     if axis is not None:
         centre = (float(axis[0][0] + axis[1][0]) / 2.0, float(axis[0][1] + axis[1][1]) / 2.0)
     span = (left - pw, right + pw)
-    _, cols = np.nonzero(comp)
+    _, cols = nonzero(comp)
     if len(cols):
         span = (int(scan.cols[cols].min()) - pw, int(scan.cols[cols].max()) + pw)
     if ext is not None and not cut_top:
@@ -289,18 +296,38 @@ def _identify(scan: Scan, ctx: _Colour, blob: int, rect, cut_top: bool):
     return "unknown", Certainty.NONE, centre
 
 
-def _segment_at(row: np.ndarray, cols: np.ndarray, lo: float, hi: float):
-    """(left, right) pixel columns of the run of True in ``row`` (one row of scanline
-    classes) that overlaps [lo, hi], widest overlap first; None if none does."""
-    d = np.diff(row.view(np.int8), prepend=np.int8(0), append=np.int8(0))
-    starts, ends = np.flatnonzero(d == 1), np.flatnonzero(d == -1) - 1
-    best = None
-    for s0, e0 in zip(starts.tolist(), ends.tolist(), strict=True):
-        a, b = int(cols[s0]), int(cols[e0])
-        overlap = min(b, hi) - max(a, lo)
-        if overlap >= -4 and (best is None or overlap > best[0]):
-            best = (overlap, a, b)
-    return None if best is None else (best[1], best[2])
+def _segments_at(comp: np.ndarray, rows, cols: np.ndarray, lo, hi):
+    """For each of ``rows`` of ``comp`` (scanline classes) and its span [lo, hi] of pixel
+    columns: the (left, right) pixel columns of the run of True that overlaps the span most
+    (the leftmost of equals; a gap of up to 4 px counts as touching). Returns (found, left,
+    right) arrays, one entry per row."""
+    rows = np.asarray(rows)
+    lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+    m = np.zeros((len(rows), comp.shape[1] + 2), dtype=np.int8)
+    m[:, 1:-1] = comp[rows]
+    d = np.diff(m, axis=1)
+    k, s0 = nonzero(d == 1)
+    _, e0 = nonzero(d == -1)
+    a, b = cols[s0], cols[e0 - 1]
+    overlap = np.minimum(b, hi[k]) - np.maximum(a, lo[k])
+    ok = overlap >= -4
+    k, a, b, overlap = k[ok], a[ok], b[ok], overlap[ok]
+    best = np.lexsort((a, -overlap, k))  # by row, then most overlap, then leftmost
+    first = best[np.r_[True, k[best][1:] != k[best][:-1]]] if len(best) else best
+    found = np.zeros(len(rows), dtype=bool)
+    left, right = np.zeros(len(rows), dtype=int), np.zeros(len(rows), dtype=int)
+    found[k[first]], left[k[first]], right[k[first]] = True, a[first], b[first]
+    return found, left, right
+
+
+def _line_fit(x: np.ndarray, y: np.ndarray) -> tuple[float, float]:
+    """(slope, intercept) of the least-squares line y = slope * x + intercept; level at the
+    mean when every x is the same (a post a few rows tall in a small frame)."""
+    mx, my = float(x.mean()), float(y.mean())
+    dx = x - mx
+    sxx = float(dx @ dx)
+    slope = float(dx @ (y - my)) / sxx if sxx > 0 else 0.0
+    return slope, my - slope * mx
 
 
 def scan_width(scan: Scan) -> int:
@@ -309,20 +336,18 @@ def scan_width(scan: Scan) -> int:
 
 def post_axis(comp: np.ndarray, cols: np.ndarray, rect, pw: int, step: int):
     """Fits of the post's left and right edge columns against the row, from rows of the lower
-    part of the post (``np.polyfit`` coefficients), or None."""
+    part of the post ((slope, intercept) of column against row), or None."""
     left, top, right, bottom = rect
     height = bottom - top + 1
     fit_rows = np.linspace(top + 0.45 * height, bottom - 1, 8).astype(int)
     centre = (left + right) / 2.0
-    pts = []
-    for r in fit_rows:
-        seg = _segment_at(comp[r], cols, centre - pw, centre + pw)
-        if seg is not None and seg[1] - seg[0] <= 3 * pw + 2 * step:
-            pts.append((r, seg[0], seg[1]))
-    if len(pts) < 3:
+    n = len(fit_rows)
+    found, segl, segr = _segments_at(comp, fit_rows, cols, [centre - pw] * n, [centre + pw] * n)
+    keep = found & (segr - segl <= 3 * pw + 2 * step)
+    if keep.sum() < 3:
         return None
-    pr = np.array(pts, dtype=float)
-    return np.polyfit(pr[:, 0], pr[:, 1], 1), np.polyfit(pr[:, 0], pr[:, 2], 1)
+    r = fit_rows[keep].astype(float)
+    return _line_fit(r, segl[keep].astype(float)), _line_fit(r, segr[keep].astype(float))
 
 
 def _reach_beyond_post(comp: np.ndarray, cols: np.ndarray, rect, axis):
@@ -334,15 +359,14 @@ def _reach_beyond_post(comp: np.ndarray, cols: np.ndarray, rect, axis):
     ext_l = ext_r = 0.0
     edge_l = edge_r = False
     last = min(bottom, top + max(4, 2 * pw))
-    for r in np.unique(np.linspace(top, last, min(12, last - top + 1)).astype(int)).tolist():
-        lo, hi = a_l[0] * r + a_l[1], a_r[0] * r + a_r[1]
-        seg = _segment_at(comp[r], cols, lo, hi)
-        if seg is None:
-            continue
-        if lo - seg[0] > ext_l:
-            ext_l, edge_l = lo - seg[0], seg[0] <= cols[0]
-        if seg[1] - hi > ext_r:
-            ext_r, edge_r = seg[1] - hi, seg[1] >= cols[-1]
+    rows = np.unique(np.linspace(top, last, min(12, last - top + 1)).astype(int))
+    lo, hi = a_l[0] * rows + a_l[1], a_r[0] * rows + a_r[1]
+    found, segl, segr = _segments_at(comp, rows, cols, lo, hi)
+    for k in np.flatnonzero(found).tolist():
+        if lo[k] - segl[k] > ext_l:
+            ext_l, edge_l = float(lo[k] - segl[k]), bool(segl[k] <= cols[0])
+        if segr[k] - hi[k] > ext_r:
+            ext_r, edge_r = float(segr[k] - hi[k]), bool(segr[k] >= cols[-1])
     return ext_l, ext_r, edge_l, edge_r
 
 

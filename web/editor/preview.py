@@ -19,7 +19,7 @@ from playbook.evaluate import Plan, Target, evaluate
 from playbook.model import Playbook
 from playbook.situation import GAME_STATES, Situation
 from web.editor.drag import Dragger
-from web.markers import TEAM, BallMarker, RobotLook, RobotPool
+from web.markers import TEAM, BallMarker, RobotLook, RobotPool, carpet_box
 from web.markup import plain
 from web.typed import Bound, PairBox
 
@@ -131,6 +131,7 @@ class PreviewView:
         self.listeners: list[Callable[[PreviewSettings], None]] = []
         self.plan: Plan | None = None
         self.highlight: str | None = None  # the sub-role being edited
+        self.snap: Callable[[Point], Point] | None = None  # where a dragged ball lands
 
         pb = playbook()
         self.ball = BallMarker(server.scene, "/preview/ball", pb.field.ball_diameter)
@@ -190,6 +191,8 @@ class PreviewView:
         self.on_pick(plan.strategy, plan.formation, plan.targets[index])
 
     def _on_ball_drag(self, phase: str, xy: Point) -> None:
+        if self.snap is not None:
+            xy = self.snap(xy)
         self.update(ball=(round(xy[0], 3), round(xy[1], 3)))
 
     # --- drawing ---------------------------------------------------------------------------
@@ -203,6 +206,7 @@ class PreviewView:
             with self._server.atomic():
                 self._sync_controls(pb, s)
                 self.ball.set(*s.ball)
+                self.robots.area = carpet_box(pb.field)
                 self.robots.show(robot_looks(pb, self.plan, s.goalie_active, self.highlight))
                 self.table.content = plan_markdown(
                     self.plan, player_numbers(pb, self.plan, s.goalie_active), s.ball
