@@ -47,7 +47,7 @@ def test_the_agents_play_by_their_networks_send_policy(matches):
     team = _scenario().home
     assert team.network.budget is not None
     assert header["config"]["brain"]["send_policy"] == team_brain_config(team).send_policy
-    assert header["config"]["brain"]["send_policy"] == "event"  # the budget's default
+    assert header["config"]["brain"]["send_policy"] == "urgent"  # the budget's default
 
 
 def test_a_penalised_agent_stands_penalised_and_plays_again_when_back(matches):
