@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -33,19 +34,21 @@ class Intrinsics:
     hfov: float = NAO_HFOV
     vfov: float = NAO_VFOV
 
-    @property
+    # Asked for per pixel query all through a frame, so worked out once per instance
+    # (``cached_property`` writes the instance dict; equality and hashing see the fields).
+    @cached_property
     def fx(self) -> float:
         return (self.width / 2.0) / math.tan(self.hfov / 2.0)
 
-    @property
+    @cached_property
     def fy(self) -> float:
         return (self.height / 2.0) / math.tan(self.vfov / 2.0)
 
-    @property
+    @cached_property
     def cx(self) -> float:
         return self.width / 2.0
 
-    @property
+    @cached_property
     def cy(self) -> float:
         return self.height / 2.0
 
@@ -87,9 +90,9 @@ class Camera:
         v = np.asarray(v, dtype=np.float64)
         d = self.rays(u, v)
         o = self.position
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t = (height - o[2]) / d[..., 2]
-        t = np.where(t > 0, t, np.nan)
+        dz, rise = d[..., 2], height - o[2]
+        # t = rise / dz where that is positive (the ray comes to the plane), NaN elsewhere.
+        t = np.divide(rise, dz, out=np.full(dz.shape, np.nan), where=dz * rise > 0)
         return o[0] + t * d[..., 0], o[1] + t * d[..., 1]
 
     def project(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
