@@ -59,6 +59,20 @@ def near(a, b, tol=0.03):
     return math.dist(a, b) < tol
 
 
+def steady(locator) -> None:
+    """Wait until an element stops moving (a folder that was just opened slides its contents
+    into place), so a click lands on it."""
+    last: list = [None]
+
+    def still():
+        box = locator.bounding_box()
+        same = box is not None and box == last[0]
+        last[0] = box
+        return same
+
+    wait_for(still, what="the panel to settle")
+
+
 def drag_to(app, page, node, goal, arrived, z=0.07):
     start = (float(node.position[0]), float(node.position[1]))
     synced(app, page)  # the node is on the page before the mouse goes for it
@@ -74,6 +88,7 @@ def test_drag_the_robots_and_record_a_team_sample(team_app, team_page):
     tap(page, page.get_by_text("Team samples", exact=True))
     record = page.get_by_role("button", name="Record team sample")
     record.wait_for(timeout=WAIT_MS)
+    steady(record)
 
     ball = (1.0, -1.0)
     drag_to(
@@ -110,8 +125,13 @@ def test_drag_the_robots_and_record_a_team_sample(team_app, team_page):
 
 def test_the_table_edits_reorders_deletes_and_saves(team_app, team_page, team_file):
     app, page = team_app, team_page
-    tap(page, row(page, "Table row").locator("input").first)
-    tap(page, page.get_by_role("option", name="2: ball (0.000, 1.500)"))
+    picker = row(page, "Table row").locator("input").first
+    steady(picker)
+    tap(page, picker)
+    option = page.get_by_role("option", name="2: ball (0.000, 1.500)")
+    option.wait_for(timeout=WAIT_MS)
+    steady(option)
+    tap(page, option)
     wait_for(lambda: app.team.row.value.startswith("2:"), what="row 2 to be picked")
     box = row(page, "LEFT_WING (m)").locator("input").first
     wait_for(lambda: box.input_value() == "-0.500, 1.800", what="row 2's values in the boxes")
@@ -168,6 +188,7 @@ def test_start_team_samples_from_the_preview(browser, tmp_path):
         show_tab(page, "Edit")
         tap(page, page.get_by_text("Team samples", exact=True))
         start = page.get_by_role("button", name="Start team samples from the preview")
+        steady(start)
         tap(page, start)
         wait_for(lambda: app.state.playbook.formations["Normal"].samples, what="the first sample")
         formation = app.state.playbook.formations["Normal"]
