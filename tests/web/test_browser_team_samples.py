@@ -22,7 +22,9 @@ from test_browser import _upload, mouse_drag, row, show_editor, show_tab, tap, t
 
 from playbook.io import load
 
-pytestmark = pytest.mark.browser
+# The table test carries on from the recording test (its fifth sample, the open folder), so
+# the two share one xdist worker, in file order.
+pytestmark = [pytest.mark.browser, pytest.mark.xdist_group("team_samples")]
 
 TEAM = Path(__file__).resolve().parents[1] / "playbook" / "io" / "good" / "team_samples.yaml"
 EXAMPLE = Path(__file__).resolve().parents[2] / "strategies" / "helios" / "five-a-side.json"
