@@ -192,9 +192,15 @@ def test_a_change_on_disk_is_said_at_once_not_at_save(app):
 
     assert "changed on disk" not in status_markdown(app.state)
     app.state.path.write_text(app.state.path.read_text() + "# edited elsewhere\n")
-    wait_for(lambda: app.state.changed_on_disk, timeout=5, what="the watcher")
-    assert "pb.yaml changed on disk** since it was read" in app.files.status.content
-    assert app.files.save_anyway.visible
+    # The flag is set before the views are told, so wait for what the user sees.
+    wait_for(
+        lambda: (
+            "pb.yaml changed on disk** since it was read" in app.files.status.content
+            and app.files.save_anyway.visible
+        ),
+        what="the watcher to tell the panel",
+    )
+    assert app.state.changed_on_disk
     assert app.state.reload()
     assert not app.state.changed_on_disk and not app.files.save_anyway.visible
     assert "changed on disk" not in app.files.status.content
