@@ -17,11 +17,14 @@ from agent.platform.sim import WorldEnded
 class Runner:
     def __init__(self, brain: Brain, platform, team: TeamUdp, gc: Inbox, *, log=None,
                  wait_s: float = 10.0, ended: tuple[type[BaseException], ...] = (),
-                 returns=None, frame_delay_s: float = 0.0) -> None:  # fmt: skip
+                 returns=None, frame_delay_s: float = 0.0, perception=None) -> None:  # fmt: skip
         """``ended``: the body's exceptions that end the run (besides the world's end).
         ``returns``: a ``ReturnSender`` answering the GameController (on a real field).
         ``frame_delay_s``: each frame's answer is held back this long, to play a robot with a
-        slow CPU (how a world copes with late agents)."""
+        slow CPU (how a world copes with late agents). ``perception``: the agent's own
+        perception (``agent.world.estimated.EstimatedPerception``), whose belief replaces the
+        body's percept; its belief goes back to a body that takes it (``report_belief``)."""
+        self.perception = perception
         self.returns = returns
         self.frame_delay_s = frame_delay_s
         self._ended = (WorldEnded, *ended)
@@ -45,9 +48,12 @@ class Runner:
         except self._ended:
             return False
         p = self.platform
+        percept = sensors.percept
+        if self.perception is not None:
+            percept = self.perception.perceive(sensors)
         team = self._packets(self.team, getattr(p, "expected_team", None))
         gc = self._packets(self.gc, getattr(p, "expected_gc", None))
-        inp = FrameInput(sensors.time_s, sensors.percept, team, gc, getattr(p, "may_send", None))
+        inp = FrameInput(sensors.time_s, percept, team, gc, getattr(p, "may_send", None))
         out = self.brain.step(inp)
         if out.packet is not None:
             self.team.send(out.packet)
@@ -55,6 +61,8 @@ class Runner:
             self.returns.maybe_send(inp.time_s, self.brain.perceived)
         if hasattr(p, "report"):
             p.report(out.decision, out.states, self.team.sent)
+            if self.perception is not None and hasattr(p, "report_belief"):
+                p.report_belief(self.perception.wire())
         if self.frame_delay_s > 0.0:
             time.sleep(self.frame_delay_s)
         try:

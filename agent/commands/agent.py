@@ -59,6 +59,12 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--walk", choices=("model", "zmp"), default="model",
                    help="in a simulated world: 'model' lets the world's walk model move the "
                    "robot; 'zmp' moves it by this agent's ZMP walk's own odometry")  # fmt: skip
+    p.add_argument("--perception", choices=("model", "vision"), default="model",
+                   help="in a simulated world: 'model' takes the world's perception model's "
+                   "percept; 'vision' renders this robot's camera, runs vision and Monte Carlo "
+                   "localization on it")  # fmt: skip
+    p.add_argument("--camera-hz", type=real(0.0, 1000.0, what="Hz", lo_open=True), default=10.0,
+                   help="--perception vision: camera frames per second (at most one per frame)")  # fmt: skip
     p.add_argument("--log", metavar="FILE", help="write a per-frame log (msgpack) to FILE")
     p.add_argument("--frame-delay-s", type=real(0.0, 10.0, what="seconds"), default=0.0,
                    help="with --world: hold each frame's answer back this long (a slow robot)")
@@ -173,9 +179,12 @@ def _in_world(args, playbook) -> int:
     if args.log:
         log = FrameLog(args.log, team=args.team, player=args.player, playbook=args.playbook,
                        config=brain.agent_config)  # fmt: skip
+    perception = None
+    if args.perception == "vision":
+        perception = _own_perception(args, platform, playbook)
     try:
         Runner(brain, platform, team, gc, log=log, wait_s=args.wait_s,
-               frame_delay_s=args.frame_delay_s).run(args.seconds)  # fmt: skip
+               frame_delay_s=args.frame_delay_s, perception=perception).run(args.seconds)  # fmt: skip
     finally:
         if log is not None:
             log.close()
@@ -183,3 +192,24 @@ def _in_world(args, playbook) -> int:
         team.close()
         gc.close()
     return 0
+
+
+def _own_perception(args, platform, playbook):
+    """The robot's camera on the simulated body and vision with the world model behind it,
+    seeded by the world (so a match's seed fixes the images' noise and the particles)."""
+    import numpy as np
+
+    from agent.platform.sim_camera import SimCamera
+    from agent.world.estimated import EstimatedPerception
+
+    c = platform.config
+    camera_rng, mcl_rng = (
+        np.random.default_rng(s) for s in np.random.SeedSequence(c.get("seed", 0)).spawn(2)
+    )  # fmt: skip
+    stride = max(1, round(float(c["decision_hz"]) / args.camera_hz))
+    platform.camera = SimCamera(playbook.field, int(c.get("side", 0)), stride=stride,
+                                rng=camera_rng)  # fmt: skip
+    perception = EstimatedPerception(platform.camera, mcl_rng,
+                                     goalie=playbook.goalie_number == args.player)  # fmt: skip
+    platform.on_look = perception.perceive  # see as soon as the world shows the scene
+    return perception

@@ -65,6 +65,27 @@ def _group(name: str) -> str:
     return "arms"
 
 
+def head_toward(
+    yaw: float, pitch: float, head: HeadRequest | None, dt: float
+) -> tuple[float, float]:
+    """The head joints (HeadYaw, HeadPitch, rad) after ``dt`` s moving from (``yaw``,
+    ``pitch``) toward ``head`` at its speed (at most ``MAX_HEAD_SPEED``), within the joints'
+    limits; where they were for no request.
+
+    >>> head_toward(0.0, 0.0, HeadRequest(1.0, -0.1, speed=2.0), 0.1)
+    (0.2, -0.1)
+    """
+    if head is None:
+        return yaw, pitch
+    speed = head.speed if math.isfinite(head.speed) else 0.0
+    reach = min(max(speed, 0.0), MAX_HEAD_SPEED) * dt
+    want_yaw = nao.clamp_joint("HeadYaw", head.yaw)
+    want_pitch = nao.clamp_joint("HeadPitch", head.pitch)
+    yaw += min(max(want_yaw - yaw, -reach), reach)
+    pitch += min(max(want_pitch - pitch, -reach), reach)
+    return yaw, pitch
+
+
 class MotionEngine:
     """Turns motion and head requests into joint commands, one platform cycle at a time."""
 
@@ -234,14 +255,7 @@ class MotionEngine:
     def _move_head(self, head: HeadRequest | None, dt: float) -> None:
         assert self.posture is not None
         yaw, pitch = self.posture.get("HeadYaw", 0.0), self.posture.get("HeadPitch", 0.0)
-        if head is not None:
-            speed = head.speed if math.isfinite(head.speed) else 0.0
-            reach = min(max(speed, 0.0), MAX_HEAD_SPEED) * dt
-            want_yaw = nao.clamp_joint("HeadYaw", head.yaw)
-            want_pitch = nao.clamp_joint("HeadPitch", head.pitch)
-            yaw += min(max(want_yaw - yaw, -reach), reach)
-            pitch += min(max(want_pitch - pitch, -reach), reach)
-        self.posture["HeadYaw"], self.posture["HeadPitch"] = yaw, pitch
+        self.posture["HeadYaw"], self.posture["HeadPitch"] = head_toward(yaw, pitch, head, dt)
 
     def _stiffness_normal(self) -> dict[str, float]:
         if self.player is not None:

@@ -7,7 +7,15 @@ With a ``walk`` (``agent.motion.odometer.WalkOdometer``) the body walks as the a
 ZMP walk does: each frame the motion request drives that walk, and the world is asked to move
 the robot by the walk's odometry over the frame (as a walk velocity, to which the world adds
 the scenario's noise), so the simulated robot is as fast, and as slow to start, stop and turn,
-as the real walk. Without one the world's walk model carries the request out itself."""
+as the real walk. Without one the world's walk model carries the request out itself.
+
+With a ``camera`` (``agent.platform.sim_camera.SimCamera``: ``--perception vision``) the world
+sends, ahead of each frame, a ``look``: where things truly are, which only the camera reads (to
+render its image), and the walk's odometry of the frame before (the command the world's walk
+carried out; the ZMP walk's own odometry with ``walk``). ``on_look(sensors)`` is called then,
+so the agent sees while the world still waits for other robots. The head follows the head
+requests. ``report_belief`` adds what the agent believes to the next answer, for the world
+to measure."""
 
 from __future__ import annotations
 
@@ -37,6 +45,10 @@ class SimPlatform:
         timeout_s: float = 60.0, walk: WalkOdometer | None = None,
     ) -> None:  # fmt: skip
         self.walk = walk
+        self.camera = None  # a SimCamera, set by the agent for --perception vision
+        self.on_look = None  # callable(SensorFrame), called as a look arrives
+        self._odometry = (0.0, 0.0, 0.0)  # the ZMP walk's over the last frame
+        self._looked: SensorFrame | None = None
         self._conn = socket.create_connection((host, port), timeout=timeout_s)
         self._conn.settimeout(None)
         wire.send(self._conn, {"type": "hello", "team": team, "player": player,
@@ -51,11 +63,27 @@ class SimPlatform:
         self.expected_gc = 0  # GameController packets sent so far
         self._report: dict = {}
 
-    def sense(self) -> SensorFrame:
+    def _receive(self) -> dict | None:
         try:
             msg = wire.receive(self._conn)
+            while msg is not None and msg.get("type") == "look":
+                self._look(msg)
+                msg = wire.receive(self._conn)
         except wire.ChannelClosed as exc:
             raise WorldEnded(str(exc)) from None
+        return msg
+
+    def _look(self, msg: dict) -> None:
+        odometry = self._odometry if self.walk is not None else msg["odometry"]
+        self._looked = SensorFrame(time_s=float(msg["t"]), fallen=bool(msg["fallen"]),
+                                   odometry=tuple(float(v) for v in odometry))  # fmt: skip
+        if self.camera is not None:
+            self.camera.see_world(msg["truth"])
+        if self.on_look is not None:
+            self.on_look(self._looked)
+
+    def sense(self) -> SensorFrame:
+        msg = self._receive()
         if msg is None or msg.get("type") != "frame":
             raise WorldEnded("the match is over")
         self.frame = msg["frame"]
@@ -65,7 +93,10 @@ class SimPlatform:
         self.may_send = bool(msg.get("may_send", True))
         percept = (tuple(msg["pose"]), tuple(msg["ball"]), float(msg["age"]),
                    int(msg["frames"]), bool(msg["fallen"]))  # fmt: skip
-        return SensorFrame(time_s=float(msg["t"]), fallen=bool(msg["fallen"]), percept=percept)
+        looked, self._looked = self._looked, None
+        odometry = looked.odometry if looked is not None else (0.0, 0.0, 0.0)
+        return SensorFrame(time_s=float(msg["t"]), fallen=bool(msg["fallen"]), percept=percept,
+                           odometry=odometry)  # fmt: skip
 
     def report(self, decision, states: tuple[str, str, str], sent: int) -> None:
         """What goes back with the next ``act()``: the team decision (for the match's
@@ -80,6 +111,10 @@ class SimPlatform:
             "states": list(states), "sent": sent,
         }  # fmt: skip
 
+    def report_belief(self, belief: dict) -> None:
+        """The agent's belief (``agent.world.estimated``'s ``wire()``) for the next answer."""
+        self._report["belief"] = belief
+
     def act(
         self,
         motion: MotionRequest | JointCommand,
@@ -89,6 +124,8 @@ class SimPlatform:
     ) -> None:
         if isinstance(motion, JointCommand):
             raise TypeError("the simulated body takes motion requests, not joint commands")
+        if self.camera is not None:
+            self.camera.move_head(head, self.cycle_s)
         if self.walk is not None:
             motion = self._by_walk(motion)
         target = list(motion.target) if motion.target is not None else [0.0, 0.0, 0.0]
@@ -105,6 +142,7 @@ class SimPlatform:
         assert self.walk is not None
         dt = self.cycle_s
         dx, dy, dh = self.walk.advance(motion, dt)
+        self._odometry = (dx, dy, dh)
         if motion.kind not in (MotionKind.WALK, MotionKind.WALK_TO, MotionKind.STAND):
             return motion
         return MotionRequest(MotionKind.WALK, velocity=(dx / dt, dy / dt, dh / dt))

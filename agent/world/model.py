@@ -9,7 +9,7 @@ import math
 from dataclasses import dataclass
 
 from agent.localization.interface import Localizer
-from agent.localization.observations import PoseEstimate
+from agent.localization.observations import LandmarkFrame, Odometry, PoseEstimate
 from agent.world.ball import BallEstimate, BallFilter
 from agent.world.opponents import OpponentTrack, OpponentTracker
 from agent.world.percepts import Percepts
@@ -51,4 +51,15 @@ class WorldModel:
         self.ball.update(pose, percepts.ball)
         self.opponents.predict(percepts.dt)
         self.opponents.update(pose, percepts.robots, percepts.landmarks.view)
+        return WorldBelief(pose, self.ball.estimate(), self.opponents.tracks())
+
+    def coast(self, dt: float, odometry: Odometry) -> WorldBelief:
+        """A frame without a camera image: the filters only predict (the walk's odometry
+        moves the pose; the ball and the opponents age), so counts of consecutive sightings
+        run on over frames the camera did not take."""
+        self.localizer.predict(odometry)
+        self.localizer.update(LandmarkFrame())  # nothing seen: the estimate follows the walk
+        pose = self.localizer.estimate()
+        self.ball.predict(dt)
+        self.opponents.predict(dt)
         return WorldBelief(pose, self.ball.estimate(), self.opponents.tracks())

@@ -61,6 +61,12 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--agent-walk", choices=("model", "zmp"), default="model",
                    help="with --agents processes: 'zmp' moves each agent's robot by the "
                    "agent's own ZMP walk (its odometry plus the scenario's noise)")  # fmt: skip
+    p.add_argument("--perception", choices=("model", "vision"), default="model",
+                   help="with --agents processes: 'vision' makes each agent render its own "
+                   "camera (320x240) and play on its vision and Monte Carlo localization; the "
+                   "report adds each robot's localization error and how often it saw the ball")  # fmt: skip
+    p.add_argument("--camera-hz", type=real(0.0, 1000.0, what="Hz", lo_open=True), default=10.0,
+                   help="with --perception vision: camera frames per second")  # fmt: skip
     p.add_argument("--agent-logs", metavar="DIR", help="with --agents processes: each agent "
                    "writes its per-frame log into DIR (see 'playbook replay')")  # fmt: skip
     return p
@@ -105,6 +111,10 @@ def main(argv: list[str] | None = None) -> int:
     args = parse_or_exit_code(parser(), argv)
     if isinstance(args, int):
         return args
+    if args.perception != "model" and args.agents != "processes":
+        print("playbook simulate: --perception vision needs --agents processes (the agents "
+              "see with their own cameras)", file=sys.stderr)  # fmt: skip
+        return 2
     from coordination.sim import scenario as scenarios
     from coordination.sim.match import Match, report_json
     from playbook.io import PlaybookError
@@ -172,7 +182,8 @@ def _with_agents(sc, args, to_stderr: bool) -> int:
             raise ValueError(f"--agent-logs: not a directory: {args.agent_logs}")
         pm = ProcessMatch(sc, ProcessMatchConfig(
             teams=teams, agent_wait_s=args.agent_wait, log_dir=args.agent_logs,
-            agent_args=("--walk", args.agent_walk),
+            agent_args=("--walk", args.agent_walk), perception=args.perception,
+            camera_hz=args.camera_hz,
         ))  # fmt: skip
     except ValueError as exc:
         print(f"{args.scenario}: {exc}", file=sys.stderr)
@@ -194,6 +205,8 @@ def _with_agents(sc, args, to_stderr: bool) -> int:
         write_report(args.json, report_json(report))
     if not args.quiet:
         print_summary(report, to_stderr)
+        if "localization" in report:
+            print_perception(report, to_stderr)
     return 0
 
 
@@ -255,3 +268,26 @@ def print_summary(report: dict, to_stderr: bool = False) -> None:
         f"{report['sim_seconds']:.0f} s simulated ({report['playing_seconds']:.0f} s of play) in "
         f"{report['wall_seconds']:.2f} s: {report['realtime_factor']:.1f} x real time"
     )
+
+
+def print_perception(report: dict, to_stderr: bool = False) -> None:
+    """Each agent's localization error and ball sightings (``--perception vision``)."""
+    from rich.console import Console
+    from rich.table import Table
+
+    table = Table(title="agents on their own vision and localization")
+    for col in ("robot", "mean error (m)", "p95 (m)", "heading (rad)", "lost", "ball seen",
+                "recall"):  # fmt: skip
+        table.add_column(col, justify="left" if col == "robot" else "right")
+
+    def num(v, fmt: str) -> str:
+        return "-" if v is None else format(v, fmt)
+
+    for name, loc in report["localization"].items():
+        ball = report["ball_seen"].get(name, {})
+        table.add_row(
+            name, num(loc["mean_error_m"], ".3f"), num(loc["p95_error_m"], ".3f"),
+            num(loc["heading_error_mean_rad"], ".3f"), num(loc["lost_fraction"], ".2f"),
+            num(ball.get("seen_fraction"), ".2f"), num(ball.get("recall"), ".2f"),
+        )  # fmt: skip
+    Console(stderr=to_stderr).print(table)

@@ -31,6 +31,7 @@ from pathlib import Path
 from coordination.brain import Decision, Perceived
 from coordination.messages import Decoder, encode
 from coordination.sim import wire
+from coordination.sim.beliefs import BeliefTally, truth_for
 from coordination.sim.controller import Inputs, Output
 from coordination.sim.match import Match
 from coordination.sim.processes import PLAYBOOK, Child, DrivenGameController
@@ -40,6 +41,7 @@ from coordination.sim.scenario import Scenario
 #: Team numbers on the wire for the home and the away team.
 TEAM_NUMBERS = (1, 2)
 NO_BUDGET = 65535  # the most a GameController packet can say: no budget in practice
+PERCEPTIONS = ("model", "vision")
 
 
 @dataclass
@@ -121,6 +123,14 @@ class ProcessMatchConfig:
     log_dir: str | None = None  # each agent logs its frames there (with the modules it played)
     # For tests: ((team, player), seconds) of agents to kill during the match.
     kill_after_s: tuple[tuple[tuple[int, int], float], ...] = ()
+    # "vision": each agent renders its own camera from the truth the world sends, and runs
+    # vision and Monte Carlo localization (``coordination.sim.beliefs``); camera_hz its rate.
+    perception: str = "model"
+    camera_hz: float = 10.0
+
+    def __post_init__(self) -> None:
+        if self.perception not in PERCEPTIONS:
+            raise ValueError(f"perception must be one of {PERCEPTIONS}, not {self.perception!r}")
 
 
 class ProcessMatch:
@@ -148,6 +158,9 @@ class ProcessMatch:
         self.pids: list[int] = []
         self._listen: socket.socket | None = None
         self._relay: socket.socket | None = None
+        self._seed = scenario.seed
+        self.tally: BeliefTally | None = None
+        self._truth: tuple | None = None
 
     # -- the loop (the shape of ``Match``: reset, step, snapshot, report, close) ------------
 
@@ -161,7 +174,7 @@ class ProcessMatch:
             while not self.step():
                 if progress is not None and m.frame % every == 0:
                     progress(m.time, total)
-            return m.report()
+            return self.report()
         finally:
             self.close()
 
@@ -173,6 +186,7 @@ class ProcessMatch:
         self._frame_synced = -1
         self._penalised = set()
         seed = self.scenario.seed if seed is None else int(seed)
+        self._seed = seed
         self._start()
         return self.match.reset(seed)
 
@@ -194,8 +208,21 @@ class ProcessMatch:
     def snapshot(self):
         return self.match.snapshot()
 
+    @property
+    def vision(self) -> bool:
+        return self.config.perception == "vision"
+
     def report(self) -> dict:
-        return self.match.report()
+        """The match's report; on agents' own vision also each robot's localization error and
+        how often its camera showed it the ball (``coordination.sim.beliefs``)."""
+        report = self.match.report()
+        if self.tally is not None:
+            report = {**report, "perception": self.config.perception, **self.tally.report()}
+        return report
+
+    def beliefs(self) -> dict:
+        """Each agent's last reported belief by robot index, world frame (vision only)."""
+        return self.tally.latest() if self.tally is not None else {}
 
     def set_loss(self, p: float, team: int = 0) -> None:
         self.match.set_loss(p, team)
@@ -239,10 +266,14 @@ class ProcessMatch:
                         *self.config.agent_args]  # fmt: skip
                 if self.config.log_dir is not None:
                     argv += ["--log", str(folder / f"agent-{TEAM_NUMBERS[t]}-{n}.log")]
+                if self.vision:
+                    argv += ["--perception", "vision", "--camera-hz", str(self.config.camera_hz)]
                 child = Child(f"agent {TEAM_NUMBERS[t]}/{n}", argv)
                 self.pids.append(child.pid)
                 self.seats.append(AgentSeat(self._index[(t, n)], t, n, child))
         self._accept()
+        if self.vision:
+            self.tally = BeliefTally({s.index: (s.team, s.number) for s in self.seats})
         self._start_gamecontroller()
         for seat in self.seats:
             if seat.crashed is None:
@@ -303,6 +334,7 @@ class ProcessMatch:
             "decision_hz": self.scenario.match.decision_hz,
             "send_rate_hz": net.send_rate_hz if net is not None else 6.0,
             "brain": wire.brain_to_wire(team.brain),
+            "side": seat.team, "seed": [self._seed, seat.index],
         })  # fmt: skip
 
     def close(self) -> None:
@@ -341,6 +373,8 @@ class ProcessMatch:
         if self._frame_synced == m.frame:
             return
         self._frame_synced = m.frame
+        if self.vision:
+            self._look(now)
         for s in self.seats:
             if s.crashed and not s.removed:
                 s.removed = True
@@ -384,8 +418,33 @@ class ProcessMatch:
                 seat.late += 1
             return None
         self._await_packets(seat, int(reply.get("sent", 0)))
+        if self.tally is not None and self._truth is not None:
+            ws, on_field = self._truth
+            self.tally.record(seat.index, reply.get("belief"), ws.poses[seat.index],
+                              on_field[seat.index])  # fmt: skip
         seat.states = tuple(reply.get("states", ("", "", "")))[:3]
         return _output(p, reply)
+
+    def _look(self, now: float) -> None:
+        """Vision only: before any agent decides, every agent is sent what its camera needs
+        of the world this frame (the truth, the walk's odometry, whether it lies on the
+        ground), so that all of them render and see at once while the frames go round."""
+        m = self.match
+        w = m.world
+        self._truth = (w.state(), list(w.on_field))
+        ws, on_field = self._truth
+        teams = [s.team for s in m.robots]
+        fallen = w.fallen()
+        for seat in self.seats:
+            if seat.crashed or seat.conn is None:
+                continue
+            look = truth_for(seat.index, teams, ws.poses, ws.ball, on_field, w.command,
+                             m.decision_dt)  # fmt: skip
+            try:
+                wire.send(seat.conn, {"type": "look", "frame": m.frame, "t": now,
+                                      "fallen": bool(fallen[seat.index]), **look})  # fmt: skip
+            except wire.ChannelClosed as exc:
+                self._crash(seat, f"connection lost ({exc})")
 
     def _reply(self, seat: AgentSeat, frame: int) -> dict | None:
         deadline = time.monotonic() + self.config.agent_wait_s

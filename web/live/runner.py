@@ -13,7 +13,7 @@ from __future__ import annotations
 import threading
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from coordination.sim.match import Match
 from coordination.sim.replay import Snapshot
@@ -36,6 +36,8 @@ class Frame:
     messages: tuple[tuple[int, int, int], ...]  # (team, sender, receiver)
     playing: bool
     speed: float
+    # Agents on their own vision: each one's last belief by robot index (world frame).
+    beliefs: dict = field(default_factory=dict)
 
 
 def _lerp_angle(a: float, b: float, t: float) -> float:
@@ -85,6 +87,7 @@ class LiveRunner:
         self.speed = 1.0
         self.frames_drawn = 0
         self.agents = False  # the home robots as agent processes
+        self.perception = "model"  # theirs: the world's perception model, or "vision"
         self.match = None
         self._messages: list[tuple[float, tuple[int, int, int]]] = []
         self.load(scenario, seed)
@@ -100,9 +103,9 @@ class LiveRunner:
             self.scenario = scenario
             self._close_match()
             if self.agents:
-                from coordination.sim.process_match import ProcessMatch
+                from coordination.sim.process_match import ProcessMatch, ProcessMatchConfig
 
-                self.match = ProcessMatch(scenario)
+                self.match = ProcessMatch(scenario, ProcessMatchConfig(perception=self.perception))
             else:
                 self.match = Match(scenario)
             self._prev: Snapshot | None = None
@@ -121,6 +124,12 @@ class LiveRunner:
     def set_agents(self, on: bool) -> None:
         """Play the home robots as agent processes (or in process again), from the start."""
         self.agents = bool(on)
+        self.load(self.scenario)
+
+    def set_perception(self, perception: str) -> None:
+        """The agents' perception ("model" or "vision": their own cameras, vision and Monte
+        Carlo localization, with their beliefs drawn), from the start."""
+        self.perception = perception
         self.load(self.scenario)
 
     def _close_match(self) -> None:
@@ -202,6 +211,7 @@ class LiveRunner:
             self._messages = [(t, d) for t, d in self._messages if now - t <= MESSAGE_SHOW_S]
             alpha = min(self._owed, 1.0) if self.playing else 1.0
             poses, ball = blend(self._prev, self._cur, alpha)
+            beliefs = getattr(self.match, "beliefs", None)
             return Frame(
                 self._cur,
                 poses,
@@ -209,6 +219,7 @@ class LiveRunner:
                 tuple(d for _, d in self._messages),
                 self.playing,
                 self.speed,
+                beliefs() if beliefs is not None else {},
             )
 
     def redraw(self) -> None:

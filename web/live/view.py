@@ -27,6 +27,7 @@ from playbook.io import PlaybookError
 from playbook.shipped import shipped_files
 from web.editor.state import EditorState
 from web.field_view import FieldView
+from web.live.beliefs import BeliefLayer
 from web.live.runner import Frame, LiveRunner
 from web.markers import BallMarker, RobotLook, RobotPool
 from web.markup import code, plain
@@ -292,12 +293,18 @@ class LiveView:
         self.agents.on_update(
             lambda e: e.client is not None and self._set_agents(self.agents.value)
         )
+        self.vision = gui.add_checkbox("Agents on their own vision and MCL", initial_value=False)
+        self.vision.on_update(lambda e: e.client is not None and self._set_vision())
+        self.show_beliefs = gui.add_checkbox("Show beliefs (particles, ellipse)",
+                                             initial_value=True)  # fmt: skip
+        self.show_beliefs.on_update(lambda e: e.client is not None and self._toggle_beliefs())
         self.status = gui.add_markdown("")
         self.roles = gui.add_markdown("")
         self.plot = ChaserPlot(gui)
         self.metrics = gui.add_markdown("")
         self.robots = RobotPool(server.scene, "/live/robots")
         self.ball = BallMarker(server.scene, "/live/ball", 0.1)
+        self.beliefs = BeliefLayer(server.scene, "/live/beliefs")
         self.ball.hide()
         self.lines = server.scene.add_line_segments(
             "/live/messages", np.zeros((1, 2, 3), dtype=np.float32), (255, 255, 255),
@@ -341,6 +348,22 @@ class LiveView:
         self.runner.set_agents(on)
         self._after_load()
         self.status.content = ""
+
+    def _set_vision(self) -> None:
+        """The agents on their own vision (which makes the home robots agent processes)."""
+        on = self.vision.value
+        self.status.content = "starting the agents on their own vision..." if on else ""
+        self.runner.perception = "vision" if on else "model"
+        if on and not self.agents.value:
+            self.agents.value = True
+        self.runner.set_agents(self.agents.value)
+        self._after_load()
+        self.status.content = ""
+
+    def _toggle_beliefs(self) -> None:
+        with self._lock:
+            self.beliefs.enabled = self.show_beliefs.value
+        self.runner.redraw()
 
     # Named methods rather than lambdas of self.runner: the runner is made after the panel.
     def runner_speed(self, value: float) -> None:
@@ -395,6 +418,8 @@ class LiveView:
                     self._field_view.draw(self.runner.scenario.field)
                 self.robots.show(robot_looks(snap, frame.poses))
                 self.ball.set(*frame.ball)
+                teams = {i: r.team for i, r in enumerate(snap.robots)}
+                self.beliefs.show(frame.beliefs, teams)
                 pts, cols = message_segments(snap, frame.poses, frame.messages)
                 if len(pts):
                     self.lines.points = pts
@@ -434,6 +459,7 @@ class LiveView:
             with self._server.atomic():
                 self.robots.hide()
                 self.ball.hide()
+                self.beliefs.hide()
                 self.lines.visible = False
         self._field_view.draw(self._state.playbook.field)
 
