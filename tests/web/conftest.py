@@ -104,3 +104,15 @@ def fresh_app(tmp_path) -> Iterator[object]:
 
 def pytest_configure(config) -> None:
     config.addinivalue_line("markers", "browser: drives the page in headless Chromium")
+
+
+@pytest.fixture
+def live_app(tmp_path):
+    """The editor app with its live view, on a free port, without a browser."""
+    from web.app import EditorApp
+
+    path = tmp_path / "pb.yaml"
+    shutil.copy(Path(__file__).parent / "data" / "edit_me.yaml", path)
+    a = EditorApp(str(path), port=0)
+    yield a
+    a.stop()

@@ -142,15 +142,6 @@ def test_live_switch_hides_the_editor(tmp_path):
         a.stop()
 
 
-@pytest.fixture
-def live_app(tmp_path):
-    path = tmp_path / "pb.yaml"
-    shutil.copy(DATA, path)
-    a = EditorApp(str(path), port=0)
-    yield a
-    a.stop()
-
-
 def test_live_scenario_of_the_playbook_being_edited_loads_and_plays_it(live_app):
     # The scenario checker looked for a file 'edited.yaml' before calling the injected loader.
     from web.live.view import EDITED

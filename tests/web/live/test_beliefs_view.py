@@ -2,18 +2,13 @@
 heading tick per particle, team colours) and the live view drawing it, toggled off and on."""
 
 import math
-import shutil
 from dataclasses import replace
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from coordination.sim.beliefs import RobotBelief
-from web.app import EditorApp
 from web.live.beliefs import BELIEF_COLOURS, ELLIPSE_POINTS, belief_segments, ellipse
-
-DATA = Path(__file__).parent.parent / "data" / "edit_me.yaml"
 
 
 def _belief(x, y, n=3):
@@ -47,17 +42,8 @@ def test_segments_hold_each_robots_ellipse_and_particle_ticks_in_its_team_colour
     assert tick[1, 0] - tick[0, 0] == pytest.approx(0.0, abs=1e-6) and tick[1, 1] > tick[0, 1]
 
 
-@pytest.fixture
-def app(tmp_path):
-    path = tmp_path / "pb.yaml"
-    shutil.copy(DATA, path)
-    a = EditorApp(str(path), port=0)
-    yield a
-    a.stop()
-
-
-def test_the_live_view_draws_the_beliefs_and_hides_them_on_the_toggle(app):
-    live = app.live
+def test_the_live_view_draws_the_beliefs_and_hides_them_on_the_toggle(live_app):
+    live = live_app.live
     live.show()
     frame = replace(live.runner.frame(), beliefs={0: _belief(-1.0, 0.0), 1: _belief(1.0, 1.0)})
     live._on_frame(frame)
