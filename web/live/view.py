@@ -293,11 +293,7 @@ class LiveView:
         self.agents.on_update(
             lambda e: e.client is not None and self._set_agents(self.agents.value)
         )
-        self.vision = gui.add_checkbox("Agents on their own vision and MCL", initial_value=False)
-        self.vision.on_update(lambda e: e.client is not None and self._set_vision())
-        self.show_beliefs = gui.add_checkbox("Show beliefs (particles, ellipse)",
-                                             initial_value=True)  # fmt: skip
-        self.show_beliefs.on_update(lambda e: e.client is not None and self._toggle_beliefs())
+        self._add_belief_controls(gui)
         self.status = gui.add_markdown("")
         self.roles = gui.add_markdown("")
         self.plot = ChaserPlot(gui)
@@ -348,6 +344,13 @@ class LiveView:
         self.runner.set_agents(on)
         self._after_load()
         self.status.content = ""
+
+    def _add_belief_controls(self, gui: viser.GuiApi) -> None:
+        self.vision = gui.add_checkbox("Agents on their own vision and MCL", initial_value=False)
+        self.vision.on_update(lambda e: e.client is not None and self._set_vision())
+        self.show_beliefs = gui.add_checkbox("Show beliefs (particles, ellipse)",
+                                             initial_value=True)  # fmt: skip
+        self.show_beliefs.on_update(lambda e: e.client is not None and self._toggle_beliefs())
 
     def _set_vision(self) -> None:
         """The agents on their own vision (which makes the home robots agent processes)."""
