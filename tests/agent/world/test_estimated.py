@@ -4,6 +4,7 @@ estimate converging on a robot standing on one, the ball seen, the belief on the
 import math
 
 import numpy as np
+import pytest
 
 from agent.platform.base import HeadRequest, SensorFrame
 from agent.platform.sim_camera import SimCamera
@@ -25,8 +26,8 @@ def test_the_start_prior_lies_on_the_sidelines_of_the_own_half_facing_in():
     assert 100 < (p[:, 1] > 0).sum() < 300  # both sidelines
 
 
-def _run(frames: int):
-    cam = SimCamera(NAO2008, 0, rng=np.random.default_rng(1))
+def _run(frames: int, side: int = 0):
+    cam = SimCamera(NAO2008, side, rng=np.random.default_rng(1))
     per = EstimatedPerception(cam, np.random.default_rng(2))
     seen = []
     for k in range(frames):
@@ -37,8 +38,9 @@ def _run(frames: int):
     return per, seen
 
 
-def test_a_robot_on_the_sideline_localizes_from_its_camera_and_sees_the_ball():
-    per, seen = _run(30)
+@pytest.mark.parametrize("side", [0, 1])  # the away team sees the goals' colours swapped
+def test_a_robot_on_the_sideline_localizes_from_its_camera_and_sees_the_ball(side):
+    per, seen = _run(30, side)
     x, y, h = per.belief.pose.pose
     # Independent bound: a tenth of the 3 m half length along x, and well under the 4 m
     # between the two sideline hypotheses across.
