@@ -59,3 +59,32 @@ def test_the_live_view_draws_the_beliefs_and_hides_them_on_the_toggle(live_app):
     assert live.beliefs.drawn == 2
     live._on_frame(replace(frame, beliefs={}))  # a match without beliefs draws none
     assert live.beliefs.drawn == 0 and not live.beliefs._points.visible
+
+
+SHORT = """\
+format: 1
+name: vision-live
+seed: 2
+match: {minutes: 0.2, initial_seconds: 1.0}
+teams:
+  home: {playbook: nbites2008, players: [1, 2]}
+  away: {policy: simple, players: 2}
+"""
+
+
+def test_the_live_runner_hands_the_agents_beliefs_to_the_view():
+    from coordination.sim import scenario as scenarios
+    from web.live.runner import LiveRunner
+
+    frames = []
+    runner = LiveRunner(scenarios.loads(SHORT, "<vision-live>"), frames.append, threaded=False)
+    try:
+        runner.agents = True
+        runner.set_perception("vision")
+        for _ in range(6):
+            runner.step()
+        beliefs = frames[-1].beliefs
+        assert sorted(beliefs) == [0, 1]  # both home agents, by robot index
+        assert all(b.particles.shape == (50, 3) for b in beliefs.values())
+    finally:
+        runner.stop()
