@@ -103,6 +103,10 @@ def main(argv: list[str] | None = None) -> int:
     if platform == "sim" and args.world is None:
         print("playbook agent: --platform sim needs --world HOST:PORT", file=sys.stderr)
         return 2
+    if args.perception == "vision" and platform != "sim":
+        print("playbook agent: --perception vision is for a simulated world (--world); on a "
+              "Nao the cameras are not wired into the agent yet", file=sys.stderr)  # fmt: skip
+        return 2
     try:
         if platform == "lola":
             return _on_lola(args, playbook)

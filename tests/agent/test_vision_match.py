@@ -81,3 +81,14 @@ def test_each_agents_last_belief_is_kept_for_the_live_view(vision_match):
         assert b.particles.shape == (50, 3)
         assert abs(b.pose[0]) < 3.7 and abs(b.pose[1]) < 2.7  # on the carpet
         assert b.covariance_xy[0][0] >= 0.0 and b.covariance_xy[1][1] >= 0.0
+
+
+def test_an_agent_on_a_nao_refuses_vision_perception(tmp_path, capsys):
+    from agent.commands import agent
+    from playbook.export import export_source
+
+    module = tmp_path / "team.py"
+    module.write_text(export_source(scenarios.loads(SHORT).teams[0].playbook, "t"), "utf-8")
+    argv = ["--team", "1", "--player", "2", "--playbook", str(module), "--perception", "vision"]
+    assert agent.main(argv) == 2
+    assert "simulated world" in capsys.readouterr().err
