@@ -86,6 +86,7 @@ def main(argv: list[str] | None = None) -> int:
         core = GameControllerCore(GCConfig(
             teams=teams, players_per_team=args.players, half_seconds=args.half_seconds,
             penalty_seconds=args.penalty_seconds, budget=args.budget,
+            penalties_expire=not args.driven,  # driven: the simulated referee lets them back
         ))  # fmt: skip
         ports = dict(zip(teams, args.team_port, strict=True)) if args.team_port else None
         server = GameControllerServer(

@@ -34,13 +34,17 @@ class CommandError(ValueError):
 @dataclass(frozen=True)
 class GCConfig:
     """teams: the two team numbers, the first kicks off the first half. half_seconds: a
-    half's playing time. penalty_seconds: how long a penalised robot stays off."""
+    half's playing time. penalty_seconds: how long a penalised robot stays off.
+    penalties_expire: False when a referee outside (a simulated match's) lets every robot
+    back itself, ``unpenalise``; its own timer can run out a frame earlier, or before a
+    penalty it extended."""
 
     teams: tuple[int, int] = (1, 2)
     players_per_team: int = 5
     half_seconds: int = 600
     penalty_seconds: int = 45
     budget: int = DEFAULT_BUDGET
+    penalties_expire: bool = True
 
     def __post_init__(self) -> None:
         if len(self.teams) != 2 or self.teams[0] == self.teams[1]:
@@ -74,6 +78,8 @@ class GameControllerCore:
             self.secs_remaining = max(0.0, self.secs_remaining - dt)
             if self.secs_remaining <= 0.0:
                 self._finish()
+        if not self.config.penalties_expire:
+            return
         for key, (_, until) in list(self.penalties.items()):
             if until <= now:
                 del self.penalties[key]

@@ -61,6 +61,18 @@ def test_penalties_count_down_and_end():
         c.command("penalise 9")
 
 
+def test_driven_by_a_referee_a_penalty_lasts_until_it_lets_the_robot_back():
+    # The simulated referee extends a penalty, or ends it a frame after the timer would:
+    # its unpenalise must find the robot still penalised (a 2-minute match stopped on this).
+    c = core(penalty_seconds=45, penalties_expire=False)
+    c.command("penalise 3 4")
+    c.advance(50.0)
+    p = c.data().team(4).player(3)
+    assert p.penalty is Penalty.MANUAL and p.secs_till_unpenalised == 0
+    c.command("unpenalise 3 4")
+    assert c.data().team(4).player(3).penalty is Penalty.NONE
+
+
 def test_budget_is_counted_in_ready_set_and_playing_only():
     c = core(budget=10)
     c.count_message(17)  # INITIAL: not counted
