@@ -67,7 +67,7 @@ def parser() -> argparse.ArgumentParser:
                    help="--perception vision: camera frames per second (at most one per frame)")  # fmt: skip
     p.add_argument("--log", metavar="FILE", help="write a per-frame log (msgpack) to FILE")
     p.add_argument("--frame-delay-s", type=real(0.0, 10.0, what="seconds"), default=0.0,
-                   help="with --world: hold each frame's answer back this long (a slow robot)")
+                   help="with --world: hold each frame's answer back this long (a slow robot)")  # fmt: skip
     p.add_argument("--wait-s", type=real(0.0, what="seconds"), default=10.0,
                    help="with --world: how long to wait for packets the world announced")  # fmt: skip
     return p
