@@ -9,6 +9,10 @@ own ``playbook agent`` process.
   through the scenario's network model (the match's ``Network``: loss, latency, budget,
   breakdowns, deaf and mute robots) and on to the receivers' UDP ports; the relay also mirrors
   each to the GameController's team port, where it counts the budget.
+- Perception (``ProcessMatchConfig.perception``): the simulator's perception model's percept
+  in each frame message, or "vision": ahead of each frame every agent gets a ``look`` with
+  what its camera needs of the truth (``coordination.sim.beliefs``), renders and sees on its
+  own, and answers with its belief, which the world measures against the truth.
 - Lockstep: each side waits until it holds what the other announced, so the same seed gives
   the same report. A slow agent is waited for ``agent_wait_s``, then counted late (its last
   decision stands). An agent that dies is reported with the tail of its stderr and taken off
