@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
 from typing import ClassVar, Protocol
 
 from playbook import runtime
@@ -134,6 +134,22 @@ class Samples:
 
 
 @dataclass(frozen=True)
+class TeamSamples(Samples):
+    """A sub-role's share of its formation's whole-team samples (fedit2's model): each of the
+    formation's samples places the ball and every robot, and this sub-role stands where the
+    samples put it. The formation is named so the file says where the numbers live; the
+    loader copies this sub-role's column of them into ``samples``. Every sub-role of one
+    formation has the same ball positions, so they share one triangulation."""
+
+    formation: str = ""
+    kind: ClassVar[str] = "team_samples"
+
+    @cached_property
+    def triangulation(self) -> Triangulation:
+        return _shared_triangulation(tuple(s.ball for s in self.samples))
+
+
+@dataclass(frozen=True)
 class Triangulation:
     triangles: tuple[tuple[int, int, int], ...]
     edges: tuple[tuple[int, int], ...]
@@ -166,6 +182,13 @@ def triangulate(points: tuple[Point, ...]) -> Triangulation:
     return Triangulation(triangles, edges)  # type: ignore[arg-type]
 
 
+@lru_cache(maxsize=64)
+def _shared_triangulation(points: tuple[Point, ...]) -> Triangulation:
+    """One Delaunay for the sub-roles of a formation's team samples, whose balls are the
+    same points."""
+    return triangulate(points)
+
+
 @dataclass(frozen=True)
 class Path:
     """Waypoints walked at ``speed`` m/s by a roaming searcher, from game time 0: a closed
@@ -194,7 +217,7 @@ class Mirror:
 
 
 POSITION_TYPES: dict[str, type] = {
-    m.kind: m for m in (FixedPoint, BallOffset, Samples, Path, Mirror)
+    m.kind: m for m in (FixedPoint, BallOffset, Samples, TeamSamples, Path, Mirror)
 }
 
 

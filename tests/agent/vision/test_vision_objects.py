@@ -1,6 +1,7 @@
 """Each stage of the pipeline on rendered and hand-made frames."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -8,14 +9,14 @@ from vision_kit import CLEAN, H, W, level_camera, paint, view
 
 from agent.vision.ball import find_ball
 from agent.vision.camera import planar_pose
-from agent.vision.colors import Color
+from agent.vision.colors import Color, lut
 from agent.vision.goals import Certainty, _last_good, find_posts
-from agent.vision.lines import create_lines, find_lines, make_line, pairs
+from agent.vision.lines import create_lines, extend_lines, find_lines, make_line, pairs
 from agent.vision.params import VisionParams
 from agent.vision.process import Vision, process
 from agent.vision.render import Effects, Scene, SceneRobot
 from agent.vision.scan import runs, scan
-from agent.vision.table import shipped_table
+from agent.vision.table import ColorTable, shipped_table
 
 P = VisionParams()
 T = shipped_table()
@@ -118,9 +119,22 @@ def test_ball_cut_by_the_frame_is_fitted_as_a_circle():
 
 
 def test_last_good_stops_at_the_bad_limit():
-    good = np.array([1, 1, 0, 1, 0, 0, 1, 1], dtype=bool)
-    assert _last_good(good, 3) == 3  # the third bad pixel is at 5: last good before it is 3
-    assert _last_good(good, 1) == 1
+    # A table that makes Y = 100 yellow and everything else undefined, and one column of a
+    # frame: yellow but for rows 40, 200 and 201 (the path runs past the first piece
+    # classified, 128 px).
+    data = ColorTable.empty().data.copy()
+    data[100 >> 1] = Color.YELLOW
+    table = ColorTable(data)
+    frame = np.zeros((300, 2, 2), dtype=np.uint8)
+    frame[:, 0, 0] = 100
+    frame[[40, 200, 201], 0, 0] = 0
+    member = lut({Color.YELLOW})
+    rows, cols = np.arange(300), np.zeros(300, dtype=int)
+    assert _last_good(frame, table, member, rows, cols, 3) == 199  # the third bad one is 201
+    assert _last_good(frame, table, member, rows, cols, 1) == 39
+    assert _last_good(frame, table, member, rows, cols, 4) == 299  # never stopped
+    assert _last_good(frame, table, member, rows[40:], cols[40:], 1) == -1
+    assert _last_good(frame, table, member, rows[::-1], cols, 2) == 97  # up from 299: row 202
 
 
 def test_both_posts_of_the_goal_ahead_with_sides_and_distances():
@@ -204,7 +218,7 @@ def test_box_corners_found_and_identified_with_a_post():
     res = process(r.frame, r.camera)
     names = {n for c in res.corners for n in c.candidates}
     assert res.corners, "no corner found"
-    assert "box_front_own/box_left_own" in names or "goal_line_own/box_left_own" in names
+    assert "own_goal_area_front_plus_y" in names or "own_goal_area_goal_line_plus_y" in names
 
 
 def test_centre_circle_chords_make_the_vision_drop_corners():
@@ -252,3 +266,43 @@ def test_process_takes_a_bare_pose_and_rejects_a_bad_frame():
     assert process(r.frame, r.camera.pose).ball is not None
     with pytest.raises(ValueError):
         process(r.frame[:, :5], r.camera.pose)
+
+
+def test_grow_is_the_eight_connected_dilation():
+    from scipy import ndimage
+
+    from agent.vision.ball import grow
+
+    rng = np.random.default_rng(7)
+    for _ in range(50):
+        mask = rng.random(tuple(rng.integers(1, 25, 2))) < 0.1
+        for k in (1, 2, 3):
+            want = ndimage.binary_dilation(mask, structure=np.ones((3, 3), bool), iterations=k)
+            assert np.array_equal(grow(mask, k), want)
+
+
+def test_goalie_extends_an_upright_line_along_its_white_tape():
+    # White tape 6 px wide from row 150 to 349 on green; the line was found from rows 220-280
+    # only. Traced every 4 px while the pixel is white with green 5 px to a side, it reaches
+    # within a step of both ends of the tape and no further.
+    m = np.zeros((480, 640), dtype=int)
+    m[150:350, 300:306] = 1
+    frame = paint(m, ["carpet", "line"])
+    ys = np.arange(220.0, 281.0, 12.0)
+    line = make_line(np.full(len(ys), 303.0), ys)
+    (out,) = extend_lines(frame, T, [line], replace(P, goalie=True), None)
+    assert 150 <= out.ys.min() < 154 and 346 <= out.ys.max() < 350
+    up, down = np.arange(216.0, 149.0, -4.0), np.arange(284.0, 350.0, 4.0)
+    assert sorted(out.ys) == sorted([*ys, *up, *down])
+    flat = make_line(np.arange(100.0, 160.0, 12.0), np.full(5, 200.0))
+    assert extend_lines(frame, T, [flat], P, None) == [flat]  # not upright: left alone
+
+
+def test_post_edge_fit_is_least_squares_and_survives_one_row():
+    from agent.vision.goals import _line_fit
+
+    # Points on column = 0.5 * row + 3 (hand-computed): the fit gives that line back.
+    rows = np.array([10.0, 12.0, 14.0, 20.0])
+    assert _line_fit(rows, 0.5 * rows + 3.0) == pytest.approx((0.5, 3.0))
+    # Every sample on one row: level through the mean column rather than a division by zero.
+    assert _line_fit(np.full(3, 7.0), np.array([1.0, 2.0, 6.0])) == (0.0, 3.0)
