@@ -53,7 +53,7 @@ class _GameController:
         g = gamecontroller_settings(scenario, teams)
         self.core = GameControllerCore(GCConfig(
             teams=TEAM_NUMBERS, players_per_team=g["players"], half_seconds=g["half_seconds"],
-            penalty_seconds=g["penalty_seconds"], budget=g["budget"],
+            penalty_seconds=g["penalty_seconds"], budget=g["budget"], penalties_expire=False,
         ))  # fmt: skip
         self.packets: list[bytes] = []
         self.heard: list[int] = []  # team numbers of the packets sent since the last frame
