@@ -30,12 +30,16 @@ deciders|coordination/deciders.py|tests/coordination/test_deciders.py tests/coor
 chase_time|coordination/chase_time.py|tests/coordination/test_chase_time.py tests/coordination/test_chase_time_oracle.py
 situational|coordination/situational.py|tests/coordination/test_situational.py tests/coordination/test_situational_oracle.py
 assignment|coordination/assignment.py|tests/coordination/test_assignment.py tests/coordination/test_assignment_oracle.py
+send_policy|coordination/send_policy.py|tests/coordination/test_send_policy.py
+teammates|coordination/teammates.py|tests/coordination/test_teammates.py tests/coordination/brain/test_mates.py
+team_ball|coordination/team_ball.py|tests/coordination/test_team_ball.py
+mates|coordination/brain/mates.py|tests/coordination/brain/test_mates.py
 network|coordination/sim/network.py|tests/coordination/sim/test_network.py tests/coordination/sim/test_network_rates.py tests/coordination/sim/test_network_exact.py
 referee|coordination/sim/referee.py|tests/coordination/sim/test_sim_referee.py tests/coordination/sim/test_referee_box.py tests/coordination/sim/test_referee_script.py
-runtime|playbook/runtime.py|tests/playbook/test_runtime.py tests/playbook/test_runtime_oracle.py|tests/playbook/test_runtime.py::test_runtime_imports_only_math
+runtime|playbook/runtime.py|tests/playbook/test_runtime.py tests/playbook/test_runtime_oracle.py tests/playbook/test_evaluate.py|tests/playbook/test_runtime.py::test_runtime_imports_only_math
 positions|playbook/positions.py|tests/playbook/test_positions.py tests/playbook/test_positions_oracle.py
 export_emit|playbook/export/literals.py playbook/export/conditions_code.py playbook/export/positions_code.py|tests/playbook/export/test_export_oracle.py tests/playbook/export/test_export_emitters.py tests/playbook/export/test_export_structure.py tests/playbook/export/test_export_injection.py tests/playbook/export/test_export_agreement.py|tests/playbook/export/test_export_structure.py::test_export_is_byte_identical_across_processes tests/playbook/export/test_export_agreement.py::test_shipped_playbook_agrees
-export_codegen|playbook/export/codegen.py playbook/export/static.py|tests/playbook/export/test_export_structure.py tests/playbook/export/test_export_injection.py tests/playbook/export/test_export_agreement.py tests/playbook/export/test_export_emitters.py|tests/playbook/export/test_export_structure.py::test_export_is_byte_identical_across_processes tests/playbook/export/test_export_agreement.py::test_shipped_playbook_agrees
+export_codegen|playbook/export/codegen.py|tests/playbook/export/test_export_structure.py tests/playbook/export/test_export_injection.py tests/playbook/export/test_export_agreement.py tests/playbook/export/test_export_emitters.py|tests/playbook/export/test_export_structure.py::test_export_is_byte_identical_across_processes tests/playbook/export/test_export_agreement.py::test_shipped_playbook_agrees
 EOF
 )
 

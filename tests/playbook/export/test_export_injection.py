@@ -31,6 +31,13 @@ from playbook.positions import BallOffset, FixedPoint, Mirror
 
 MARKER = "PWNED_MARKER"
 
+
+def plain_id(value: str) -> str:
+    """A test id of letters, digits and '_' only: mutmut selects tests by id in-process and
+    does not find ids that carry the escapes ``ascii()`` writes."""
+    return "".join(ch if ch.isalnum() and ch.isascii() else "_" for ch in ascii(value))[:40]
+
+
 HOSTILE_NAMES = [
     f"x'); import os; os.system('touch {MARKER}') #",
     f"__import__('os').system('touch {MARKER}')",
@@ -98,7 +105,7 @@ def assert_harmless(source: str, tmp_path) -> None:
 
 
 @pytest.mark.parametrize("where", ["strategy", "formation", "role", "sub", "other"])
-@pytest.mark.parametrize("bad", HOSTILE_NAMES, ids=ascii)
+@pytest.mark.parametrize("bad", HOSTILE_NAMES, ids=plain_id)
 def test_hostile_names_are_refused(where, bad):
     with pytest.raises(ValueError, match="is not a name"):
         export_source(tiny(**{where: bad}), "x.yaml")
@@ -130,7 +137,7 @@ HOSTILE_TEXT = [
 ]
 
 
-@pytest.mark.parametrize("text", HOSTILE_TEXT, ids=ascii)
+@pytest.mark.parametrize("text", HOSTILE_TEXT, ids=plain_id)
 def test_hostile_free_text_is_escaped(text, tmp_path):
     pb = replace(tiny(), name=text, field=replace(NAO2008, name=text))
     source = export_source(pb, text)

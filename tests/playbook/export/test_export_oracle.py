@@ -122,3 +122,12 @@ def test_tuple_packed_fills_lines_to_92_characters():
     # 90 long and a 31st would need 90 + 1 + 2 = 93, so 31 items make two lines.
     packed = lit.tuple_packed(["1"] * 31)
     assert packed == "(\n    " + "1, " * 29 + "1,\n    1,\n)"
+
+
+@pytest.mark.parametrize(
+    "literal", [lit.name_literal, lit.text_literal, lit.safe_comment_text], ids=lambda f: f.__name__
+)
+def test_text_that_is_not_text_is_refused_with_its_place(literal):
+    # The label names the place in the playbook, so it must reach the message.
+    with pytest.raises(ValueError, match=r"^roles\.lead\.title: expected text, got int$"):
+        literal(5, "roles.lead.title")
