@@ -36,7 +36,7 @@ team_ball|coordination/team_ball.py|tests/coordination/test_team_ball.py
 mates|coordination/brain/mates.py|tests/coordination/brain/test_mates.py
 network|coordination/sim/network.py|tests/coordination/sim/test_network.py tests/coordination/sim/test_network_rates.py tests/coordination/sim/test_network_exact.py
 referee|coordination/sim/referee.py|tests/coordination/sim/test_sim_referee.py tests/coordination/sim/test_referee_box.py tests/coordination/sim/test_referee_script.py
-runtime|playbook/runtime.py|tests/playbook/test_runtime.py tests/playbook/test_runtime_oracle.py tests/playbook/test_evaluate.py|tests/playbook/test_runtime.py::test_runtime_imports_only_math
+runtime|playbook/runtime.py|tests/playbook/test_runtime.py tests/playbook/test_runtime_oracle.py tests/playbook/test_runtime_selection.py tests/playbook/test_evaluate.py|tests/playbook/test_runtime.py::test_runtime_imports_only_math
 positions|playbook/positions.py|tests/playbook/test_positions.py tests/playbook/test_positions_oracle.py
 export_emit|playbook/export/literals.py playbook/export/conditions_code.py playbook/export/positions_code.py|tests/playbook/export/test_export_oracle.py tests/playbook/export/test_export_emitters.py tests/playbook/export/test_export_structure.py tests/playbook/export/test_export_injection.py tests/playbook/export/test_export_agreement.py|tests/playbook/export/test_export_structure.py::test_export_is_byte_identical_across_processes tests/playbook/export/test_export_agreement.py::test_shipped_playbook_agrees
 export_codegen|playbook/export/codegen.py|tests/playbook/export/test_export_structure.py tests/playbook/export/test_export_injection.py tests/playbook/export/test_export_agreement.py tests/playbook/export/test_export_emitters.py|tests/playbook/export/test_export_structure.py::test_export_is_byte_identical_across_processes tests/playbook/export/test_export_agreement.py::test_shipped_playbook_agrees
@@ -72,7 +72,7 @@ run_module() {
       echo "scripts/mutation.sh: no earlier run of $name to take the survivors from" >&2
       return 2
     fi
-    rerun=$(awk -F': ' '{ sub(/^ +/, "", $1) } $2 == "survived" || $2 == "no tests" || $2 == "suspicious" { print $1 }' "$work/results.txt")
+    rerun=$(awk -F': ' '{ sub(/^ +/, "", $1) } $2 == "survived" || $2 == "no tests" || $2 == "suspicious" || $2 == "not checked" { print $1 }' "$work/results.txt")
     if [ -z "$rerun" ]; then
       echo "scripts/mutation.sh: no survivors of $name to run again" >&2
       "$ROOT/.venv/bin/python" scripts/mutation_score.py "$name" "$work" docs/testing.md
