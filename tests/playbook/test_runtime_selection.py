@@ -11,8 +11,15 @@ import pytest
 from playbook import runtime
 
 STATES = ("INITIAL", "READY", "SET", "PLAYING", "FINISHED")
-OK = dict(ball_x=0.0, ball_y=0.0, game_state="PLAYING", field_players=0, since_kickoff=0.0,
-          ball_lost_for=0.0, game_time=0.0)  # fmt: skip
+OK = dict(
+    ball_x=0.0,
+    ball_y=0.0,
+    game_state="PLAYING",
+    field_players=0,
+    since_kickoff=0.0,
+    ball_lost_for=0.0,
+    game_time=0.0,
+)
 
 
 def check(**changes):
@@ -31,8 +38,10 @@ def test_the_edges_of_a_good_situation_are_accepted():
         (dict(ball_y=math.inf), "ball_y must be a finite number of metres or seconds"),
         (dict(game_time=-math.inf), "game_time must be a finite number of metres or seconds"),
         (dict(ball_y=math.nan, game_time=math.nan), "ball_y must be a finite"),  # the first bad
-        (dict(game_state="PAUSED"), "game_state must be one of INITIAL, READY, SET, PLAYING, "
-                                    "FINISHED"),  # fmt: skip
+        (
+            dict(game_state="PAUSED"),
+            "game_state must be one of INITIAL, READY, SET, PLAYING, FINISHED",
+        ),
         (dict(field_players=-1), "field_players must be >= 0"),
         (dict(since_kickoff=-0.1), "since_kickoff must be >= 0 seconds"),
         (dict(since_kickoff=math.nan), "since_kickoff must be >= 0 seconds"),
@@ -93,8 +102,12 @@ TABLES = (
         "Q": (lambda n: (("A", None),)[:n], False, None),
         "P": (lambda n: (("A", None),)[:n], False, ("G", "pinned_keeper")),
     },
-    {"A": _role("lead"), "B": _role("not this one"), "C": _role("not this one"),
-     "G": _role("keeper")},  # fmt: skip
+    {
+        "A": _role("lead"),
+        "B": _role("not this one"),
+        "C": _role("not this one"),
+        "G": _role("keeper"),
+    },
     {
         # position model, heading function, its angle, avoid the own goal box
         "lead": (lambda bx, by, t: (bx - 1.0, by + t), runtime.heading_fixed, 0.5, False),
