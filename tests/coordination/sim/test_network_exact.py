@@ -143,3 +143,12 @@ def test_arrival_is_latency_plus_the_fourth_draw_of_the_link():
     assert network.send(1, 2.0, b"m")
     assert network.deliver(arrival - 1e-9) == []
     assert [d.sender for d in network.deliver(arrival + 1e-9)] == [1]
+
+
+def test_the_default_game_is_one_ten_minute_half():
+    # SPL rules: a half lasts 10 minutes; budget time counts to its end and never below zero.
+    default = Network(NetworkConfig(), np.random.default_rng(0), (1, 2))
+    assert default.seconds_left(0.0) == 600.0
+    assert default.seconds_left(599.5) == 0.5
+    assert default.seconds_left(650.0) == 0.0
+    assert net(game_seconds=90.0).seconds_left(30.0) == 60.0
