@@ -32,7 +32,7 @@ situational|coordination/situational.py|tests/coordination/test_situational.py t
 assignment|coordination/assignment.py|tests/coordination/test_assignment.py tests/coordination/test_assignment_oracle.py
 send_policy|coordination/send_policy.py|tests/coordination/test_send_policy.py
 teammates|coordination/teammates.py|tests/coordination/test_teammates.py tests/coordination/test_teammates_oracle.py tests/coordination/brain/test_mates.py
-team_ball|coordination/team_ball.py|tests/coordination/test_team_ball.py
+team_ball|coordination/team_ball.py|tests/coordination/test_team_ball.py tests/coordination/test_team_ball_oracle.py
 mates|coordination/brain/mates.py|tests/coordination/brain/test_mates.py
 network|coordination/sim/network.py|tests/coordination/sim/test_network.py tests/coordination/sim/test_network_rates.py tests/coordination/sim/test_network_exact.py
 referee|coordination/sim/referee.py|tests/coordination/sim/test_sim_referee.py tests/coordination/sim/test_referee_box.py tests/coordination/sim/test_referee_script.py
