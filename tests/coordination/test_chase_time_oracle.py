@@ -143,3 +143,19 @@ def test_bad_inputs_say_what_is_wrong():
         ValueError, match="^chase_time needs finite pose, ball and goal coordinates$"
     ):
         t((0.0, 0.0, math.nan), (1.0, 0.0))
+
+
+@pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf])
+@pytest.mark.parametrize("where", range(7), ids=["x", "y", "theta", "bx", "by", "gx", "gy"])
+def test_each_coordinate_is_checked(where, bad):
+    values = [0.0, 0.0, 0.0, 1.0, 0.0, 4.5, 0.0]
+    values[where] = bad
+    x, y, th, bx, by, gx, gy = values
+    with pytest.raises(ValueError, match="^chase_time needs finite pose, ball and goal"):
+        t((x, y, th), (bx, by), goal=(gx, gy))
+
+
+def test_huge_finite_coordinates_are_not_refused():
+    # Their sum overflows to inf, but every coordinate is finite: the walk alone is then
+    # beyond any float, so the time is inf, not an error.
+    assert t((1e308, 1e308, 0.0), (-1e308, 0.0), goal=(1e308, 0.0)) == math.inf
