@@ -12,8 +12,11 @@ from coordination.situational import (
     backup_position,
     ball_lost,
     comm_breakdown,
+    fail_safe_should_chase,
     goalie_should_chase,
     outside_circle,
+    zone_owner,
+    zone_should_chase,
 )
 from playbook.field import SPL
 
@@ -66,3 +69,30 @@ def test_zero_is_a_valid_time_and_margin():
         goalie_should_chase(ball, SPL, field_player_claims_chaser=False, near_margin=0.0) is False
     )
     assert goalie_should_chase(ball, SPL, field_player_claims_chaser=False, near_margin=0.5) is True
+
+
+def test_zone_keep_margin_edges():
+    # Ball 0.5 m from player 2's backup position, farther from 3's: 2 owns it; 3, chasing,
+    # keeps it exactly when its distance is 2's plus the margin.
+    ball = (backup_position(2, SPL)[0], 0.5)
+    gap = math.dist(ball, backup_position(3, SPL)) - 0.5
+    assert zone_should_chase(3, ball, [2, 3], SPL, chasing=True, keep_margin_m=gap)
+    assert not zone_should_chase(3, ball, [2, 3], SPL, chasing=True, keep_margin_m=gap - 1e-9)
+    assert not zone_should_chase(3, ball, [2, 3], SPL, chasing=False, keep_margin_m=gap)
+    # No margin at all is allowed: only the zone's owner chases.
+    assert not zone_should_chase(3, ball, [2, 3], SPL, chasing=True, keep_margin_m=0.0)
+    with pytest.raises(ValueError, match=r"^keep_margin_m must be >= 0, got -0.1$"):
+        zone_should_chase(3, ball, [2, 3], SPL, chasing=True, keep_margin_m=-0.1)
+
+
+def test_the_zone_fail_safe_hands_on_whether_the_robot_chases():
+    # Players 3 and 4 stand mirrored in y, so the centre spot is exactly as far from both: 3
+    # owns it (the lower number), and 4 keeps it only when it is already chasing it.
+    assert fail_safe_should_chase("zones", 4, (0.0, 0.0), [3, 4], SPL, chasing=True)
+    assert not fail_safe_should_chase("zones", 4, (0.0, 0.0), [3, 4], SPL, chasing=False)
+    assert fail_safe_should_chase("zones", 3, (0.0, 0.0), [3, 4], SPL, chasing=False)
+
+
+def test_a_zone_needs_a_player():
+    with pytest.raises(ValueError, match=r"^zone_owner needs at least one player$"):
+        zone_owner((0.0, 0.0), [], SPL)
