@@ -39,7 +39,7 @@ from coordination.brain.mates import Heard, Teammates
 from coordination.brain.plan import LibraryPlaybook, PlanAnswer, PlaybookSource
 from coordination.brain.skills import BallSkills
 from coordination.chase_time import chase_time, is_lined_up
-from coordination.deciders import INCUMBENT_DEFENDER, get_decider
+from coordination.deciders import INCUMBENT_DEFENDER, KEEPS_CLAIM, configured_decider
 from coordination.messages import NO_SLOT, Decoder, TeamMessage
 from coordination.roles import Candidate, DefenderCandidate, decide_defender, incumbent_claim
 from coordination.send_policy import (
@@ -70,6 +70,8 @@ from playbook.situation import Situation
 
 GOALIE = "GOALIE"
 BACKUP = "BACKUP"  # the fail-safe role; the wire carries it as OTHER
+# A robot that has not decided for this long (s) was off the field (penalised).
+RESUME_AFTER_S = 1.0
 # A target this close to the ball means "play the ball" (chase): the on-ball slot of a
 # chase_time formation, a ball_offset sub-role with no offset.
 ON_BALL_M = 0.05
@@ -124,8 +126,17 @@ class PlaybookBrain:
         # The goalie's number, when the playbook plans a goalie.
         self._goalie = self.playbook.goalie_number
         self.is_goalie = number == self._goalie
-        self._decider = get_decider(self.config.decider)
+        self._decider = configured_decider(
+            self.config.decider, handover_margin_s=self.config.handover_margin_s,
+            handover_ratio=self.config.handover_ratio, claim_hold_s=self.config.claim_hold_s,
+            claim_order_s=self.config.claim_order_s,
+        )  # fmt: skip
         self._incumbent_defender = self.config.decider in INCUMBENT_DEFENDER
+        self._keeps_claim = self.config.decider in KEEPS_CLAIM
+        self._claim = False  # it holds the on-ball slot of a chase_time formation
+        self._was_claim = False  # it called the ball after its last decision
+        self._claim_since = math.inf  # when its current call began
+        self._decided_at = math.inf  # when it last decided
         self._send_policy = get_send_policy(self.config.send_policy)
         self._sent: TeamMessage | None = None  # the last message sent, and when (below)
         self._sent_at: tuple[float, ...] = ()
@@ -197,7 +208,7 @@ class PlaybookBrain:
             chase_time_s=self._chase_time,
             distance_to_own_goal_m=math.dist((x, y), self._own_goal),
             role=d.role if d is not None else "NONE",
-            calling=d.chasing if d is not None else False,
+            calling=self._calls(d),
             fallen=p.fallen,
             sequence=self._sequence,
             target_field=d.target[:2] if d is not None else None,
@@ -205,6 +216,13 @@ class PlaybookBrain:
             lined_up=self._lined_up,
             slot=self._slot,
         )
+
+    def _calls(self, d: Decision | None) -> bool:
+        """Whether it calls the ball: it plays it, or (a team that keeps the claim) it holds
+        the CHASER slot while the ball is where it may not play it."""
+        if d is None:
+            return False
+        return d.chasing or (self._keeps_claim and self._claim)
 
     def sent(self, msg: TeamMessage, now: float) -> None:
         """``msg`` left this robot at ``now``: what teammates now believe of it."""
@@ -225,14 +243,14 @@ class PlaybookBrain:
             return False
         x, y, _ = p.pose
         ball = p.ball if math.isfinite(p.ball_age) else None
-        current = Said(d.role, d.chasing, self._slot, ball, (x, y))
+        current = Said(d.role, self._calls(d), self._slot, ball, (x, y))
         last = None
         if self._sent is not None:
             m = self._sent
             since = g.now - self._sent_at[-1]
             last = Said(m.role, m.calling, m.slot, reported_ball(m), predicted_pose(m, since)[:2])
         since_sent = self._sent_at[-1] if self._sent_at else -math.inf
-        conflict = d.chasing and any(
+        conflict = self._calls(d) and any(
             h.msg.calling and h.at > since_sent
             for h in self.mates.recent(g.now, g.active, self._dead_period(g)).values()
         )
@@ -281,6 +299,17 @@ class PlaybookBrain:
 
     def decide(self, p: Perceived, g: GameInfo) -> Decision:
         cfg = self.config
+        self._was_claim, self._claim = self._calls(self.last), False
+        if g.now - self._decided_at > RESUME_AFTER_S:
+            # Back from a penalty (or a pause): listen afresh, as at the start, rather than
+            # take the silence while away for a breakdown, and claim nothing from before.
+            self.mates.last_heard = max(self.mates.last_heard, g.now)
+            self._was_claim = self._chasing = False
+        self._decided_at = g.now
+        if not self._was_claim:
+            self._claim_since = math.inf
+        elif math.isinf(self._claim_since):
+            self._claim_since = g.now
         mates = self.mates.recent(g.now, g.active, self._dead_period(g))
         ball, lost_for, frames = self._belief(p, mates, g.now)
         known = math.isfinite(lost_for)
@@ -436,9 +465,12 @@ class PlaybookBrain:
         self._slot = NO_SLOT
         bx, by = backup_position(self.number, self.field)
         field_players = [n for n in f.g.active if n != self._goalie]
-        chasing = f.known and fail_safe_should_chase(
+        # A zone is played by what the robot sees: with nobody to hear from, a ball it last
+        # saw long ago is where it was, not where it is (the seed's fail-safe as it was).
+        fresh = self.config.fail_safe == "seed" or f.lost_for <= self.config.search_after_s
+        chasing = f.known and fresh and fail_safe_should_chase(
             self.config.fail_safe, self.number, f.ball, field_players, self.field,
-            chasing=self._chasing,
+            chasing=self._chasing, goalie=self._goalie_active,
         )  # fmt: skip
         return (bx, by, math.atan2(f.ball[1] - by, f.ball[0] - bx)), BACKUP, "", chasing
 
@@ -450,6 +482,11 @@ class PlaybookBrain:
         t = f.plan.target(index)
         on_ball = math.hypot(t.x - f.ball[0], t.y - f.ball[1]) < ON_BALL_M
         chasing = f.known and on_ball and field_player_may_chase(f.ball, self.field)
+        # Slot 0 of a chase_time formation is the ball's, wherever the playbook puts its
+        # target (out of the goal box, say).
+        self._claim = f.known and index == 0 and f.plan.assign == "chase_time"
+        if self._claim and not chasing:
+            return self._outside_box(t.x, t.y, t.heading), t.role, t.sub_role, False
         return (t.x, t.y, t.heading), t.role, t.sub_role, chasing
 
     def _debounced_slot(self, f: _Frame, index: int) -> int:
@@ -507,16 +544,36 @@ class PlaybookBrain:
             return self._share_out(f, f.mates, first=0)
         field_mates = [h for n, h in f.mates.items() if n != self._goalie]
         bonus = self.config.chase.lined_up_bonus_s if self._lined_up else 0.0
-        me = Candidate(self.number, self._chase_time, self._chasing,
-                       _dist(f.p.pose, f.ball) if f.known else math.inf, 0.0, bonus)  # fmt: skip
-        chasing = self._decider(
-            me, [h.chaser for h in field_mates], was_chasing=self._chasing,
-            thresholds=self.config.chaser_thresholds,
-        )  # fmt: skip
-        if chasing and f.known and field_player_may_chase(f.ball, self.field):
+        was = self._was_claim if self._keeps_claim else self._chasing
+        age = f.g.now - self._claim_since if was else math.inf
+        me = Candidate(self.number, self._chase_time, was,
+                       _dist(f.p.pose, f.ball) if f.known else math.inf, 0.0, bonus, age)  # fmt: skip
+        if self._keeps_claim and self._goalie_calls(f):
+            # The goalie plays the ball in its area: the field claim stands still meanwhile
+            # (the chase times of a ball being cleared would hand it round for nothing).
+            chasing = was and math.isfinite(self._chase_time)
+        else:
+            chasing = self._decider(
+                me, [h.chaser for h in field_mates], was_chasing=was,
+                thresholds=self.config.chaser_thresholds,
+            )  # fmt: skip
+        if (
+            chasing
+            and f.known
+            and (self._keeps_claim or field_player_may_chase(f.ball, self.field))
+        ):
             return 0
         if n_slots < 2:
             return 0
+        if self._keeps_claim:
+            # Every slot off the ball, DEFENDER's too, by least distance with the stay bonus,
+            # among all but one caller: while a takeover is heard, the old chaser (the older
+            # claim) is about to let go, and counting it out would leave a slot to fill now
+            # and one too many a moment later.
+            callers = [h for h in field_mates if h.msg.calling]
+            keeper = min(callers, key=lambda h: h.chaser.claim_age, default=None)
+            pool = {h.msg.player_number: h for h in field_mates if h is not keeper}
+            return self._share_out(f, pool, first=1)
         # Only the second slot is the seed's DEFENDER, whatever the roles of the later ones.
         self._in_defender_slot = self._last_slot == ("chase_time", 1)
         me_d = DefenderCandidate(self.number, _dist(f.p.pose, self._own_goal),
