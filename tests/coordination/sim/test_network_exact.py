@@ -27,7 +27,7 @@ def net(config=None, players=(1, 2), seed=0, game_seconds=600.0) -> Network:
         (lambda: NetworkConfig(jitter_s=math.inf), "latency and jitter must be >= 0: 0.0, inf"),
         (lambda: NetworkConfig(budget=-1), "budget must be >= 0 or None, got -1"),
         (lambda: NetworkConfig(pacing="lazy"),
-         r"unknown pacing 'lazy'; known: \('even', 'greedy', 'event'\)"),
+         r"unknown pacing 'lazy'; known: \('even', 'greedy', 'event', 'urgent'\)"),
         (lambda: NetworkConfig(send_rate_hz=math.inf), "send_rate_hz must be positive, got inf"),
         (lambda: Window(2.0, 1.0),
          r"window must not end before it starts: Window\(start_s=2.0, end_s=1.0\)"),
