@@ -23,7 +23,11 @@ ROOT=$(pwd)
 # module | files to mutate | in-process tests (space separated) | tests left out: those that
 # read the source text (mutmut rewrites it into its trampolines, so they fail on every mutant
 # alike), run the export in a subprocess (which cannot see a mutant), or only repeat a check
-# on the shipped playbooks that the fixture playbooks already make (for time)
+# on the shipped playbooks that the fixture playbooks already make (for time) | optional
+# mutmut process_isolation ("spawn": a fresh interpreter per mutant; empty: mutmut's fork).
+# A mutant runs only against the tests that called its function while mutmut recorded which
+# test calls what, so a factory called at import time (a registry's decider) counts for no
+# test: tests of such objects build them inside the test (tests/coordination/test_deciders.py).
 MODULES=$(cat <<'EOF'
 roles|coordination/roles.py|tests/coordination/test_roles.py tests/coordination/test_deciders.py tests/coordination/test_roles_oracle.py
 deciders|coordination/deciders.py|tests/coordination/test_deciders.py tests/coordination/test_deciders_oracle.py
@@ -52,7 +56,7 @@ fi
 row() { printf '%s\n' "$MODULES" | awk -F'|' -v m="$1" '$1 == m'; }
 
 run_module() {
-  local name=$1 again=${2:-} line file tests skip work existing rerun=""
+  local name=$1 again=${2:-} line file tests skip isolation work existing rerun=""
   line=$(row "$name")
   if [ -z "$line" ]; then
     echo "scripts/mutation.sh: unknown module '$name'; expected one of: $(printf '%s\n' "$MODULES" | cut -d'|' -f1 | tr '\n' ' ')" >&2
@@ -61,6 +65,7 @@ run_module() {
   file=$(printf '%s' "$line" | cut -d'|' -f2)
   tests=$(printf '%s' "$line" | cut -d'|' -f3)
   skip=$(printf '%s' "$line" | cut -d'|' -f4)
+  isolation=$(printf '%s' "$line" | cut -d'|' -f5)
   existing=""
   for t in $tests; do
     # A listed test file may not exist yet on an older checkout; the rest still run.
@@ -91,6 +96,7 @@ run_module() {
     echo "source_paths ="
     echo "    playbook"
     echo "    coordination"
+    if [ -n "$isolation" ]; then echo "process_isolation = $isolation"; fi
     echo "only_mutate ="
     for f in $file; do echo "    $f"; done
     echo "also_copy ="

@@ -85,7 +85,15 @@ def f(number, chase_time, calling=False, sigma=0.0, bonus=0.0):
     return Candidate(number, chase_time, calling, chase_sigma=sigma, lined_up_bonus=bonus)
 
 
-FORECAST = make_forecast()
+def _fresh(factory, **settings):
+    """The decider made now, inside the test: mutation testing (scripts/mutation.sh) runs a
+    mutant only against the tests that call the mutated function, and a decider made once
+    at import would credit its factory to none of them."""
+    return factory(**settings)
+
+
+def FORECAST(*args, **kwargs):  # noqa: N802 - built afresh per call (see _fresh)
+    return _fresh(make_forecast)(*args, **kwargs)
 
 
 # Default thresholds: epsilon 0.5, delta 1.0, lambda 1.0.
@@ -140,8 +148,9 @@ def test_forecast_is_the_seed_rule_on_fresh_unbonused_data_without_lower_chasers
             assert FORECAST(me, mates, was_chasing=was) == decide_chaser(me, mates, was_chasing=was)
 
 
-KEEPER = make_keeper(handover_margin_s=3.0, sigma_weight=1.0, handover_ratio=1.0,
-                     claim_hold_s=0.0, claim_order_s=2.0)  # fmt: skip
+def KEEPER(*args, **kwargs):  # noqa: N802
+    return _fresh(make_keeper, handover_margin_s=3.0, sigma_weight=1.0, handover_ratio=1.0,
+                  claim_hold_s=0.0, claim_order_s=2.0)(*args, **kwargs)  # fmt: skip
 
 
 # Default thresholds: epsilon 0.5, lambda 1.0; a takeover needs 3 s plus one sigma.
@@ -183,8 +192,9 @@ def k(number, chase_time, calling=False, age=math.inf):
 # The claim's age: within lambda (1 s) of each other, the newer claim (by more than 2 s)
 # keeps it; a claim younger than the hold (10 s) is never taken over; a takeover needs at
 # most a quarter of the caller's time.
-STRICT = make_keeper(handover_margin_s=3.0, handover_ratio=0.25, claim_hold_s=10.0,
-                     claim_order_s=2.0)  # fmt: skip
+def STRICT(*args, **kwargs):  # noqa: N802
+    return _fresh(make_keeper, handover_margin_s=3.0, handover_ratio=0.25, claim_hold_s=10.0,
+                  claim_order_s=2.0)(*args, **kwargs)  # fmt: skip
 
 
 @pytest.mark.parametrize(
