@@ -1,4 +1,5 @@
-"""The stay-bonus baseline built afresh (``make_stay_bonus``), not the instance in the registry,
+"""The deciders built afresh in each test (``make_stay_bonus``, ``make_keeper``,
+``make_forecast``), not the instances in the registry; the stay-bonus baseline
 with times worked out by hand: "every robot currently chasing has its chase time lowered by a
 bonus (1 s), then the least time chases"."""
 
@@ -8,8 +9,8 @@ import math
 
 import pytest
 
-from coordination.deciders import make_stay_bonus
-from coordination.roles import Candidate
+from coordination.deciders import configured_decider, make_forecast, make_keeper, make_stay_bonus
+from coordination.roles import Candidate, Thresholds
 
 
 def c(number, chase_time, calling=False):
@@ -43,7 +44,6 @@ def test_stay_bonus_must_be_finite():
 # The keeper and forecast deciders made afresh in each test, at the edges of their rules
 # (docs/keeper-decider.md, docs/forecast-decider.md), default thresholds: epsilon 0.5 s,
 # lambda 1 s.
-from coordination.deciders import make_forecast, make_keeper  # noqa: E402
 
 
 def kc(number, chase_time, calling=False, age=math.inf, sigma=0.0, bonus=0.0):
@@ -107,8 +107,9 @@ def test_keeper_taking_over(why, me, mates, expected):
 
 def test_keeper_ratio_and_hold_edges():
     me = kc(2, 1.0)
-    # A takeover needs mine < ratio * t: 1.0 against 0.25 * 4.0 is not; against 0.25 * 8 it is.
-    assert not keeper(handover_ratio=0.25)(me, [kc(3, 4.0, True)], was_chasing=False)
+    # A takeover needs mine < ratio * t, strictly: 1.0 against 0.125 * 8.0 is not (the
+    # margin, 1.0 < 8.0 - 3.0, is passed).
+    assert not keeper(handover_ratio=0.125)(me, [kc(3, 8.0, True)], was_chasing=False)
     assert keeper(handover_ratio=0.25)(me, [kc(3, 8.0, True)], was_chasing=False)
     # A claim exactly as old as the hold may be taken over; a younger one not.
     assert keeper(claim_hold_s=10.0)(me, [kc(3, 8.0, True, age=10.0)], was_chasing=False)
@@ -173,6 +174,37 @@ def test_forecast_weight_edges():
 )
 def test_forecast_edges(why, me, mates, was_chasing, expected):
     assert make_forecast()(me, mates, was_chasing=was_chasing) is expected, why
+
+
+def test_forecast_letting_go_on_the_bonus_alone_is_held_back():
+    # With the bonuses 2 (3.2 s) is 1.2 s behind 3 (2.0 s): past delta, it would let go;
+    # with the bonus taken back (3.0 s) it is 0.2 s behind and keeps it. Nobody calls, so
+    # the guard holds: it keeps chasing.
+    me, mates = kc(2, 3.2, True), [kc(3, 2.0, bonus=1.0)]
+    assert make_forecast()(me, mates, was_chasing=True)
+
+
+def test_forecast_floor_and_default_weight():
+    # 3.0 - 2.8 (one sigma) = 0.2 s: 0.25 does not beat it by lambda 0.5; a floor above 0.2
+    # (say 1.0) would let it.
+    fine = Thresholds(epsilon=0.25, delta=1.0, lambda_=0.5)
+    me, mates = kc(2, 0.25), [kc(3, 3.0, True, sigma=2.8)]
+    assert not make_forecast()(me, mates, was_chasing=False, thresholds=fine)
+    # The default weight is one sigma: 3.0 - 0.5 = 2.5, beaten by 1.5 > lambda (two sigmas
+    # would leave 2.0, beaten by only lambda).
+    assert make_forecast()(kc(2, 1.0), [kc(3, 3.0, True, sigma=0.5)], was_chasing=False)
+
+
+def test_configured_keeper_takes_the_hold_and_the_order():
+    young = [kc(3, 9.0, True, age=1.0)]  # a claim heard for 1 s, inside the default 10 s hold
+    loose = dict(handover_margin_s=1.0, handover_ratio=1.0)
+    assert configured_decider("keeper", claim_hold_s=0.0, **loose)(kc(2, 1.0), young,
+                                                                   was_chasing=False)  # fmt: skip
+    assert not configured_decider("keeper", **loose)(kc(2, 1.0), young, was_chasing=False)
+    # Two callers in a tie, claims 1 s apart: clearly ordered only with an order under 1 s.
+    me, mates = kc(2, 2.0, True, age=1.0), [kc(3, 2.0, True, age=2.0)]
+    assert configured_decider("keeper", claim_order_s=0.5)(me, mates, was_chasing=True)
+    assert not configured_decider("keeper")(me, mates, was_chasing=True)
 
 
 def test_forecast_weight_is_used():
