@@ -11,6 +11,7 @@ import pytest
 from coordination.roles import (
     ATTACKER,
     CHASER,
+    DEFAULT_CHASER_THRESHOLDS,
     DEFENDER,
     Candidate,
     Claim,
@@ -18,6 +19,7 @@ from coordination.roles import (
     Thresholds,
     decide_chaser,
     field_role,
+    incumbent_claim,
     tiered_claim,
 )
 
@@ -121,3 +123,31 @@ def test_tiered_claim_reads_the_others_calls():
     me = Claim(2, 2.0, False)
     assert tiered_claim(me, [Claim(3, 3.5, True)], holding=False, thresholds=T) is True
     assert tiered_claim(me, [Claim(3, 2.5, True)], holding=False, thresholds=T) is False
+
+
+# incumbent_claim (the 'forecast' decider's rule) at its edges, default CHASER thresholds:
+# epsilon 0.5, delta 1.0, lambda 1.0.
+@pytest.mark.parametrize(
+    ("why", "number", "value", "others", "holding", "expected"),
+    [
+        ("exactly epsilon behind the best", 2, 2.5, [(3, 2.0, False)], False, False),
+        ("under epsilon behind", 2, 2.25, [(3, 2.0, False)], False, True),
+        ("holding, exactly delta behind", 2, 3.0, [(3, 2.0, False)], True, False),
+        ("holding, under delta behind", 2, 2.75, [(3, 2.0, False)], True, True),
+        ("beating a claimer by exactly lambda", 2, 1.0, [(3, 2.0, True)], False, False),
+        ("beating it by more", 2, 0.75, [(3, 2.0, True)], False, True),
+        ("not holding: a lower claimer counts too", 3, 1.0, [(2, 2.0, True)], False, False),
+        ("holding: a lower claimer is no call-off", 3, 1.0, [(2, 2.0, True)], True, True),
+        ("it cannot reach the ball", 2, math.inf, [], True, False),
+    ],
+)
+def test_incumbent_claim_edges(why, number, value, others, holding, expected):
+    got = incumbent_claim(number, value, others, holding=holding,
+                          thresholds=DEFAULT_CHASER_THRESHOLDS)  # fmt: skip
+    assert got is expected, why
+
+
+@pytest.mark.parametrize("value, others", [(-0.5, []), (1.0, [(3, -0.5, False)])])
+def test_incumbent_claim_refuses_negative_values(value, others):
+    with pytest.raises(ValueError, match=r"^metric values must be >= 0$"):
+        incumbent_claim(2, value, others, holding=False, thresholds=DEFAULT_CHASER_THRESHOLDS)
