@@ -34,7 +34,7 @@ deciders|coordination/deciders.py|tests/coordination/test_deciders.py tests/coor
 chase_time|coordination/chase_time.py|tests/coordination/test_chase_time.py tests/coordination/test_chase_time_oracle.py
 situational|coordination/situational.py|tests/coordination/test_situational.py tests/coordination/test_situational_oracle.py
 assignment|coordination/assignment.py|tests/coordination/test_assignment.py tests/coordination/test_assignment_oracle.py
-send_policy|coordination/send_policy.py|tests/coordination/test_send_policy.py
+send_policy|coordination/send_policy.py|tests/coordination/test_send_policy.py tests/coordination/test_send_policy_oracle.py
 teammates|coordination/teammates.py|tests/coordination/test_teammates.py tests/coordination/test_teammates_oracle.py tests/coordination/brain/test_mates.py
 team_ball|coordination/team_ball.py|tests/coordination/test_team_ball.py tests/coordination/test_team_ball_oracle.py
 mates|coordination/brain/mates.py|tests/coordination/brain/test_mates.py
