@@ -136,3 +136,58 @@ def test_recent_keeps_the_active_within_the_dead_period_in_number_order():
     assert list(got) == [3, 4]
     assert got[3] is mates.heard[3]
     assert list(mates.recent(5.5, frozenset({4, 5}), 4.5)) == [4]  # 3 penalised
+
+
+def test_the_reported_ball_off_the_axes():
+    # Heading 30 degrees: robot-frame (0.6, 0.8) is (0.6 c - 0.8 s, 0.6 s + 0.8 c) on.
+    c, s = math.sqrt(3.0) / 2.0, 0.5
+    h = Heard(message(pose=(1.0, 2.0, math.pi / 6)), at=0.0)
+    assert h.ball == pytest.approx((1.0 + 0.6 * c - 0.8 * s, 2.0 + 0.6 * s + 0.8 * c), abs=1e-12)
+
+
+@pytest.mark.parametrize("predict", [Heard.predicted, predicted_by_reference],
+                         ids=["lazy", "reference"])  # fmt: skip
+def test_a_prediction_off_the_axes_with_its_own_parameters(predict):
+    # From (0, 1) toward (1.5, 1) at 0.3 m/s: at (0.6, 1) after 2 s; the ball (1.0, 1.3) is
+    # then 0.5 m away (a 3-4-5 triangle). Uncertainty 0.2 + 0.25 * 2 s.
+    walker = message(pose=(0.0, 1.0, 0.0), ball=(3.0, 0.0), target=(1.5, 1.0), speed=0.3)
+    params = PredictionParams(chase_sigma0_s=0.2, chase_sigma_growth=0.25)
+    p = predict(Heard(walker, at=10.0), 12.0, (1.0, 1.3), **{**PREDICT, "params": params})
+    assert p.chaser.ball_distance == pytest.approx(0.5, abs=1e-12)
+    assert p.chaser.chase_sigma == pytest.approx(0.7, abs=1e-12)
+
+
+def test_a_call_is_timed_from_the_message_that_started_it():
+    mates = Teammates(2)
+    mates.hear([message(3, sequence=1, calling=False)], now=0.5)
+    assert mates.heard[3].called_at == math.inf
+    assert mates.heard[3].chaser.claim_age == math.inf
+    mates.hear([message(3, sequence=2, calling=True)], now=1.0)  # the call starts
+    mates.hear([message(3, sequence=3, calling=True)], now=3.0)
+    h = mates.heard[3]
+    assert (h.at, h.called_at, h.chaser.claim_age) == (3.0, 1.0, 2.0)
+    for predict in (Heard.predicted, predicted_by_reference):
+        assert predict(h, 5.0, (0.0, 0.0), **PREDICT).chaser.claim_age == 4.0
+        # Asked before the call began (a clock behind): age 0, never negative.
+        assert predict(Heard(h.msg, 3.0, 6.0), 5.0, (0.0, 0.0), **PREDICT).chaser.claim_age == 0.0
+    mates.hear([message(3, sequence=4, calling=False)], now=4.0)  # the call ends
+    assert mates.heard[3].called_at == math.inf
+    mates.hear([message(3, sequence=5, calling=True)], now=6.0)  # a new one starts
+    assert mates.heard[3].called_at == 6.0 and mates.heard[3].chaser.claim_age == 0.0
+    # A robot not calling has no call, whatever the caller passes.
+    assert Heard(message(calling=False), 3.0, 1.0).called_at == math.inf
+
+
+def test_the_newest_is_ahead_by_less_than_half_of_2_to_the_16():
+    mates = Teammates(2)
+    mates.hear([message(3, sequence=32769, chase=1.0)], now=1.0)
+    # 0 is 32767 ahead of 32769 once the counter wraps at 65536: newer.
+    mates.hear([message(3, sequence=0, chase=2.0)], now=2.0)
+    assert mates.heard[3].msg.chase_time_s == 2.0
+
+
+def test_recent_uses_the_dead_period_it_is_given():
+    mates = Teammates(1)
+    mates.hear([message(3)], now=0.0)
+    assert list(mates.recent(2.0, frozenset({3}), 2.0)) == [3]
+    assert list(mates.recent(2.5, frozenset({3}), 2.0)) == []
