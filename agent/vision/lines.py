@@ -16,7 +16,7 @@ import numpy as np
 from agent.vision.camera import Camera
 from agent.vision.colors import Color, lut, scan_classes
 from agent.vision.params import VisionParams
-from agent.vision.scan import Scan, classify_points
+from agent.vision.scan import Scan, classify_points, nonzero
 from agent.vision.table import ColorTable
 
 _GREEN = lut(scan_classes(Color.GREEN))
@@ -60,12 +60,11 @@ def make_line(xs, ys, camera: Camera | None = None) -> VisualLine:
     xs = np.asarray(xs, dtype=np.float64)
     ys = np.asarray(ys, dtype=np.float64)
     cx, cy = float(xs.mean()), float(ys.mean())
-    cov = np.cov(np.stack([xs - cx, ys - cy])) if len(xs) > 1 else np.eye(2)
-    evals, evecs = np.linalg.eigh(cov)
-    dx, dy = evecs[:, int(np.argmax(evals))]
+    x, y = xs - cx, ys - cy
+    dx, dy = _principal_axis(float(x @ x), float(x @ y), float(y @ y))
     if dx < 0 or (abs(dx) < 1e-12 and dy < 0):
         dx, dy = -dx, -dy
-    t = (xs - cx) * dx + (ys - cy) * dy
+    t = x * dx + y * dy
     t0, t1 = float(t.min()), float(t.max())
     ground = None
     if camera is not None:
@@ -75,6 +74,14 @@ def make_line(xs, ys, camera: Camera | None = None) -> VisualLine:
         if np.all(np.isfinite(gx)):
             ground = ((float(gx[0]), float(gy[0])), (float(gx[1]), float(gy[1])))
     return VisualLine(xs, ys, (cx, cy), (float(dx), float(dy)), t0, t1, ground)
+
+
+def _principal_axis(sxx: float, sxy: float, syy: float) -> tuple[float, float]:
+    """Unit direction of largest spread of points with second central moments sxx, sxy, syy
+    (any common scale): the 2x2 covariance's leading eigenvector in closed form; along x
+    for a single point."""
+    theta = 0.5 * math.atan2(2.0 * sxy, sxx - syy)
+    return math.cos(theta), math.sin(theta)
 
 
 # -- line points ---------------------------------------------------------------------------
@@ -90,9 +97,13 @@ def pairs(dd: np.ndarray, limit: np.ndarray, threshold: int, max_len: int):
     of several uphill edges before one downhill edge, the first.
     """
     n, length = dd.shape
-    valid = np.arange(length)[None, :] < (limit[:, None] - 1)
-    ui, uk = np.nonzero((dd > threshold) & valid)
-    di, dk = np.nonzero((dd < -threshold) & valid)
+    up, down = dd > threshold, dd < -threshold
+    if (limit - 1 < length).any():  # some scanlines end early (at the field's edge)
+        valid = np.arange(length)[None, :] < (limit[:, None] - 1)
+        up &= valid
+        down &= valid
+    ui, uk = nonzero(up)
+    di, dk = nonzero(down)
     if len(ui) == 0 or len(di) == 0:
         empty = np.zeros(0, dtype=np.int64)
         return empty, empty, empty
@@ -120,19 +131,26 @@ def pairs(dd: np.ndarray, limit: np.ndarray, threshold: int, max_len: int):
     return line, up_key[keep] - line * span, end[keep] - line * span
 
 
+def _spans(start: np.ndarray, n: np.ndarray) -> np.ndarray:
+    """Positions start[i] .. start[i] + n[i] - 1 of every span i, one after another."""
+    first = np.cumsum(n) - n
+    return np.arange(int(n.sum())) - np.repeat(first - start, n)
+
+
 def _checked(classes: np.ndarray, line, s, e) -> np.ndarray:
     """Mask of crossings (scanline, s, e) that are mostly white inside with green beyond both
     ends; ``classes[i, k]``: class at position k of scanline i in scan order."""
-    n, length = classes.shape
+    length = classes.shape[1]
     ok = (s - 3 >= 0) & (e + 3 < length)
     line, s, e = line[ok], s[ok], e[ok]
-    white = _WHITE[classes]
-    cw = np.zeros((n, length + 1), dtype=np.int32)
-    np.cumsum(white, axis=1, out=cw[:, 1:])
-    frac = (cw[line, e + 1] - cw[line, s]) / (e - s + 1)
-    green = _GREEN[classes]
-    before = green[line, s - 2] | green[line, s - 3]
-    after = green[line, e + 2] | green[line, e + 3]
+    if len(line) == 0:
+        return np.zeros(len(ok), dtype=bool)
+    n = e - s + 1  # white counted over each crossing's own pixels only
+    first = np.cumsum(n) - n
+    white = _WHITE[classes[np.repeat(line, n), _spans(s, n)]].astype(np.int32)
+    frac = np.add.reduceat(white, first) / n
+    before = _GREEN[classes[line, s - 2]] | _GREEN[classes[line, s - 3]]
+    after = _GREEN[classes[line, e + 2]] | _GREEN[classes[line, e + 3]]
     good = np.zeros(len(ok), dtype=bool)
     good[np.flatnonzero(ok)] = (frac >= 0.6) & before & after
     return good
@@ -161,11 +179,12 @@ def _horizontal_points(frame, table, scan: Scan, p: VisionParams, max_len: int):
     line, s, e = pairs(luma[:, 1:] - luma[:, :-1], np.full(len(rows), w), p.edge_threshold, max_len)
     if len(line) == 0:
         return np.zeros(0), np.zeros(0)
-    used = np.unique(line)
+    # Only the pixels the checks look at are classified: each crossing and 3 px beyond it.
+    lo, hi = np.maximum(s - 3, 0), np.minimum(e + 3, w - 1)
+    n = hi - lo + 1
+    at, col = np.repeat(line, n), _spans(lo, n)
     classes = np.zeros((len(rows), w), dtype=np.uint8)
-    rr = np.repeat(rows[used], w)
-    cc = np.tile(np.arange(w), len(used))
-    classes[used] = classify_points(frame, table, rr, cc).reshape(len(used), w)
+    classes[at, col] = classify_points(frame, table, rows[at], col)
     good = _checked(classes, line, s, e)
     line, s, e = line[good], s[good], e[good]
     return (s + e) / 2.0 + 0.5, rows[line] + 0.5
@@ -193,8 +212,10 @@ class _Fit:
     def __init__(self, x: float, y: float):
         self.n, self.sx, self.sy = 1, x, y
         self.sxx, self.syy, self.sxy = x * x, y * y, x * y
+        self._line: tuple[float, float, float, float] | None = None  # centre and direction
 
     def add(self, x: float, y: float) -> None:
+        self._line = None
         self.n += 1
         self.sx += x
         self.sy += y
@@ -203,23 +224,25 @@ class _Fit:
         self.sxy += x * y
 
     def distance(self, x: float, y: float) -> float:
-        n = self.n
-        mx, my = self.sx / n, self.sy / n
-        a = self.sxx / n - mx * mx
-        b = self.sxy / n - mx * my
-        c = self.syy / n - my * my
-        theta = 0.5 * math.atan2(2 * b, a - c)
-        dx, dy = math.cos(theta), math.sin(theta)
+        if self._line is None:
+            n = self.n
+            mx, my = self.sx / n, self.sy / n
+            a = self.sxx / n - mx * mx
+            b = self.sxy / n - mx * my
+            c = self.syy / n - my * my
+            self._line = (mx, my, *_principal_axis(a, b, c))
+        mx, my, dx, dy = self._line
         return abs((x - mx) * dy - (y - my) * dx)
 
 
 def create_lines(xs, ys, p: VisionParams, width: int):
     """Greedy line building (section 2.6.3). Returns (lists of point indices, unused mask)."""
     n = len(xs)
-    used = np.zeros(n, dtype=bool)
+    used = [False] * n
     gap = p.scaled(width, 3 * max(p.line_column_step, p.line_row_step))
     tol = p.scaled(width, p.line_fit_px)
     groups = []
+    xs, ys = np.asarray(xs, dtype=float).tolist(), np.asarray(ys, dtype=float).tolist()  # floats
     for i in range(n):
         if used[i]:
             continue
@@ -239,9 +262,10 @@ def create_lines(xs, ys, p: VisionParams, width: int):
             fit.add(xs[j], ys[j])
             last = j
         if len(members) >= p.line_min_points:
-            used[members] = True
+            for j in members:
+                used[j] = True
             groups.append(members)
-    return groups, ~used
+    return groups, ~np.array(used, dtype=bool)
 
 
 def join_lines(lines: list[VisualLine], p: VisionParams, width: int, camera) -> list[VisualLine]:
@@ -292,35 +316,38 @@ def fit_unused(lines, xs, ys, unused, p: VisionParams, width: int, camera):
 def extend_lines(frame, table, lines, p: VisionParams, camera):
     """For the goalie: trace somewhat upright lines beyond their ends while the line's pixel
     is white with green on one side, adding those points (section 2.6.6)."""
-    h, w, _ = frame.shape
-    step = p.scaled(w, 4)
-    side = p.scaled(w, 5)
     out = []
     for line in lines:
-        dx, dy = line.direction
-        if abs(dy) < 0.7:
+        if abs(line.direction[1]) < 0.7:
             out.append(line)
             continue
-        new_x, new_y = [], []
-        for sign, t_end in ((-1, line.t0), (1, line.t1)):
-            t = t_end
-            for _ in range(int(p.scaled(w, 120) / step)):
-                t += sign * step
-                x, y = line.centre[0] + t * dx, line.centre[1] + t * dy
-                xi, yi = int(x), int(y)
-                sx = [int(x - side * dy), int(x + side * dy)]
-                sy = [int(y + side * dx), int(y - side * dx)]
-                if not (all(0 <= a < w for a in [xi, *sx]) and all(0 <= b < h for b in [yi, *sy])):
-                    break
-                c = classify_points(frame, table, np.array([yi, *sy]), np.array([xi, *sx]))
-                if not (_WHITE[c[0]] and (_GREEN[c[1]] or _GREEN[c[2]])):
-                    break
-                new_x.append(x)
-                new_y.append(y)
+        ends = [_trace(frame, table, line, sign, p) for sign in (-1, 1)]
+        new_x = np.concatenate([x for x, _ in ends])
+        new_y = np.concatenate([y for _, y in ends])
         out.append(
-            make_line(np.r_[line.xs, new_x], np.r_[line.ys, new_y], camera) if new_x else line
+            make_line(np.r_[line.xs, new_x], np.r_[line.ys, new_y], camera) if len(new_x) else line
         )
     return out
+
+
+def _trace(frame, table, line: VisualLine, sign: int, p: VisionParams):
+    """Points beyond one end of ``line`` (sign -1: before t0, +1: after t1), every 4 px, for
+    as long as the line's pixel is white with green on one side and all are in the frame."""
+    h, w, _ = frame.shape
+    step, side = p.scaled(w, 4), p.scaled(w, 5)
+    (cx, cy), (dx, dy) = line.centre, line.direction
+    t = (line.t0 if sign < 0 else line.t1) + sign * step * np.arange(
+        1, int(p.scaled(w, 120) / step) + 1
+    )
+    x, y = cx + t * dx, cy + t * dy
+    cols = np.stack([x, x - side * dy, x + side * dy]).astype(int)  # the line's pixel, its sides
+    rows = np.stack([y, y + side * dx, y - side * dx]).astype(int)
+    inside = ((cols >= 0) & (cols < w) & (rows >= 0) & (rows < h)).all(axis=0)
+    n = int(np.argmin(inside)) if not inside.all() else len(t)
+    c = classify_points(frame, table, rows[:, :n], cols[:, :n])
+    ok = _WHITE[c[0]] & (_GREEN[c[1]] | _GREEN[c[2]])
+    n = int(np.argmin(ok)) if not ok.all() else n
+    return x[:n], y[:n]
 
 
 def find_lines(frame, camera: Camera, table: ColorTable, scan: Scan, p: VisionParams):

@@ -19,6 +19,7 @@ from playbook.io.helios import HeliosError, parse, to_sub_roles
 from playbook.io.yamlsafe import MAX_NODES
 from playbook.positions import Samples
 from web.editor import document as docs
+from web.editor.extras import imported_notice, select_imported
 from web.editor.notes import Notes
 from web.editor.state import EditorState
 from web.markup import code, plain, shorten
@@ -76,8 +77,9 @@ def import_helios(
     """Adds (or replaces) one samples sub-role per chosen HELIOS player (all but the goalie,
     player 1, when none are chosen). Returns the names."""
     if "\n" not in text:
-        # helios.parse takes a string without a newline for a path; an upload is never one.
-        raise docs.EditError(f"{filename}: not a HELIOS formation (a single line)")
+        # helios.parse takes a string without a newline for a path; an upload is never one
+        # (a JSON formation may well be written on one line).
+        text += "\n"
     try:
         formation = parse(text, name=filename)
     except HeliosError as err:
@@ -137,7 +139,7 @@ class FilesPanel:
                 "HELIOS players", initial_value="all", hint="e.g. 2,3,4,5"
             )
             self.upload = gui.add_upload_button(
-                "Upload YAML playbook or HELIOS .conf", icon=viser.Icon.UPLOAD
+                "Upload YAML playbook or HELIOS .conf / .json", icon=viser.Icon.UPLOAD
             )
             self.upload.on_upload(lambda _e: self._uploaded())
             if notes is not None:
@@ -178,9 +180,12 @@ class FilesPanel:
             self.state.say(str(err), "upload")
             return
         # Off the lock: a large formation takes seconds to convert and check.
-        self.state.edit_off_lock(
-            f"import HELIOS {name}", lambda d: import_helios(d, text, name, players)
-        )
+        names: list[str] = []
+        if self.state.edit_off_lock(
+            f"import HELIOS {name}", lambda d: names.extend(import_helios(d, text, name, players))
+        ):
+            select_imported(self.state, names)
+            self.state.say(imported_notice(self.state.document, name, names), "upload")
 
     def refresh(self) -> None:
         self.status.content = status_markdown(self.state)
