@@ -6,7 +6,8 @@
 #   bash scripts/mutation.sh list       the module names
 #   bash scripts/mutation.sh MODULE survivors
 #                                       run again only the mutants that survived the last run
-#                                       of MODULE (after adding tests), keeping the other verdicts
+#                                       of MODULE (after adding tests) or that an interrupted
+#                                       run never checked, keeping the other verdicts
 #
 # Each module runs in its own scratch directory build/mutation/MODULE (mutmut reads its
 # configuration from the working directory, so the scratch directory holds a setup.cfg that
@@ -128,7 +129,7 @@ run_module() {
 
 case "${1:-}" in
   "" | -h | --help)
-    sed -n 2,9p "$0" | sed 's/^# \{0,1\}//'
+    sed -n 2,10p "$0" | sed 's/^# \{0,1\}//'
     exit 2
     ;;
   list) printf '%s\n' "$MODULES" | cut -d'|' -f1 ;;

@@ -23,6 +23,7 @@ from playbook.positions import (
     PositionContext,
     Sample,
     Samples,
+    TeamSamples,
     model_type,
     normalise_angle,
     triangulate,
@@ -249,7 +250,8 @@ def test_the_registries_and_unknown_names():
     }  # fmt: skip
     assert model_type("path") is Path
     with pytest.raises(
-        KeyError, match="unknown position type 'pathh'; known: point, ball_offset, samples, team_samples, path"
+        KeyError,
+        match="unknown position type 'pathh'; known: point, ball_offset, samples, team_samples, path",
     ):
         model_type("pathh")
 
@@ -304,3 +306,25 @@ def test_triangulate_a_triangle_and_a_square():
     assert len(sq.triangles) == 4
     assert all(4 in t for t in sq.triangles)
     assert sq.edges == ((0, 1), (0, 3), (1, 2), (2, 3))
+
+
+def test_team_samples_blend_like_samples_and_share_one_triangulation():
+    # Ball at three corners of a right triangle; each sub-role's targets are its own column.
+    balls = ((0.0, 0.0), (2.0, 0.0), (0.0, 2.0))
+    a = TeamSamples(
+        tuple(Sample(b, t) for b, t in zip(balls, ((0, 0), (2, 0), (0, 2)), strict=True)),
+        formation="F",
+    )
+    b = TeamSamples(
+        tuple(Sample(b, t) for b, t in zip(balls, ((1, 1), (1, 1), (1, 3)), strict=True)),
+        formation="F",
+    )
+    # One triangle (the three points) and its three hull edges, shared by both sub-roles.
+    assert a.triangulation is b.triangulation
+    assert sorted(a.triangulation.triangles[0]) == [0, 1, 2]
+    assert len(a.triangulation.edges) == 3
+    # At ball (0.5, 0.5) the barycentric weights are 0.5, 0.25, 0.25: a follows the ball,
+    # b gives (1, 1) + 0.25 * (0, 2).
+    assert a.position((0.5, 0.5), ctx()) == pytest.approx((0.5, 0.5))
+    assert b.position((0.5, 0.5), ctx()) == pytest.approx((1.0, 1.5))
+    assert POSITION_TYPES["team_samples"] is TeamSamples
