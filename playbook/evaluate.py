@@ -19,9 +19,11 @@ from playbook.positions import (
     Samples,
     TeamSamples,
 )
+from playbook.records import quick
 from playbook.situation import Situation
 
 
+@quick
 @dataclass(frozen=True)
 class Target:
     role: str
