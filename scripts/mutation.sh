@@ -6,7 +6,8 @@
 #   bash scripts/mutation.sh list       the module names
 #   bash scripts/mutation.sh MODULE survivors
 #                                       run again only the mutants that survived the last run
-#                                       of MODULE (after adding tests), keeping the other verdicts
+#                                       of MODULE (after adding tests) or that an interrupted
+#                                       run never checked, keeping the other verdicts
 #
 # Each module runs in its own scratch directory build/mutation/MODULE (mutmut reads its
 # configuration from the working directory, so the scratch directory holds a setup.cfg that
@@ -23,19 +24,27 @@ ROOT=$(pwd)
 # module | files to mutate | in-process tests (space separated) | tests left out: those that
 # read the source text (mutmut rewrites it into its trampolines, so they fail on every mutant
 # alike), run the export in a subprocess (which cannot see a mutant), or only repeat a check
-# on the shipped playbooks that the fixture playbooks already make (for time)
+# on the shipped playbooks that the fixture playbooks already make (for time) | optional
+# mutmut process_isolation ("spawn": a fresh interpreter per mutant; empty: mutmut's fork).
+# A mutant runs only against the tests that called its function while mutmut recorded which
+# test calls what, so a factory called at import time (a registry's decider) counts for no
+# test: tests of such objects build them inside the test (tests/coordination/test_deciders.py).
 MODULES=$(cat <<'EOF'
 roles|coordination/roles.py|tests/coordination/test_roles.py tests/coordination/test_deciders.py tests/coordination/test_roles_oracle.py
 deciders|coordination/deciders.py|tests/coordination/test_deciders.py tests/coordination/test_deciders_oracle.py
 chase_time|coordination/chase_time.py|tests/coordination/test_chase_time.py tests/coordination/test_chase_time_oracle.py
 situational|coordination/situational.py|tests/coordination/test_situational.py tests/coordination/test_situational_oracle.py
 assignment|coordination/assignment.py|tests/coordination/test_assignment.py tests/coordination/test_assignment_oracle.py
+send_policy|coordination/send_policy.py|tests/coordination/test_send_policy.py tests/coordination/test_send_policy_oracle.py
+teammates|coordination/teammates.py|tests/coordination/test_teammates.py tests/coordination/test_teammates_oracle.py tests/coordination/brain/test_mates.py
+team_ball|coordination/team_ball.py|tests/coordination/test_team_ball.py tests/coordination/test_team_ball_oracle.py
+mates|coordination/brain/mates.py|tests/coordination/brain/test_mates.py
 network|coordination/sim/network.py|tests/coordination/sim/test_network.py tests/coordination/sim/test_network_rates.py tests/coordination/sim/test_network_exact.py
 referee|coordination/sim/referee.py|tests/coordination/sim/test_sim_referee.py tests/coordination/sim/test_referee_box.py tests/coordination/sim/test_referee_script.py
-runtime|playbook/runtime.py|tests/playbook/test_runtime.py tests/playbook/test_runtime_oracle.py|tests/playbook/test_runtime.py::test_runtime_imports_only_math
+runtime|playbook/runtime.py|tests/playbook/test_runtime.py tests/playbook/test_runtime_oracle.py tests/playbook/test_runtime_selection.py tests/playbook/test_evaluate.py|tests/playbook/test_runtime.py::test_runtime_imports_only_math
 positions|playbook/positions.py|tests/playbook/test_positions.py tests/playbook/test_positions_oracle.py
 export_emit|playbook/export/literals.py playbook/export/conditions_code.py playbook/export/positions_code.py|tests/playbook/export/test_export_oracle.py tests/playbook/export/test_export_emitters.py tests/playbook/export/test_export_structure.py tests/playbook/export/test_export_injection.py tests/playbook/export/test_export_agreement.py|tests/playbook/export/test_export_structure.py::test_export_is_byte_identical_across_processes tests/playbook/export/test_export_agreement.py::test_shipped_playbook_agrees
-export_codegen|playbook/export/codegen.py playbook/export/static.py|tests/playbook/export/test_export_structure.py tests/playbook/export/test_export_injection.py tests/playbook/export/test_export_agreement.py tests/playbook/export/test_export_emitters.py|tests/playbook/export/test_export_structure.py::test_export_is_byte_identical_across_processes tests/playbook/export/test_export_agreement.py::test_shipped_playbook_agrees
+export_codegen|playbook/export/codegen.py|tests/playbook/export/test_export_structure.py tests/playbook/export/test_export_injection.py tests/playbook/export/test_export_agreement.py tests/playbook/export/test_export_emitters.py|tests/playbook/export/test_export_structure.py::test_export_is_byte_identical_across_processes tests/playbook/export/test_export_agreement.py::test_shipped_playbook_agrees
 EOF
 )
 
@@ -48,7 +57,7 @@ fi
 row() { printf '%s\n' "$MODULES" | awk -F'|' -v m="$1" '$1 == m'; }
 
 run_module() {
-  local name=$1 again=${2:-} line file tests skip work existing rerun=""
+  local name=$1 again=${2:-} line file tests skip isolation work existing rerun=""
   line=$(row "$name")
   if [ -z "$line" ]; then
     echo "scripts/mutation.sh: unknown module '$name'; expected one of: $(printf '%s\n' "$MODULES" | cut -d'|' -f1 | tr '\n' ' ')" >&2
@@ -57,6 +66,7 @@ run_module() {
   file=$(printf '%s' "$line" | cut -d'|' -f2)
   tests=$(printf '%s' "$line" | cut -d'|' -f3)
   skip=$(printf '%s' "$line" | cut -d'|' -f4)
+  isolation=$(printf '%s' "$line" | cut -d'|' -f5)
   existing=""
   for t in $tests; do
     # A listed test file may not exist yet on an older checkout; the rest still run.
@@ -68,7 +78,7 @@ run_module() {
       echo "scripts/mutation.sh: no earlier run of $name to take the survivors from" >&2
       return 2
     fi
-    rerun=$(awk -F': ' '{ sub(/^ +/, "", $1) } $2 == "survived" || $2 == "no tests" || $2 == "suspicious" { print $1 }' "$work/results.txt")
+    rerun=$(awk -F': ' '{ sub(/^ +/, "", $1) } $2 == "survived" || $2 == "no tests" || $2 == "suspicious" || $2 == "not checked" { print $1 }' "$work/results.txt")
     if [ -z "$rerun" ]; then
       echo "scripts/mutation.sh: no survivors of $name to run again" >&2
       "$ROOT/.venv/bin/python" scripts/mutation_score.py "$name" "$work" docs/testing.md
@@ -87,6 +97,7 @@ run_module() {
     echo "source_paths ="
     echo "    playbook"
     echo "    coordination"
+    if [ -n "$isolation" ]; then echo "process_isolation = $isolation"; fi
     echo "only_mutate ="
     for f in $file; do echo "    $f"; done
     echo "also_copy ="
@@ -118,7 +129,7 @@ run_module() {
 
 case "${1:-}" in
   "" | -h | --help)
-    sed -n 2,9p "$0" | sed 's/^# \{0,1\}//'
+    sed -n 2,10p "$0" | sed 's/^# \{0,1\}//'
     exit 2
     ;;
   list) printf '%s\n' "$MODULES" | cut -d'|' -f1 ;;
