@@ -1,6 +1,9 @@
 """The score of one module's mutmut run, for scripts/mutation.sh.
 
-usage: mutation_score.py MODULE WORKDIR EQUIVALENTS_MD
+usage: mutation_score.py MODULE WORKDIR EQUIVALENTS_MD [PATTERN...]
+
+With PATTERNs (fnmatch, as `scripts/mutation.sh MODULE only PATTERN...` handed them to mutmut)
+the score counts only the mutants whose names match them: the run checked no others.
 
 After `scripts/mutation.sh MODULE survivors` the run has checked only the earlier survivors
 (mutmut drops its other verdicts when the test selection changes), so the verdicts of
@@ -14,6 +17,7 @@ mutant's diff) and the module's line of build/mutation/scores.txt. Exit status 0
 90 % of the non-equivalent mutants are killed, 1 otherwise.
 """
 
+import fnmatch
 import re
 import subprocess
 import sys
@@ -99,6 +103,9 @@ def main(argv: list[str]) -> int:
             "".join(f"    {k}: {v}\n" for k, v in status.items()), encoding="utf-8"
         )
     equivalent = equivalents(md.read_text(encoding="utf-8")) if md.exists() else set()
+    patterns = argv[3:]
+    if patterns:
+        status = {k: v for k, v in status.items() if any(fnmatch.fnmatch(k, p) for p in patterns)}
     counted = {k: v for k, v in status.items() if k not in equivalent and v != "skipped"}
     killed = sum(1 for v in counted.values() if v in KILLED)
     survivors = sorted(k for k, v in counted.items() if v not in KILLED)
