@@ -4,6 +4,8 @@ that opens each section and names each table."""
 
 from __future__ import annotations
 
+import dataclasses
+
 from export_helpers import load_exported
 
 from playbook.export import export_source
@@ -61,3 +63,13 @@ def test_section_comments_in_layout_order(small_playbook):
     outside = source[:runtime_start] + source[runtime_end:]
     comments = [line for line in outside.splitlines() if line.startswith("#")]
     assert comments == SECTIONS
+
+
+def test_a_long_name_is_cut_to_80_characters_in_the_docstring(small_playbook):
+    # The docstring's first line keeps 80 characters of the name and marks the cut; the
+    # constant PLAYBOOK_NAME keeps the whole name.
+    for length, shown in ((80, "n" * 80), (81, "n" * 80 + "...")):
+        pb = dataclasses.replace(small_playbook, name="n" * length)
+        module = load_exported(export_source(pb, "small.yaml"))
+        assert module.__doc__.splitlines()[0] == f"Playbook {shown} for the robots."
+        assert module.PLAYBOOK_NAME == "n" * length

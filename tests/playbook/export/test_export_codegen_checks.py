@@ -1,0 +1,53 @@
+"""The export's refusals name where the problem is, in full (table, key, field), and the
+guard against generated names replacing a runtime function."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import replace
+
+import pytest
+from export_fixture_playbooks import rich_playbook
+
+from playbook.export import codegen, export_source
+from playbook.model import Formation, Role, Slot, Strategy, SubRole
+from playbook.positions import FixedPoint
+
+
+def _with(table: str, key: str, entry) -> object:
+    pb = rich_playbook()
+    return replace(pb, **{table: {**getattr(pb, table), key: entry}})
+
+
+REFUSED = [
+    (lambda: _with("strategies", "sAll", Strategy("sAll", ())),
+     "strategies.sAll: at least one formation is needed"),
+    (lambda: _with("roles", "GOALIE", Role("GOALIE", ())),
+     "roles.GOALIE: at least one sub-role is needed"),
+    (lambda: _with("formations", "Short", Formation("Short", (Slot("CHASER"),), "random")),
+     "formations.Short.assign: unknown assignment 'random'"),
+    (lambda: _with("formations", "Short", Formation("Long", ())),
+     "formations.Short: entry is named 'Long'"),
+    (lambda: _with("formations", "Short",
+                   Formation("Short", (Slot("CHASER"),), roles_by_players={"2": (Slot("CHASER"),)})),
+     "formations.Short.roles_by_players: expected a number, got str"),
+    (lambda: _with("sub_roles", "KEEPER",
+                   SubRole("KEEPER", FixedPoint((0.0, 0.0)), flags=frozenset({"fly"}))),
+     "sub_roles.KEEPER.flags: unknown flag 'fly'"),
+]  # fmt: skip
+
+
+@pytest.mark.parametrize(("build", "message"), REFUSED, ids=[m for _, m in REFUSED])
+def test_refusals_are_located_in_full(build, message):
+    with pytest.raises(ValueError, match="^" + re.escape(message) + "$"):
+        export_source(build(), "x.yaml")
+
+
+def test_a_generated_name_that_replaces_a_runtime_function_is_refused():
+    # No playbook name can reach this with the shipped runtime (its functions carry none of
+    # the generated prefixes), so the guard is checked on two small texts.
+    runtime = "import math\n\n\ndef clip(v, lo, hi):\n    return v\n\n\nLIMIT = 1\n"
+    generated = "def clip(bx):\n    return bx\n\n\nLIMIT = 2\nOTHER = 3\n"
+    with pytest.raises(ValueError, match="^generated names clash with the runtime: LIMIT, clip$"):
+        codegen._check_no_shadowing(runtime, generated)
+    codegen._check_no_shadowing(runtime, "OTHER = 3\n\n\ndef plan():\n    pass\n")
