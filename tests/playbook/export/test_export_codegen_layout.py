@@ -8,7 +8,9 @@ import dataclasses
 
 from export_helpers import load_exported
 
+from playbook.conditions import Any
 from playbook.export import export_source
+from playbook.model import Role, SubRoleChoice
 
 RULE = "# " + "-" * 97  # a rule as wide as a 99-column line
 
@@ -73,3 +75,52 @@ def test_a_long_name_is_cut_to_80_characters_in_the_docstring(small_playbook):
         module = load_exported(export_source(pb, "small.yaml"))
         assert module.__doc__.splitlines()[0] == f"Playbook {shown} for the robots."
         assert module.PLAYBOOK_NAME == "n" * length
+
+
+# The small playbook's Goalbox formation (tests/playbook/conftest.py) written out by hand: its
+# own set-up for one field player, then its slots one a line, cut to the players there are.
+GOALBOX = """def formation_Goalbox(field_players):
+    if field_players == 1:
+        return (('DEFENDER', 'LEFT_DEEP_BACK'),)
+    slots = (
+        ('DEFENDER', 'LEFT_DEEP_BACK'),
+        ('DEFENDER', 'RIGHT_DEEP_BACK'),
+        ('ATTACKER', 'MIDFIELD'),
+    )
+    return slots[:field_players]
+"""
+
+
+def test_a_formation_function_as_written_by_hand(small_playbook):
+    source = export_source(small_playbook, "small.yaml")
+    start = source.index("def formation_Goalbox(")
+    assert source[start : source.index("\n\n", start) + 1] == GOALBOX
+
+
+def _function(source: str, fn: str) -> str:
+    start = source.index(f"def {fn}(")
+    return source[start : source.index("\n\n", start) + 1]
+
+
+SIGNATURE = (
+    "(\n    bx, by, game_state, field_players, goalie_active, since_kickoff, ball_lost_for\n):\n"
+)
+
+
+def test_a_choice_that_always_holds_ends_the_chooser(small_playbook):
+    # DEFENDER's first sub-role has no condition: the ones after it are never reached, so the
+    # function is that one return.
+    source = export_source(small_playbook, "small.yaml")
+    assert _function(source, "role_DEFENDER") == (
+        "def role_DEFENDER" + SIGNATURE + "    return 'DEFEND'\n"
+    )
+
+
+def test_a_choice_that_never_holds_is_left_out(small_playbook):
+    # An empty any never holds: ATTACKER then always takes its last sub-role.
+    role = Role("ATTACKER", (SubRoleChoice("ATTACK_RIGHT", Any(())), SubRoleChoice("ATTACK_LEFT")))
+    pb = dataclasses.replace(small_playbook, roles={**small_playbook.roles, "ATTACKER": role})
+    source = export_source(pb, "small.yaml")
+    assert _function(source, "role_ATTACKER") == (
+        "def role_ATTACKER" + SIGNATURE + "    return 'ATTACK_LEFT'\n"
+    )
