@@ -54,3 +54,40 @@ def test_a_generated_name_that_replaces_a_runtime_function_is_refused():
     with pytest.raises(ValueError, match="^generated names clash with the runtime: LIMIT, clip$"):
         codegen._check_no_shadowing(runtime, generated)
     codegen._check_no_shadowing(runtime, "OTHER = 3\n\n\ndef plan():\n    pass\n")
+
+
+class _Package:
+    """Stands in for ``importlib.resources.files("playbook")`` with a runtime of given text."""
+
+    def __init__(self, text: str) -> None:
+        self.text = text
+
+    def joinpath(self, name: str) -> _Package:
+        assert name == "runtime.py"
+        return self
+
+    def read_text(self, encoding: str) -> str:
+        return self.text
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["import os\n", "import math, os\n", "from math import pi\n", "def f():\n    import sys\n"],
+)
+def test_a_runtime_that_imports_more_than_math_is_refused(monkeypatch, text):
+    monkeypatch.setattr(codegen, "files", lambda package: _Package(text))
+    with pytest.raises(
+        ValueError, match="^playbook/runtime.py must import only math to be exported$"
+    ):
+        codegen.runtime_source()
+
+
+def test_a_runtime_that_imports_only_math_is_taken_verbatim(monkeypatch):
+    text = "import math\n\n\ndef f():\n    return math.pi\n"
+    monkeypatch.setattr(codegen, "files", lambda package: _Package(text))
+    assert codegen.runtime_source() == text
+
+
+def test_a_source_name_that_is_not_text_is_located():
+    with pytest.raises(ValueError, match="^source file: expected text, got int$"):
+        export_source(rich_playbook(), 3)
