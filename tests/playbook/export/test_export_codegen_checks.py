@@ -91,3 +91,28 @@ def test_a_runtime_that_imports_only_math_is_taken_verbatim(monkeypatch):
 def test_a_source_name_that_is_not_text_is_located():
     with pytest.raises(ValueError, match="^source file: expected text, got int$"):
         export_source(rich_playbook(), 3)
+
+
+def _field(**changes) -> dict:
+    return {"field": replace(rich_playbook().field, **changes)}
+
+
+@pytest.mark.parametrize(
+    ("changes", "message"),
+    [
+        ({"format_version": "1"}, "format: expected a number, got str"),
+        ({"name": 3}, "name: expected text, got int"),
+        (_field(name=3), "field: expected text, got int"),
+        (_field(length="x"), "field.length: expected a number, got str"),
+        (_field(width="x"), "field.width: expected a number, got str"),
+        ({"goalie_number": "1"}, "goalie_number: expected a number, got str"),
+        (
+            {"strategy_by_players": {"2": "sMain"}},
+            "strategy_by_players: expected a number, got str",
+        ),
+    ],
+    ids=lambda v: v if isinstance(v, str) else None,
+)
+def test_a_playbook_constant_that_is_not_a_value_is_located(changes, message):
+    with pytest.raises(ValueError, match="^" + re.escape(message) + "$"):
+        export_source(replace(rich_playbook(), **changes), "x.yaml")
