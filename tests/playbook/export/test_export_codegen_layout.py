@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import dataclasses
 
+from export_fixture_playbooks import goalless_playbook
 from export_helpers import load_exported
 
 from playbook.conditions import Any
@@ -124,3 +125,23 @@ def test_a_choice_that_never_holds_is_left_out(small_playbook):
     assert _function(source, "role_ATTACKER") == (
         "def role_ATTACKER" + SIGNATURE + "    return 'ATTACK_LEFT'\n"
     )
+
+
+def test_the_playbook_constants(small_playbook):
+    # tests/playbook/conftest.py: "small", 4 players (so 3 field players), a goalie with the
+    # default player number 1, strategy sSolo for one field player, sWin otherwise.
+    module = load_exported(export_source(small_playbook, "small.yaml"))
+    assert (module.SOURCE, module.FORMAT_VERSION, module.PLAYBOOK_NAME) == (
+        "small.yaml",
+        1,
+        "small",
+    )
+    assert module.MAX_FIELD_PLAYERS == 3
+    assert module.GOALIE_NUMBER == 1
+    assert module.DEFAULT_STRATEGY == "sWin"
+    assert module.STRATEGY_BY_PLAYERS == {1: "sSolo"}
+
+
+def test_no_goalie_number_without_a_playbook_goalie():
+    module = load_exported(export_source(goalless_playbook(), "goalless.yaml"))
+    assert module.GOALIE_NUMBER is None
