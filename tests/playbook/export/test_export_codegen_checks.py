@@ -116,3 +116,10 @@ def _field(**changes) -> dict:
 def test_a_playbook_constant_that_is_not_a_value_is_located(changes, message):
     with pytest.raises(ValueError, match="^" + re.escape(message) + "$"):
         export_source(replace(rich_playbook(), **changes), "x.yaml")
+
+
+def test_every_broken_reference_is_named_in_one_message():
+    pb = replace(rich_playbook(), default_strategy="sNone", strategy_by_players={2: "sGone"})
+    message = "default_strategy: unknown strategy 'sNone'; strategy_by_players.2: unknown strategy 'sGone'"
+    with pytest.raises(ValueError, match="^" + re.escape(message) + "$"):
+        export_source(pb, "x.yaml")

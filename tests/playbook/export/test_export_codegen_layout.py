@@ -5,6 +5,7 @@ that opens each section and names each table."""
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 
 from export_fixture_playbooks import goalless_playbook
 from export_helpers import load_exported
@@ -145,3 +146,13 @@ def test_the_playbook_constants(small_playbook):
 def test_no_goalie_number_without_a_playbook_goalie():
     module = load_exported(export_source(goalless_playbook(), "goalless.yaml"))
     assert module.GOALIE_NUMBER is None
+
+
+def test_the_runtime_sits_verbatim_between_its_rule_and_the_playbook(small_playbook):
+    runtime = (Path(__file__).parents[3] / "playbook" / "runtime.py").read_text(encoding="utf-8")
+    source = export_source(small_playbook, "small.yaml")
+    block = (
+        f"{RULE}\n# Numeric core: playbook/runtime.py, verbatim\n\n"
+        f"{runtime.rstrip()}\n\n\n{RULE}\n# The playbook\n"
+    )
+    assert block in source
