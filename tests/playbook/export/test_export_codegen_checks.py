@@ -31,6 +31,8 @@ REFUSED = [
     (lambda: _with("formations", "Short",
                    Formation("Short", (Slot("CHASER"),), roles_by_players={"2": (Slot("CHASER"),)})),
      "formations.Short.roles_by_players: expected a number, got str"),
+    (lambda: _with("formations", "Short", Formation("Short", (Slot("CHASER"),), hold="1")),
+     "formations.Short.hold: expected a number, got str"),
     (lambda: _with("sub_roles", "if", SubRole("if", FixedPoint((0.0, 0.0)))),
      "sub_roles key: 'if' is not a name (a letter or '_', then letters, digits or '_', "
      "at most 64 characters, ASCII, not a Python keyword)"),

@@ -141,6 +141,8 @@ def test_the_playbook_constants(small_playbook):
     assert module.GOALIE_NUMBER == 1
     assert module.DEFAULT_STRATEGY == "sWin"
     assert module.STRATEGY_BY_PLAYERS == {1: "sSolo"}
+    # No formation of it keeps its roles for a while.
+    assert module.FORMATION_HOLD == {"Normal": 0.0, "Goalbox": 0.0, "Finder": 0.0, "Ready": 0.0}
 
 
 def test_no_goalie_number_without_a_playbook_goalie():
