@@ -162,8 +162,8 @@ def _beats(b: tuple[int, float], a: tuple[int, float], lambda_: float,
 
 
 # The keeper's defaults (coordination/params.py has the tunable copies).
-HANDOVER_MARGIN_S = 6.0
-HANDOVER_RATIO = 0.2
+HANDOVER_MARGIN_S = 8.0
+HANDOVER_RATIO = 0.15
 CLAIM_HOLD_S = 10.0
 CLAIM_ORDER_S = 2.0
 KEEPER_SIGMA_WEIGHT = 1.0
@@ -254,6 +254,32 @@ INCUMBENT_DEFENDER = frozenset({"forecast"})
 # least distance with the stay bonus (a robot keeps its slot unless a new share-out is better
 # by more than the bonus), instead of the seed's DEFENDER rule.
 KEEPS_CLAIM = frozenset({"keeper"})
+
+
+def takeover_held(since: float, now: float, *, claims: bool, called: bool,
+                  hold_s: float) -> tuple[float, bool]:  # fmt: skip
+    """A keeper team's persistence on a takeover: ``claims`` is the decider's fresh "chase"
+    for a robot that was not chasing, ``called`` whether a teammate calls the ball, ``since``
+    when the decider began saying so (``math.inf``: it did not). Returns the new ``since`` and
+    whether the robot chases now: a ball nobody calls at once, a called one only after
+    ``hold_s`` of the same answer on end (an advantage that lasts only while the ball rolls
+    past would cost two role switches, and a second handover soon after)."""
+    if not claims:
+        return math.inf, False
+    if not called:
+        return math.inf, True
+    since = min(since, now)
+    return since, now - since >= hold_s
+
+
+def resumes_claim(*, was_claim: bool, known: bool, chase_plan: bool, now: float,
+                  live_at: float, resume_s: float) -> bool:  # fmt: skip
+    """Whether a keeper team's chaser keeps calling in a formation without a ball slot for
+    field players (``chase_plan`` False: the goalie clears from its box, say): while it
+    called, the ball is known and it held the ball slot at most ``resume_s`` ago
+    (``live_at``). Back in a chase_time formation it then resumes its claim, instead of a
+    nearer teammate making a fresh one (two role switches for a ball that came back)."""
+    return was_claim and known and not chase_plan and now - live_at <= resume_s
 
 
 def configured_decider(name: str, *, handover_margin_s: float = HANDOVER_MARGIN_S,

@@ -212,6 +212,19 @@ PARAMS: tuple[Param, ...] = (
     Param("claim_order_s", float, "s", CLAIM_ORDER_S, (0.0, _S),
           "the 'keeper' decider: of two callers whose claims differ in age by more than this, "
           "the newer keeps the ball when they are within lambda", "brain"),
+    Param("keeper_stay_bonus_m", float, "m", 1.5, (0.0, 100.0),
+          "the 'keeper' decider's team: the stay bonus of its share-out of the slots off the "
+          "ball (every such slot, DEFENDER's too), instead of assign_stay_bonus_m", "brain"),
+    Param("keeper_resume_s", float, "s", 15.0, (0.0, _S),
+          "the 'keeper' decider's team: its chaser keeps calling this long through a "
+          "formation without a ball slot for field players (the goalie clears), so it "
+          "resumes the claim after", "brain"),
+    Param("keeper_takeover_hold_s", float, "s", 2.0, (0.0, _S),
+          "the 'keeper' decider's team: a robot takes a called ball over only once the "
+          "decider has said so this long on end", "brain"),
+    Param("keeper_debounce_s", float, "s", 2.0, (0.0, _S),
+          "the 'keeper' decider's team: a robot moves from one slot off the ball to another "
+          "once the new answer has held this long, instead of role_debounce_s", "brain"),
 )
 # fmt: on
 

@@ -39,7 +39,13 @@ from coordination.brain.mates import Heard, Teammates
 from coordination.brain.plan import LibraryPlaybook, PlanAnswer, PlaybookSource
 from coordination.brain.skills import BallSkills
 from coordination.chase_time import chase_time, is_lined_up
-from coordination.deciders import INCUMBENT_DEFENDER, KEEPS_CLAIM, configured_decider
+from coordination.deciders import (
+    INCUMBENT_DEFENDER,
+    KEEPS_CLAIM,
+    configured_decider,
+    resumes_claim,
+    takeover_held,
+)
 from coordination.messages import NO_SLOT, Decoder, TeamMessage
 from coordination.roles import Candidate, DefenderCandidate, decide_defender, incumbent_claim
 from coordination.send_policy import (
@@ -136,6 +142,8 @@ class PlaybookBrain:
         self._claim = False  # it holds the on-ball slot of a chase_time formation
         self._was_claim = False  # it called the ball after its last decision
         self._claim_since = math.inf  # when its current call began
+        self._takeover_since = math.inf  # since when the decider has said "take it over"
+        self._claim_live_at = -math.inf  # when it last held the ball slot of a chase_time plan
         self._decided_at = math.inf  # when it last decided
         self._send_policy = get_send_policy(self.config.send_policy)
         self._sent: TeamMessage | None = None  # the last message sent, and when (below)
@@ -485,9 +493,32 @@ class PlaybookBrain:
         # Slot 0 of a chase_time formation is the ball's, wherever the playbook puts its
         # target (out of the goal box, say).
         self._claim = f.known and index == 0 and f.plan.assign == "chase_time"
+        if self._claim:
+            self._claim_live_at = f.g.now
         if self._claim and not chasing:
             return self._outside_box(t.x, t.y, t.heading), t.role, t.sub_role, False
+        self._claim = self._claim or self._dormant_claim(f)
         return (t.x, t.y, t.heading), t.role, t.sub_role, chasing
+
+    def _persisting(self, f: _Frame, claims: bool, field_mates: list[Heard]) -> bool:
+        """The decider's fresh claim, held back for a keeper team until it has lasted
+        ``keeper_takeover_hold_s`` when a teammate calls the ball (``takeover_held``)."""
+        if not self._keeps_claim:
+            return claims
+        called = any(h.msg.calling for h in field_mates)
+        self._takeover_since, ok = takeover_held(
+            self._takeover_since, f.g.now, claims=claims, called=called,
+            hold_s=self.config.keeper_takeover_hold_s,
+        )  # fmt: skip
+        return ok
+
+    def _dormant_claim(self, f: _Frame) -> bool:
+        """A keeper team's chaser calls on through a formation without a ball slot
+        (``resumes_claim``)."""
+        return self._keeps_claim and resumes_claim(
+            was_claim=self._was_claim, known=f.known, chase_plan=f.plan.assign == "chase_time",
+            now=f.g.now, live_at=self._claim_live_at, resume_s=self.config.keeper_resume_s,
+        )  # fmt: skip
 
     def _debounced_slot(self, f: _Frame, index: int) -> int:
         """Hysteresis in time on the slots off the ball: in a chase_time formation a robot
@@ -506,7 +537,10 @@ class PlaybookBrain:
             return index
         if index != self._debounce_to:
             self._debounce_to, self._debounce_since = index, f.g.now
-        if f.g.now - self._debounce_since >= self.config.role_debounce_s:
+        # A keeper team shares every slot off the ball out among all its field players (six
+        # of them in a 7-a-side team): the answer flickers more, so it must hold longer.
+        hold = self.config.keeper_debounce_s if self._keeps_claim else self.config.role_debounce_s
+        if f.g.now - self._debounce_since >= hold:
             return index
         return held
 
@@ -552,11 +586,13 @@ class PlaybookBrain:
             # The goalie plays the ball in its area: the field claim stands still meanwhile
             # (the chase times of a ball being cleared would hand it round for nothing).
             chasing = was and math.isfinite(self._chase_time)
+            self._takeover_since = math.inf
         else:
             chasing = self._decider(
                 me, [h.chaser for h in field_mates], was_chasing=was,
                 thresholds=self.config.chaser_thresholds,
             )  # fmt: skip
+            chasing = self._persisting(f, chasing and not was, field_mates) or (chasing and was)
         if (
             chasing
             and f.known
@@ -639,9 +675,11 @@ class PlaybookBrain:
             robots[self.number] = f.p.pose[:2]
             stay = {n: mates[n].msg.slot - first for n in pool if n != self.number}
             stay[self.number] = self._slot - first
-            mine = assign_min_distance(
-                robots, slots, stay=stay, stay_bonus_m=self.config.assign_stay_bonus_m
-            ).get(self.number)
+            c = self.config
+            bonus = c.keeper_stay_bonus_m if self._keeps_claim else c.assign_stay_bonus_m
+            mine = assign_min_distance(robots, slots, stay=stay, stay_bonus_m=bonus).get(
+                self.number
+            )
             index = first + mine if mine is not None else n_slots - 1
         self._slot_key, self._slot_pool = key, pool
         self._slot_index, self._slot_since = index, f.g.now

@@ -16,6 +16,8 @@ from coordination.deciders import (
     make_keeper,
     make_stay_bonus,
     nearest_chases,
+    resumes_claim,
+    takeover_held,
 )
 from coordination.roles import DEFAULT_CHASER_THRESHOLDS, Candidate, decide_chaser
 
@@ -268,3 +270,39 @@ def test_perfect_comm_settles_on_one_chaser_within_two_rounds(name, times, bonus
         }
         if rounds >= 1:
             assert sum(calling.values()) == 1, (rounds, calling)
+
+
+# takeover_held: (since, now, claims, called, hold_s) -> (since, chases). By hand: with a
+# caller, the answer must have held hold_s on end, counted from the first "take it over".
+@pytest.mark.parametrize(
+    ("name", "since", "now", "claims", "called", "expected"),
+    [
+        ("no claim resets", 3.0, 9.0, False, True, (math.inf, False)),
+        ("nobody calls: at once", math.inf, 9.0, True, False, (math.inf, True)),
+        ("first answer starts the clock", math.inf, 9.0, True, True, (9.0, False)),
+        ("1.5 s on end is not enough", 9.0, 10.5, True, True, (9.0, False)),
+        ("2 s on end takes it over", 9.0, 11.0, True, True, (9.0, True)),
+    ],
+)
+def test_takeover_held(name, since, now, claims, called, expected):
+    got = takeover_held(since, now, claims=claims, called=called, hold_s=2.0)
+    assert got == expected, name
+
+
+# resumes_claim: a chaser keeps calling through a formation without a ball slot for at most
+# resume_s (15 s here) after it last held the ball slot (live_at = 100 s).
+@pytest.mark.parametrize(
+    ("name", "was_claim", "known", "chase_plan", "now", "expected"),
+    [
+        ("goalie clears, 5 s on", True, True, False, 105.0, True),
+        ("15 s on, the edge", True, True, False, 115.0, True),
+        ("15.5 s on: given up", True, True, False, 115.5, False),
+        ("it did not call", False, True, False, 105.0, False),
+        ("ball unknown", True, False, False, 105.0, False),
+        ("back in a chase_time plan: the decider's", True, True, True, 105.0, False),
+    ],
+)
+def test_resumes_claim(name, was_claim, known, chase_plan, now, expected):
+    got = resumes_claim(was_claim=was_claim, known=known, chase_plan=chase_plan, now=now,
+                        live_at=100.0, resume_s=15.0)  # fmt: skip
+    assert got is expected, name
