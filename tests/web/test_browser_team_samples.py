@@ -19,6 +19,7 @@ import pytest
 from browser_kit import WAIT_MS, screenshot, synced, wait_for
 from conftest import open_tab
 from test_browser import _upload, mouse_drag, row, show_editor, show_tab, tap, to_screen
+from test_browser_panels import choose, exact_row, type_in
 
 from playbook.io import load
 
@@ -177,6 +178,49 @@ def test_upload_the_shipped_helios_json_example(team_app, team_page):
     assert ((2.857, 0.0), (2.514, 0.0)) in [(s.ball, s.target) for s in forward.samples]
     synced(app, page)
     screenshot(page, "15_upload_helios_json")
+
+
+def test_upload_helios_as_whole_team_samples(browser, tmp_path):
+    # The upload's choice, as `import-helios --team`: players 2, 3, 4 of the shipped example
+    # become one new formation's samples. Its sample 0 by hand on nao2008 (x * 6/105,
+    # -y * 4/68): player 2 (-29.995, -12.002) -> (-1.714, 0.706), player 4 (-9.9983, 0)
+    # -> (-0.571, 0).
+    from web.app import EditorApp
+
+    path = tmp_path / "edit_me.yaml"
+    shutil.copy(Path(__file__).resolve().parent / "data" / "edit_me.yaml", path)
+    app = EditorApp(str(path), host="127.0.0.1", port=0)
+    page = open_tab(browser, app)
+    try:
+        show_tab(page, "Edit")
+        tap(page, page.get_by_text("Upload", exact=True).first)
+        exact_row(page, "HELIOS import as").wait_for(timeout=WAIT_MS)
+        type_in(page, "HELIOS players", "2,3,4", app.files.helios_players)
+        choose(page, "HELIOS import as", "whole-team samples", app.files.helios_as)
+        _upload(page, EXAMPLE)
+        wait_for(lambda: "Helios" in app.state.playbook.formations, what="the team formation")
+        pb = app.state.playbook
+        helios = pb.formations["Helios"]
+        assert [slot.role for slot in helios.roles] == ["HELIOS_P2", "HELIOS_P3", "HELIOS_P4"]
+        assert len(helios.samples) == 9
+        assert dict(helios.samples[0].positions) == {
+            "HELIOS_P2": (-1.714, 0.706), "HELIOS_P3": (-1.714, -0.706), "HELIOS_P4": (-0.571, 0.0)
+        }  # fmt: skip
+        assert pb.sub_roles["HELIOS_P3"].position.kind == "team_samples"
+        page.get_by_text("as whole-team samples: formation Helios (9 samples").first.wait_for(
+            timeout=WAIT_MS
+        )
+        synced(app, page)
+        screenshot(page, "15_upload_helios_team")
+        # Once more: the roles exist, so it is refused with what to do, and nothing changes.
+        _upload(page, EXAMPLE)
+        page.get_by_text("roles already has HELIOS_P2").first.wait_for(timeout=WAIT_MS)
+        assert list(app.state.playbook.formations) == ["Normal", "Back", "Helios"]
+        tap(page, page.get_by_role("button", name="Undo"))
+        wait_for(lambda: "Helios" not in app.state.playbook.formations, what="undo of the import")
+    finally:
+        page.close()
+        app.stop()
 
 
 def test_start_team_samples_from_the_preview(browser, tmp_path):

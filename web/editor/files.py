@@ -15,7 +15,7 @@ from pathlib import PurePath
 import viser
 from ruamel.yaml.comments import CommentedMap, CommentedSeq
 
-from playbook.io.helios import HeliosError, parse, to_sub_roles
+from playbook.io.helios import HeliosError, parse, to_sub_roles, to_team
 from playbook.io.yamlsafe import MAX_NODES
 from playbook.positions import Samples
 from web.editor import document as docs
@@ -29,6 +29,7 @@ YAML_SUFFIXES = (".yaml", ".yml")
 # A sample `{ball: [x, y], at: [x, y]}` is 9 values to the loader: the mapping, its 2 keys,
 # 2 lists and 4 numbers.
 VALUES_PER_SAMPLE = 9
+IMPORT_AS = ("samples sub-roles", "whole-team samples")
 
 
 def _samples_bytes(model: Samples) -> int:
@@ -71,37 +72,89 @@ def samples_mapping(model: Samples) -> CommentedMap:
     return pos
 
 
-def import_helios(
-    doc: MutableMapping, text: str, filename: str, players: list[int] | None
-) -> list[str]:
-    """Adds (or replaces) one samples sub-role per chosen HELIOS player (all but the goalie,
-    player 1, when none are chosen). Returns the names."""
+def _parse(text: str, filename: str):
     if "\n" not in text:
         # helios.parse takes a string without a newline for a path; an upload is never one
         # (a JSON formation may well be written on one line).
         text += "\n"
     try:
-        formation = parse(text, name=filename)
+        return parse(text, name=filename)
     except HeliosError as err:
         raise docs.EditError("\n".join(str(p) for p in err.problems)) from None
+
+
+def _check_size(filename: str, models: list) -> None:
+    """Refused at once when the samples alone pass the loader's limits: writing and checking
+    such a playbook takes many seconds, and the loader then refuses it."""
+    count = sum(len(m.samples) for m in models)
+    size = sum(_samples_bytes(m) for m in models)
+    if size > MAX_UPLOAD_BYTES or count * VALUES_PER_SAMPLE > MAX_NODES:
+        raise docs.EditError(f"{filename}: {count} samples (about {size} bytes) make a playbook "
+                             f"larger than a file may be ({MAX_UPLOAD_BYTES} bytes, "
+                             f"{MAX_NODES} values)")  # fmt: skip
+
+
+def import_helios(
+    doc: MutableMapping, text: str, filename: str, players: list[int] | None
+) -> list[str]:
+    """Adds (or replaces) one samples sub-role per chosen HELIOS player (all but the goalie,
+    player 1, when none are chosen). Returns the names."""
+    formation = _parse(text, filename)
     chosen = players or list(range(2, formation.players + 1))
     try:
         subs = to_sub_roles(formation, docs.field_of(doc), chosen)
     except ValueError as err:
         raise docs.EditError(str(err)) from None
-    # Refused at once when the samples alone pass the loader's limits: writing and checking
-    # such a playbook takes many seconds, and the loader then refuses it.
-    count = sum(len(sub.position.samples) for sub in subs.values())  # type: ignore[attr-defined]
-    size = sum(_samples_bytes(sub.position) for sub in subs.values())  # type: ignore[arg-type]
-    if size > MAX_UPLOAD_BYTES or count * VALUES_PER_SAMPLE > MAX_NODES:
-        raise docs.EditError(f"{filename}: {count} samples (about {size} bytes) make a playbook "
-                             f"larger than a file may be ({MAX_UPLOAD_BYTES} bytes, "
-                             f"{MAX_NODES} values)")  # fmt: skip
+    _check_size(filename, [sub.position for sub in subs.values()])
     table = docs.table(doc, "sub_role")
     for name, sub in subs.items():
         assert isinstance(sub.position, Samples)
         table[name] = CommentedMap(position=samples_mapping(sub.position))
     return list(subs)
+
+
+def import_helios_team(
+    doc: MutableMapping, text: str, filename: str, players: list[int] | None
+) -> tuple[str, list[str]]:
+    """Adds the chosen HELIOS players as one new formation's whole-team samples (as
+    ``playbook import-helios --team --into`` does): the formation (Helios, else Helios2, ...),
+    one role and one ``team_samples`` sub-role per player. Returns (formation, sub-roles)."""
+    from playbook.commands.import_helios import full_playbook
+    from playbook.io.dump import document
+
+    formation = _parse(text, filename)
+    chosen = players or list(range(2, formation.players + 1))
+    taken = set(docs.names(doc, "formation"))
+    name = next(n for n in ("Helios", *(f"Helios{i}" for i in range(2, len(taken) + 3)))
+                if n not in taken)  # fmt: skip
+    field = docs.field_of(doc)
+    try:
+        subs, samples = to_team(formation, field, chosen, formation_name=name)
+    except ValueError as err:
+        raise docs.EditError(str(err)) from None
+    _check_size(filename, [sub.position for sub in subs.values()])
+    tables = document(full_playbook(subs, field, filename, samples, name))
+    for key in ("roles", "sub_roles"):
+        if clash := [n for n in tables[key] if n in (doc.get(key) or {})]:
+            raise docs.EditError(f"{filename}: {key} already has {', '.join(clash)}; rename or "
+                                 "delete them first, or import as samples sub-roles")  # fmt: skip
+    kinds = {t: k for k, t in docs.TABLES.items()}
+    for key in ("formations", "roles", "sub_roles"):
+        target = docs.table(doc, kinds[key])
+        for n, data in tables[key].items():
+            target[n] = data
+    return name, list(subs)
+
+
+def team_notice(doc: MutableMapping, filename: str, formation: str, names: list[str]) -> str:
+    """What a whole-team import brought, and that no strategy uses the formation yet."""
+    samples = docs.table(doc, "formation").get(formation, {}).get("samples") or []
+    return (
+        f"imported from {filename} as whole-team samples: formation {formation} "
+        f"({len(samples)} samples of {', '.join(names)}), one role per robot; no strategy "
+        f"lists {formation} yet (add it to a strategy's formations to play it); Preview, "
+        f"Formation {formation} shows it, and Team samples edits it"
+    )
 
 
 def _players(text: str) -> list[int] | None:
@@ -138,6 +191,11 @@ class FilesPanel:
             self.helios_players = gui.add_text(
                 "HELIOS players", initial_value="all", hint="e.g. 2,3,4,5"
             )
+            self.helios_as = gui.add_dropdown(
+                "HELIOS import as", IMPORT_AS, initial_value=IMPORT_AS[0],
+                hint="one samples sub-role per player, or one new formation holding every "
+                "player in each sample (fedit2's model, as import-helios --team)",
+            )  # fmt: skip
             self.upload = gui.add_upload_button(
                 "Upload YAML playbook or HELIOS .conf / .json", icon=viser.Icon.UPLOAD
             )
@@ -179,6 +237,9 @@ class FilesPanel:
         except docs.EditError as err:
             self.state.say(str(err), "upload")
             return
+        if self.helios_as.value == IMPORT_AS[1]:
+            self._import_team(text, name, players)
+            return
         # Off the lock: a large formation takes seconds to convert and check.
         names: list[str] = []
         if self.state.edit_off_lock(
@@ -186,6 +247,16 @@ class FilesPanel:
         ):
             select_imported(self.state, names)
             self.state.say(imported_notice(self.state.document, name, names), "upload")
+
+    def _import_team(self, text: str, name: str, players: list[int] | None) -> None:
+        made: list[tuple[str, list[str]]] = []
+        if self.state.edit_off_lock(
+            f"import HELIOS {name} as whole-team samples",
+            lambda d: made.append(import_helios_team(d, text, name, players)),
+        ):
+            formation, names = made[0]
+            select_imported(self.state, names)
+            self.state.say(team_notice(self.state.document, name, formation, names), "upload")
 
     def refresh(self) -> None:
         self.status.content = status_markdown(self.state)

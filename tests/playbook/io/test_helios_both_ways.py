@@ -21,6 +21,7 @@ DATA = Path(__file__).resolve().parents[1] / "data" / "helios"
 GOOD = Path(__file__).resolve().parent / "good"
 TEAM = GOOD / "team_samples.yaml"
 EXAMPLE = Path(__file__).resolve().parents[3] / "strategies" / "helios" / "five-a-side.json"
+EXAMPLE_SOURCE = EXAMPLE.with_suffix(".yaml")
 
 
 def run(main, argv, capsys):
@@ -231,6 +232,22 @@ def test_the_shipped_example_goes_both_ways(tmp_path, capsys):
         argv = [out, "--players", "1,2,3,4,5", "--team", "--full", "-o", back]
         assert run(import_helios.main, argv, capsys)[0] == 0
         _same_team(load(first), "Helios", load(back), "Helios")
+
+
+def test_the_shipped_example_is_what_export_helios_writes_of_its_source(capsys):
+    # helios-base and fedit2 read exactly 11 players: the example is the export of its
+    # shipped source (the command is in the source's header), so it stays one they open.
+    code, out, err = run(
+        export_helios.main,
+        [EXAMPLE_SOURCE, "--formation", "FiveASide", "--form", "json"],
+        capsys,
+    )
+    assert (code, err) == (0, "")
+    assert out == EXAMPLE.read_text()
+    data = json.loads(out)
+    assert [r["number"] for r in data["role"]] == list(range(1, 12))
+    assert all(len(row) == 2 + 11 for row in data["data"]) and len(data["data"]) == 9
+    assert "export-helios strategies/helios/five-a-side.yaml" in EXAMPLE_SOURCE.read_text()
 
 
 def test_samples_sub_roles_export_at_the_union_of_their_balls(tmp_path, capsys):
