@@ -141,6 +141,76 @@ def test_a_typed_field_for_box_corners_and_a_dragged_handle_is_picked(app, page)
     app.state.undo()
 
 
+def test_typed_sample_and_waypoint_fields(app, page):
+    # DEFEND_NORMAL's sample 2 is {ball: [0, 0], at: [-1.6, 0]} and sample 3's ball is (0, 2)
+    # (strategies/nbites2008.yaml); SEARCH_ROAM's waypoint 2 is (2.2, -1.3).
+    show_editor(app, page)
+    show_tab(page, "Edit")
+    app.state.select(Selection("sWin", "Normal", "DEFENDER", "DEFEND_NORMAL"))
+    fields = app.extras.handle_fields
+
+    def sample(i):
+        s = app.state.playbook.sub_roles["DEFEND_NORMAL"].position.samples[i]
+        return s.ball, s.target
+
+    wait_for(lambda: "sample 2: ball" in fields.handle.options, what="the samples' handles")
+    choose(page, "Which handle", "sample 2: where it stands", fields.handle)
+    wait_for(lambda: fields.box.text.value == "-1.600, 0.000", what="the sample's place")
+    type_in(page, "Handle at (m)", "-1.7, 0.1", fields.box.text)
+    tap(page, button(page, "Set handle at"))
+    wait_for(lambda: sample(2) == ((0.0, 0.0), (-1.7, 0.1)), what="the typed place")
+    choose(page, "Which handle", "sample 2: ball", fields.handle)
+    type_in(page, "Handle at (m)", "0, 2", fields.box.text)  # sample 3's ball: refused
+    tap(page, button(page, "Set handle at"))
+    page.get_by_text("already has the ball").first.wait_for(timeout=WAIT_MS)
+    wait_for(lambda: fields.box.text.value == "0.000, 0.000", what="the ball in use")
+    assert sample(2) == ((0.0, 0.0), (-1.7, 0.1))
+    type_in(page, "Handle at (m)", "0.5, 0.2", fields.box.text)
+    tap(page, button(page, "Set handle at"))
+    wait_for(lambda: sample(2) == ((0.5, 0.2), (-1.7, 0.1)), what="the typed ball")
+    screenshot(page, "15_typed_sample_ball")
+
+    app.state.select(Selection("sWin", "Finder", "SEARCHER", "SEARCH_ROAM"))
+    wait_for(lambda: "waypoint 2" in fields.handle.options, what="the path's waypoints")
+
+    def waypoint():
+        return app.state.playbook.sub_roles["SEARCH_ROAM"].position.waypoints[2]
+
+    choose(page, "Which handle", "waypoint 2", fields.handle)
+    wait_for(lambda: fields.box.text.value == "2.200, -1.300", what="the waypoint")
+    type_in(page, "Handle at (m)", "9, 0", fields.box.text)  # off the field: refused
+    tap(page, button(page, "Set handle at"))
+    page.get_by_text("is outside").first.wait_for(timeout=WAIT_MS)
+    assert waypoint() == (2.2, -1.3)
+    type_in(page, "Handle at (m)", "1.5, -1", fields.box.text)
+    tap(page, button(page, "Set handle at"))
+    wait_for(lambda: waypoint() == (1.5, -1.0), what="the typed waypoint")
+    synced(app, page)
+    screenshot(page, "15_typed_waypoint")
+    for _ in range(3):  # each typed handle was one undo step
+        tap(page, page.get_by_role("button", name="Undo"))
+    wait_for(lambda: sample(2) == ((0.0, 0.0), (-1.6, 0.0)), what="the three undone")
+    assert waypoint() == (2.2, -1.3)
+
+
+def test_position_type_team_samples_points_to_the_team_samples_panel(app, page):
+    show_editor(app, page)
+    show_tab(page, "Edit")
+    app.state.select(Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
+    kind = app.model_view.kind
+    wait_for(lambda: kind.value == "point", what="the position type")
+    tap(page, exact_row(page, "Position type").locator("input").first)
+    tap(page, page.get_by_role("option", name="team_samples", exact=True))
+    page.get_by_text("open Edit > Team samples").first.wait_for(timeout=WAIT_MS)
+    page.get_by_text("Start team samples from the preview, which makes").first.wait_for()
+    wait_for(lambda: kind.value == "point", what="the type in use back in the box")
+    assert app.state.playbook.sub_roles["MIDFIELD_WAIT"].position.kind == "point"
+    screenshot(page, "15_team_samples_type_hint")
+    # Where the note points: the folder holds the button it names.
+    open_folder(page, "Team samples", "Start team samples from the preview")
+    tap(page, page.get_by_text("Team samples", exact=True).first)  # closed again
+
+
 def test_conditions_typed_refused_and_reordered(app, page):
     show_editor(app, page)
     show_tab(page, "Edit")
@@ -260,6 +330,19 @@ def test_heading_flags_and_a_helios_import_put_into_a_role(browser, fresh_app):
         assert (
             "heading: {type: fixed, angle: 1.5}" in text and "flags: [avoid_own_goal_box]" in text
         )
+        # Take out (Its role still ATTACKER): ATTACKER lists it no more, and the panel says
+        # it is in no role again.
+        assert panel.role.value == "ATTACKER"
+        tap(page, button(page, "Take out"))
+        wait_for(
+            lambda: (
+                "HELIOS_P2"
+                not in [c.sub_role for c in app.state.playbook.roles["ATTACKER"].sub_roles]
+            ),
+            what="HELIOS_P2 out of ATTACKER",
+        )
+        page.get_by_text("HELIOS_P2 is in no role").first.wait_for(timeout=WAIT_MS)
+        screenshot(page, "15_take_out_of_role")
     finally:
         page.close()
 

@@ -93,6 +93,19 @@ def triangulation_edges(balls: list[Point]) -> list[tuple[Point, Point]]:
     return [(balls[i], balls[j]) for i, j in sorted(edges)]
 
 
+def team_samples_hint(name: str, plan: Any) -> str:
+    """What to do instead of making one sub-role team_samples: its places are a formation's
+    whole-team samples, made all robots at once in the Team samples folder."""
+    formation = f"formation {plan.formation}" if plan is not None else "the previewed formation"
+    return (
+        f"{name}: team_samples places come from a formation's whole-team samples, every robot "
+        f"at once: open Edit > Team samples (under Sub-role) and press Start team samples from "
+        f"the preview, which makes each field robot of {formation} team_samples where it "
+        "stands (if it has team samples already, drag the magenta robots and Record team "
+        "sample there)"
+    )
+
+
 class ModelView:
     def __init__(
         self,
@@ -191,6 +204,10 @@ class ModelView:
 
     def _change_type(self) -> None:
         name, kind = self.sub_role, self.kind.value
+        if name is not None and kind == "team_samples":
+            self.state.say(team_samples_hint(name, self.preview.plan), "position")
+            self.refresh()
+            return
         if name is None or kind not in docs.NEW_POSITION_TYPES:
             self.state.say(
                 f"a sub-role can be made a {', '.join(docs.NEW_POSITION_TYPES)} here", "position"
