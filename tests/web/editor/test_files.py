@@ -9,7 +9,7 @@ import pytest
 
 from playbook.positions import Samples
 from web.editor import document as docs
-from web.editor.files import import_helios, status_markdown
+from web.editor.files import import_helios, import_helios_team, status_markdown, team_notice
 from web.editor.state import EditorState
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "edit_me.yaml"
@@ -104,3 +104,28 @@ def test_status_shows_problems_with_locations(state):
     text = status_markdown(state)
     assert "not valid, cannot be saved" in text
     assert "pb.yaml:" in text and "sub_roles.WAIT.position.at" in text
+
+
+def test_helios_players_as_whole_team_samples(state):
+    # HELIOS above on edit_me's nao2008 (x * 6/105, -y * 4/68): sample 0, player 1 (-50, 0)
+    # -> (-2.857, 0), player 2 (-21, -13.6) -> (-1.2, 0.8), player 3 (-21, 13.6) -> (-1.2, -0.8).
+    made = []
+    names = ["HELIOS_P1", "HELIOS_P2", "HELIOS_P3"]
+    assert state.edit("team", lambda d: made.append(import_helios_team(d, HELIOS, "f.conf", None)))
+    assert made == [("Helios", names[1:])]  # all but the goalie, as for samples sub-roles
+    state.undo()
+    assert state.edit("team", lambda d: made.append(import_helios_team(d, HELIOS, "f", [1, 2, 3])))
+    assert state.valid and made[-1] == ("Helios", names)
+    helios = state.playbook.formations["Helios"]
+    assert [slot.role for slot in helios.roles] == names
+    assert len(helios.samples) == 3
+    assert dict(helios.samples[0].positions) == dict(
+        zip(names, [(-2.857, 0.0), (-1.2, 0.8), (-1.2, -0.8)], strict=True)
+    )
+    assert state.playbook.sub_roles["HELIOS_P2"].position.kind == "team_samples"
+    notice = team_notice(state.document, "f", "Helios", names)
+    assert "formation Helios (3 samples of HELIOS_P1, HELIOS_P2, HELIOS_P3)" in notice
+    # Roles of those names exist now: refused, the document unchanged.
+    assert not state.edit("again", lambda d: import_helios_team(d, HELIOS, "f", [2]))
+    assert "roles already has HELIOS_P2" in state.message
+    assert list(state.playbook.formations) == ["Normal", "Back", "Helios"]
