@@ -180,17 +180,22 @@ def test_upload_the_shipped_helios_json_example(team_app, team_page):
     screenshot(page, "15_upload_helios_json")
 
 
-def test_upload_helios_as_whole_team_samples(browser, tmp_path):
-    # The upload's choice, as `import-helios --team`: players 2, 3, 4 of the shipped example
-    # become one new formation's samples. Its sample 0 by hand on nao2008 (x * 6/105,
-    # -y * 4/68): player 2 (-29.995, -12.002) -> (-1.714, 0.706), player 4 (-9.9983, 0)
-    # -> (-0.571, 0).
+def edit_me_editor(browser, tmp_path):
+    """An editor of its own on a copy of tests/web/data/edit_me.yaml, and its open tab."""
     from web.app import EditorApp
 
     path = tmp_path / "edit_me.yaml"
     shutil.copy(Path(__file__).resolve().parent / "data" / "edit_me.yaml", path)
     app = EditorApp(str(path), host="127.0.0.1", port=0)
-    page = open_tab(browser, app)
+    return app, open_tab(browser, app)
+
+
+def test_upload_helios_as_whole_team_samples(browser, tmp_path):
+    # The upload's choice, as `import-helios --team`: players 2, 3, 4 of the shipped example
+    # become one new formation's samples. Its sample 0 by hand on nao2008 (x * 6/105,
+    # -y * 4/68): player 2 (-29.995, -12.002) -> (-1.714, 0.706), player 4 (-9.9983, 0)
+    # -> (-0.571, 0).
+    app, page = edit_me_editor(browser, tmp_path)
     try:
         show_tab(page, "Edit")
         tap(page, page.get_by_text("Upload", exact=True).first)
@@ -224,12 +229,7 @@ def test_upload_helios_as_whole_team_samples(browser, tmp_path):
 
 
 def test_start_team_samples_from_the_preview(browser, tmp_path):
-    from web.app import EditorApp
-
-    path = tmp_path / "edit_me.yaml"
-    shutil.copy(Path(__file__).resolve().parent / "data" / "edit_me.yaml", path)
-    app = EditorApp(str(path), host="127.0.0.1", port=0)
-    page = open_tab(browser, app)
+    app, page = edit_me_editor(browser, tmp_path)
     try:
         show_tab(page, "Edit")
         tap(page, page.get_by_text("Team samples", exact=True))
