@@ -75,6 +75,15 @@ def open_tab(browser, app, before_load: Callable[[object], None] | None = None):
 # and one tab, in file order; each sets up the view it needs.
 
 
+def pytest_collection_modifyitems(config, items) -> None:
+    """Each browser test file runs whole on one xdist worker, in file order, so its shared
+    editor and tab are never split across workers or interleaved with another file's
+    (scripts/test.sh distributes by loadgroup)."""
+    for item in items:
+        if item.get_closest_marker("browser") and not item.get_closest_marker("xdist_group"):
+            item.add_marker(pytest.mark.xdist_group(item.module.__name__))
+
+
 @pytest.fixture(scope="module")
 def playbook_file(tmp_path_factory) -> Path:
     return _copy_shipped(tmp_path_factory.mktemp("playbook"))

@@ -219,9 +219,12 @@ def test_conditions_typed_refused_and_reordered(app, page):
     open_folder(page, "Choices and slots", "Conditions (when)")
     open_folder(page, "Conditions (when)", "When")
     choose(page, "Choices of", "strategy sWin: formations", panel.lists)
-    choose(
-        page, "Choice", next(o for o in panel.choice.options if "KickoffPlay" in o), panel.choice
+    # The list's value arrives before the server has refilled the choices from it.
+    kickoff_play = wait_for(
+        lambda: next((o for o in panel.choice.options if "KickoffPlay" in o), None),
+        what="the formations' choices",
     )
+    choose(page, "Choice", kickoff_play, panel.choice)
     type_in(page, "When", "{since_kickoff_below: 15}", panel.when)
     tap(page, button(page, "Set when"))
 
