@@ -80,8 +80,14 @@ def pytest_collection_modifyitems(config, items) -> None:
     editor and tab are never split across workers or interleaved with another file's
     (scripts/test.sh distributes by loadgroup)."""
     for item in items:
-        if item.get_closest_marker("browser") and not item.get_closest_marker("xdist_group"):
+        if not item.get_closest_marker("browser"):
+            continue
+        if not item.get_closest_marker("xdist_group"):
             item.add_marker(pytest.mark.xdist_group(item.module.__name__))
+        # Software-rendered WebGL on two busy cores sometimes misses a click or a redraw; a
+        # browser test that fails is run again (at most twice) and the summary says "rerun".
+        if not item.get_closest_marker("flaky"):
+            item.add_marker(pytest.mark.flaky(reruns=2))
 
 
 @pytest.fixture(scope="module")

@@ -176,6 +176,7 @@ def test_typed_sample_and_waypoint_fields(app, page):
     def waypoint():
         return app.state.playbook.sub_roles["SEARCH_ROAM"].position.waypoints[2]
 
+    synced(app, page)  # the page has the path's handles in its dropdown before it is opened
     choose(page, "Which handle", "waypoint 2", fields.handle)
     wait_for(lambda: fields.box.text.value == "2.200, -1.300", what="the waypoint")
     type_in(page, "Handle at (m)", "9, 0", fields.box.text)  # off the field: refused
