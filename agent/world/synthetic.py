@@ -29,6 +29,7 @@ from agent.localization.observations import (
     Pose,
     View,
 )
+from agent.vision.camera import NAO_HFOV
 from agent.world.percepts import BallObservation, RobotObservation
 from playbook.field import FieldGeometry
 
@@ -37,7 +38,7 @@ from playbook.field import FieldGeometry
 class SyntheticVisionConfig:
     """Ranges in m, angles in rad; a sigma "a + b d" grows with the distance d."""
 
-    half_fov: float = math.radians(61.0) / 2.0
+    half_fov: float = NAO_HFOV / 2.0
     post_range: float = 5.0
     post_miss: tuple[float, float] = (0.08, 0.03)
     post_sigma_d: tuple[float, float] = (0.05, 0.06)
