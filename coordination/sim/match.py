@@ -38,6 +38,7 @@ from coordination.sim.controller import (
     Inputs,
     TeamDecoder,
 )
+from coordination.sim.fast.brains import fast_brain
 from coordination.sim.metrics import TEAM_NAMES, Metrics
 from coordination.sim.network import Network
 from coordination.sim.opponents import SimpleBrain
@@ -192,10 +193,14 @@ class Match:
                 out.append(factory(s.team, s.number))
             elif team.policy == "playbook":
                 assert team.playbook is not None
-                brain = PlaybookBrain(
-                    s.team, s.number, team.playbook, team_brain_config(team), skills=SIM_SKILLS
-                )
-                out.append(BrainController(brain, decoders[s.team]))
+                config = team_brain_config(team)
+                numbers = [r.number for r in self.robots if r.team == s.team]
+                fast = fast_brain(s.team, s.number, team.playbook, config, decoders[s.team],
+                                  numbers)  # fmt: skip
+                brain = None if fast is not None else PlaybookBrain(
+                    s.team, s.number, team.playbook, config, skills=SIM_SKILLS
+                )  # fmt: skip
+                out.append(fast if brain is None else BrainController(brain, decoders[s.team]))
             else:
                 simple = SimpleBrain(s.team, s.number, sc.field, len(team.players))
                 out.append(BrainController(simple, decoders[s.team]))

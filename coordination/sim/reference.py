@@ -17,6 +17,7 @@ from contextlib import contextmanager
 
 import coordination.sim.match  # noqa: F401  (every record the simulator makes is defined)
 from coordination.brain import mates
+from coordination.sim.fast import brains as fast_brains
 from playbook.records import QUICKENED
 
 
@@ -24,6 +25,7 @@ def _fast_paths() -> list[tuple[object, str, object]]:
     """(owner, attribute, the reference's value) for every speed-up."""
     out: list[tuple[object, str, object]] = [
         (mates.Heard, "predicted", mates.predicted_by_reference),
+        (fast_brains, "ENABLED", False),
     ]
     out += [(cls, "__init__", own) for cls, (own, _) in QUICKENED.items()]
     return out
