@@ -2,72 +2,81 @@
 ``coordination.brain.plan.LibraryPlaybook.plan``, that is of ``playbook.evaluate.LazyPlan``
 over ``playbook.runtime``, ``playbook.conditions`` and ``playbook.positions``.
 
-``compile_playbook(pb) -> PlanTables`` flattens a loaded ``playbook.model.Playbook`` into
-numpy tables once; it raises ``PlanCompileError`` naming the part it cannot compile (a
-condition, position or heading model, flag or assignment it does not know, or a ``mirror``
-chain that loops), so the caller keeps the reference. ``PlanTables.arrays`` (a ``PlanArrays``
-named tuple of arrays) is what every kernel takes first; it can be passed into and through
-other numba-compiled functions. Names stay on the Python side: ``PlanTables.strategies``,
+``compile_playbook(pb) -> PlanTables`` flattens a loaded ``playbook.model.Playbook`` into two
+numpy arrays once, ``PlanTables.ints`` (int64, ``ti`` below) and ``PlanTables.floats``
+(float64, ``tf``); it raises ``PlanCompileError`` naming the part it cannot compile (a
+condition, position or heading model, flag or assignment it does not know, a ``mirror`` chain
+that loops, a condition of more than MAX_NODES predicates), so the caller keeps the
+reference. Every kernel takes ``ti, tf`` first and plain numbers after, so it can be called
+from other numba-compiled code (two arrays, not a tuple of them: numba pays reference counts
+per array per call). Names stay on the Python side: ``PlanTables.strategies``,
 ``formations``, ``roles``, ``sub_roles``, ``assignments`` are tuples whose positions are the
-codes the kernels answer with; ``GAME_STATES`` (``playbook.situation``) gives the game-state
-codes, ``state_code(name)`` looks one up.
+codes the kernels answer with (``PlanTables.code(kind, name)``; -1 for a name the playbook
+lacks, such as a brain's "GOALIE" in a playbook without one); ``state_code(name)`` gives a
+game state's code, its index in ``playbook.situation.GAME_STATES``.
 
 The situation, ``S`` below, is ``playbook.situation.Situation``'s fields in their order, as
 numbers: ``ball_x, ball_y`` (float, m), ``game_state`` (int code), ``field_players`` (int; 0:
 the playbook's full team, as ``resolve_situation``), ``goalie_active`` (bool),
 ``since_kickoff, ball_lost_for, game_time`` (float, s). It must be one ``Situation`` accepts
 (finite ball and time, a known state, counts and durations >= 0): the kernels do not check.
+``situation_numbers(situation)`` makes ``S`` from a ``Situation``.
 
-Kernels (``t`` is ``PlanTables.arrays``; every answer is bit-identical to the reference's):
-  plan_strategy(t, field_players) -> strategy code             (``evaluate.choose_strategy``)
-  plan_formation(t, *S, forced) -> formation code: ``forced`` when >= 0, else the one the
-      conditions choose, ``LazyPlan.chosen`` (``LazyPlan(..., formation=name).name``)
-  slot_count(t, formation, field_players) -> n                 (``len(LazyPlan.slots)``)
-  slot_role(t, formation, field_players, i) -> role code       (``LazyPlan.roles[i]``)
-  formation_assign(t, formation) -> assignment code            (``LazyPlan.assign``)
-  formation_chase_time(t, formation) -> bool: assign is chase_time (``Formation.on_ball``)
-  formation_hold(t, formation) -> s                            (``LazyPlan.hold``)
-  slot_target(t, formation, i, *S) -> (role, sub_role, x, y, heading): field slot ``i``'s
-      target, the ball when ``i`` chases                       (``LazyPlan.target(i)``)
-  goalie_target(t, formation, *S) -> (role, sub_role, x, y, heading); role -1 (and zeros) when
-      the goalie is inactive or the playbook has none          (``LazyPlan.goalie_target()``)
-``CompiledPlaybook(pb)`` answers ``PlaybookSource.plan`` with these kernels, from Python.
+Kernels (every answer bit-identical to the reference's):
+  plan_strategy(ti, tf, field_players) -> strategy code       (``evaluate.choose_strategy``)
+  plan_formation(ti, tf, *S, forced) -> formation code: ``forced`` when >= 0, else the one
+      the conditions choose: ``LazyPlan.chosen`` (and ``.name`` unless forced)
+  slot_count(ti, tf, formation, field_players) -> n           (``len(LazyPlan.roles)``)
+  slot_role(ti, tf, formation, field_players, i) -> role code (``LazyPlan.roles[i]``)
+  formation_assign(ti, tf, formation) -> assignment code      (``LazyPlan.assign``)
+  formation_chase_time(ti, tf, formation) -> bool: chase_time (``Formation.on_ball``)
+  formation_hold(ti, tf, formation) -> s                      (``LazyPlan.hold``)
+  slot_target(ti, tf, formation, i, *S) -> (role, sub_role, x, y, heading): field slot
+      ``i``'s target, the ball when ``i`` chases              (``LazyPlan.target(i)``)
+  goalie_target(ti, tf, formation, *S) -> (role, sub_role, x, y, heading); role -1 (and
+      zeros) when the goalie is inactive or the playbook has none (``.goalie_target()``)
+``CompiledPlaybook(pb)`` is a ``PlaybookSource`` (``plan(situation, formation=None)``) over
+these kernels, for Python callers and the tests.
 
-Tables (``PlanArrays``; int64 unless said; -1 is "none"; a span is (start, count)):
-  head_i[4]: default strategy, max field players, slot cap K, chase_time's assignment code
-  head_f[6] float: own goal box x_min, y_min, x_max, y_max, GOAL_BOX_CLEARANCE, half length
-  strat_by_players[m]: strategy code for field players 0..m-1, -1: the default
-  strat_span[strategies, 2], role_span[roles, 2]: spans of ``choices``
-  choices[c, 3]: condition's first node, its root node, the formation / sub-role chosen
-  cond_kind[nodes]: COND_* code; nodes of one condition are contiguous, children first
-  cond_i[nodes, 2]: ALL/ANY: span of ``cond_children``; NOT: child node; GAME_STATE: bit mask
-      of state codes; FIELD_PLAYERS: min, max; GOALIE_ACTIVE / BALL_SIDE: 1 active / left
-  cond_f[nodes, 5] float: BALL_IN: x_min, y_min, x_max, y_max, margin; BALL_LOST_FOR /
+Layout. ``ti[:HEADER_INTS]``: H_DEFAULT_STRATEGY, H_MAX_FIELD_PLAYERS, H_SLOT_CAP (K),
+H_CHASE_TIME (chase_time's assignment code), H_BY_PLAYERS (entries of by_players), then
+O_<TABLE>: where each table starts (int tables in ``ti``, float tables in ``tf``).
+``tf[:HEADER_FLOATS]``: the own goal box (F_BOX_X_MIN, F_BOX_Y_MIN, F_BOX_X_MAX,
+F_BOX_Y_MAX), F_CLEARANCE (GOAL_BOX_CLEARANCE), F_HALF_LENGTH. Tables are row-major, one row
+per item, of the widths below; -1 is "none"; a span is (start row, count):
+  by_players [1]: strategy code for field players 0.. (-1: the default)
+  strat_span, role_span [2]: each strategy's / role's span of ``choices``
+  choices [3]: condition's first node, its root node, the formation / sub-role chosen
+  cond_kind [1]: COND_* code; a condition's nodes are contiguous, children first
+  cond_i [2]: ALL/ANY: span of ``cond_children``; NOT: child node; GAME_STATE: bit mask of
+      state codes; FIELD_PLAYERS: min, max; GOALIE_ACTIVE / BALL_SIDE: 1 active / left
+  cond_f [5] (tf): BALL_IN: x_min, y_min, x_max, y_max, margin; BALL_LOST_FOR /
       SINCE_KICKOFF_BELOW: seconds
-  cond_children[...]: node indices
-  form_i[formations, 3]: assignment code, goalie slot's role, its pinned sub-role
-  form_hold[formations] float
-  form_slots[formations, K + 1, 2]: span of ``slots`` for field players 0..K (K: all)
-  slots[n, 2]: role, pinned sub-role
-  sub_i[sub_roles, 5]: POS_* code, HEAD_* code, avoids the own goal box, mirrored (a ``mirror``
-      chain's odd number of reflections), the sample set / path of the position
-  sub_f[sub_roles, 7] float: POINT: x, y; BALL_OFFSET: dx, dy, x_min, y_min, x_max, y_max;
-      [6]: the FIXED heading's angle
-  samp_i[sets, 3]: span of ``samp_pts``, the set's triangulation (``tri_i`` row)
-  samp_pts[n, 4] float: sample ball x, y, target x, y (``Samples.effective``)
-  tri_i[triangulations, 4]: span of ``tris``, span of ``edges`` (``Samples.triangulation``,
-      one row per triangulation object: a formation's team samples share theirs)
-  tris[n, 3], edges[n, 2]: sample indices within the set
-  path_i[paths, 4]: span of ``legs``, number of waypoints, closed
-  path_f[paths, 4] float: speed, total length, first waypoint x, y
-  legs[n, 5] float: from x, y, to x, y, length
+  cond_children [1]: node indices
+  form_i [3]: assignment code, goalie slot's role (-1: none), its pinned sub-role
+  form_hold [1] (tf)
+  form_slots [2 (K + 1)]: per formation, the span of ``slots`` for 0..K field players
+      (``Formation.slots_for``; K and more: all)
+  slots [2]: role, pinned sub-role (-1: the role's conditions choose)
+  sub_i [5]: POS_* code, HEAD_* code, avoids the own goal box, mirrored (a ``mirror``
+      chain's odd number of reflections, resolved to the model it ends at), the sample set
+      or path of the position
+  sub_f [7] (tf): POINT: x, y; BALL_OFFSET: dx, dy, x_min, y_min, x_max, y_max; [6]: the
+      FIXED heading's angle
+  samp_i [3]: span of ``samp_pts``, the set's triangulation (``tri_i`` row)
+  samp_pts [4] (tf): sample ball x, y, target x, y (``Samples.effective``)
+  tri_i [4]: span of ``tris``, span of ``edges``: ``Samples.triangulation``, the one the
+      reference built, one row per triangulation object (a formation's team samples share)
+  tris [3], edges [2]: sample indices within the set
+  path_i [4]: span of ``legs``, number of waypoints, closed
+  path_f [4] (tf): speed, total length, first waypoint x, y
+  legs [5] (tf): from x, y, to x, y, length (lengths and total as ``path_point`` sums them)
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import NamedTuple
 
 import numpy as np
 
@@ -90,6 +99,7 @@ COND_GOALIE_ACTIVE = 7
 COND_ALL = 8
 COND_ANY = 9
 COND_NOT = 10
+MAX_NODES = 63  # predicates in one condition (its values are the bits of an int64)
 
 POS_POINT = 0
 POS_BALL_OFFSET = 1
@@ -112,46 +122,72 @@ class PlanCompileError(ValueError):
     """A playbook part the compiled plan cannot evaluate; the caller keeps the reference."""
 
 
-class PlanArrays(NamedTuple):
-    """The tables every kernel reads (layout: the module docstring)."""
+# The int tables of ``ti`` and the float tables of ``tf``, in order (the module docstring);
+# ``ti[O_<NAME>]`` is where table NAME starts.
+_INT_TABLES = (
+    "by_players", "strat_span", "role_span", "choices", "cond_kind", "cond_i",
+    "cond_children", "form_i", "form_slots", "slots", "sub_i", "samp_i", "tri_i", "tris",
+    "edges", "path_i",
+)  # fmt: skip
+_FLOAT_TABLES = ("cond_f", "form_hold", "sub_f", "samp_pts", "path_f", "legs")
 
-    head_i: np.ndarray
-    head_f: np.ndarray
-    strat_by_players: np.ndarray
-    strat_span: np.ndarray
-    role_span: np.ndarray
-    choices: np.ndarray
-    cond_kind: np.ndarray
-    cond_i: np.ndarray
-    cond_f: np.ndarray
-    cond_children: np.ndarray
-    form_i: np.ndarray
-    form_hold: np.ndarray
-    form_slots: np.ndarray
-    slots: np.ndarray
-    sub_i: np.ndarray
-    sub_f: np.ndarray
-    samp_i: np.ndarray
-    samp_pts: np.ndarray
-    tri_i: np.ndarray
-    tris: np.ndarray
-    edges: np.ndarray
-    path_i: np.ndarray
-    path_f: np.ndarray
-    legs: np.ndarray
+H_DEFAULT_STRATEGY = 0
+H_MAX_FIELD_PLAYERS = 1
+H_SLOT_CAP = 2
+H_CHASE_TIME = 3
+H_BY_PLAYERS = 4  # how many entries by_players has
+O_BY_PLAYERS = 5
+O_STRAT_SPAN = 6
+O_ROLE_SPAN = 7
+O_CHOICES = 8
+O_COND_KIND = 9
+O_COND_I = 10
+O_COND_CHILDREN = 11
+O_FORM_I = 12
+O_FORM_SLOTS = 13
+O_SLOTS = 14
+O_SUB_I = 15
+O_SAMP_I = 16
+O_TRI_I = 17
+O_TRIS = 18
+O_EDGES = 19
+O_PATH_I = 20
+O_COND_F = 21
+O_FORM_HOLD = 22
+O_SUB_F = 23
+O_SAMP_PTS = 24
+O_PATH_F = 25
+O_LEGS = 26
+HEADER_INTS = 27
+
+F_BOX_X_MIN = 0
+F_BOX_Y_MIN = 1
+F_BOX_X_MAX = 2
+F_BOX_Y_MAX = 3
+F_CLEARANCE = 4
+F_HALF_LENGTH = 5
+HEADER_FLOATS = 6
 
 
 @dataclass(frozen=True)
 class PlanTables:
-    """A compiled playbook: ``arrays`` for the kernels, the name tables of their codes."""
+    """A compiled playbook: ``ints`` and ``floats`` for the kernels (``ti``, ``tf``), and the
+    name tables of their codes."""
 
-    arrays: PlanArrays
+    ints: np.ndarray
+    floats: np.ndarray
     strategies: tuple[str, ...]
     formations: tuple[str, ...]
     roles: tuple[str, ...]
     sub_roles: tuple[str, ...]
     assignments: tuple[str, ...]
     goalie_number: int | None = field(default=None)
+
+    def code(self, kind: str, name: str) -> int:
+        """The code of ``name`` among ``kind`` ('strategies', 'formations', 'roles',
+        'sub_roles', 'assignments'); -1 for a name the playbook does not have."""
+        names = getattr(self, kind)
+        return names.index(name) if name in names else -1
 
 
 def state_code(name: str) -> int:
@@ -232,6 +268,11 @@ class _Builder:
         for k, ch in enumerate(choices):
             first = len(self.cond_kind)
             root = self.condition(ch.when, f"{where}[{k}]")
+            if root - first >= MAX_NODES:
+                raise PlanCompileError(
+                    f"{where}[{k}]: a condition of {root - first + 1} predicates; "
+                    f"at most {MAX_NODES} compile"
+                )
             self.choices.append((first, root, names.index(ch.chosen)))
         return (start, len(self.choices) - start)
 
@@ -340,9 +381,17 @@ def _sub_role_row(b: _Builder, name: str):
     return (code, heading, avoid, flips, param), (*(float(v) for v in f), angle)
 
 
-def _array(rows, dtype, width: int) -> np.ndarray:
-    a = np.array(rows, dtype=dtype)
-    return np.ascontiguousarray(a.reshape(-1, width) if width else a)
+def _flat(tables, names, dtype, header: list, offset: int) -> np.ndarray:
+    """``header`` followed by every table of ``names`` flattened; each table's start is
+    appended to ``header`` first."""
+    parts = []
+    at = offset
+    for name in names:
+        a = np.asarray(tables[name], dtype=dtype).reshape(-1)
+        header.append(at)
+        parts.append(a)
+        at += a.size
+    return np.concatenate(parts) if parts else np.zeros(0, dtype)
 
 
 def compile_playbook(pb: Playbook) -> PlanTables:
@@ -361,178 +410,169 @@ def compile_playbook(pb: Playbook) -> PlanTables:
     by_players = [-1] * (1 + max(pb.strategy_by_players, default=-1))
     for n, s in pb.strategy_by_players.items():
         by_players[n] = b.strategies.index(s)
-    box = pb.field.region("own_goal_box")
     default, chase_time = b.strategies.index(pb.default_strategy), b.assignments.index("chase_time")
-    head_i = [default, pb.max_field_players, cap, chase_time]
-    head_f = [box.x_min, box.y_min, box.x_max, box.y_max, pos.GOAL_BOX_CLEARANCE]
-    head_f.append(pb.field.half_length)
-    i64, f64 = np.int64, np.float64
-    arrays = PlanArrays(
-        head_i=_array(head_i, i64, 0),
-        head_f=_array(head_f, f64, 0),
-        strat_by_players=_array(by_players, i64, 0),
-        strat_span=_array(strat_span, i64, 2),
-        role_span=_array(role_span, i64, 2),
-        choices=_array(b.choices, i64, 3),
-        cond_kind=_array(b.cond_kind, i64, 0),
-        cond_i=_array(b.cond_i, i64, 2),
-        cond_f=_array(b.cond_f, f64, 5),
-        cond_children=_array(b.cond_children, i64, 0),
-        form_i=_array(form_i, i64, 3),
-        form_hold=_array(hold, f64, 0),
-        form_slots=_array(spans, i64, 2).reshape(len(b.formations), cap + 1, 2),
-        slots=_array(b.slots, i64, 2),
-        sub_i=_array([r[0] for r in sub_rows], i64, 5),
-        sub_f=_array([r[1] for r in sub_rows], f64, 7),
-        samp_i=_array(b.samp_i, i64, 3),
-        samp_pts=_array(b.samp_pts, f64, 4),
-        tri_i=_array(b.tri_i, i64, 4),
-        tris=_array(b.tris, i64, 3),
-        edges=_array(b.edges, i64, 2),
-        path_i=_array(b.path_i, i64, 4),
-        path_f=_array(b.path_f, f64, 4),
-        legs=_array(b.legs, f64, 5),
-    )
+    ints = dict(
+        by_players=by_players, strat_span=strat_span, role_span=role_span, choices=b.choices,
+        cond_kind=b.cond_kind, cond_i=b.cond_i, cond_children=b.cond_children, form_i=form_i,
+        form_slots=spans, slots=b.slots, sub_i=[r[0] for r in sub_rows], samp_i=b.samp_i,
+        tri_i=b.tri_i, tris=b.tris, edges=b.edges, path_i=b.path_i,
+    )  # fmt: skip
+    floats = dict(
+        cond_f=b.cond_f, form_hold=hold, sub_f=[r[1] for r in sub_rows], samp_pts=b.samp_pts,
+        path_f=b.path_f, legs=b.legs,
+    )  # fmt: skip
+    header = [default, pb.max_field_players, cap, chase_time, len(by_players)]
+    box = pb.field.region("own_goal_box")
+    fhead = [box.x_min, box.y_min, box.x_max, box.y_max, pos.GOAL_BOX_CLEARANCE]
+    fhead.append(pb.field.half_length)
+    int_body = _flat(ints, _INT_TABLES, np.int64, header, HEADER_INTS)
+    float_body = _flat(floats, _FLOAT_TABLES, np.float64, header, HEADER_FLOATS)
+    ti = np.ascontiguousarray(np.concatenate([np.array(header, np.int64), int_body]))
+    tf = np.ascontiguousarray(np.concatenate([np.array(fhead, np.float64), float_body]))
     goalie_number = pb.goalie_number if pb.goalie is not None else None
     return PlanTables(
-        arrays, b.strategies, b.formations, b.roles, b.sub_roles, b.assignments, goalie_number
+        ti, tf, b.strategies, b.formations, b.roles, b.sub_roles, b.assignments, goalie_number
     )
 
 
 # ---------------------------------------------------------------- kernels: choices
+# Every kernel takes the two flat tables first; ``ti[O_X]`` is where table X starts. A numba
+# function that takes arrays pays for their reference counts on every call (some 25 ns for
+# the pair), so the helpers called per predicate or per number take scalars.
 
 
 @jit
-def _leaf(t, j, bx, by, state, fp, goalie_active, since_kickoff, lost_for):
-    """Whether leaf node ``j`` holds (``playbook.conditions``' ``holds``)."""
-    k = t.cond_kind[j]
+def _resolve(field_players, max_field_players):
+    """``evaluate.resolve_situation``: 0 asks for the full team."""
+    return max_field_players if field_players == 0 else field_players
+
+
+@jit
+def _leaf(
+    k, i0, i1, f0, f1, f2, f3, f4, bx, by, state, fp, goalie_active, since_kickoff, lost_for
+):  # fmt: skip
+    """Whether a leaf predicate of kind ``k`` (its ints i0, i1 and floats f0..f4) holds:
+    ``playbook.conditions``' ``holds``."""
     if k == COND_ALWAYS:
         return True
     if k == COND_BALL_IN:
-        f = t.cond_f[j]
-        m = f[4]
-        return f[0] - m <= bx <= f[2] + m and f[1] - m <= by <= f[3] + m
+        return f0 - f4 <= bx <= f2 + f4 and f1 - f4 <= by <= f3 + f4
     if k == COND_BALL_SIDE:
-        return (by >= 0.0) == (t.cond_i[j, 0] == 1)
+        return (by >= 0.0) == (i0 == 1)
     if k == COND_BALL_LOST_FOR:
-        return lost_for >= t.cond_f[j, 0]
+        return lost_for >= f0
     if k == COND_SINCE_KICKOFF_BELOW:
-        return since_kickoff < t.cond_f[j, 0]
+        return since_kickoff < f0
     if k == COND_GAME_STATE:
-        return (t.cond_i[j, 0] >> state) & 1 == 1
+        return (i0 >> state) & 1 == 1
     if k == COND_FIELD_PLAYERS:
-        return t.cond_i[j, 0] <= fp <= t.cond_i[j, 1]
+        return i0 <= fp <= i1
     # COND_GOALIE_ACTIVE
-    return goalie_active == (t.cond_i[j, 0] == 1)
+    return goalie_active == (i0 == 1)
 
 
 @jit
-def _holds(t, first, root, bx, by, state, fp, goalie_active, since_kickoff, lost_for):
-    """Whether the condition of nodes first..root holds; every node is evaluated once,
-    children first (the predicates are pure, so this equals the reference's short cut)."""
-    if first == root and t.cond_kind[root] < COND_ALL:
-        return _leaf(t, root, bx, by, state, fp, goalie_active, since_kickoff, lost_for)
-    val = np.empty(root - first + 1, np.bool_)
-    for j in range(first, root + 1):
-        k = t.cond_kind[j]
-        if k == COND_ALL or k == COND_ANY:
-            start = t.cond_i[j, 0]
-            v = k == COND_ALL
-            for c in range(start, start + t.cond_i[j, 1]):
-                if val[t.cond_children[c] - first] != v:
-                    v = not v
-                    break
-            val[j - first] = v
-        elif k == COND_NOT:
-            val[j - first] = not val[t.cond_i[j, 0] - first]
-        else:
-            val[j - first] = _leaf(
-                t, j, bx, by, state, fp, goalie_active, since_kickoff, lost_for
-            )  # fmt: skip
-    return val[root - first]
+def _choose(ti, tf, span, bx, by, state, fp, goalie_active, since_kickoff, lost_for):
+    """The code ``model.first_holding`` chooses from the choices at ``ti[span]`` (start,
+    count): the first whose condition holds, else the last. A condition's nodes are
+    evaluated in order, children first, each once (the predicates are pure, so this equals
+    the reference's short cut); node ``j``'s value is bit ``j - first`` of ``val``."""
+    start, count = ti[span], ti[span + 1]
+    at, kinds, cis, cfs = ti[O_CHOICES], ti[O_COND_KIND], ti[O_COND_I], ti[O_COND_F]
+    kids = ti[O_COND_CHILDREN]
+    for c in range(at + 3 * start, at + 3 * (start + count), 3):
+        first, root = ti[c], ti[c + 1]
+        val = 0
+        for j in range(first, root + 1):
+            k = ti[kinds + j]
+            ci = cis + 2 * j
+            if k == COND_ALL or k == COND_ANY:
+                v = k == COND_ALL
+                for n in range(kids + ti[ci], kids + ti[ci] + ti[ci + 1]):
+                    if ((val >> (ti[n] - first)) & 1 == 1) != v:
+                        v = not v
+                        break
+            elif k == COND_NOT:
+                v = (val >> (ti[ci] - first)) & 1 == 0
+            else:
+                cf = cfs + 5 * j
+                v = _leaf(
+                    k, ti[ci], ti[ci + 1], tf[cf], tf[cf + 1], tf[cf + 2], tf[cf + 3],
+                    tf[cf + 4], bx, by, state, fp, goalie_active, since_kickoff, lost_for,
+                )  # fmt: skip
+            if v:
+                val |= 1 << (j - first)
+        if (val >> (root - first)) & 1 == 1:
+            return ti[c + 2]
+    return ti[at + 3 * (start + count - 1) + 2]
 
 
 @jit
-def _first_holding(t, span, bx, by, state, fp, goalie_active, since_kickoff, lost_for):
-    """The code ``model.first_holding`` chooses from the choices ``span``: the first whose
-    condition holds, else the last."""
-    start, count = span[0], span[1]
-    for c in range(start, start + count):
-        ch = t.choices[c]
-        if _holds(t, ch[0], ch[1], bx, by, state, fp, goalie_active, since_kickoff, lost_for):
-            return ch[2]
-    return t.choices[start + count - 1, 2]
-
-
-@jit
-def _field_players(t, field_players):
-    """``evaluate.resolve_situation``: 0 asks for the full team."""
-    if field_players == 0:
-        return t.head_i[1]
-    return field_players
-
-
-@jit
-def plan_strategy(t, field_players):
+def plan_strategy(ti, tf, field_players):
     """The strategy's code; mirrors ``playbook.evaluate.choose_strategy`` (with
     ``resolve_situation``)."""
-    fp = _field_players(t, field_players)
-    if fp < t.strat_by_players.shape[0] and t.strat_by_players[fp] >= 0:
-        return t.strat_by_players[fp]
-    return t.head_i[0]
+    fp = _resolve(field_players, ti[H_MAX_FIELD_PLAYERS])
+    if fp < ti[H_BY_PLAYERS] and ti[ti[O_BY_PLAYERS] + fp] >= 0:
+        return ti[ti[O_BY_PLAYERS] + fp]
+    return ti[H_DEFAULT_STRATEGY]
 
 
 @jit
 def plan_formation(
-    t, ball_x, ball_y, game_state, field_players, goalie_active, since_kickoff,
+    ti, tf, ball_x, ball_y, game_state, field_players, goalie_active, since_kickoff,
     ball_lost_for, game_time, forced,
 ):  # fmt: skip
     """The formation in force: ``forced`` when >= 0, else the one the strategy's conditions
     choose; mirrors ``playbook.evaluate.LazyPlan``'s ``name`` / ``chosen``."""
     if forced >= 0:
         return forced
-    fp = _field_players(t, field_players)
-    span = t.strat_span[plan_strategy(t, fp)]
-    return _first_holding(
-        t, span, ball_x, ball_y, game_state, fp, goalie_active, since_kickoff, ball_lost_for
+    fp = _resolve(field_players, ti[H_MAX_FIELD_PLAYERS])
+    strategy = ti[H_DEFAULT_STRATEGY]
+    if fp < ti[H_BY_PLAYERS] and ti[ti[O_BY_PLAYERS] + fp] >= 0:
+        strategy = ti[ti[O_BY_PLAYERS] + fp]
+    span = ti[O_STRAT_SPAN] + 2 * strategy
+    return _choose(
+        ti, tf, span, ball_x, ball_y, game_state, fp, goalie_active, since_kickoff, ball_lost_for
     )
 
 
 @jit
-def _slot_span(t, formation, field_players):
-    fp = _field_players(t, field_players)
-    cap = t.head_i[2]
-    return t.form_slots[formation, fp if fp < cap else cap]
+def _slots_at(formation, fp, cap, form_slots):
+    """Where in ``ti`` the (start, count) of the formation's slots for ``fp`` players is."""
+    return form_slots + 2 * (formation * (cap + 1) + (fp if fp < cap else cap))
 
 
 @jit
-def slot_count(t, formation, field_players):
+def slot_count(ti, tf, formation, field_players):
     """The number of field slots; mirrors ``len(LazyPlan.slots)`` (``Formation.slots_for``)."""
-    return _slot_span(t, formation, field_players)[1]
+    fp = _resolve(field_players, ti[H_MAX_FIELD_PLAYERS])
+    return ti[_slots_at(formation, fp, ti[H_SLOT_CAP], ti[O_FORM_SLOTS]) + 1]
 
 
 @jit
-def slot_role(t, formation, field_players, i):
+def slot_role(ti, tf, formation, field_players, i):
     """Field slot ``i``'s role code; mirrors ``LazyPlan.roles[i]``."""
-    return t.slots[_slot_span(t, formation, field_players)[0] + i, 0]
+    fp = _resolve(field_players, ti[H_MAX_FIELD_PLAYERS])
+    first = ti[_slots_at(formation, fp, ti[H_SLOT_CAP], ti[O_FORM_SLOTS])]
+    return ti[ti[O_SLOTS] + 2 * (first + i)]
 
 
 @jit
-def formation_assign(t, formation):
+def formation_assign(ti, tf, formation):
     """The formation's assignment code (``PlanTables.assignments``); ``LazyPlan.assign``."""
-    return t.form_i[formation, 0]
+    return ti[ti[O_FORM_I] + 3 * formation]
 
 
 @jit
-def formation_chase_time(t, formation):
+def formation_chase_time(ti, tf, formation):
     """Whether the formation assigns by chase time (its slot 0 plays the ball)."""
-    return t.form_i[formation, 0] == t.head_i[3]
+    return ti[ti[O_FORM_I] + 3 * formation] == ti[H_CHASE_TIME]
 
 
 @jit
-def formation_hold(t, formation):
+def formation_hold(ti, tf, formation):
     """The formation's kick-off hold, s; ``LazyPlan.hold``."""
-    return t.form_hold[formation]
+    return tf[ti[O_FORM_HOLD] + formation]
 
 
 # ---------------------------------------------------------------- kernels: targets
@@ -560,16 +600,18 @@ def _nearest_on_segment(px, py, ax, ay, bx, by):
 
 
 @jit
-def _interpolate(t, sample_set, px, py):
-    """``playbook.runtime.interpolate`` over sample set ``sample_set``."""
-    p0, _n, tri = t.samp_i[sample_set, 0], t.samp_i[sample_set, 1], t.samp_i[sample_set, 2]
-    pts = t.samp_pts
-    t0, nt, e0, ne = t.tri_i[tri, 0], t.tri_i[tri, 1], t.tri_i[tri, 2], t.tri_i[tri, 3]
-    for r in range(t0, t0 + nt):
-        i, j, k = p0 + t.tris[r, 0], p0 + t.tris[r, 1], p0 + t.tris[r, 2]
-        ax, ay = pts[i, 0], pts[i, 1]
-        bx, by = pts[j, 0], pts[j, 1]
-        cx, cy = pts[k, 0], pts[k, 1]
+def _interpolate(ti, tf, sample_set, px, py):
+    """``playbook.runtime.interpolate`` over sample set ``sample_set``; a sample's ball is at
+    ``tf[p + 4 * i]``, its target 2 further."""
+    row = ti[O_SAMP_I] + 3 * sample_set
+    p = ti[O_SAMP_PTS] + 4 * ti[row]
+    tri = ti[O_TRI_I] + 4 * ti[row + 2]
+    t0, nt, e0, ne = ti[tri], ti[tri + 1], ti[tri + 2], ti[tri + 3]
+    for r in range(ti[O_TRIS] + 3 * t0, ti[O_TRIS] + 3 * (t0 + nt), 3):
+        i, j, k = p + 4 * ti[r], p + 4 * ti[r + 1], p + 4 * ti[r + 2]
+        ax, ay = tf[i], tf[i + 1]
+        bx, by = tf[j], tf[j + 1]
+        cx, cy = tf[k], tf[k + 1]
         det = (by - cy) * (ax - cx) + (cx - bx) * (ay - cy)
         if abs(det) <= _EPS:
             continue
@@ -577,66 +619,47 @@ def _interpolate(t, sample_set, px, py):
         w2 = ((cy - ay) * (px - cx) + (ax - cx) * (py - cy)) / det
         w3 = 1.0 - w1 - w2
         if w1 >= -1e-12 and w2 >= -1e-12 and w3 >= -1e-12:
-            tx = w1 * pts[i, 2] + w2 * pts[j, 2] + w3 * pts[k, 2]
-            ty = w1 * pts[i, 3] + w2 * pts[j, 3] + w3 * pts[k, 3]
+            tx = w1 * tf[i + 2] + w2 * tf[j + 2] + w3 * tf[k + 2]
+            ty = w1 * tf[i + 3] + w2 * tf[j + 3] + w3 * tf[k + 3]
             return (tx, ty)
     if ne == 0:
-        return (pts[p0, 2], pts[p0, 3])
-    best_t, best_d, best_e = 0.0, math.inf, e0
-    for e in range(e0, e0 + ne):
-        a, b = p0 + t.edges[e, 0], p0 + t.edges[e, 1]
-        s, d = _nearest_on_segment(px, py, pts[a, 0], pts[a, 1], pts[b, 0], pts[b, 1])
+        return (tf[p + 2], tf[p + 3])
+    best_t, best_d, best_e = 0.0, math.inf, ti[O_EDGES] + 2 * e0
+    for e in range(ti[O_EDGES] + 2 * e0, ti[O_EDGES] + 2 * (e0 + ne), 2):
+        a, b = p + 4 * ti[e], p + 4 * ti[e + 1]
+        s, d = _nearest_on_segment(px, py, tf[a], tf[a + 1], tf[b], tf[b + 1])
         if d < best_d - 1e-15:
             best_t, best_d, best_e = s, d, e
-    a, b = p0 + t.edges[best_e, 0], p0 + t.edges[best_e, 1]
+    a, b = p + 4 * ti[best_e], p + 4 * ti[best_e + 1]
     return (
-        pts[a, 2] + best_t * (pts[b, 2] - pts[a, 2]),
-        pts[a, 3] + best_t * (pts[b, 3] - pts[a, 3]),
+        tf[a + 2] + best_t * (tf[b + 2] - tf[a + 2]),
+        tf[a + 3] + best_t * (tf[b + 3] - tf[a + 3]),
     )
 
 
 @jit
-def _path_point(t, path, time):
+def _path_point(ti, tf, path, time):
     """``playbook.runtime.path_point`` of path ``path``."""
-    speed, total = t.path_f[path, 0], t.path_f[path, 1]
-    if t.path_i[path, 2] == 1 or speed <= 0.0 or total <= _EPS:
-        return (t.path_f[path, 2], t.path_f[path, 3])
-    closed = t.path_i[path, 3] == 1
+    pi, pf = ti[O_PATH_I] + 4 * path, ti[O_PATH_F] + 4 * path
+    speed, total = tf[pf], tf[pf + 1]
+    if ti[pi + 2] == 1 or speed <= 0.0 or total <= _EPS:
+        return (tf[pf + 2], tf[pf + 3])
+    closed = ti[pi + 3] == 1
     elapsed = time
     if 0.0 > elapsed:  # max(time, 0.0), which keeps time unless 0.0 is larger
         elapsed = 0.0
     s = (elapsed * speed) % (total if closed else 2.0 * total)
     if s > total:
         s = 2.0 * total - s
-    l0, nl = t.path_i[path, 0], t.path_i[path, 1]
-    for i in range(l0, l0 + nl):
-        leg = t.legs[i]
-        length = leg[4]
+    first = ti[O_LEGS] + 5 * ti[pi]
+    last = first + 5 * (ti[pi + 1] - 1)
+    for g in range(first, last + 5, 5):
+        length = tf[g + 4]
         if s <= length:
             u = 0.0 if length <= _EPS else s / length
-            return (leg[0] + u * (leg[2] - leg[0]), leg[1] + u * (leg[3] - leg[1]))
+            return (tf[g] + u * (tf[g + 2] - tf[g]), tf[g + 1] + u * (tf[g + 3] - tf[g + 1]))
         s -= length
-    return (t.legs[l0 + nl - 1, 2], t.legs[l0 + nl - 1, 3])
-
-
-@jit
-def _position(t, sub, bx, by, game_time):
-    """Where sub-role ``sub`` stands for the ball (its ``position`` model)."""
-    kind, flips, param = t.sub_i[sub, 0], t.sub_i[sub, 3], t.sub_i[sub, 4]
-    if flips == 1:  # Mirror: the model's answer for the reflected ball, reflected back
-        by = -by
-    f = t.sub_f[sub]
-    if kind == POS_POINT:
-        x, y = f[0], f[1]
-    elif kind == POS_BALL_OFFSET:
-        x, y = _clip(bx + f[0], f[2], f[4]), _clip(by + f[1], f[3], f[5])
-    elif kind == POS_SAMPLES:
-        x, y = _interpolate(t, param, bx, by)
-    else:
-        x, y = _path_point(t, param, game_time)
-    if flips == 1:
-        y = -y
-    return (x, y)
+    return (tf[last + 2], tf[last + 3])
 
 
 @jit
@@ -648,11 +671,9 @@ def _heading_to(fx, fy, tx, ty, fallback):
 
 
 @jit
-def _push_out_of_box(t, x, y):
-    """``playbook.runtime.push_out_of_rect`` out of the own goal box."""
-    h = t.head_f
-    m = h[4]
-    gx0, gy0, gx1, gy1 = h[0] - m, h[1] - m, h[2] + m, h[3] + m
+def _push_out(x, y, x_min, y_min, x_max, y_max, margin):
+    """``playbook.runtime.push_out_of_rect``."""
+    gx0, gy0, gx1, gy1 = x_min - margin, y_min - margin, x_max + margin, y_max + margin
     if not (gx0 < x < gx1 and gy0 < y < gy1):
         return (x, y)
     best, bx, by = gx1 - x, gx1, y
@@ -664,18 +685,36 @@ def _push_out_of_box(t, x, y):
 
 
 @jit
-def _target(t, role, sub, bx, by, game_time, on_ball):
-    """``playbook.runtime.slot_target``: (role, sub_role, x, y, heading)."""
+def _target(ti, tf, role, sub, bx, by, game_time, on_ball):
+    """``playbook.runtime.slot_target`` of sub-role ``sub``: (role, sub_role, x, y,
+    heading); its position model's answer unless ``on_ball``."""
+    si, f = ti[O_SUB_I] + 5 * sub, ti[O_SUB_F] + 7 * sub
     if on_ball:
         x, y = bx, by
     else:
-        x, y = _position(t, sub, bx, by, game_time)
-    if t.sub_i[sub, 2] == 1:
-        x, y = _push_out_of_box(t, x, y)
-    hk = t.sub_i[sub, 1]
-    half_length = t.head_f[5]
+        kind, flips = ti[si], ti[si + 3]
+        qy = -by if flips == 1 else by  # a mirror: the reflected ball, the answer reflected
+        if kind == POS_POINT:
+            x, y = tf[f], tf[f + 1]
+        elif kind == POS_BALL_OFFSET:
+            x, y = (
+                _clip(bx + tf[f], tf[f + 2], tf[f + 4]),
+                _clip(qy + tf[f + 1], tf[f + 3], tf[f + 5]),
+            )
+        elif kind == POS_SAMPLES:
+            x, y = _interpolate(ti, tf, ti[si + 4], bx, qy)
+        else:
+            x, y = _path_point(ti, tf, ti[si + 4], game_time)
+        if flips == 1:
+            y = -y
+    if ti[si + 2] == 1:
+        x, y = _push_out(
+            x, y, tf[F_BOX_X_MIN], tf[F_BOX_Y_MIN], tf[F_BOX_X_MAX], tf[F_BOX_Y_MAX],
+            tf[F_CLEARANCE],
+        )  # fmt: skip
+    hk, half_length = ti[si + 1], tf[F_HALF_LENGTH]
     if hk == HEAD_FIXED:
-        h = t.sub_f[sub, 6]
+        h = tf[f + 6]
     elif hk == HEAD_FACE_OPPONENT_GOAL:
         h = _heading_to(x, y, half_length, 0.0, 0.0)
     else:
@@ -684,49 +723,45 @@ def _target(t, role, sub, bx, by, game_time, on_ball):
 
 
 @jit
-def _slot_sub_role(t, role, pinned, bx, by, state, fp, goalie_active, since_kickoff, lost_for):
-    """``playbook.runtime.slot_sub_role``: the pinned sub-role, else the role's choice."""
-    if pinned >= 0:
-        return pinned
-    return _first_holding(
-        t, t.role_span[role], bx, by, state, fp, goalie_active, since_kickoff, lost_for
-    )
-
-
-@jit
 def slot_target(
-    t, formation, i, ball_x, ball_y, game_state, field_players, goalie_active,
+    ti, tf, formation, i, ball_x, ball_y, game_state, field_players, goalie_active,
     since_kickoff, ball_lost_for, game_time,
 ):  # fmt: skip
     """(role, sub_role, x, y, heading) of field slot ``i``; mirrors
     ``playbook.evaluate.LazyPlan.target(i)`` (the chaser's target is the ball)."""
-    fp = _field_players(t, field_players)
-    slot = t.slots[_slot_span(t, formation, fp)[0] + i]
-    role = slot[0]
-    sub = _slot_sub_role(
-        t, role, slot[1], ball_x, ball_y, game_state, fp, goalie_active, since_kickoff,
-        ball_lost_for,
-    )  # fmt: skip
-    on_ball = i == 0 and formation_chase_time(t, formation)
-    return _target(t, role, sub, ball_x, ball_y, game_time, on_ball)
+    fp = _resolve(field_players, ti[H_MAX_FIELD_PLAYERS])
+    first = ti[_slots_at(formation, fp, ti[H_SLOT_CAP], ti[O_FORM_SLOTS])]
+    slot = ti[O_SLOTS] + 2 * (first + i)
+    role, sub = ti[slot], ti[slot + 1]
+    if sub < 0:
+        span = ti[O_ROLE_SPAN] + 2 * role
+        sub = _choose(
+            ti, tf, span, ball_x, ball_y, game_state, fp, goalie_active, since_kickoff,
+            ball_lost_for,
+        )  # fmt: skip
+    on_ball = i == 0 and ti[ti[O_FORM_I] + 3 * formation] == ti[H_CHASE_TIME]
+    return _target(ti, tf, role, sub, ball_x, ball_y, game_time, on_ball)
 
 
 @jit
 def goalie_target(
-    t, formation, ball_x, ball_y, game_state, field_players, goalie_active,
+    ti, tf, formation, ball_x, ball_y, game_state, field_players, goalie_active,
     since_kickoff, ball_lost_for, game_time,
 ):  # fmt: skip
     """(role, sub_role, x, y, heading) of the goalie, role -1 when there is none or it is
     not active; mirrors ``playbook.evaluate.LazyPlan.goalie_target()``."""
-    role = t.form_i[formation, 1]
+    row = ti[O_FORM_I] + 3 * formation
+    role, sub = ti[row + 1], ti[row + 2]
     if role < 0 or not goalie_active:
         return (-1, -1, 0.0, 0.0, 0.0)
-    fp = _field_players(t, field_players)
-    sub = _slot_sub_role(
-        t, role, t.form_i[formation, 2], ball_x, ball_y, game_state, fp, goalie_active,
-        since_kickoff, ball_lost_for,
-    )  # fmt: skip
-    return _target(t, role, sub, ball_x, ball_y, game_time, False)
+    if sub < 0:
+        fp = _resolve(field_players, ti[H_MAX_FIELD_PLAYERS])
+        span = ti[O_ROLE_SPAN] + 2 * role
+        sub = _choose(
+            ti, tf, span, ball_x, ball_y, game_state, fp, goalie_active, since_kickoff,
+            ball_lost_for,
+        )  # fmt: skip
+    return _target(ti, tf, role, sub, ball_x, ball_y, game_time, False)
 
 
 # ---------------------------------------------------------------- the answer, from Python
@@ -747,21 +782,21 @@ class CompiledPlan:
     """``PlanAnswer`` over the kernels: what ``LazyPlan`` answers, with the same numbers."""
 
     def __init__(self, tables: PlanTables, s: tuple, formation: int) -> None:
-        t = tables.arrays
+        ti, tf = tables.ints, tables.floats
         self._tables, self._s = tables, s
-        self.formation = plan_formation(t, *s, formation)
+        self.formation = plan_formation(ti, tf, *s, formation)
         self._chosen = self.formation if formation < 0 else -1
         f = self.formation
         self.name = tables.formations[f]
-        self.assign = tables.assignments[formation_assign(t, f)]
-        self.hold = float(formation_hold(t, f))
-        n = slot_count(t, f, s[3])
-        self.roles = tuple(tables.roles[slot_role(t, f, s[3], i)] for i in range(n))
+        self.assign = tables.assignments[formation_assign(ti, tf, f)]
+        self.hold = float(formation_hold(ti, tf, f))
+        n = slot_count(ti, tf, f, s[3])
+        self.roles = tuple(tables.roles[slot_role(ti, tf, f, s[3], i)] for i in range(n))
 
     @property
     def chosen(self) -> str:
         if self._chosen < 0:
-            self._chosen = plan_formation(self._tables.arrays, *self._s, -1)
+            self._chosen = plan_formation(self._tables.ints, self._tables.floats, *self._s, -1)
         return self._tables.formations[self._chosen]
 
     def _named(self, answer) -> CompiledTarget:
@@ -773,10 +808,12 @@ class CompiledPlan:
     def target(self, i: int) -> CompiledTarget:
         if not 0 <= i < len(self.roles):
             raise IndexError(f"slot {i} of {len(self.roles)}")
-        return self._named(slot_target(self._tables.arrays, self.formation, i, *self._s))
+        return self._named(
+            slot_target(self._tables.ints, self._tables.floats, self.formation, i, *self._s)
+        )
 
     def goalie_target(self) -> CompiledTarget | None:
-        answer = goalie_target(self._tables.arrays, self.formation, *self._s)
+        answer = goalie_target(self._tables.ints, self._tables.floats, self.formation, *self._s)
         return None if answer[0] < 0 else self._named(answer)
 
 

@@ -238,15 +238,15 @@ def test_the_situations_reach_every_formation_and_sub_role(name):
 
 
 @jit
-def _all_targets(t, s_bx, s_by, state, fp, goalie, kick, lost, gt):
+def _all_targets(ti, tf, bx, by, state, fp, goalie, kick, lost, gt):
     """The kernels called from another compiled function, as the compiled brain calls them."""
-    f = plan_formation(t, s_bx, s_by, state, fp, goalie, kick, lost, gt, -1)
-    n = slot_count(t, f, fp)
+    f = plan_formation(ti, tf, bx, by, state, fp, goalie, kick, lost, gt, -1)
+    n = slot_count(ti, tf, f, fp)
     out = np.empty((n + 1, 3))
     for i in range(n):
-        _r, _s, x, y, h = slot_target(t, f, i, s_bx, s_by, state, fp, goalie, kick, lost, gt)
+        _r, _s, x, y, h = slot_target(ti, tf, f, i, bx, by, state, fp, goalie, kick, lost, gt)
         out[i, 0], out[i, 1], out[i, 2] = x, y, h
-    _r, _s, x, y, h = goalie_target(t, f, s_bx, s_by, state, fp, goalie, kick, lost, gt)
+    _r, _s, x, y, h = goalie_target(ti, tf, f, bx, by, state, fp, goalie, kick, lost, gt)
     out[n, 0], out[n, 1], out[n, 2] = x, y, h
     return f, out
 
@@ -255,7 +255,7 @@ def test_the_kernels_run_inside_compiled_code():
     pb = PLAYBOOKS["spl7"]
     tables, ref = compile_playbook(pb), LibraryPlaybook(pb)
     for s in _situations(pb, 200, seed=7):
-        f, out = _all_targets(tables.arrays, *situation_numbers(s))
+        f, out = _all_targets(tables.ints, tables.floats, *situation_numbers(s))
         plan = ref.plan(s)
         assert tables.formations[f] == plan.chosen
         got = [tuple(row) for row in out[: len(plan.roles)]]
@@ -321,3 +321,18 @@ def test_a_mirror_loop_is_named():
     subs[b] = SubRole(b, pos.Mirror(a))
     with pytest.raises(PlanCompileError, match=rf"sub_roles\.{a}: mirror chain loops"):
         compile_playbook(replace(pb, sub_roles=subs))
+
+
+def test_the_layout_constants_name_the_tables_in_order():
+    from coordination.fast import plan
+
+    names = plan._INT_TABLES + plan._FLOAT_TABLES
+    assert [getattr(plan, f"O_{n.upper()}") for n in names] == list(
+        range(plan.O_BY_PLAYERS, plan.O_BY_PLAYERS + len(names))
+    )
+    assert plan.HEADER_INTS == plan.O_BY_PLAYERS + len(names)
+    tables = compile_playbook(PLAYBOOKS["spl7"])
+    assert tables.ints.dtype == np.int64 and tables.floats.dtype == np.float64
+    assert tables.code("roles", "GOALIE") == tables.roles.index("GOALIE")
+    assert tables.code("roles", "NO_SUCH_ROLE") == -1
+    assert tables.code("formations", "Normal") == tables.formations.index("Normal")
