@@ -21,15 +21,13 @@ import numpy as np
 
 from coordination.brain import Decision
 from coordination.brain.config import BrainConfig
-from coordination.fast import JIT_ENABLED, jit
+from coordination.fast import JIT_ENABLED, jit, plan
 from coordination.fast import brain as fb
 from coordination.messages import TeamMessage, encode
 from coordination.roles import DEFENDER as DEFENDER_ROLE
 from coordination.sim.controller import Controller, Inputs, Output, TeamDecoder
 from coordination.sim.fast.skills import approach, ready_to_kick, search_turn
-from playbook.evaluate import LazyPlan
 from playbook.model import Playbook
-from playbook.situation import Situation
 
 ENABLED = JIT_ENABLED
 NAMES = fb.NAMES
@@ -41,6 +39,8 @@ def fast_brain(team: int, number: int, playbook: Playbook, config: BrainConfig,
     numbers), or None when the path is off or the brain has no compiled copy
     (``coordination.fast.brain.unsupported``): the caller then plays ``PlaybookBrain``."""
     if not ENABLED or not isinstance(playbook, Playbook) or fb.unsupported(config, numbers):
+        return None
+    if compiled(playbook) is None:
         return None
     return FastBrainController(team, number, playbook, config, decoder)
 
@@ -107,13 +107,59 @@ def _pre(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: np
 
 
 @jit
-def _post(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: np.ndarray,
-          pm: np.ndarray, mates: np.ndarray, inp: np.ndarray, active: np.ndarray,
-          plan_i: np.ndarray, plan_f: np.ndarray, roles: np.ndarray, targets: np.ndarray,
-          gt: np.ndarray, skill: np.ndarray, ws: np.ndarray, out: np.ndarray,
-          may_send: bool, said: np.ndarray) -> bool:  # fmt: skip
-    """Decide with the playbook's answer, then (``may_send``) ask the send policy and, when it
-    says so, write the message into ``said`` and count it sent. Returns whether it sends."""
+def _plan(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, inp: np.ndarray, ti: np.ndarray,
+          tf: np.ndarray, codes: np.ndarray, plan_i: np.ndarray, plan_f: np.ndarray,
+          roles: np.ndarray, targets: np.ndarray, gt: np.ndarray) -> None:  # fmt: skip
+    """The playbook's answer (``coordination.fast.plan``) to the frame's ``Situation`` as
+    ``PlaybookBrain.decide`` asks it (the formation debounced in PLAYING), into the plan
+    arrays, names as ``Names`` codes (``codes``: the playbook's formation, role and sub-role
+    codes to them, from offsets ``codes[0..2]``)."""
+    state = int(inp[fb.X_STATE])
+    playing = state == fb.S_PLAYING
+    fp, ga = si[fb.I_FIELD_PLAYERS], si[fb.I_GOALIE_ACTIVE] != 0
+    now, since = inp[fb.X_NOW], inp[fb.X_SINCE_KO]
+    bx, by, lost = (sf[fb.F_BALL_X], sf[fb.F_BALL_Y], sf[fb.F_LOST_FOR]) if playing else (
+        0.0, 0.0, 0.0)  # fmt: skip
+    of, orl, osb = codes[0], codes[1], codes[2]
+    f = plan.plan_formation(ti, tf, bx, by, state, fp, ga, since, lost, now, -1)
+    plan_i[fb.Q_CHOSEN] = codes[of + f]
+    if playing:
+        forced = fb.debounce(cfg, sf, si, codes[of + f], now)
+        if forced >= 0:
+            for k in range(orl - of):
+                if codes[of + k] == forced:
+                    f = k
+    n = plan.slot_count(ti, tf, f, fp)
+    plan_i[fb.Q_NAME], plan_i[fb.Q_N] = codes[of + f], n
+    plan_i[fb.Q_CHASE] = plan.formation_chase_time(ti, tf, f)
+    plan_f[0] = plan.formation_hold(ti, tf, f)
+    role, sub, x, y, h = plan.goalie_target(ti, tf, f, bx, by, state, fp, ga, since, lost, now)
+    plan_i[fb.Q_HAS_GOALIE] = role >= 0
+    if role >= 0:
+        gt[fb.T_ROLE], gt[fb.T_SUB] = codes[orl + role], codes[osb + sub]
+        gt[fb.T_X], gt[fb.T_Y], gt[fb.T_H] = x, y, h
+    if not (state == fb.S_READY or (playing and cfg[fb.C_IS_GOALIE] == 0.0)):
+        return
+    for i in range(n):
+        roles[i] = codes[orl + plan.slot_role(ti, tf, f, fp, i)]
+        role, sub, x, y, h = plan.slot_target(ti, tf, f, i, bx, by, state, fp, ga, since, lost,
+                                              now)  # fmt: skip
+        targets[i, fb.T_ROLE], targets[i, fb.T_SUB] = codes[orl + role], codes[osb + sub]
+        targets[i, fb.T_X], targets[i, fb.T_Y], targets[i, fb.T_H] = x, y, h
+
+
+@jit
+def step(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: np.ndarray,
+         pm: np.ndarray, mates: np.ndarray, inp: np.ndarray, active: np.ndarray,
+         rows: np.ndarray, n_rows: int, ti: np.ndarray, tf: np.ndarray, codes: np.ndarray,
+         plan_i: np.ndarray, plan_f: np.ndarray, roles: np.ndarray, targets: np.ndarray,
+         gt: np.ndarray, skill: np.ndarray, ws: np.ndarray, out: np.ndarray, may_send: bool,
+         said: np.ndarray) -> bool:  # fmt: skip
+    """One robot's frame, as ``BrainController.step``: hear, decide (the Decision into
+    ``out``), and (``may_send``) ask the send policy; when it says so the message is written
+    into ``said`` and counted sent. Returns whether it sends."""
+    _pre(cfg, sf, si, hf, hi, pm, mates, inp, active, rows, n_rows, skill)
+    _plan(cfg, sf, si, inp, ti, tf, codes, plan_i, plan_f, roles, targets, gt)
     fb.decide_post(cfg, sf, si, hf, hi, pm, mates, inp, active, plan_i, plan_f, roles,
                    targets, gt, skill, ws, out)  # fmt: skip
     if may_send and fb.should_send(cfg, sf, si, hf, hi, inp, active, mates):
@@ -121,6 +167,35 @@ def _post(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: n
         fb.sent(cfg, sf, si, said, inp[fb.X_NOW])
         return True
     return False
+
+
+_COMPILED: dict[int, tuple[weakref.ref, plan.PlanTables, np.ndarray, int]] = {}
+
+
+def compiled(pb: Playbook) -> tuple[plan.PlanTables, np.ndarray, int] | None:
+    """``pb``'s compiled plan, its codes in ``NAMES`` (as ``_plan`` reads them) and its most
+    field slots; None when it does not compile (``PlanCompileError``). Kept while ``pb``
+    lives."""
+    got = _COMPILED.get(id(pb))
+    if got is not None and got[0]() is pb:
+        return got[1:]
+    try:
+        tables = plan.compile_playbook(pb)
+    except plan.PlanCompileError:
+        return None
+    groups = (tables.formations, tables.roles, tables.sub_roles)
+    codes = [3, 3 + len(groups[0]), 3 + len(groups[0]) + len(groups[1])]
+    for g in groups:
+        codes += [NAMES.code(n) for n in g]
+    most = max(
+        (len(f.slots_for(n)) for f in pb.formations.values()
+         for n in range(pb.max_field_players + 2)),
+        default=0,
+    )  # fmt: skip
+    entry = (tables, np.array(codes, dtype=np.int64), max(most, 1))
+    key = id(pb)
+    _COMPILED[key] = (weakref.ref(pb, lambda _, key=key: _COMPILED.pop(key, None)), *entry)
+    return entry
 
 
 class FastBrainController:
@@ -132,6 +207,9 @@ class FastBrainController:
         self.team, self.number = team, number
         self.playbook = playbook
         self.goalie = playbook.goalie_number if playbook.goalie is not None else None
+        got = compiled(playbook)
+        assert got is not None, "fast_brain checks that the playbook compiles"
+        self.tables, self.codes, most = got
         self.cfg = fb.pack_config(config, playbook.field, team, number, self.goalie)
         self.sf, self.si, self.hf, self.hi = fb.new_state(config.send.window)
         self.pm = np.zeros((fb.MAX_PLAYERS, 8))
@@ -143,8 +221,8 @@ class FastBrainController:
         self.skill = np.zeros(7)
         self.plan_i = np.zeros(5, dtype=np.int64)
         self.plan_f = np.zeros(1)
-        self.roles = np.zeros(16, dtype=np.int64)
-        self.targets = np.zeros((16, 5))
+        self.roles = np.zeros(most, dtype=np.int64)
+        self.targets = np.zeros((most, 5))
         self.gt = np.zeros(5)
         self.rows = np.zeros((16, fb.N_ROW))
         self._team_rows = team_rows(decoder)
@@ -175,55 +253,17 @@ class FastBrainController:
 
     def step(self, inputs: Inputs) -> Output:
         n = self._inputs(inputs)
-        g = inputs.game
-        _pre(self.cfg, self.sf, self.si, self.hf, self.hi, self.pm, self.mates, self.inp,
-             self._active_mask, self.rows, n, self.skill)  # fmt: skip
-        self._plan(g.state, g.since_kickoff, g.now)
-        sends = _post(self.cfg, self.sf, self.si, self.hf, self.hi, self.pm, self.mates,
-                      self.inp, self._active_mask, self.plan_i, self.plan_f, self.roles,
-                      self.targets, self.gt, self.skill, self.ws, self.out, inputs.may_send,
-                      self.said)  # fmt: skip
+        t = self.tables
+        sends = step(self.cfg, self.sf, self.si, self.hf, self.hi, self.pm, self.mates,
+                     self.inp, self._active_mask, self.rows, n, t.ints, t.floats, self.codes,
+                     self.plan_i, self.plan_f, self.roles, self.targets, self.gt, self.skill,
+                     self.ws, self.out, inputs.may_send, self.said)  # fmt: skip
         o = self.out.tolist()
         names = NAMES.names
         d = Decision((o[0], o[1], o[2]), names[int(o[3])], names[int(o[4])], names[int(o[5])],
                      o[6] != 0.0, o[7] != 0.0, o[8] != 0.0, (o[9], o[10]), o[11], o[12])  # fmt: skip
         packet = encode(said_message(self.said.tolist())) if sends else None
         return Output(target=d.target, kick=d.kick, message=packet, decision=d)
-
-    def _plan(self, state: str, since_kickoff: float, now: float) -> None:
-        """The playbook's answer to this frame's situation, into the plan arrays (the formation
-        debounced in PLAYING)."""
-        sf, si = self.sf, self.si
-        playing = state == "PLAYING"
-        fp, ga = int(si[fb.I_FIELD_PLAYERS]), bool(si[fb.I_GOALIE_ACTIVE])
-        if playing:
-            situation = Situation(float(sf[fb.F_BALL_X]), float(sf[fb.F_BALL_Y]), state, fp, ga,
-                                  since_kickoff, float(sf[fb.F_LOST_FOR]), now)  # fmt: skip
-        else:
-            situation = Situation(0.0, 0.0, state, fp, ga, since_kickoff, 0.0, now)
-        plan = LazyPlan(self.playbook, situation)
-        code = NAMES.code
-        if playing:
-            forced = fb.debounce(self.cfg, sf, si, code(plan.chosen), now)
-            if forced >= 0:
-                plan = LazyPlan(self.playbook, situation, formation=NAMES.names[forced])
-        goalie = plan.goalie_target()
-        n = len(plan.roles)
-        self.plan_i[:] = (code(plan.name), code(plan.chosen), plan.assign == "chase_time", n,
-                          goalie is not None)  # fmt: skip
-        self.plan_f[0] = plan.hold
-        if goalie is not None:
-            self.gt[:] = (code(goalie.role), code(goalie.sub_role), goalie.x, goalie.y,
-                          goalie.heading)  # fmt: skip
-        if state not in ("READY", "PLAYING") or (playing and self._is_goalie):
-            return
-        if n > len(self.roles):
-            self.roles = np.zeros(n, dtype=np.int64)
-            self.targets = np.zeros((n, 5))
-        for i in range(n):
-            self.roles[i] = code(plan.roles[i])
-            t = plan.target(i)
-            self.targets[i] = (code(t.role), code(t.sub_role), t.x, t.y, t.heading)
 
 
 def said_message(r: Sequence[float]) -> TeamMessage:
