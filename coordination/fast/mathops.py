@@ -1,0 +1,130 @@
+"""CPython's float arithmetic where numba's differs, for bit-identical compiled copies.
+
+``math.hypot`` and ``math.dist`` in CPython 3.11 do not call the C library's ``hypot``: they
+scale by a power of two, square and sum in double-length arithmetic and correct the square
+root once (``vector_norm`` in Modules/mathmodule.c), which is nearer the true value than
+glibc's ``hypot`` and differs from it in the last bit for about one input in 170. numba's
+``math.hypot`` is glibc's, so the compiled copies call ``hypot`` / ``dist2`` here instead.
+``pymin`` / ``pymax`` are Python's two-argument ``min`` / ``max`` (the first argument unless
+the second is strictly less / greater: what a NaN or a signed zero then gives).
+
+Kernels:
+
+- ``hypot(x, y) -> float``: ``math.hypot(x, y)``.
+- ``dist2(ax, ay, bx, by) -> float``: ``math.dist((ax, ay), (bx, by))``.
+- ``wrap_angle(a) -> float``: ``playbook.runtime.wrap_angle``.
+- ``pymin(a, b)``, ``pymax(a, b)``: ``min(a, b)``, ``max(a, b)``.
+"""
+
+from __future__ import annotations
+
+import math
+
+from coordination.fast import JIT_ENABLED, jit
+
+_DBL_MIN = 2.2250738585072014e-308
+
+if JIT_ENABLED:
+    from llvmlite import ir
+    from numba import types
+    from numba.extending import intrinsic
+
+    @intrinsic
+    def _fma(typingctx, a, b, c):  # type: ignore[no-untyped-def]
+        """x * y + z rounded once (LLVM's fma: the hardware's, else libm's, always exact)."""
+        sig = types.float64(types.float64, types.float64, types.float64)
+
+        def codegen(context, builder, signature, args):  # type: ignore[no-untyped-def]
+            d = ir.DoubleType()
+            fnty = ir.FunctionType(d, [d, d, d])
+            fn = builder.module.declare_intrinsic("llvm.fma", [d], fnty)
+            return builder.call(fn, args)
+
+        return sig, codegen
+
+    @jit
+    def _norm2(a: float, b: float, top: float) -> float:
+        """CPython 3.11's ``vector_norm`` of two absolute values, ``top`` the larger."""
+        _, top_e = math.frexp(top)
+        if top_e < -1023:
+            # ldexp(1.0, -top_e) would overflow: make subnormals normal first (CPython
+            # recurses once; one level is all it ever takes).
+            return _DBL_MIN * _norm2_normal(a / _DBL_MIN, b / _DBL_MIN, top / _DBL_MIN)
+        return _norm2_normal(a, b, top)
+
+    @jit
+    def _norm2_normal(a: float, b: float, top: float) -> float:
+        _, top_e = math.frexp(top)
+        scale = math.ldexp(1.0, -top_e)
+        csum = 1.0
+        frac1 = 0.0
+        frac2 = 0.0
+        x = a * scale
+        hi = x * x
+        lo = _fma(x, x, -hi)
+        s = csum + hi
+        frac2 += hi - (s - csum)
+        csum = s
+        frac1 += lo
+        x = b * scale
+        hi = x * x
+        lo = _fma(x, x, -hi)
+        s = csum + hi
+        frac2 += hi - (s - csum)
+        csum = s
+        frac1 += lo
+        h = math.sqrt(csum - 1.0 + (frac1 + frac2))
+        hi = -h * h
+        lo = _fma(-h, h, -hi)
+        s = csum + hi
+        frac2 += hi - (s - csum)
+        csum = s
+        frac1 += lo
+        x = csum - 1.0 + (frac1 + frac2)
+        h += x / (2.0 * h)
+        return h / scale
+
+    @jit
+    def hypot(x: float, y: float) -> float:
+        """``math.hypot(x, y)``, bit for bit."""
+        a = abs(x)
+        b = abs(y)
+        top = 0.0
+        if a > top:
+            top = a
+        if b > top:
+            top = b
+        if math.isinf(top):
+            return top
+        if math.isnan(a) or math.isnan(b):
+            return math.nan
+        if top == 0.0:
+            return top
+        return _norm2(a, b, top)
+
+else:
+    hypot = math.hypot  # the reference itself: plain Python has no fma to mirror it with
+
+
+@jit
+def dist2(ax: float, ay: float, bx: float, by: float) -> float:
+    """``math.dist((ax, ay), (bx, by))``, bit for bit."""
+    return hypot(ax - bx, ay - by)
+
+
+@jit
+def wrap_angle(a: float) -> float:
+    """``playbook.runtime.wrap_angle``: numba's float ``%`` is Python's."""
+    return (a + math.pi) % (2.0 * math.pi) - math.pi
+
+
+@jit
+def pymin(a: float, b: float) -> float:
+    """Python's ``min(a, b)``."""
+    return b if b < a else a
+
+
+@jit
+def pymax(a: float, b: float) -> float:
+    """Python's ``max(a, b)``."""
+    return b if b > a else a

@@ -1,0 +1,36 @@
+"""``coordination.fast.mathops`` against CPython's own ``math.hypot`` / ``math.dist``."""
+
+# ruff: noqa: B023 - each lambda is called at once, in the iteration that made it
+
+import math
+
+import numpy as np
+from fast_equal import check
+
+from coordination.fast.mathops import dist2, hypot, pymax, pymin, wrap_angle
+from playbook.runtime import wrap_angle as ref_wrap
+
+EDGES = [0.0, -0.0, 1.0, -1.0, 3.0, 4.0, 5e-324, 1e-310, 1e-300, 1e300, 1.7e308, math.inf,
+         -math.inf, math.nan, math.pi, 2.0**-1022]  # fmt: skip
+
+
+def test_hypot_is_cpythons_on_field_sized_and_extreme_values():
+    rng = np.random.default_rng(16)
+    pairs = [tuple(p) for p in rng.normal(0.0, 5.0, (20000, 2))]
+    pairs += [tuple(p) for p in np.exp(rng.uniform(-690.0, 700.0, (5000, 2)))]
+    pairs += [tuple(p) for p in rng.integers(-20, 20, (2000, 2)).astype(float) * 0.25]
+    pairs += [(a, b) for a in EDGES for b in EDGES]
+    for a, b in pairs:
+        check(lambda: math.hypot(a, b), lambda: hypot(a, b), (a, b))
+        check(lambda: math.dist((a, 1.5), (b, -2.0)), lambda: dist2(a, 1.5, b, -2.0), (a, b))
+
+
+def test_wrap_angle_min_max_are_pythons():
+    rng = np.random.default_rng(17)
+    values = list(rng.normal(0.0, 20.0, 5000)) + EDGES + [-math.pi, 3 * math.pi, -3 * math.pi]
+    for a in values:
+        check(lambda: ref_wrap(a), lambda: wrap_angle(a), a)
+    for a in EDGES:
+        for b in EDGES:
+            check(lambda: min(a, b), lambda: pymin(a, b), (a, b))
+            check(lambda: max(a, b), lambda: pymax(a, b), (a, b))
