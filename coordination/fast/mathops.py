@@ -14,6 +14,10 @@ Kernels:
 - ``dist2(ax, ay, bx, by) -> float``: ``math.dist((ax, ay), (bx, by))``.
 - ``wrap_angle(a) -> float``: ``playbook.runtime.wrap_angle``.
 - ``pymin(a, b)``, ``pymax(a, b)``: ``min(a, b)``, ``max(a, b)``.
+- ``pypow(x, y) -> float``: ``x ** y`` for floats: the C library's ``pow``, as CPython calls
+  it (``x ** 2`` is not ``x * x``: glibc's ``pow`` is off by an ulp from the correctly
+  rounded square for about one input in a thousand, and LLVM would rewrite a ``pow(x, 2.0)``
+  it recognised into ``x * x``, so it is called by its other name, ``powf64``).
 """
 
 from __future__ import annotations
@@ -27,6 +31,7 @@ _DBL_MIN = 2.2250738585072014e-308
 if JIT_ENABLED:
     from llvmlite import ir
     from numba import types
+    from numba.core import cgutils
     from numba.extending import intrinsic
 
     @intrinsic
@@ -41,6 +46,24 @@ if JIT_ENABLED:
             return builder.call(fn, args)
 
         return sig, codegen
+
+    @intrinsic
+    def _libm_pow(typingctx, x, y):  # type: ignore[no-untyped-def]
+        """glibc's ``pow`` under its alias ``powf64``, which LLVM does not rewrite."""
+        sig = types.float64(types.float64, types.float64)
+
+        def codegen(context, builder, signature, args):  # type: ignore[no-untyped-def]
+            d = ir.DoubleType()
+            fnty = ir.FunctionType(d, [d, d])
+            fn = cgutils.get_or_insert_function(builder.module, fnty, "powf64")
+            return builder.call(fn, args)
+
+        return sig, codegen
+
+    @jit
+    def pypow(x: float, y: float) -> float:
+        """``x ** y`` on floats (finite results; CPython raises where this gives inf/NaN)."""
+        return _libm_pow(x, y)
 
     @jit
     def _norm2(a: float, b: float, top: float) -> float:
@@ -104,6 +127,9 @@ if JIT_ENABLED:
 
 else:
     hypot = math.hypot  # the reference itself: plain Python has no fma to mirror it with
+
+    def pypow(x: float, y: float) -> float:
+        return x**y
 
 
 @jit

@@ -7,7 +7,7 @@ import math
 import numpy as np
 from fast_equal import check
 
-from coordination.fast.mathops import dist2, hypot, pymax, pymin, wrap_angle
+from coordination.fast.mathops import dist2, hypot, pymax, pymin, pypow, wrap_angle
 from playbook.runtime import wrap_angle as ref_wrap
 
 EDGES = [0.0, -0.0, 1.0, -1.0, 3.0, 4.0, 5e-324, 1e-310, 1e-300, 1e300, 1.7e308, math.inf,
@@ -34,3 +34,11 @@ def test_wrap_angle_min_max_are_pythons():
         for b in EDGES:
             check(lambda: min(a, b), lambda: pymin(a, b), (a, b))
             check(lambda: max(a, b), lambda: pymax(a, b), (a, b))
+
+
+def test_pow_is_cpythons():
+    rng = np.random.default_rng(18)
+    values = rng.uniform(0.05, 5.0, 20000).tolist() + np.exp(rng.uniform(-100, 100, 5000)).tolist()
+    for a in values:
+        for y in (2.0, 0.5, 3.0):
+            check(lambda: a**y, lambda: pypow(a, y), (a, y))
