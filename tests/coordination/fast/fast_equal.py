@@ -8,8 +8,11 @@ import math
 from collections.abc import Callable
 from typing import Any
 
+import numpy as np
+
 
 def same(a: Any, b: Any) -> bool:
+    a, b = _plain(a), _plain(b)
     if isinstance(a, tuple | list):
         return isinstance(b, tuple | list) and len(a) == len(b) and all(map(same, a, b))
     if isinstance(a, float) or isinstance(b, float):
@@ -17,7 +20,14 @@ def same(a: Any, b: Any) -> bool:
         if math.isnan(a) or math.isnan(b):
             return math.isnan(a) and math.isnan(b)
         return a == b and math.copysign(1.0, a) == math.copysign(1.0, b)
-    return a == b and type(a) is bool is type(b) if isinstance(a, bool) else a == b
+    if isinstance(a, bool) or isinstance(b, bool):
+        return type(a) is type(b) and a == b
+    return a == b
+
+
+def _plain(v: Any) -> Any:
+    """numpy's scalars as Python's (``NBPLAYBOOK_NO_JIT=1`` runs the kernels on numpy)."""
+    return v.item() if isinstance(v, np.generic) else v
 
 
 def outcome(fn: Callable[[], Any]) -> Any:

@@ -5,7 +5,7 @@
 import math
 
 import numpy as np
-from fast_equal import check
+from fast_equal import check, same
 
 from coordination import roles as ref
 from coordination.fast import roles as fast
@@ -63,6 +63,6 @@ def test_claims_equal_the_reference():
 def test_empty_and_infinite():
     t = fast.pack_thresholds(ref.DEFAULT_CHASER_THRESHOLDS)
     empty = fast.pack_claims([])
-    assert fast.tiered_claim(2, 1.0, empty, False, t) is True
-    assert fast.tiered_claim(2, math.inf, empty, True, t) is False
-    assert fast.incumbent_claim(2, 0.0, empty, False, t) is True
+    assert same(fast.tiered_claim(2, 1.0, empty, False, t), True)
+    assert same(fast.tiered_claim(2, math.inf, empty, True, t), False)
+    assert same(fast.incumbent_claim(2, 0.0, empty, False, t), True)
