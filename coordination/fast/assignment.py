@@ -51,30 +51,35 @@ def _costs_nm(
 
 
 @jit
-def assign_min_distance(
-    numbers: np.ndarray, positions: np.ndarray, slots: np.ndarray, stay: np.ndarray,
-    stay_bonus_m: float,
-) -> np.ndarray:  # fmt: skip
-    """``coordination.assignment.assign_min_distance`` (see the module docstring)."""
-    if not 0.0 <= stay_bonus_m < math.inf:
-        raise ValueError("stay_bonus_m must be finite and >= 0")
-    bonus_nm = np.int64(np.rint(stay_bonus_m * _NM_PER_M))
+def _by_number(numbers: np.ndarray) -> np.ndarray:
+    """Indices of ``numbers`` in ascending order (an insertion sort: a team is small, and
+    numba's sorts take seconds to compile)."""
     n = numbers.shape[0]
-    k = min(n, slots.shape[0])
-    order = np.argsort(numbers, kind="mergesort")
-    costs = _costs_nm(positions, order, slots, stay, k, bonus_nm)
+    order = np.arange(n)
+    for i in range(1, n):
+        j = i
+        while j > 0 and numbers[order[j - 1]] > numbers[order[j]]:
+            order[j - 1], order[j] = order[j], order[j - 1]
+            j -= 1
+    return order
+
+
+@jit
+def _search(costs: np.ndarray, n: int, k: int) -> np.ndarray:
+    """Per row, the column of the first assignment in tie order with the least total (k:
+    left over); ``costs`` (n, k), the left-over columns cost nothing."""
     # A lower bound for the robots from row r on: each at its cheapest column (left over: 0).
     rest = np.zeros(n + 1, dtype=np.int64)
     for r in range(n - 1, -1, -1):
-        low = np.int64(0) if n > k else costs[r, 0]
+        low = 0 if n > k else costs[r, 0]
         for j in range(k):
             if costs[r, j] < low:
                 low = costs[r, j]
         rest[r] = rest[r + 1] + low
-    col = np.full(n, -1, dtype=np.int64)  # per row: the column tried now (k: left over)
-    best = np.full(n, -1, dtype=np.int64)
+    col = np.zeros(n, dtype=np.int64) - 1  # per row: the column tried now (k: left over)
+    best = np.zeros(n, dtype=np.int64) - 1
     used = np.zeros(k + 1, dtype=np.bool_)
-    best_total = np.int64(0)
+    best_total = 0
     found = False
     spent = np.zeros(n + 1, dtype=np.int64)  # cost of rows before r
     r = 0
@@ -83,7 +88,8 @@ def assign_min_distance(
         if r == n:
             if not found or spent[n] < best_total:
                 best_total, found = spent[n], True
-                best[:] = col
+                for i in range(n):
+                    best[i] = col[i]
             r -= 1
             continue
         # Undo this row's previous choice, then try the next one in order.
@@ -101,7 +107,7 @@ def assign_min_distance(
             col[r] = -1
             r -= 1
             continue
-        cost = np.int64(0) if c == k else costs[r, c]
+        cost = 0 if c == k else costs[r, c]
         total = spent[r] + cost
         col[r] = c
         if c == k:
@@ -112,7 +118,24 @@ def assign_min_distance(
             continue  # nothing below this row can beat the best: try the next column
         spent[r + 1] = total
         r += 1
-    out = np.full(n, -1, dtype=np.int64)
+    return best
+
+
+@jit
+def assign_min_distance(
+    numbers: np.ndarray, positions: np.ndarray, slots: np.ndarray, stay: np.ndarray,
+    stay_bonus_m: float,
+) -> np.ndarray:  # fmt: skip
+    """``coordination.assignment.assign_min_distance`` (see the module docstring)."""
+    if not 0.0 <= stay_bonus_m < math.inf:
+        raise ValueError("stay_bonus_m must be finite and >= 0")
+    bonus_nm = np.int64(np.rint(stay_bonus_m * _NM_PER_M))
+    n = numbers.shape[0]
+    k = min(n, slots.shape[0])
+    order = _by_number(numbers)
+    costs = _costs_nm(positions, order, slots, stay, k, bonus_nm)
+    best = _search(costs, n, k)
+    out = np.zeros(n, dtype=np.int64) - 1
     for r in range(n):
         if best[r] < k:
             out[order[r]] = best[r]

@@ -112,16 +112,19 @@ def seed(
 
 
 @jit
-def _least(number: float, value: float, numbers: np.ndarray, values: np.ndarray) -> bool:
-    """``deciders._least((number, value), zip(numbers, values))``: tuple order."""
+def _least(number: float, value: float, mates: np.ndarray, column: int, bonus: float) -> bool:
+    """``deciders._least((number, value), others)``, tuple order, the others' values from
+    ``mates[:, column]``, ``bonus`` off for those calling."""
     if not value < math.inf:
         return False
-    for i in range(numbers.shape[0]):
-        v = values[i]
+    for i in range(mates.shape[0]):
+        v = mates[i, column]
+        if mates[i, K_CALLING] != 0.0:
+            v = v - bonus
         if value != v:
             if not value < v:
                 return False
-        elif not -number < -numbers[i]:
+        elif not -number < -mates[i, K_NUMBER]:
             return False
     return True
 
@@ -132,8 +135,7 @@ def nearest_chases(
     thresholds: np.ndarray,
 ) -> bool:  # fmt: skip
     """``coordination.deciders.nearest_chases``."""
-    return _least(me[K_NUMBER], me[K_BALL_DISTANCE], mates[:, K_NUMBER],
-                  mates[:, K_BALL_DISTANCE])  # fmt: skip
+    return _least(me[K_NUMBER], me[K_BALL_DISTANCE], mates, K_BALL_DISTANCE, 0.0)
 
 
 @jit
@@ -144,12 +146,7 @@ def stay_bonus(
     """The registry's 'stay_bonus' decider (``make_stay_bonus``)."""
     bonus = decider[D_STAY_BONUS]
     mine = me[K_CHASE_TIME] - bonus if was_chasing else me[K_CHASE_TIME]
-    n = mates.shape[0]
-    values = np.empty(n)
-    for i in range(n):
-        t = mates[i, K_CHASE_TIME]
-        values[i] = t - bonus if mates[i, K_CALLING] != 0.0 else t
-    return _least(me[K_NUMBER], mine, mates[:, K_NUMBER], values)
+    return _least(me[K_NUMBER], mine, mates, K_CHASE_TIME, bonus)
 
 
 @jit

@@ -113,21 +113,28 @@ def backup_should_chase(bx: float, by: float, field: np.ndarray) -> bool:
 
 
 @jit
+def _zone_owner(bx: float, by: float, players: np.ndarray, extra: int, field: np.ndarray) -> int:
+    """``zone_owner`` among ``players`` and ``extra`` (-1: none). The least (distance,
+    number) over the list is the least over its set: repeats change nothing."""
+    best = -1
+    best_d = math.inf
+    for i in range(players.shape[0] + (1 if extra >= 0 else 0)):
+        n = players[i] if i < players.shape[0] else extra
+        px, py = backup_position(n, field)
+        d = dist2(bx, by, px, py)
+        if best < 0 or d < best_d or (d == best_d and n < best):
+            best, best_d = n, d
+    return best
+
+
+@jit
 def zone_owner(bx: float, by: float, players: np.ndarray, field: np.ndarray) -> int:
     """``coordination.situational.zone_owner``: nearest backup position, ties to the lower
     number."""
     _check_point(bx, by)
-    numbers = np.unique(players)
-    if numbers.shape[0] == 0:
+    if players.shape[0] == 0:
         raise ValueError("zone_owner needs at least one player")
-    best = -1
-    best_d = math.inf
-    for i in range(numbers.shape[0]):
-        px, py = backup_position(numbers[i], field)
-        d = dist2(bx, by, px, py)
-        if best < 0 or d < best_d:
-            best, best_d = numbers[i], d
-    return best
+    return _zone_owner(bx, by, players, -1, field)
 
 
 @jit
@@ -140,10 +147,7 @@ def zone_should_chase(
         raise ValueError("keep_margin_m must be >= 0")
     if not field_player_may_chase(bx, by, field):
         return False
-    numbers = np.empty(players.shape[0] + 1, dtype=np.int64)
-    numbers[: players.shape[0]] = players
-    numbers[players.shape[0]] = number
-    owner = zone_owner(bx, by, numbers, field)
+    owner = _zone_owner(bx, by, players, number, field)
     if owner == number:
         return True
     if not chasing:
