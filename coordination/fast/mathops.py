@@ -2,7 +2,8 @@
 
 ``math.hypot`` and ``math.dist`` in CPython 3.11 do not call the C library's ``hypot``: they
 scale by a power of two, square and sum in double-length arithmetic and correct the square
-root once (``vector_norm`` in Modules/mathmodule.c), which is nearer the true value than
+root once (``vector_norm`` in Modules/mathmodule.c; below the normal range it divides by the larger
+value instead), which is nearer the true value than
 glibc's ``hypot`` and differs from it in the last bit for about one input in 170. numba's
 ``math.hypot`` is glibc's, so the compiled copies call ``hypot`` / ``dist2`` here instead.
 ``pymin`` / ``pymax`` are Python's two-argument ``min`` / ``max`` (the first argument unless
@@ -25,8 +26,6 @@ from __future__ import annotations
 import math
 
 from coordination.fast import JIT_ENABLED, jit
-
-_DBL_MIN = 2.2250738585072014e-308
 
 if JIT_ENABLED:
     from llvmlite import ir
@@ -70,9 +69,20 @@ if JIT_ENABLED:
         """CPython 3.11's ``vector_norm`` of two absolute values, ``top`` the larger."""
         _, top_e = math.frexp(top)
         if top_e < -1023:
-            # ldexp(1.0, -top_e) would overflow: make subnormals normal first (CPython
-            # recurses once; one level is all it ever takes).
-            return _DBL_MIN * _norm2_normal(a / _DBL_MIN, b / _DBL_MIN, top / _DBL_MIN)
+            # ldexp(1.0, -top_e) would overflow: CPython 3.11 divides by the largest instead.
+            csum = 1.0
+            frac = 0.0
+            x = a / top
+            x = x * x
+            old = csum
+            csum += x
+            frac += (old - csum) + x
+            x = b / top
+            x = x * x
+            old = csum
+            csum += x
+            frac += (old - csum) + x
+            return top * math.sqrt(csum - 1.0 + frac)
         return _norm2_normal(a, b, top)
 
     @jit

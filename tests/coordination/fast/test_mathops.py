@@ -18,6 +18,7 @@ def test_hypot_is_cpythons_on_field_sized_and_extreme_values():
     rng = np.random.default_rng(16)
     pairs = [tuple(p) for p in rng.normal(0.0, 5.0, (20000, 2))]
     pairs += [tuple(p) for p in np.exp(rng.uniform(-690.0, 700.0, (5000, 2)))]
+    pairs += [tuple(p) for p in rng.normal(0.0, 1e-310, (5000, 2))]  # subnormal
     pairs += [tuple(p) for p in rng.integers(-20, 20, (2000, 2)).astype(float) * 0.25]
     pairs += [(a, b) for a in EDGES for b in EDGES]
     for a, b in pairs:
