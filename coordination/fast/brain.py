@@ -65,7 +65,7 @@ from coordination.fast.brain_rules import (
     travel_s,
     zone_owner,
 )
-from coordination.fast.pymath import hypot
+from coordination.fast.mathops import hypot
 
 MAX_PLAYERS = 256  # player numbers are 1..255 on the wire
 NO_SLOT = 255

@@ -16,7 +16,9 @@ import math
 import numpy as np
 
 from coordination.fast import jit
-from coordination.fast.pymath import hypot, wrap_angle
+from coordination.fast.mathops import hypot, pypow, wrap_angle
+from coordination.fast.mathops import pymax as pmax
+from coordination.fast.mathops import pymin as pmin
 
 INF = math.inf
 # Decider codes (``coordination.deciders.DECIDERS``).
@@ -28,18 +30,6 @@ EVEN, GREEDY, EVENT, URGENT = 0, 1, 2, 3
 POLICY_CODES = {"even": EVEN, "greedy": GREEDY, "event": EVENT, "urgent": URGENT}
 # ``event_reason`` codes: 0 is "" (nothing to say).
 R_NONE, R_FIRST, R_CLAIM, R_ROLE, R_CONFLICT, R_BALL, R_POSE = 0, 1, 2, 3, 4, 5, 6
-
-
-@jit
-def pmax(a: float, b: float) -> float:
-    """Python's ``max(a, b)``."""
-    return b if b > a else a
-
-
-@jit
-def pmin(a: float, b: float) -> float:
-    """Python's ``min(a, b)``."""
-    return b if b < a else a
 
 
 @jit
@@ -400,7 +390,7 @@ def fuse(nums: np.ndarray, bx: np.ndarray, by: np.ndarray, ages: np.ndarray,
     a = anchor
     for i in range(n):
         if use[i] and hypot(bx[i] - bx[a], by[i] - by[a]) <= gate + 2.0 * hypot(sig[i], sig[a]):
-            w = 1.0 / (sig[i] * sig[i])
+            w = 1.0 / pypow(sig[i], 2.0)
             total += w
             sx += w * bx[i]
             sy += w * by[i]

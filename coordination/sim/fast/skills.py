@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 
 from coordination.fast import jit
-from coordination.fast.pymath import hypot, wrap_angle
+from coordination.fast.mathops import hypot, wrap_angle
 from coordination.sim.skills import (
     BEHIND_TOLERANCE_RAD,
     KICK_ALIGN_RAD,

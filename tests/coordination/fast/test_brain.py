@@ -159,7 +159,7 @@ def test_an_unsupported_brain_keeps_the_reference():
 
 
 def test_hypot_is_cpythons_bit_for_bit():
-    from coordination.fast.pymath import hypot
+    from coordination.fast.mathops import hypot
 
     rng = np.random.default_rng(5)
     a = rng.normal(size=3000) * rng.choice([1e-6, 1.0, 10.0, 1e6], 3000)
