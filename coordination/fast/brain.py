@@ -678,9 +678,8 @@ def _as_backup(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, active: np.ndarr
     backup = cfg[C_BACKUP:].reshape((8, 2))
     px, py = backup[number, 0], backup[number, 1]
     kind = int(cfg[C_FAIL_SAFE])
-    fresh = kind == FS_SEED or sf[F_LOST_FOR] <= cfg[C_SEARCH_AFTER]
     chasing = False
-    if si[I_KNOWN] != 0 and fresh:
+    if si[I_KNOWN] != 0:
         if kind == FS_SEED:
             chasing = in_rect(bx, by, -cfg[C_HL], -cfg[C_HW], cfg[C_THIRD_X1], cfg[C_HW], 0.0)
             chasing = chasing and _may_chase(cfg, bx, by)
