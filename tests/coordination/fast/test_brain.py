@@ -186,8 +186,9 @@ def test_chase_time_and_lined_up_as_the_reference():
                            par.alignment_tolerance_rad, 2.0, 3)  # fmt: skip
         assert got == want
         tol = par.alignment_tolerance_rad
-        assert r.is_lined_up(x, y, bx, by, 4.5, 0.0, tol) == is_lined_up((x, y), (bx, by),
-                                                                        (4.5, 0.0), tol)
+        assert r.is_lined_up(x, y, bx, by, 4.5, 0.0, tol) == is_lined_up(
+            (x, y), (bx, by), (4.5, 0.0), tol
+        )
 
 
 def test_assign_min_distance_as_the_reference():
