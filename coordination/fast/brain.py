@@ -111,7 +111,10 @@ N_CONFIG = C_BACKUP + 2 * 8  # backup positions of players 0..7 (x, y)
  I_LS_ASSIGN, I_LS_INDEX, I_IN_DEF, I_HAS_LAST, I_LAST_ROLE, I_LAST_SUB, I_LAST_CHASING,
  I_FRAMES, I_KNOWN, I_FIELD_PLAYERS, I_GOALIE_ACTIVE, I_HAS_SENT, I_S_ROLE, I_S_CALLING,
  I_S_SLOT, I_S_SEEN, I_S_FALLEN, I_N_SENT, I_N_MATES, I_POOL) = range(43)  # fmt: skip
-N_SI = I_POOL + 4  # the share-out's pool: four 64-bit words of player-number bits
+# Two sets of player numbers as four 64-bit words of bits each: the share-out's pool, and
+# every teammate ever heard (so that a frame reads the table's rows of those alone).
+I_HEARD = I_POOL + 4
+N_SI = I_HEARD + 4
 # hf / hi: the last message of each teammate, row = player number.
 (H_AT, H_CALLED_AT, H_PX, H_PY, H_PT, H_BRX, H_BRY, H_BAGE, H_CT, H_DOG, H_TX, H_TY, H_SPEED,
  H_BX, H_BY) = range(15)  # fmt: skip
@@ -163,8 +166,8 @@ def new_state(window: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarr
 
 
 @jit
-def hear(cfg: np.ndarray, sf: np.ndarray, hf: np.ndarray, hi: np.ndarray, rows: np.ndarray,
-         n: int, now: float) -> None:  # fmt: skip
+def hear(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: np.ndarray,
+         rows: np.ndarray, n: int, now: float) -> None:  # fmt: skip
     """``Teammates.hear`` over the first ``n`` message rows (``M_VALID`` 0: refused)."""
     number = int(cfg[C_NUMBER])
     for k in range(n):
@@ -178,6 +181,7 @@ def hear(cfg: np.ndarray, sf: np.ndarray, hf: np.ndarray, hi: np.ndarray, rows: 
             old_calls = hi[m, J_PRESENT] != 0 and hi[m, J_CALLING] != 0
             called_at = hf[m, H_CALLED_AT] if old_calls else now
             _store(hf[m], hi[m], r, now, called_at if calling else INF)
+            si[I_HEARD + (m >> 6)] |= np.int64(1) << (m & 63)
         sf[F_LAST_HEARD] = now
 
 
@@ -272,15 +276,22 @@ def _dead_period(cfg: np.ndarray, inp: np.ndarray) -> float:
 
 
 @jit
-def recent(hf: np.ndarray, hi: np.ndarray, now: float, active: np.ndarray, timeout: float,
+def recent(si: np.ndarray, hf: np.ndarray, now: float, active: np.ndarray, timeout: float,
            mates: np.ndarray) -> int:  # fmt: skip
     """``Teammates.recent``: the player numbers that still count, ascending, into ``mates``;
     returns how many."""
     n = 0
-    for m in range(1, MAX_PLAYERS):
-        if hi[m, J_PRESENT] != 0 and active[m] and now - hf[m, H_AT] <= timeout:
-            mates[n] = m
-            n += 1
+    for w in range(4):
+        word = si[I_HEARD + w]
+        b = 0
+        while word != 0:
+            if word & 1:
+                m = 64 * w + b
+                if active[m] and now - hf[m, H_AT] <= timeout:
+                    mates[n] = m
+                    n += 1
+            word = (word >> 1) & np.int64(0x7FFFFFFFFFFFFFFF)
+            b += 1
     return n
 
 
@@ -326,7 +337,7 @@ def should_send(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
     since_sent = sf[F_SENT_AT + k - 1] if k > 0 else -INF
     conflict = False
     if calls:
-        n = recent(hf, hi, now, active, _dead_period(cfg, inp), mates)
+        n = recent(si, hf, now, active, _dead_period(cfg, inp), mates)
         for i in range(n):
             m = mates[i]
             if hi[m, J_CALLING] != 0 and hf[m, H_AT] > since_sent:
@@ -383,7 +394,7 @@ def decide_pre(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
         sf[F_CLAIM_SINCE] = INF
     elif math.isinf(sf[F_CLAIM_SINCE]):
         sf[F_CLAIM_SINCE] = now
-    n = recent(hf, hi, now, active, _dead_period(cfg, inp), mates)
+    n = recent(si, hf, now, active, _dead_period(cfg, inp), mates)
     si[I_N_MATES] = n
     _belief(cfg, sf, si, hf, hi, mates, n, inp)
     known = si[I_KNOWN] != 0

@@ -19,7 +19,7 @@ from collections.abc import Iterable, Sequence
 
 import numpy as np
 
-from coordination.brain import Decision
+from coordination.brain import Decision, GameInfo
 from coordination.brain.config import BrainConfig
 from coordination.fast import JIT_ENABLED, jit, plan
 from coordination.fast import brain as fb
@@ -97,7 +97,7 @@ def _pre(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: np
     """Hear this frame's messages, decide up to the playbook's question, and work out the ball
     skills' answers for the ball believed."""
     if n_rows:
-        fb.hear(cfg, sf, hf, hi, rows, n_rows, inp[fb.X_NOW])
+        fb.hear(cfg, sf, si, hf, hi, rows, n_rows, inp[fb.X_NOW])
     fb.decide_pre(cfg, sf, si, hf, hi, pm, mates, inp, active)
     x, y, th = inp[fb.X_X], inp[fb.X_Y], inp[fb.X_TH]
     bx, by, gx = sf[fb.F_BALL_X], sf[fb.F_BALL_Y], cfg[fb.C_HL]
@@ -169,6 +169,32 @@ def step(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: np
     return False
 
 
+@jit
+def step_team(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
+              hi: np.ndarray, pm: np.ndarray, mates: np.ndarray, inp: np.ndarray,
+              active: np.ndarray, rows: np.ndarray, row_at: np.ndarray, order: np.ndarray,
+              ti: np.ndarray, tf: np.ndarray, codes: np.ndarray, plan_i: np.ndarray,
+              plan_f: np.ndarray, roles: np.ndarray, targets: np.ndarray, gt: np.ndarray,
+              skill: np.ndarray, ws: np.ndarray, out: np.ndarray, due: np.ndarray,
+              left: float, talking: bool, said: np.ndarray,
+              sends: np.ndarray) -> float:  # fmt: skip
+    """``step`` for the robots (bank rows) ``order`` of one team in that order, as
+    ``Match._decide`` steps them: robot ``order[j]`` hears ``rows[row_at[j]:row_at[j + 1]]``
+    and may send when ``talking``, its network's slot is ``due`` and the team's budget has
+    ``left`` (each message sent takes one). Returns what is left."""
+    for j in range(order.size):
+        r = order[j]
+        a, b = row_at[j], row_at[j + 1]
+        may = talking and due[r] and left > 0
+        sent = step(cfg[r], sf[r], si[r], hf[r], hi[r], pm[r], mates[r], inp[r], active,
+                    rows[a:b], b - a, ti, tf, codes, plan_i, plan_f, roles, targets, gt, skill,
+                    ws, out[r], may, said[r])  # fmt: skip
+        sends[r] = sent
+        if sent:
+            left -= 1
+    return left
+
+
 _COMPILED: dict[int, tuple[weakref.ref, plan.PlanTables, np.ndarray, int]] = {}
 
 
@@ -198,37 +224,131 @@ def compiled(pb: Playbook) -> tuple[plan.PlanTables, np.ndarray, int] | None:
     return entry
 
 
-class FastBrainController:
-    """``BrainController(PlaybookBrain(team, number, playbook, config, skills=SIM_SKILLS))``,
-    compiled."""
+TEAM_SLOTS = 8  # row = player number: a compiled brain has backup positions for 1..7 only
 
-    def __init__(self, team: int, number: int, playbook: Playbook, config: BrainConfig,
-                 decoder: TeamDecoder) -> None:  # fmt: skip
-        self.team, self.number = team, number
-        self.playbook = playbook
-        self.goalie = playbook.goalie_number if playbook.goalie is not None else None
+
+class TeamBank:
+    """The compiled brains of one team in one match, their arrays stacked with one row per
+    player number (``FastBrainController`` works on its row), so that ``decide`` can step
+    several of them in one compiled call; with one playbook and one brain config."""
+
+    def __init__(self, decoder: TeamDecoder, playbook: Playbook, config: BrainConfig) -> None:
         got = compiled(playbook)
         assert got is not None, "fast_brain checks that the playbook compiles"
         self.tables, self.codes, most = got
-        self.cfg = fb.pack_config(config, playbook.field, team, number, self.goalie)
-        self.sf, self.si, self.hf, self.hi = fb.new_state(config.send.window)
-        self.pm = np.zeros((fb.MAX_PLAYERS, 8))
-        self.mates = np.zeros(fb.MAX_PLAYERS + 1, dtype=np.int64)
+        self.playbook, self.config = playbook, config
+        self.goalie = playbook.goalie_number if playbook.goalie is not None else None
+        n = TEAM_SLOTS
+        one = fb.new_state(config.send.window)
+        self.sf, self.si, self.hf, self.hi = (np.stack([a] * n) for a in one)
+        self.cfg = np.zeros((n, fb.N_CONFIG))
+        self.pm = np.zeros((n, fb.MAX_PLAYERS, 8))
+        self.mates = np.zeros((n, fb.MAX_PLAYERS + 1), dtype=np.int64)
+        self.inp = np.zeros((n, fb.N_INPUT))
+        self.out = np.zeros((n, fb.N_OUT))
+        self.said = np.zeros((n, fb.N_ROW))
+        self.sends = np.zeros(n, dtype=np.bool_)
+        self.due = np.zeros(n, dtype=np.bool_)
+        # Scratch, shared: the robots step one after the other.
         self.ws = np.zeros((fb.N_WS, fb.MAX_PLAYERS + 1))
-        self.inp = np.zeros(fb.N_INPUT)
-        self.out = np.zeros(fb.N_OUT)
-        self.said = np.zeros(fb.N_ROW)
         self.skill = np.zeros(7)
         self.plan_i = np.zeros(5, dtype=np.int64)
         self.plan_f = np.zeros(1)
         self.roles = np.zeros(most, dtype=np.int64)
         self.targets = np.zeros((most, 5))
         self.gt = np.zeros(5)
+        self.rows = team_rows(decoder)
+        self.active: frozenset[int] | None = None
+        self.active_mask = np.zeros(fb.MAX_PLAYERS, dtype=np.bool_)
+        self.taken: set[int] = set()
+
+    def take(self, team: int, number: int) -> int:
+        """Robot ``number``'s row, set up as ``PlaybookBrain.__init__`` does."""
+        assert 0 < number < TEAM_SLOTS and number not in self.taken
+        self.taken.add(number)
+        self.cfg[number] = fb.pack_config(self.config, self.playbook.field, team, number,
+                                          self.goalie)  # fmt: skip
+        return number
+
+    def set_active(self, active: frozenset[int]) -> None:
+        if active is not self.active:
+            self.active = active
+            self.active_mask[:] = False
+            self.active_mask[[n for n in active if 0 <= n < fb.MAX_PLAYERS]] = True
+
+    def decide(self, slots: Sequence[int], views: Sequence[Sequence[float]],
+               frames: Sequence[int], fallen: Sequence[bool], game: GameInfo,
+               inbox: Sequence[Sequence[bytes]], due: Sequence[bool], left: float,
+               talking: bool) -> tuple[list[Output], float]:  # fmt: skip
+        """Every robot of ``slots`` (its row: its player number) steps as its
+        ``FastBrainController.step`` would, in that order, in one compiled call: robot
+        ``slots[k]`` perceives ``views[k]`` (x, y, heading, ball x, ball y, ball age; team
+        frame), ``frames[k]`` and ``fallen[k]``, hears ``inbox[k]`` and may send when
+        ``talking`` and ``due[k]`` while the team's budget has some of ``left``. Returns the
+        Outputs in that order and what is left of the budget."""
+        now = game.now
+        self.set_active(game.active)
+        order = np.asarray(slots, dtype=np.int64)
+        flat: list[tuple[float, ...]] = []
+        at = [0]
+        row = self.rows.row
+        for packets in inbox:
+            flat += [row(b, now) for b in packets]
+            at.append(len(flat))
+        rows = np.array(flat) if flat else np.zeros((1, fb.N_ROW))
+        inp = self.inp
+        for k, r in enumerate(slots):
+            inp[r, :8] = (*views[k], frames[k], fallen[k])
+        inp[order, 8:] = (
+            now, fb.STATE_CODES[game.state], game.since_kickoff, game.kickoff_ours,
+            game.unexpected, game.budget_left, game.seconds_left, len(game.active),
+        )  # fmt: skip
+        self.due[order] = due
+        t = self.tables
+        left = step_team(self.cfg, self.sf, self.si, self.hf, self.hi, self.pm, self.mates, inp,
+                         self.active_mask, rows, np.array(at, dtype=np.int64), order, t.ints,
+                         t.floats, self.codes, self.plan_i, self.plan_f, self.roles,
+                         self.targets, self.gt, self.skill, self.ws, self.out, self.due,
+                         float(left), talking, self.said, self.sends)  # fmt: skip
+        outs, said, sends = self.out.tolist(), self.said.tolist(), self.sends.tolist()
+        return [_output(outs[r], said[r] if sends[r] else None) for r in slots], left
+
+
+_BANKS: weakref.WeakKeyDictionary[TeamDecoder, list[TeamBank]] = weakref.WeakKeyDictionary()
+
+
+def team_bank(decoder: TeamDecoder, playbook: Playbook, config: BrainConfig,
+              number: int) -> TeamBank:  # fmt: skip
+    """The bank of ``decoder``'s team with a free row for ``number``."""
+    banks = _BANKS.setdefault(decoder, [])
+    for bank in banks:
+        if bank.playbook is playbook and bank.config == config and number not in bank.taken:
+            return bank
+    banks.append(TeamBank(decoder, playbook, config))
+    return banks[-1]
+
+
+class FastBrainController:
+    """``BrainController(PlaybookBrain(team, number, playbook, config, skills=SIM_SKILLS))``,
+    compiled. ``bank`` and ``slot``: its team's arrays and its row in them."""
+
+    def __init__(self, team: int, number: int, playbook: Playbook, config: BrainConfig,
+                 decoder: TeamDecoder) -> None:  # fmt: skip
+        self.team, self.number = team, number
+        bank = self.bank = team_bank(decoder, playbook, config, number)
+        r = self.slot = bank.take(team, number)
+        self.tables, self.codes = bank.tables, bank.codes
+        self.cfg, self.sf, self.si, self.hf, self.hi = (
+            bank.cfg[r], bank.sf[r], bank.si[r], bank.hf[r], bank.hi[r]
+        )  # fmt: skip
+        self.pm, self.mates, self.inp = bank.pm[r], bank.mates[r], bank.inp[r]
+        self.out, self.said = bank.out[r], bank.said[r]
+        self.ws, self.skill, self.gt = bank.ws, bank.skill, bank.gt
+        self.plan_i, self.plan_f = bank.plan_i, bank.plan_f
+        self.roles, self.targets = bank.roles, bank.targets
         self.rows = np.zeros((16, fb.N_ROW))
-        self._team_rows = team_rows(decoder)
-        self._active: frozenset[int] | None = None
-        self._active_mask = np.zeros(fb.MAX_PLAYERS, dtype=np.bool_)
-        self._is_goalie = number == self.goalie
+        self._team_rows = bank.rows
+        self._active_mask = bank.active_mask
 
     def _inputs(self, inputs: Inputs) -> int:
         """Copy the frame's inputs into the arrays; returns how many packets it heard."""
@@ -239,10 +359,7 @@ class FastBrainController:
             fb.STATE_CODES[g.state], g.since_kickoff, g.kickoff_ours, g.unexpected,
             g.budget_left, g.seconds_left, len(g.active),
         )  # fmt: skip
-        if g.active is not self._active:
-            self._active = g.active
-            self._active_mask[:] = False
-            self._active_mask[[n for n in g.active if 0 <= n < fb.MAX_PLAYERS]] = True
+        self.bank.set_active(g.active)
         heard = inputs.heard
         if len(heard) > len(self.rows):
             self.rows = np.zeros((len(heard), fb.N_ROW))
@@ -258,12 +375,17 @@ class FastBrainController:
                      self.inp, self._active_mask, self.rows, n, t.ints, t.floats, self.codes,
                      self.plan_i, self.plan_f, self.roles, self.targets, self.gt, self.skill,
                      self.ws, self.out, inputs.may_send, self.said)  # fmt: skip
-        o = self.out.tolist()
-        names = NAMES.names
-        d = Decision((o[0], o[1], o[2]), names[int(o[3])], names[int(o[4])], names[int(o[5])],
-                     o[6] != 0.0, o[7] != 0.0, o[8] != 0.0, (o[9], o[10]), o[11], o[12])  # fmt: skip
-        packet = encode(said_message(self.said.tolist())) if sends else None
-        return Output(target=d.target, kick=d.kick, message=packet, decision=d)
+        return _output(self.out.tolist(), self.said.tolist() if sends else None)
+
+
+def _output(o: list[float], said: list[float] | None) -> Output:
+    """The ``Output`` of a decision row (``coordination.fast.brain.O_*``) and the message row
+    sent, if any."""
+    names = NAMES.names
+    d = Decision((o[0], o[1], o[2]), names[int(o[3])], names[int(o[4])], names[int(o[5])],
+                 o[6] != 0.0, o[7] != 0.0, o[8] != 0.0, (o[9], o[10]), o[11], o[12])  # fmt: skip
+    packet = encode(said_message(said)) if said is not None else None
+    return Output(target=d.target, kick=d.kick, message=packet, decision=d)
 
 
 def said_message(r: Sequence[float]) -> TeamMessage:

@@ -233,3 +233,58 @@ def test_fuse_as_the_reference():
         assert found == (want is not None)
         if want is not None:
             assert (x, y) == want.position
+
+
+class _Batched:
+    """The reference controller; its inputs and outputs kept for a team's batched step."""
+
+    def __init__(self, ref, frame: list, number: int) -> None:
+        self.ref, self.frame, self.number = ref, frame, number
+
+    def step(self, inputs):
+        out = self.ref.step(inputs)
+        self.frame.append((self.number, inputs, out))
+        return out
+
+
+@pytest.mark.parametrize("name", ["spl-message-budget", "total-breakdown"])
+def test_a_team_stepped_in_one_compiled_call_as_the_reference(name):
+    """``TeamBank.decide`` (for the simulator's loop) on every frame of a reference match:
+    the same Outputs as the reference's, and the budget left less one per message sent."""
+    from coordination.sim.fast.brains import FastBrainController
+    from coordination.sim.match import Match, team_brain_config
+    from coordination.sim.reference import reference_path
+
+    sc = _scenario(name).with_minutes(0.5)
+    frames = [[], []]
+    banks = {}
+    sent = 0
+    with reference_path():
+        match = Match(sc)
+        match.reset()
+        decoders = [TeamDecoder(0), TeamDecoder(1)]
+        for i, s in enumerate(match.robots):
+            team = sc.teams[s.team]
+            if team.policy == "playbook":
+                c = FastBrainController(s.team, s.number, team.playbook, team_brain_config(team),
+                                        decoders[s.team])  # fmt: skip
+                banks[s.team] = c.bank
+                match.controllers[i] = _Batched(match.controllers[i], frames[s.team], s.number)
+        while not match.step():
+            for team, bank in banks.items():
+                got = frames[team]
+                if not got:
+                    continue
+                ins = [i for _, i, _ in got]
+                outs, left = bank.decide(
+                    [n for n, _, _ in got],
+                    [(*i.perceived.pose, *i.perceived.ball, i.perceived.ball_age) for i in ins],
+                    [i.perceived.ball_frames for i in ins], [i.perceived.fallen for i in ins],
+                    ins[0].game, [i.heard for i in ins], [i.may_send for i in ins], 1000.0, True,
+                )  # fmt: skip
+                assert outs == [o for _, _, o in got]
+                n = sum(1 for o in outs if o.message is not None)
+                assert left == 1000.0 - n
+                sent += n
+                got.clear()
+    assert sent > 0
