@@ -25,7 +25,7 @@ from collections.abc import Iterable
 
 import numpy as np
 
-from coordination.fast import jit
+from coordination.fast import jit, plan
 from coordination.fast.brain_rules import (
     EVEN,
     FORECAST,
@@ -131,7 +131,9 @@ N_ROW = 23
  X_UNEXPECTED, X_BUDGET, X_SECONDS_LEFT, X_N_ACTIVE) = range(16)  # fmt: skip
 N_INPUT = 16
 # The playbook's answer: plan_i, plan_f; targets rows (T_*), the goalie's in ``gt``.
-Q_NAME, Q_CHOSEN, Q_CHASE, Q_N, Q_HAS_GOALIE = range(5)
+Q_NAME, Q_CHOSEN, Q_CHASE, Q_N, Q_HAS_GOALIE, Q_F, Q_STATE, Q_FP, Q_GA = range(9)
+# plan_f: the hold, then the situation's floats (for the slot targets worked out when read).
+QF_HOLD, QF_BX, QF_BY, QF_SINCE, QF_LOST, QF_NOW = range(6)
 T_ROLE, T_SUB, T_X, T_Y, T_H = range(5)
 # The skills' answers: approach pose, ready to kick, search turn pose.
 K_AX, K_AY, K_AH, K_KICK, K_SX, K_SY, K_SH = range(7)
@@ -533,9 +535,10 @@ def debounce(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, chosen: int,
 @jit
 def decide_post(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
                 hi: np.ndarray, pm: np.ndarray, mates: np.ndarray, inp: np.ndarray,
-                active: np.ndarray, plan_i: np.ndarray, plan_f: np.ndarray,
-                roles: np.ndarray, targets: np.ndarray, gt: np.ndarray, skill: np.ndarray,
-                ws: np.ndarray, out: np.ndarray) -> None:  # fmt: skip
+                active: np.ndarray, ti: np.ndarray, tf: np.ndarray, codes: np.ndarray,
+                plan_i: np.ndarray, plan_f: np.ndarray, roles: np.ndarray,
+                targets: np.ndarray, gt: np.ndarray, skill: np.ndarray, ws: np.ndarray,
+                out: np.ndarray) -> None:  # fmt: skip
     """The rest of ``PlaybookBrain.decide`` (``_ready``, ``_play`` or ``_stand``, then the
     bookkeeping) into ``out`` (``O_*``)."""
     state = int(inp[X_STATE])
@@ -545,10 +548,28 @@ def decide_post(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
     out[O_LOST], out[O_CT] = sf[F_LOST_FOR], sf[F_CHASE_TIME]
     out[O_CHASING] = out[O_KICK] = out[O_BACKUP] = 0.0
     if state == S_READY:
-        _ready(cfg, sf, si, hi, pm, mates, inp, plan_i, roles, targets, gt, ws, out)
+        _ready(
+            cfg,
+            sf,
+            si,
+            hi,
+            pm,
+            mates,
+            inp,
+            ti,
+            tf,
+            codes,
+            plan_i,
+            plan_f,
+            roles,
+            targets,
+            gt,
+            ws,
+            out,
+        )
     elif playing:
-        _play(cfg, sf, si, hf, hi, pm, mates, inp, active, plan_i, plan_f, roles, targets, gt,
-              skill, ws, out)  # fmt: skip
+        _play(cfg, sf, si, hf, hi, pm, mates, inp, active, ti, tf, codes, plan_i, plan_f, roles,
+              targets, gt, skill, ws, out)  # fmt: skip
     else:
         out[O_TX], out[O_TY], out[O_TH] = inp[X_X], inp[X_Y], inp[X_TH]
         out[O_ROLE] = si[I_ROLE]
@@ -563,8 +584,26 @@ def decide_post(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
 
 
 @jit
+def _target(ti: np.ndarray, tf: np.ndarray, codes: np.ndarray, plan_i: np.ndarray,
+            plan_f: np.ndarray, targets: np.ndarray, i: int) -> np.ndarray:  # fmt: skip
+    """Field slot ``i``'s target row, worked out when first read (``LazyPlan.target``: a
+    robot needs its own slot's every frame, the others' only to share the slots out; a row
+    not worked out yet has role -1)."""
+    t = targets[i]
+    if t[T_ROLE] < 0:
+        role, sub, x, y, h = plan.slot_target(
+            ti, tf, plan_i[Q_F], i, plan_f[QF_BX], plan_f[QF_BY], plan_i[Q_STATE],
+            plan_i[Q_FP], plan_i[Q_GA] != 0, plan_f[QF_SINCE], plan_f[QF_LOST], plan_f[QF_NOW],
+        )  # fmt: skip
+        t[T_ROLE], t[T_SUB] = codes[codes[1] + role], codes[codes[2] + sub]
+        t[T_X], t[T_Y], t[T_H] = x, y, h
+    return t
+
+
+@jit
 def _ready(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hi: np.ndarray, pm: np.ndarray,
-           mates: np.ndarray, inp: np.ndarray, plan_i: np.ndarray, roles: np.ndarray,
+           mates: np.ndarray, inp: np.ndarray, ti: np.ndarray, tf: np.ndarray,
+           codes: np.ndarray, plan_i: np.ndarray, plan_f: np.ndarray, roles: np.ndarray,
            targets: np.ndarray, gt: np.ndarray, ws: np.ndarray, out: np.ndarray) -> None:  # fmt: skip
     """``PlaybookBrain._ready``."""
     if cfg[C_IS_GOALIE] != 0.0 and plan_i[Q_HAS_GOALIE] != 0:
@@ -572,8 +611,9 @@ def _ready(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hi: np.ndarray, pm: 
     else:
         n = si[I_N_MATES]
         sel = np.ones(n, dtype=np.bool_)
-        index = _share_out(cfg, sf, si, hi, pm, mates, sel, n, 0, plan_i, targets, inp, ws)
-        t = targets[index]
+        lazy = (ti, tf, codes, plan_f)
+        index = _share_out(cfg, sf, si, hi, pm, mates, sel, n, 0, plan_i, targets, inp, ws, lazy)
+        t = _target(ti, tf, codes, plan_i, plan_f, targets, index)
         rank = 0
         for i in range(index):
             if roles[i] == roles[index]:
@@ -609,12 +649,13 @@ def _may_chase(cfg: np.ndarray, x: float, y: float) -> bool:
 @jit
 def _play(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: np.ndarray,
           pm: np.ndarray, mates: np.ndarray, inp: np.ndarray, active: np.ndarray,
-          plan_i: np.ndarray, plan_f: np.ndarray, roles: np.ndarray, targets: np.ndarray,
-          gt: np.ndarray, skill: np.ndarray, ws: np.ndarray, out: np.ndarray) -> None:  # fmt: skip
+          ti: np.ndarray, tf: np.ndarray, codes: np.ndarray, plan_i: np.ndarray,
+          plan_f: np.ndarray, roles: np.ndarray, targets: np.ndarray, gt: np.ndarray,
+          skill: np.ndarray, ws: np.ndarray, out: np.ndarray) -> None:  # fmt: skip
     """``PlaybookBrain._play``."""
     now = inp[X_NOW]
     if si[I_WAS_PLAYING] == 0:
-        hold = plan_f[0]
+        hold = plan_f[QF_HOLD]
         si[I_HOLD_HAS] = hold > 0
         si[I_HOLD_HOLDING] = 1
         sf[F_HOLD_START], sf[F_HOLD_TIME] = now, hold
@@ -638,7 +679,8 @@ def _play(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: n
         out[O_BACKUP] = 1.0
         _as_backup(cfg, sf, si, active, bx, by, out)
     else:
-        _in_slot(cfg, sf, si, hf, hi, pm, mates, inp, plan_i, roles, targets, ws, out)
+        lazy = (ti, tf, codes, plan_f)
+        _in_slot(cfg, sf, si, hf, hi, pm, mates, inp, plan_i, roles, targets, ws, out, lazy)
         if out[O_CHASING] != 0.0 and _goalie_calls(cfg, si, hi, mates, bx, by):
             out[O_CHASING] = 0.0
             out[O_TX], out[O_TY] = _outside_box(cfg, inp[X_X], inp[X_Y])
@@ -740,15 +782,15 @@ def _goalie_calls(cfg: np.ndarray, si: np.ndarray, hi: np.ndarray, mates: np.nda
 @jit
 def _in_slot(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: np.ndarray,
              pm: np.ndarray, mates: np.ndarray, inp: np.ndarray, plan_i: np.ndarray,
-             roles: np.ndarray, targets: np.ndarray, ws: np.ndarray,
-             out: np.ndarray) -> None:  # fmt: skip
-    """``PlaybookBrain._in_slot``."""
-    field = _field_slot(cfg, sf, si, hf, hi, pm, mates, inp, plan_i, roles, targets, ws)
+             roles: np.ndarray, targets: np.ndarray, ws: np.ndarray, out: np.ndarray,
+             lazy: tuple) -> None:  # fmt: skip
+    """``PlaybookBrain._in_slot`` (``lazy``: ti, tf, codes, plan_f for ``_target``)."""
+    field = _field_slot(cfg, sf, si, hf, hi, pm, mates, inp, plan_i, roles, targets, ws, lazy)
     index = _debounced_slot(cfg, sf, si, plan_i, field, inp[X_NOW])
     chase_plan = plan_i[Q_CHASE] != 0
     si[I_LS_ASSIGN], si[I_LS_INDEX] = 1 if chase_plan else 2, index
     si[I_SLOT] = index
-    t = targets[index]
+    t = _target(lazy[0], lazy[1], lazy[2], plan_i, lazy[3], targets, index)
     bx, by = sf[F_BALL_X], sf[F_BALL_Y]
     known = si[I_KNOWN] != 0
     on_ball = hypot(t[T_X] - bx, t[T_Y] - by) < ON_BALL_M
@@ -873,8 +915,8 @@ def _chaser(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hi: np.ndarray, pm:
 @jit
 def _field_slot(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
                 hi: np.ndarray, pm: np.ndarray, mates: np.ndarray, inp: np.ndarray,
-                plan_i: np.ndarray, roles: np.ndarray, targets: np.ndarray,
-                ws: np.ndarray) -> int:  # fmt: skip
+                plan_i: np.ndarray, roles: np.ndarray, targets: np.ndarray, ws: np.ndarray,
+                lazy: tuple) -> int:  # fmt: skip
     """``PlaybookBrain._field_slot``."""
     held = _held_slot(si, plan_i, roles)
     if held >= 0:
@@ -883,7 +925,7 @@ def _field_slot(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
     nm = si[I_N_MATES]
     sel = np.ones(nm, dtype=np.bool_)
     if plan_i[Q_CHASE] == 0:
-        return _share_out(cfg, sf, si, hi, pm, mates, sel, nm, 0, plan_i, targets, inp, ws)
+        return _share_out(cfg, sf, si, hi, pm, mates, sel, nm, 0, plan_i, targets, inp, ws, lazy)
     goalie = int(cfg[C_GOALIE])
     for i in range(nm):
         sel[i] = mates[i] != goalie
@@ -903,7 +945,7 @@ def _field_slot(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
                     keeper_at = i
         if keeper_at >= 0:
             sel[keeper_at] = False
-        return _share_out(cfg, sf, si, hi, pm, mates, sel, nm, 1, plan_i, targets, inp, ws)
+        return _share_out(cfg, sf, si, hi, pm, mates, sel, nm, 1, plan_i, targets, inp, ws, lazy)
     si[I_IN_DEF] = si[I_LS_ASSIGN] == 1 and si[I_LS_INDEX] == 1
     number = int(cfg[C_NUMBER])
     mine = hypot(-cfg[C_HL] - inp[X_X], 0.0 - inp[X_Y])
@@ -933,14 +975,14 @@ def _field_slot(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
                 out_at = i
     if out_at >= 0:
         sel[out_at] = False
-    return _share_out(cfg, sf, si, hi, pm, mates, sel, nm, 2, plan_i, targets, inp, ws)
+    return _share_out(cfg, sf, si, hi, pm, mates, sel, nm, 2, plan_i, targets, inp, ws, lazy)
 
 
 @jit
 def _share_out(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hi: np.ndarray,
                pm: np.ndarray, mates: np.ndarray, sel: np.ndarray, nm: int, first: int,
-               plan_i: np.ndarray, targets: np.ndarray, inp: np.ndarray,
-               ws: np.ndarray) -> int:  # fmt: skip
+               plan_i: np.ndarray, targets: np.ndarray, inp: np.ndarray, ws: np.ndarray,
+               lazy: tuple) -> int:  # fmt: skip
     """``PlaybookBrain._share_out`` among this robot and the teammates ``mates[i]`` with
     ``sel[i]``."""
     n_slots = plan_i[Q_N]
@@ -967,7 +1009,7 @@ def _share_out(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hi: np.ndarray,
         index = first
     else:
         index = _least_distance(cfg, si, hi, pm, mates, sel, nm, first, n_slots, targets,
-                                inp, ws)  # fmt: skip
+                                inp, ws, plan_i, lazy)  # fmt: skip
     si[I_SK_NAME], si[I_SK_FIRST], si[I_SK_N] = plan_i[Q_NAME], first, n_slots
     for w in range(4):
         si[I_POOL + w] = words[w]
@@ -979,7 +1021,8 @@ def _share_out(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hi: np.ndarray,
 @jit
 def _least_distance(cfg: np.ndarray, si: np.ndarray, hi: np.ndarray, pm: np.ndarray,
                     mates: np.ndarray, sel: np.ndarray, nm: int, first: int, n_slots: int,
-                    targets: np.ndarray, inp: np.ndarray, ws: np.ndarray) -> int:  # fmt: skip
+                    targets: np.ndarray, inp: np.ndarray, ws: np.ndarray, plan_i: np.ndarray,
+                    lazy: tuple) -> int:  # fmt: skip
     """The share-out itself (``assign_min_distance`` with the stay bonus): the rows in
     player-number order, this robot among them."""
     number = int(cfg[C_NUMBER])
@@ -1001,7 +1044,8 @@ def _least_distance(cfg: np.ndarray, si: np.ndarray, hi: np.ndarray, pm: np.ndar
     sx = np.empty(m_slots)
     sy = np.empty(m_slots)
     for j in range(m_slots):
-        sx[j], sy[j] = targets[first + j, T_X], targets[first + j, T_Y]
+        t = _target(lazy[0], lazy[1], lazy[2], plan_i, lazy[3], targets, first + j)
+        sx[j], sy[j] = t[T_X], t[T_Y]
     stay = np.empty(n, dtype=np.int64)
     for i in range(n):
         stay[i] = int(ws[W_STAY, i])

@@ -132,20 +132,18 @@ def _plan(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, inp: np.ndarray, ti: 
     n = plan.slot_count(ti, tf, f, fp)
     plan_i[fb.Q_NAME], plan_i[fb.Q_N] = codes[of + f], n
     plan_i[fb.Q_CHASE] = plan.formation_chase_time(ti, tf, f)
-    plan_f[0] = plan.formation_hold(ti, tf, f)
+    plan_i[fb.Q_F], plan_i[fb.Q_STATE], plan_i[fb.Q_FP], plan_i[fb.Q_GA] = f, state, fp, ga
+    plan_f[fb.QF_HOLD] = plan.formation_hold(ti, tf, f)
+    plan_f[fb.QF_BX], plan_f[fb.QF_BY], plan_f[fb.QF_SINCE] = bx, by, since
+    plan_f[fb.QF_LOST], plan_f[fb.QF_NOW] = lost, now
     role, sub, x, y, h = plan.goalie_target(ti, tf, f, bx, by, state, fp, ga, since, lost, now)
     plan_i[fb.Q_HAS_GOALIE] = role >= 0
     if role >= 0:
         gt[fb.T_ROLE], gt[fb.T_SUB] = codes[orl + role], codes[osb + sub]
         gt[fb.T_X], gt[fb.T_Y], gt[fb.T_H] = x, y, h
-    if not (state == fb.S_READY or (playing and cfg[fb.C_IS_GOALIE] == 0.0)):
-        return
     for i in range(n):
         roles[i] = codes[orl + plan.slot_role(ti, tf, f, fp, i)]
-        role, sub, x, y, h = plan.slot_target(ti, tf, f, i, bx, by, state, fp, ga, since, lost,
-                                              now)  # fmt: skip
-        targets[i, fb.T_ROLE], targets[i, fb.T_SUB] = codes[orl + role], codes[osb + sub]
-        targets[i, fb.T_X], targets[i, fb.T_Y], targets[i, fb.T_H] = x, y, h
+        targets[i, fb.T_ROLE] = -1.0  # worked out when read (coordination.fast.brain._target)
 
 
 @jit
@@ -160,8 +158,8 @@ def step(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: np
     into ``said`` and counted sent. Returns whether it sends."""
     _pre(cfg, sf, si, hf, hi, pm, mates, inp, active, rows, n_rows, skill)
     _plan(cfg, sf, si, inp, ti, tf, codes, plan_i, plan_f, roles, targets, gt)
-    fb.decide_post(cfg, sf, si, hf, hi, pm, mates, inp, active, plan_i, plan_f, roles,
-                   targets, gt, skill, ws, out)  # fmt: skip
+    fb.decide_post(cfg, sf, si, hf, hi, pm, mates, inp, active, ti, tf, codes, plan_i, plan_f,
+                   roles, targets, gt, skill, ws, out)  # fmt: skip
     if may_send and fb.should_send(cfg, sf, si, hf, hi, inp, active, mates):
         fb.message(cfg, sf, si, inp, said)
         fb.sent(cfg, sf, si, said, inp[fb.X_NOW])
@@ -252,8 +250,8 @@ class TeamBank:
         # Scratch, shared: the robots step one after the other.
         self.ws = np.zeros((fb.N_WS, fb.MAX_PLAYERS + 1))
         self.skill = np.zeros(7)
-        self.plan_i = np.zeros(5, dtype=np.int64)
-        self.plan_f = np.zeros(1)
+        self.plan_i = np.zeros(9, dtype=np.int64)
+        self.plan_f = np.zeros(6)
         self.roles = np.zeros(most, dtype=np.int64)
         self.targets = np.zeros((most, 5))
         self.gt = np.zeros(5)
