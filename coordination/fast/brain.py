@@ -43,10 +43,8 @@ from coordination.fast.brain_rules import (
     STAY_BONUS,
     URGENT,
     assign_min_distance,
-    budget_pace_s,
     chase_time,
     cross_xy,
-    dead_period_s,
     forecast,
     fuse,
     in_rect,
@@ -55,17 +53,19 @@ from coordination.fast.brain_rules import (
     keep_alive_s,
     keeper,
     least,
-    outside_circle,
     pmax,
     pmin,
     predicted_pose,
-    push_out_of_rect,
-    takeover_held,
     tiered_claim,
     travel_s,
     zone_owner,
 )
+from coordination.fast.deciders import takeover_held
 from coordination.fast.mathops import hypot
+from coordination.fast.runtime import push_out_of_rect
+from coordination.fast.send_policy import budget_pace_s
+from coordination.fast.situational import outside_circle
+from coordination.fast.teammates import claim_age, dead_period_s
 
 MAX_PLAYERS = 256  # player numbers are 1..255 on the wire
 NO_SLOT = 255
@@ -467,12 +467,6 @@ def _belief(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi:
 
 
 @jit
-def _claim_age(now: float, called_at: float) -> float:
-    """``coordination.brain.mates._claim_age``."""
-    return pmax(0.0, now - called_at) if math.isfinite(called_at) else INF
-
-
-@jit
 def _predict(cfg: np.ndarray, h: np.ndarray, j: np.ndarray, p: np.ndarray, now: float,
              known: bool, bx: float, by: float) -> None:  # fmt: skip
     """One teammate as this robot reads it: ``Heard``'s fields as the message said them, or
@@ -483,7 +477,7 @@ def _predict(cfg: np.ndarray, h: np.ndarray, j: np.ndarray, p: np.ndarray, now: 
         p[P_BDIST] = hypot(h[H_BRX], h[H_BRY]) if j[J_SEEN] != 0 else INF
         p[P_SIGMA] = 0.0
         p[P_BONUS] = 0.0
-        p[P_AGE] = _claim_age(h[H_AT], h[H_CALLED_AT])
+        p[P_AGE] = claim_age(h[H_AT], h[H_CALLED_AT])
         p[P_DOG] = h[H_DOG]
         return
     age = pmax(0.0, now - h[H_AT])
@@ -507,7 +501,7 @@ def _predict(cfg: np.ndarray, h: np.ndarray, j: np.ndarray, p: np.ndarray, now: 
     p[P_BDIST] = hypot(bx - x, by - y) if known else INF
     p[P_SIGMA] = cfg[C_SIG0] + cfg[C_SIG_GROWTH] * age
     p[P_BONUS] = cfg[C_LINED_BONUS] if j[J_LINED] != 0 else 0.0
-    p[P_AGE] = _claim_age(now, h[H_CALLED_AT])
+    p[P_AGE] = claim_age(now, h[H_CALLED_AT])
     p[P_DOG] = hypot(x - -cfg[C_HL], y - 0.0)
 
 

@@ -7,6 +7,12 @@ when ``b > a``), so the answers are the same to the last bit.
 
 The validity checks of the reference (ValueError on NaN, negative times, ...) are not copied:
 the brain hands these functions only values its reference would have accepted.
+
+``fastteam``'s compiled copies (``coordination.fast.deciders``, ``roles``, ...) take their
+candidates as packed matrices; these take them as the brain's scratch rows (one array per
+field, the first ``n`` entries), so that a decision builds no matrix. Where fastteam's copy
+takes plain numbers the brain calls it instead (``takeover_held``, ``push_out_of_rect``,
+``outside_circle``, ``budget_pace_s``, ``dead_period_s``, ``claim_age``, ``hypot``, ...).
 """
 
 from __future__ import annotations
@@ -245,50 +251,10 @@ def forecast(me_n: int, me_t: float, me_bonus: float, nums: np.ndarray, cts: np.
 
 
 @jit
-def takeover_held(since: float, now: float, claims: bool, called: bool,
-                  hold_s: float) -> tuple[float, bool]:  # fmt: skip
-    """``coordination.deciders.takeover_held``."""
-    if not claims:
-        return INF, False
-    if not called:
-        return INF, True
-    since = pmin(since, now)
-    return since, now - since >= hold_s
-
-
-@jit
 def in_rect(x: float, y: float, x0: float, y0: float, x1: float, y1: float,
             margin: float) -> bool:  # fmt: skip
     """``playbook.field.Rect.contains`` / ``playbook.runtime.in_rect``."""
     return x0 - margin <= x <= x1 + margin and y0 - margin <= y <= y1 + margin
-
-
-@jit
-def push_out_of_rect(x: float, y: float, x_min: float, y_min: float, x_max: float,
-                     y_max: float, margin: float) -> tuple[float, float]:  # fmt: skip
-    """``playbook.runtime.push_out_of_rect``."""
-    gx0, gy0, gx1, gy1 = x_min - margin, y_min - margin, x_max + margin, y_max + margin
-    if not (gx0 < x < gx1 and gy0 < y < gy1):
-        return (x, y)
-    best_d, bx, by = gx1 - x, gx1, y
-    d = gy1 - y
-    if d < best_d:
-        best_d, bx, by = d, x, gy1
-    d = y - gy0
-    if d < best_d:
-        best_d, bx, by = d, x, gy0
-    return (bx, by)
-
-
-@jit
-def outside_circle(x: float, y: float, radius: float) -> tuple[float, float]:
-    """``coordination.situational.outside_circle``."""
-    d = hypot(x, y)
-    if d >= radius:
-        return (x, y)
-    if d < 1e-9:
-        return (-radius, 0.0)
-    return (x * radius / d, y * radius / d)
 
 
 @jit
@@ -398,26 +364,6 @@ def fuse(nums: np.ndarray, bx: np.ndarray, by: np.ndarray, ages: np.ndarray,
 
 
 @jit
-def budget_pace_s(budget_left: float, seconds_left: float, senders: int) -> float:
-    """``coordination.send_policy.budget_pace_s``."""
-    if budget_left == INF:
-        return 0.0
-    if budget_left <= 0:
-        return INF
-    if seconds_left <= 0.0:
-        return 0.0
-    return float(max(1, senders)) * seconds_left / budget_left
-
-
-@jit
 def keep_alive_s(pace: float, ka_s: float, ka_fraction: float) -> float:
     """``coordination.send_policy.keep_alive_s``."""
     return pmax(ka_s, ka_fraction * pace)
-
-
-@jit
-def dead_period_s(base_s: float, keep_alive: float) -> float:
-    """``coordination.teammates.dead_period_s``."""
-    if not keep_alive < INF:
-        return base_s
-    return pmax(base_s, 2.0 * keep_alive)
