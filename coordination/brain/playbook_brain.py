@@ -489,11 +489,17 @@ class PlaybookBrain:
         self._last_slot = (f.plan.assign, index)
         self._slot = index
         t = f.plan.target(index)
-        on_ball = math.hypot(t.x - f.ball[0], t.y - f.ball[1]) < ON_BALL_M
+        chase_plan = f.plan.assign == "chase_time"
+        # In a chase_time formation only slot 0 plays the ball: another slot's target can
+        # land on it (a ball_offset clamped at its bound), and that robot then called the
+        # ball, took it over and handed it back (spl-budget-7: most CHASER<->SUPPORTER).
+        on_ball = (index == 0 or not chase_plan) and (
+            math.hypot(t.x - f.ball[0], t.y - f.ball[1]) < ON_BALL_M
+        )
         chasing = f.known and on_ball and field_player_may_chase(f.ball, self.field)
         # Slot 0 of a chase_time formation is the ball's, wherever the playbook puts its
         # target (out of the goal box, say).
-        self._claim = f.known and index == 0 and f.plan.assign == "chase_time"
+        self._claim = f.known and index == 0 and chase_plan
         if self._claim:
             self._claim_live_at = f.g.now
         if self._claim and not chasing:
