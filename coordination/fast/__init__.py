@@ -24,4 +24,7 @@ def jit(fn: F) -> F:
         return fn
     import numba
 
+    from coordination.fast.cache import install
+
+    install()  # the cache keyed on the kernel's imports too (coordination.fast.cache)
     return numba.njit(cache=True, nogil=True)(fn)  # type: ignore[return-value]
