@@ -65,54 +65,35 @@ if JIT_ENABLED:
         return _libm_pow(x, y)
 
     @jit
+    def _add(csum: float, frac1: float, frac2: float, hi: float, lo: float):  # type: ignore[no-untyped-def]
+        """One step of ``vector_norm``: ``hi + lo`` (a square, exactly) into the sum
+        ``csum`` (lossless) and its two error terms (lossy)."""
+        s = csum + hi
+        return s, frac1 + lo, frac2 + (hi - (s - csum))
+
+    @jit
     def _norm2(a: float, b: float, top: float) -> float:
         """CPython 3.11's ``vector_norm`` of two absolute values, ``top`` the larger."""
         _, top_e = math.frexp(top)
         if top_e < -1023:
             # ldexp(1.0, -top_e) would overflow: CPython 3.11 divides by the largest instead.
-            csum = 1.0
-            frac = 0.0
-            x = a / top
-            x = x * x
-            old = csum
-            csum += x
-            frac += (old - csum) + x
-            x = b / top
-            x = x * x
-            old = csum
-            csum += x
-            frac += (old - csum) + x
+            csum, frac = 1.0, 0.0
+            for v in (a, b):
+                x = v / top
+                x = x * x
+                old = csum
+                csum += x
+                frac += (old - csum) + x
             return top * math.sqrt(csum - 1.0 + frac)
-        return _norm2_normal(a, b, top)
-
-    @jit
-    def _norm2_normal(a: float, b: float, top: float) -> float:
-        _, top_e = math.frexp(top)
         scale = math.ldexp(1.0, -top_e)
-        csum = 1.0
-        frac1 = 0.0
-        frac2 = 0.0
-        x = a * scale
-        hi = x * x
-        lo = _fma(x, x, -hi)
-        s = csum + hi
-        frac2 += hi - (s - csum)
-        csum = s
-        frac1 += lo
-        x = b * scale
-        hi = x * x
-        lo = _fma(x, x, -hi)
-        s = csum + hi
-        frac2 += hi - (s - csum)
-        csum = s
-        frac1 += lo
+        csum, frac1, frac2 = 1.0, 0.0, 0.0
+        for v in (a, b):
+            x = v * scale
+            hi = x * x
+            csum, frac1, frac2 = _add(csum, frac1, frac2, hi, _fma(x, x, -hi))
         h = math.sqrt(csum - 1.0 + (frac1 + frac2))
         hi = -h * h
-        lo = _fma(-h, h, -hi)
-        s = csum + hi
-        frac2 += hi - (s - csum)
-        csum = s
-        frac1 += lo
+        csum, frac1, frac2 = _add(csum, frac1, frac2, hi, _fma(-h, h, -hi))
         x = csum - 1.0 + (frac1 + frac2)
         h += x / (2.0 * h)
         return h / scale

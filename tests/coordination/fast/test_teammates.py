@@ -54,17 +54,26 @@ def random_message(rng: np.random.Generator) -> TeamMessage:
     )  # fmt: skip
 
 
+def _setup(rng: np.random.Generator, i: int):
+    """A random message, packed, the i-th settings packed, and when it arrived."""
+    msg = random_message(rng)
+    robot, params = ROBOTS[i % 2], PARAMS[i % 2]
+    return (msg, pack_message(msg), robot, params, pack_robot_config(robot),
+            fast.pack_prediction_params(params), float(rng.uniform(0, 100)))  # fmt: skip
+
+
+def _random_ball(rng: np.random.Generator):
+    """A ball (None sometimes) and its (known, x, y)."""
+    ball = None if rng.random() < 0.2 else tuple(float(v) for v in rng.uniform(-4, 4, 2))
+    return ball, (ball is not None, *(ball or (0.0, 0.0)))
+
+
 def test_prediction_equals_the_reference():
     rng = np.random.default_rng(1620)
     for i in range(3000):
-        msg = random_message(rng)
-        m = pack_message(msg)
-        robot, params = ROBOTS[i % 2], PARAMS[i % 2]
-        r, q = pack_robot_config(robot), fast.pack_prediction_params(params)
-        at = float(rng.uniform(0, 100))
+        msg, m, robot, params, r, q, at = _setup(rng, i)
         now = at + float(rng.choice([0.0, -0.5, rng.uniform(0, 8)]))
-        ball = None if rng.random() < 0.2 else tuple(float(v) for v in rng.uniform(-4, 4, 2))
-        known, bx, by = (ball is not None, *(ball or (0.0, 0.0)))
+        ball, (known, bx, by) = _random_ball(rng)
         age = max(0.0, now - at)
         rb = reported_ball(msg)
         assert same(fast.reported_ball(m), (False, 0.0, 0.0) if rb is None else (True, *rb))
@@ -84,11 +93,7 @@ def test_prediction_equals_the_reference():
 def test_heard_and_predicted_equal_the_brains():
     rng = np.random.default_rng(1621)
     for i in range(3000):
-        msg = random_message(rng)
-        m = pack_message(msg)
-        robot, params = ROBOTS[i % 2], PARAMS[i % 2]
-        r, q = pack_robot_config(robot), fast.pack_prediction_params(params)
-        at = float(rng.uniform(0, 100))
+        msg, m, robot, params, r, q, at = _setup(rng, i)
         called_at = float(rng.choice([math.inf, at, at - rng.uniform(0, 20)]))
         h = Heard(msg, at, called_at)
         got = fast.heard(m, at, called_at)
@@ -97,8 +102,7 @@ def test_heard_and_predicted_equal_the_brains():
                           *h.position)), msg  # fmt: skip
         assert h.chaser.chase_sigma == 0.0 and h.chaser.lined_up_bonus == 0.0
         now = at + float(rng.choice([0.0, -0.5, rng.uniform(0, 8)]))
-        ball = None if rng.random() < 0.2 else tuple(float(v) for v in rng.uniform(-4, 4, 2))
-        known, bx, by = (ball is not None, *(ball or (0.0, 0.0)))
+        ball, (known, bx, by) = _random_ball(rng)
         bonus = float(rng.choice([0.0, 1.0]))
         kw = dict(opponent_goal=OPP, own_goal=OWN, robot=robot, params=params,
                   lined_up_bonus_s=bonus)  # fmt: skip
