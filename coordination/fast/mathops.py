@@ -13,7 +13,7 @@ Kernels:
 
 - ``hypot(x, y) -> float``: ``math.hypot(x, y)``.
 - ``dist2(ax, ay, bx, by) -> float``: ``math.dist((ax, ay), (bx, by))``.
-- ``wrap_angle(a) -> float``: ``playbook.runtime.wrap_angle``.
+- ``wrap_angle(a) -> float``: ``playbook.runtime.wrap_angle`` itself, compiled.
 - ``pymin(a, b)``, ``pymax(a, b)``: ``min(a, b)``, ``max(a, b)``.
 - ``pypow(x, y) -> float``: ``x ** y`` for floats: the C library's ``pow``, as CPython calls
   it (``x ** 2`` is not ``x * x``: glibc's ``pow`` is off by an ulp from the correctly
@@ -26,6 +26,9 @@ from __future__ import annotations
 import math
 
 from coordination.fast import JIT_ENABLED, jit
+from coordination.fast.runtime import wrap_angle
+
+__all__ = ["dist2", "hypot", "pymax", "pymin", "pypow", "wrap_angle"]
 
 if JIT_ENABLED:
     from llvmlite import ir
@@ -127,12 +130,6 @@ else:
 def dist2(ax: float, ay: float, bx: float, by: float) -> float:
     """``math.dist((ax, ay), (bx, by))``, bit for bit."""
     return hypot(ax - bx, ay - by)
-
-
-@jit
-def wrap_angle(a: float) -> float:
-    """``playbook.runtime.wrap_angle``: numba's float ``%`` is Python's."""
-    return (a + math.pi) % (2.0 * math.pi) - math.pi
 
 
 @jit
