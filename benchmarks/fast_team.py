@@ -19,6 +19,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from types import SimpleNamespace
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 if sys.path and os.path.abspath(sys.path[0]) == os.path.dirname(os.path.abspath(__file__)):
@@ -26,24 +27,13 @@ if sys.path and os.path.abspath(sys.path[0]) == os.path.dirname(os.path.abspath(
 sys.path.insert(0, REPO)
 
 
-def cases():
-    """(name, compiled call, reference call): one typical call of every kernel."""
+def _fixtures() -> SimpleNamespace:
+    """One typical input of every kind, as the references and as the kernels take it."""
     import numpy as np
 
-    from coordination import (
-        assignment,
-        chase_time,
-        deciders,
-        roles,
-        send_policy,
-        situational,
-        team_ball,
-        teammates,
-    )
+    from coordination import chase_time, roles, send_policy, team_ball, teammates
     from coordination.brain.mates import Heard
-    from coordination.fast import assignment as f_assign
     from coordination.fast import chase_time as f_chase
-    from coordination.fast import codes, runtime
     from coordination.fast import deciders as f_dec
     from coordination.fast import messages as f_msg
     from coordination.fast import roles as f_roles
@@ -51,56 +41,58 @@ def cases():
     from coordination.fast import situational as f_sit
     from coordination.fast import team_ball as f_ball
     from coordination.fast import teammates as f_mates
-    from coordination.messages import Decoder, TeamMessage, encode
+    from coordination.messages import TeamMessage
     from playbook.field import FIELDS
-    from playbook.runtime import push_out_of_rect
 
-    field = FIELDS["spl"]
-    fp = f_sit.pack_field(field)
-    rc, cp = chase_time.RobotConfig(), chase_time.ChaseTimeParams()
-    r, c = f_chase.pack_robot_config(rc), f_chase.pack_chase_params(cp)
-    th = roles.DEFAULT_CHASER_THRESHOLDS
-    t = f_roles.pack_thresholds(th)
-    me = roles.Candidate(3, 2.0, True, 1.0, 0.2, 0.0, 4.0)
-    mates = [roles.Candidate(n, 1.0 + n, n % 2 == 0, 2.0, 0.3, 1.0, 3.0) for n in (2, 4, 5)]
-    m, ms = f_dec.pack_candidate(me), f_dec.pack_candidates(mates)
-    claims = [(2, 1.0, False), (4, 2.0, True)]
-    ca = f_roles.pack_claims(claims)
-    robots = {n: (0.5 * n - 2.0, 0.3 * n) for n in (2, 3, 4, 5)}
-    slots = [(-3.0, 0.0), (-1.0, 1.5), (1.0, -1.5), (2.0, 0.0)]
-    nums = np.array(list(robots), dtype=np.int64)
-    pos, sl = np.array(list(robots.values())), np.array(slots)
-    stay = np.array([0, 1, -1, 3], dtype=np.int64)
-    msg = TeamMessage(4, 1, (1.0, 0.5, 0.3), (0.8, -0.2), 0.4, True, 3.0, 5.0, "DEFENDER",
-                      True, False, 9, (1.5, 0.0), 0.3, True, 1)  # fmt: skip
-    mp = f_msg.pack_message(msg)
-    pp = teammates.PredictionParams()
-    q = f_mates.pack_prediction_params(pp)
-    h = Heard(msg, 10.0, 9.0)
-    kw = dict(opponent_goal=(4.5, 0.0), own_goal=(-4.5, 0.0), robot=rc, params=pp,
-              lined_up_bonus_s=1.0)  # fmt: skip
-    sights = [team_ball.Sighting(n, (1.0 + 0.1 * n, 0.0), 0.2 * n, 2.0) for n in (2, 3, 4)]
-    bp = team_ball.TeamBallParams()
-    sa, bpp = f_ball.pack_sightings(sights), f_ball.pack_team_ball_params(bp)
+    x = SimpleNamespace(field=FIELDS["spl"], rc=chase_time.RobotConfig(),
+                        cp=chase_time.ChaseTimeParams(), th=roles.DEFAULT_CHASER_THRESHOLDS,
+                        pp=teammates.PredictionParams(), bp=team_ball.TeamBallParams(),
+                        sp=send_policy.SendParams())  # fmt: skip
+    x.fp, x.box = f_sit.pack_field(x.field), x.field.region("own_goal_box")
+    x.r, x.c = f_chase.pack_robot_config(x.rc), f_chase.pack_chase_params(x.cp)
+    x.t, x.q = f_roles.pack_thresholds(x.th), f_mates.pack_prediction_params(x.pp)
+    x.me = roles.Candidate(3, 2.0, True, 1.0, 0.2, 0.0, 4.0)
+    x.mates = [roles.Candidate(n, 1.0 + n, n % 2 == 0, 2.0, 0.3, 1.0, 3.0) for n in (2, 4, 5)]
+    x.m, x.ms = f_dec.pack_candidate(x.me), f_dec.pack_candidates(x.mates)
+    x.claims = [(2, 1.0, False), (4, 2.0, True)]
+    x.ca = f_roles.pack_claims(x.claims)
+    x.robots = {n: (0.5 * n - 2.0, 0.3 * n) for n in (2, 3, 4, 5)}
+    x.slots = [(-3.0, 0.0), (-1.0, 1.5), (1.0, -1.5), (2.0, 0.0)]
+    x.nums = np.array(list(x.robots), dtype=np.int64)
+    x.pos, x.sl = np.array(list(x.robots.values())), np.array(x.slots)
+    x.stay = np.array([0, 1, -1, 3], dtype=np.int64)
+    x.msg = TeamMessage(4, 1, (1.0, 0.5, 0.3), (0.8, -0.2), 0.4, True, 3.0, 5.0, "DEFENDER",
+                        True, False, 9, (1.5, 0.0), 0.3, True, 1)  # fmt: skip
+    x.mp, x.h = f_msg.pack_message(x.msg), Heard(x.msg, 10.0, 9.0)
+    x.kw = dict(opponent_goal=(4.5, 0.0), own_goal=(-4.5, 0.0), robot=x.rc, params=x.pp,
+                lined_up_bonus_s=1.0)  # fmt: skip
+    x.sights = [team_ball.Sighting(n, (1.0 + 0.1 * n, 0.0), 0.2 * n, 2.0) for n in (2, 3, 4)]
+    x.sa, x.bpp = f_ball.pack_sightings(x.sights), f_ball.pack_team_ball_params(x.bp)
     said = send_policy.Said("CHASER", True, 0, (1.0, 0.0), (0.0, 0.0))
-    inputs = send_policy.SendInputs(20.0, (15.0, 18.0), said, said, False, 800.0, 400.0, 5,
-                                    1 / 6)  # fmt: skip
-    sp = send_policy.SendParams()
-    spp, sd = f_send.pack_send_params(sp), f_send.pack_said(said, lambda s: 1)
-    sent = np.array(inputs.sent_at)
-    players = np.array([2, 3, 4], dtype=np.int64)
-    box = field.region("own_goal_box")
+    x.inputs = send_policy.SendInputs(20.0, (15.0, 18.0), said, said, False, 800.0, 400.0, 5,
+                                      1 / 6)  # fmt: skip
+    x.spp, x.sd = f_send.pack_send_params(x.sp), f_send.pack_said(said, lambda s: 1)
+    x.sent, x.players = np.array(x.inputs.sent_at), np.array([2, 3, 4], dtype=np.int64)
+    return x
+
+
+def _decision_cases(x: SimpleNamespace):
+    from coordination import chase_time, deciders, roles
+    from coordination.fast import chase_time as f_chase
+    from coordination.fast import deciders as f_dec
+    from coordination.fast import roles as f_roles
+
     yield (
         "chase_time",
-        lambda: f_chase.chase_time(0.0, 0.0, 0.1, 1.0, 0.5, 4.5, 0.0, False, 5, r, c),
+        lambda: f_chase.chase_time(0.0, 0.0, 0.1, 1.0, 0.5, 4.5, 0.0, False, 5, x.r, x.c),
         lambda: chase_time.chase_time(
             (0.0, 0.0, 0.1),
             (1.0, 0.5),
             (4.5, 0.0),
             fallen=False,
             ball_frames_seen=5,
-            config=rc,
-            params=cp,
+            config=x.rc,
+            params=x.cp,
         ),
     )
     yield (
@@ -112,8 +104,8 @@ def cases():
         dp, ref = f_dec.pack_decider(name), deciders.configured_decider(name)
         yield (
             f"decide[{name}]",
-            lambda dp=dp: f_dec.decide(dp, m, ms, True, t),
-            lambda ref=ref: ref(me, mates, was_chasing=True, thresholds=th),
+            lambda dp=dp: f_dec.decide(dp, x.m, x.ms, True, x.t),
+            lambda ref=ref: ref(x.me, x.mates, was_chasing=True, thresholds=x.th),
         )
     yield (
         "takeover_held",
@@ -129,107 +121,126 @@ def cases():
     )
     yield (
         "decide_defender",
-        lambda: f_roles.decide_defender(3, 2.0, ca, False, t),
+        lambda: f_roles.decide_defender(3, 2.0, x.ca, False, x.t),
         lambda: roles.decide_defender(
             roles.DefenderCandidate(3, 2.0, False),
-            [roles.DefenderCandidate(*x) for x in claims],
+            [roles.DefenderCandidate(*c) for c in x.claims],
             was_defending=False,
-            thresholds=th,
+            thresholds=x.th,
         ),
     )
-    yield (
-        "incumbent_claim",
-        lambda: f_roles.incumbent_claim(3, 2.0, ca, False, t),
-        lambda: roles.incumbent_claim(3, 2.0, claims, holding=False, thresholds=th),
-    )
+    yield ("incumbent_claim", lambda: f_roles.incumbent_claim(3, 2.0, x.ca, False, x.t),
+           lambda: roles.incumbent_claim(3, 2.0, x.claims, holding=False, thresholds=x.th))  # fmt: skip
+
+
+def _situation_cases(x: SimpleNamespace):
+    from coordination import situational as sit
+    from coordination.fast import codes, runtime
+    from coordination.fast import situational as f_sit
+    from playbook.runtime import push_out_of_rect
+
+    f, fp, b = x.field, x.fp, x.box
     yield (
         "goalie_should_chase",
         lambda: f_sit.goalie_should_chase(-4.0, 0.2, fp, False, 0.5),
-        lambda: situational.goalie_should_chase(
-            (-4.0, 0.2), field, field_player_claims_chaser=False
-        ),
+        lambda: sit.goalie_should_chase((-4.0, 0.2), f, field_player_claims_chaser=False),
     )
     yield (
         "field_player_may_chase",
         lambda: f_sit.field_player_may_chase(-4.0, 0.2, fp),
-        lambda: situational.field_player_may_chase((-4.0, 0.2), field),
+        lambda: sit.field_player_may_chase((-4.0, 0.2), f),
     )
-    for kind in situational.FAIL_SAFES:
+    for kind in sit.FAIL_SAFES:
         code = codes.FAIL_SAFE_CODES[kind]
         yield (
             f"fail_safe_should_chase[{kind}]",
             lambda code=code: f_sit.fail_safe_should_chase(
-                code, 3, -2.0, 1.0, players, fp, False, True
+                code, 3, -2.0, 1.0, x.players, fp, False, True
             ),
-            lambda kind=kind: situational.fail_safe_should_chase(
-                kind, 3, (-2.0, 1.0), [2, 3, 4], field, chasing=False, goalie=True
+            lambda kind=kind: sit.fail_safe_should_chase(
+                kind, 3, (-2.0, 1.0), [2, 3, 4], f, chasing=False, goalie=True
             ),
         )
     yield (
         "backup_position",
         lambda: f_sit.backup_position(3, fp),
-        lambda: situational.backup_position(3, field),
+        lambda: sit.backup_position(3, f),
     )
     yield (
         "outside_circle",
         lambda: f_sit.outside_circle(0.1, 0.2, 0.85),
-        lambda: situational.outside_circle(0.1, 0.2, 0.85),
+        lambda: sit.outside_circle(0.1, 0.2, 0.85),
     )
     yield (
         "comm_breakdown",
         lambda: f_sit.comm_breakdown(2.0, 5.0),
-        lambda: situational.comm_breakdown(2.0, 5.0),
+        lambda: sit.comm_breakdown(2.0, 5.0),
     )
-    hold = situational.KickoffHold(0.0, 10.0)
+    hold = sit.KickoffHold(0.0, 10.0)
     yield (
         "update_kickoff_hold",
         lambda: f_sit.update_kickoff_hold(0.0, 10.0, True, 0, 3.0, False),
-        lambda: situational.update_kickoff_hold(hold, 3.0, unexpected_event=False),
+        lambda: sit.update_kickoff_hold(hold, 3.0, unexpected_event=False),
     )
-    yield (
-        "push_out_of_rect",
-        lambda: runtime.push_out_of_rect(
-            -4.3, 0.1, box.x_min, box.y_min, box.x_max, box.y_max, 0.05
-        ),
-        lambda: push_out_of_rect(-4.3, 0.1, box.x_min, box.y_min, box.x_max, box.y_max, 0.05),
-    )
+    rect = (b.x_min, b.y_min, b.x_max, b.y_max, 0.05)
+    yield ("push_out_of_rect", lambda: runtime.push_out_of_rect(-4.3, 0.1, *rect),
+           lambda: push_out_of_rect(-4.3, 0.1, *rect))  # fmt: skip
+
+
+def _mate_cases(x: SimpleNamespace):
+    from coordination import assignment, send_policy, team_ball, teammates
+    from coordination.brain.mates import Heard
+    from coordination.fast import assignment as f_assign
+    from coordination.fast import codes
+    from coordination.fast import messages as f_msg
+    from coordination.fast import send_policy as f_send
+    from coordination.fast import team_ball as f_ball
+    from coordination.fast import teammates as f_mates
+    from coordination.messages import Decoder, encode
+
     yield (
         "assign_min_distance",
-        lambda: f_assign.assign_min_distance(nums, pos, sl, stay, 0.3),
+        lambda: f_assign.assign_min_distance(x.nums, x.pos, x.sl, x.stay, 0.3),
         lambda: assignment.assign_min_distance(
-            robots, slots, stay={2: 0, 3: 1, 5: 3}, stay_bonus_m=0.3
+            x.robots, x.slots, stay={2: 0, 3: 1, 5: 3}, stay_bonus_m=0.3
         ),
     )
-    yield ("heard", lambda: f_mates.heard(mp, 10.0, 9.0), lambda: Heard(msg, 10.0, 9.0))
+    yield ("heard", lambda: f_mates.heard(x.mp, 10.0, 9.0), lambda: Heard(x.msg, 10.0, 9.0))
     yield (
         "heard_predicted",
         lambda: f_mates.heard_predicted(
-            mp, 10.0, 9.0, 11.0, True, 1.0, 0.0, 4.5, 0.0, -4.5, 0.0, r, q, 1.0
+            x.mp, 10.0, 9.0, 11.0, True, 1.0, 0.0, 4.5, 0.0, -4.5, 0.0, x.r, x.q, 1.0
         ),
-        lambda: (lambda p: (p.position, p.chaser, p.defender))(h.predicted(11.0, (1.0, 0.0), **kw)),
+        lambda: (lambda p: (p.position, p.chaser, p.defender))(
+            x.h.predicted(11.0, (1.0, 0.0), **x.kw)
+        ),
     )
     yield (
         "predict",
-        lambda: f_mates.predict(mp, 10.0, 11.0, True, 1.0, 0.0, 4.5, 0.0, r, q),
+        lambda: f_mates.predict(x.mp, 10.0, 11.0, True, 1.0, 0.0, 4.5, 0.0, x.r, x.q),
         lambda: teammates.predict(
-            msg, 10.0, 11.0, ball=(1.0, 0.0), opponent_goal=(4.5, 0.0), robot=rc, params=pp
+            x.msg, 10.0, 11.0, ball=(1.0, 0.0), opponent_goal=(4.5, 0.0), robot=x.rc, params=x.pp
         ),
     )
-    yield ("reported_ball", lambda: f_mates.reported_ball(mp), lambda: teammates.reported_ball(msg))
+    yield (
+        "reported_ball",
+        lambda: f_mates.reported_ball(x.mp),
+        lambda: teammates.reported_ball(x.msg),
+    )
     yield (
         "dead_period_s",
         lambda: f_mates.dead_period_s(4.5, 3.0),
         lambda: teammates.dead_period_s(4.5, 3.0),
     )
-    yield ("fuse", lambda: f_ball.fuse(sa, bpp), lambda: team_ball.fuse(sights, bp))
+    yield ("fuse", lambda: f_ball.fuse(x.sa, x.bpp), lambda: team_ball.fuse(x.sights, x.bp))
     for name in send_policy.SEND_POLICIES:
         code, pol = codes.POLICY_CODES[name], send_policy.get_send_policy(name)
         yield (
             f"send[{name}]",
             lambda code=code: f_send.send(
-                code, 20.0, sent, True, sd, sd, False, 800.0, 400.0, 5, 1 / 6, spp
+                code, 20.0, x.sent, True, x.sd, x.sd, False, 800.0, 400.0, 5, 1 / 6, x.spp
             ),
-            lambda pol=pol: pol(inputs, sp).send,
+            lambda pol=pol: pol(x.inputs, x.sp).send,
         )
     yield (
         "budget_pace_s",
@@ -238,11 +249,19 @@ def cases():
     )
     yield (
         "keep_alive_s",
-        lambda: f_send.keep_alive_s(2.5, spp),
-        lambda: send_policy.keep_alive_s(2.5, sp),
+        lambda: f_send.keep_alive_s(2.5, x.spp),
+        lambda: send_policy.keep_alive_s(2.5, x.sp),
     )
-    yield ("round_trip", lambda: f_msg.round_trip(mp),
-           lambda: Decoder().decode(encode(msg), team=1))  # fmt: skip
+    yield ("round_trip", lambda: f_msg.round_trip(x.mp),
+           lambda: Decoder().decode(encode(x.msg), team=1))  # fmt: skip
+
+
+def cases():
+    """(name, compiled call, reference call): one typical call of every kernel."""
+    x = _fixtures()
+    yield from _decision_cases(x)
+    yield from _situation_cases(x)
+    yield from _mate_cases(x)
 
 
 def warm_up() -> None:
