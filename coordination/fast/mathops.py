@@ -13,7 +13,7 @@ Kernels:
 
 - ``hypot(x, y) -> float``: ``math.hypot(x, y)``.
 - ``dist2(ax, ay, bx, by) -> float``: ``math.dist((ax, ay), (bx, by))``.
-- ``wrap_angle(a) -> float``: ``playbook.runtime.wrap_angle``.
+- ``wrap_angle(a) -> float``: ``playbook.runtime.wrap_angle`` itself, compiled.
 - ``pymin(a, b)``, ``pymax(a, b)``: ``min(a, b)``, ``max(a, b)``.
 - ``pypow(x, y) -> float``: ``x ** y`` for floats: the C library's ``pow``, as CPython calls
   it (``x ** 2`` is not ``x * x``: glibc's ``pow`` is off by an ulp from the correctly
@@ -26,6 +26,9 @@ from __future__ import annotations
 import math
 
 from coordination.fast import JIT_ENABLED, jit
+from coordination.fast.runtime import wrap_angle
+
+__all__ = ["dist2", "hypot", "pymax", "pymin", "pypow", "wrap_angle"]
 
 if JIT_ENABLED:
     from llvmlite import ir
@@ -65,54 +68,35 @@ if JIT_ENABLED:
         return _libm_pow(x, y)
 
     @jit
+    def _add(csum: float, frac1: float, frac2: float, hi: float, lo: float):  # type: ignore[no-untyped-def]
+        """One step of ``vector_norm``: ``hi + lo`` (a square, exactly) into the sum
+        ``csum`` (lossless) and its two error terms (lossy)."""
+        s = csum + hi
+        return s, frac1 + lo, frac2 + (hi - (s - csum))
+
+    @jit
     def _norm2(a: float, b: float, top: float) -> float:
         """CPython 3.11's ``vector_norm`` of two absolute values, ``top`` the larger."""
         _, top_e = math.frexp(top)
         if top_e < -1023:
             # ldexp(1.0, -top_e) would overflow: CPython 3.11 divides by the largest instead.
-            csum = 1.0
-            frac = 0.0
-            x = a / top
-            x = x * x
-            old = csum
-            csum += x
-            frac += (old - csum) + x
-            x = b / top
-            x = x * x
-            old = csum
-            csum += x
-            frac += (old - csum) + x
+            csum, frac = 1.0, 0.0
+            for v in (a, b):
+                x = v / top
+                x = x * x
+                old = csum
+                csum += x
+                frac += (old - csum) + x
             return top * math.sqrt(csum - 1.0 + frac)
-        return _norm2_normal(a, b, top)
-
-    @jit
-    def _norm2_normal(a: float, b: float, top: float) -> float:
-        _, top_e = math.frexp(top)
         scale = math.ldexp(1.0, -top_e)
-        csum = 1.0
-        frac1 = 0.0
-        frac2 = 0.0
-        x = a * scale
-        hi = x * x
-        lo = _fma(x, x, -hi)
-        s = csum + hi
-        frac2 += hi - (s - csum)
-        csum = s
-        frac1 += lo
-        x = b * scale
-        hi = x * x
-        lo = _fma(x, x, -hi)
-        s = csum + hi
-        frac2 += hi - (s - csum)
-        csum = s
-        frac1 += lo
+        csum, frac1, frac2 = 1.0, 0.0, 0.0
+        for v in (a, b):
+            x = v * scale
+            hi = x * x
+            csum, frac1, frac2 = _add(csum, frac1, frac2, hi, _fma(x, x, -hi))
         h = math.sqrt(csum - 1.0 + (frac1 + frac2))
         hi = -h * h
-        lo = _fma(-h, h, -hi)
-        s = csum + hi
-        frac2 += hi - (s - csum)
-        csum = s
-        frac1 += lo
+        csum, frac1, frac2 = _add(csum, frac1, frac2, hi, _fma(-h, h, -hi))
         x = csum - 1.0 + (frac1 + frac2)
         h += x / (2.0 * h)
         return h / scale
@@ -146,12 +130,6 @@ else:
 def dist2(ax: float, ay: float, bx: float, by: float) -> float:
     """``math.dist((ax, ay), (bx, by))``, bit for bit."""
     return hypot(ax - bx, ay - by)
-
-
-@jit
-def wrap_angle(a: float) -> float:
-    """``playbook.runtime.wrap_angle``: numba's float ``%`` is Python's."""
-    return (a + math.pi) % (2.0 * math.pi) - math.pi
 
 
 @jit
