@@ -83,6 +83,7 @@ import numpy as np
 from coordination.fast import jit
 from playbook import conditions as cond
 from playbook import positions as pos
+from playbook import runtime
 from playbook.model import ASSIGNMENTS, Playbook, Slot
 from playbook.situation import GAME_STATES, Situation
 
@@ -441,6 +442,9 @@ def compile_playbook(pb: Playbook) -> PlanTables:
 # the pair), so the helpers called per predicate or per number take scalars.
 
 
+_in_rect = jit(runtime.in_rect)  # the reference's own, compiled
+
+
 @jit
 def _resolve(field_players, max_field_players):
     """``evaluate.resolve_situation``: 0 asks for the full team."""
@@ -456,7 +460,7 @@ def _leaf(
     if k == COND_ALWAYS:
         return True
     if k == COND_BALL_IN:
-        return f0 - f4 <= bx <= f2 + f4 and f1 - f4 <= by <= f3 + f4
+        return _in_rect(bx, by, f0, f1, f2, f3, f4)
     if k == COND_BALL_SIDE:
         return (by >= 0.0) == (i0 == 1)
     if k == COND_BALL_LOST_FOR:
@@ -577,14 +581,10 @@ def formation_hold(ti, tf, formation):
 
 # ---------------------------------------------------------------- kernels: targets
 
-
-@jit
-def _clip(v, lo, hi):
-    if v < lo:
-        return lo
-    if v > hi:
-        return hi
-    return v
+# The reference's own functions, compiled (they call no other function of it).
+_clip = jit(runtime.clip)
+_heading_to = jit(runtime.heading_to)
+_push_out = jit(runtime.push_out_of_rect)
 
 
 @jit
@@ -660,28 +660,6 @@ def _path_point(ti, tf, path, time):
             return (tf[g] + u * (tf[g + 2] - tf[g]), tf[g + 1] + u * (tf[g + 3] - tf[g + 1]))
         s -= length
     return (tf[last + 2], tf[last + 3])
-
-
-@jit
-def _heading_to(fx, fy, tx, ty, fallback):
-    dx, dy = tx - fx, ty - fy
-    if abs(dx) < 1e-9 and abs(dy) < 1e-9:
-        return fallback
-    return math.atan2(dy, dx)
-
-
-@jit
-def _push_out(x, y, x_min, y_min, x_max, y_max, margin):
-    """``playbook.runtime.push_out_of_rect``."""
-    gx0, gy0, gx1, gy1 = x_min - margin, y_min - margin, x_max + margin, y_max + margin
-    if not (gx0 < x < gx1 and gy0 < y < gy1):
-        return (x, y)
-    best, bx, by = gx1 - x, gx1, y
-    if gy1 - y < best:
-        best, bx, by = gy1 - y, x, gy1
-    if y - gy0 < best:
-        best, bx, by = y - gy0, x, gy0
-    return (bx, by)
 
 
 @jit
