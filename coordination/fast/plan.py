@@ -314,6 +314,8 @@ def _resolve_mirror(pb: Playbook, name: str) -> tuple[object, int]:
         of = model.of  # type: ignore[attr-defined]
         if of in seen:
             raise PlanCompileError(f"sub_roles.{name}: mirror chain loops at {of!r}")
+        if of not in pb.sub_roles:
+            raise PlanCompileError(f"sub_roles.{name}: mirror of unknown sub-role {of!r}")
         seen.add(of)
         model = pb.sub_roles[of].position
         flips ^= 1
@@ -398,6 +400,9 @@ def _flat(tables, names, dtype, header: list, offset: int) -> np.ndarray:
 def compile_playbook(pb: Playbook) -> PlanTables:
     """The flat tables of ``pb`` (see the module docstring); PlanCompileError naming the part
     it cannot compile."""
+    dangling = pb.check_references()
+    if dangling:
+        raise PlanCompileError(f"{pb.name}: {dangling[0]}")
     b = _Builder(pb)
     strat_span = [
         b.choice_span(pb.strategies[n].formations, b.formations, f"strategies.{n}.formations")

@@ -313,6 +313,14 @@ def test_an_uncompilable_playbook_is_named():
         compile_playbook(odd)
 
 
+def test_a_dangling_name_is_named():
+    pb = PLAYBOOKS["spl7"]
+    strat = next(iter(pb.strategies.values()))
+    odd = Strategy(strat.name, (FormationChoice("Nowhere"),))
+    with pytest.raises(PlanCompileError, match="unknown formation 'Nowhere'"):
+        compile_playbook(replace(pb, strategies={**pb.strategies, strat.name: odd}))
+
+
 def test_a_mirror_loop_is_named():
     pb = PLAYBOOKS["spl7"]
     a, b = list(pb.sub_roles)[:2]
@@ -320,6 +328,9 @@ def test_a_mirror_loop_is_named():
     subs[a] = SubRole(a, pos.Mirror(b))
     subs[b] = SubRole(b, pos.Mirror(a))
     with pytest.raises(PlanCompileError, match=rf"sub_roles\.{a}: mirror chain loops"):
+        compile_playbook(replace(pb, sub_roles=subs))
+    subs[b] = SubRole(b, pos.Mirror("NOBODY"))
+    with pytest.raises(PlanCompileError, match=rf"sub_roles\.{a}: mirror of unknown sub-role"):
         compile_playbook(replace(pb, sub_roles=subs))
 
 
