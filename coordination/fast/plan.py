@@ -35,6 +35,8 @@ Kernels (every answer bit-identical to the reference's):
       ``i``'s target, the ball when ``i`` chases              (``LazyPlan.target(i)``)
   goalie_target(ti, tf, formation, *S) -> (role, sub_role, x, y, heading); role -1 (and
       zeros) when the goalie is inactive or the playbook has none (``.goalie_target()``)
+  plan_targets(ti, tf, formation, *S, out) -> n: every field slot's ``slot_target`` into
+      the rows of ``out`` (float64, at least ``PlanTables.max_slots`` x 5; codes as floats)
 ``CompiledPlaybook(pb)`` is a ``PlaybookSource`` (``plan(situation, formation=None)``) over
 these kernels, for Python callers and the tests.
 
@@ -183,6 +185,13 @@ class PlanTables:
     sub_roles: tuple[str, ...]
     assignments: tuple[str, ...]
     goalie_number: int | None = field(default=None)
+
+    @property
+    def max_slots(self) -> int:
+        """The most field slots any formation has, whatever the number of players."""
+        cap = int(self.ints[H_SLOT_CAP])
+        spans = self.ints[self.ints[O_FORM_SLOTS] :][: 2 * (cap + 1) * len(self.formations)]
+        return int(spans[1::2].max(initial=0))
 
     def code(self, kind: str, name: str) -> int:
         """The code of ``name`` among ``kind`` ('strategies', 'formations', 'roles',
@@ -745,6 +754,27 @@ def goalie_target(
             ball_lost_for,
         )  # fmt: skip
     return _target(ti, tf, role, sub, ball_x, ball_y, game_time, False)
+
+
+@jit
+def plan_targets(
+    ti, tf, formation, ball_x, ball_y, game_state, field_players, goalie_active,
+    since_kickoff, ball_lost_for, game_time, out,
+):  # fmt: skip
+    """Every field slot's target into ``out`` (float64, n x 5 or more): row i is
+    ``slot_target(ti, tf, formation, i, *S)`` with the codes as floats; returns n, the slot
+    count, and writes nothing when ``out`` has fewer than n rows (``PlanTables.max_slots``
+    rows always do). Mirrors ``[LazyPlan.target(i) for i in range(len(LazyPlan.roles))]``."""
+    n = slot_count(ti, tf, formation, field_players)
+    if out.shape[0] < n or out.shape[1] < 5:
+        return n
+    for i in range(n):
+        role, sub, x, y, h = slot_target(
+            ti, tf, formation, i, ball_x, ball_y, game_state, field_players, goalie_active,
+            since_kickoff, ball_lost_for, game_time,
+        )  # fmt: skip
+        out[i, 0], out[i, 1], out[i, 2], out[i, 3], out[i, 4] = role, sub, x, y, h
+    return n
 
 
 # ---------------------------------------------------------------- the answer, from Python

@@ -21,6 +21,7 @@ from coordination.fast.plan import (
     compile_playbook,
     goalie_target,
     plan_formation,
+    plan_targets,
     situation_numbers,
     slot_count,
     slot_target,
@@ -263,6 +264,27 @@ def test_the_kernels_run_inside_compiled_code():
         g = plan.goalie_target()
         if g is not None:
             assert tuple(out[-1]) == (g.x, g.y, g.heading)
+
+
+@pytest.mark.parametrize("name", sorted(PLAYBOOKS))
+def test_every_slot_at_once_is_the_reference(name):
+    pb = PLAYBOOKS[name]
+    tables, ref = compile_playbook(pb), LibraryPlaybook(pb)
+    ti, tf = tables.ints, tables.floats
+    most = max(len(f.slots_for(n)) for f in pb.formations.values() for n in range(1, 12))
+    assert tables.max_slots == most
+    out = np.full((tables.max_slots, 5), np.nan)
+    for s in _situations(pb, 300, seed=5):
+        plan = ref.plan(s)
+        f = tables.formations.index(plan.name)
+        n = plan_targets(ti, tf, f, *situation_numbers(s), out)
+        assert n == len(plan.roles)
+        for i in range(n):
+            t = plan.target(i)
+            codes = (tables.roles.index(t.role), tables.sub_roles.index(t.sub_role))
+            assert tuple(out[i]) == (*codes, t.x, t.y, t.heading)
+    short = np.full((0, 5), np.nan)
+    assert plan_targets(ti, tf, 0, *situation_numbers(Situation(0.0, 0.0)), short) > 0
 
 
 @dataclass(frozen=True)
