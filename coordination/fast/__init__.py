@@ -9,19 +9,46 @@ plain Python (for debugging, and to show that the compiled code is the source be
 
 from __future__ import annotations
 
+import hashlib
 import os
 from collections.abc import Callable
+from functools import cache
+from pathlib import Path
 from typing import Any, TypeVar
 
 F = TypeVar("F", bound=Callable[..., Any])
 
 JIT_ENABLED = os.environ.get("NBPLAYBOOK_NO_JIT", "") != "1"
+_ROOT = Path(__file__).resolve().parents[2]
+
+
+def source_digest(root: Path = _ROOT) -> str:
+    """A digest of every source compiled code may be built from: ``coordination`` (its
+    kernels, the constants they read) and ``playbook/runtime.py`` (compiled as it is)."""
+    h = hashlib.sha256()
+    files = sorted((root / "coordination").rglob("*.py")) + [root / "playbook" / "runtime.py"]
+    for path in files:
+        h.update(path.relative_to(root).as_posix().encode())
+        h.update(b"\0")
+        h.update(path.read_bytes())
+    return h.hexdigest()[:16]
+
+
+@cache
+def cache_dir() -> str:
+    """Where the machine code is cached: a directory named by the sources' digest, under
+    ``NUMBA_CACHE_DIR`` when set, else in this package's ``__pycache__``. numba checks only
+    the stamp of a function's own file, so a kernel calling one of another file (or reading
+    another module's constant) would keep running the old code after that file changed."""
+    base = os.environ.get("NUMBA_CACHE_DIR") or str(Path(__file__).parent / "__pycache__")
+    return os.path.join(base, f"numba-{source_digest()}")
 
 
 def jit(fn: F) -> F:
-    """``numba.njit(cache=True)`` unless the JIT is switched off."""
+    """``numba.njit(cache=True)`` unless the JIT is switched off; cached in ``cache_dir()``."""
     if not JIT_ENABLED:
         return fn
     import numba
 
+    numba.config.CACHE_DIR = cache_dir()
     return numba.njit(cache=True, nogil=True)(fn)  # type: ignore[return-value]
