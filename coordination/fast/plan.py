@@ -172,10 +172,10 @@ F_HALF_LENGTH = 5
 HEADER_FLOATS = 6
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class PlanTables:
     """A compiled playbook: ``ints`` and ``floats`` for the kernels (``ti``, ``tf``), and the
-    name tables of their codes."""
+    name tables of their codes. Compared by identity (the arrays have no single truth)."""
 
     ints: np.ndarray
     floats: np.ndarray
