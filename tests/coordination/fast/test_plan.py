@@ -179,7 +179,7 @@ def _situations(pb, n, seed):
         kick = float(rng.choice([math.inf, float(rng.choice(secs)), rng.uniform(0, 20)]))
         gt = float(rng.choice([0.0, rng.uniform(-5.0, 700.0), rng.uniform(0, 1e5)]))
         state = GAME_STATES[k % len(GAME_STATES)]
-        players = int(rng.integers(0, 8))
+        players = int(rng.choice([*range(8), 11, 40]))
         out.append(Situation(bx, by, state, players, bool(rng.integers(2)), kick, lost, gt))
     return out
 
