@@ -129,6 +129,8 @@ def _constants(pb: Playbook, source_name: str) -> list[str]:
         r = f.region(region)
         vals = tuple_literal(number(v, region) for v in (r.x_min, r.y_min, r.x_max, r.y_max))
         lines.append(f"{region_constant(region)} = {vals}")
+    # team_size is checked before max_field_players does arithmetic on it.
+    number(pb.team_size, "team_size")
     by_players = ", ".join(
         f"{number(n, 'strategy_by_players')}: {name_literal(s, 'strategy_by_players')}"
         for n, s in pb.strategy_by_players.items()

@@ -108,6 +108,7 @@ def _field(**changes) -> dict:
         (_field(length="x"), "field.length: expected a number, got str"),
         (_field(width="x"), "field.width: expected a number, got str"),
         ({"goalie_number": "1"}, "goalie_number: expected a number, got str"),
+        ({"team_size": "5"}, "team_size: expected a number, got str"),
         (
             {"strategy_by_players": {"2": "sMain"}},
             "strategy_by_players: expected a number, got str",
