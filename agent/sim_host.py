@@ -57,7 +57,7 @@ class _GameController:
         ))  # fmt: skip
         self.packets: list[bytes] = []
         self.heard: list[int] = []  # team numbers of the packets sent since the last frame
-        self._penalised: set[int] = set()
+        self._penalised: dict[int, float] = {}
         self._next_send = 0.0
         self._frame = -1
 
@@ -85,8 +85,9 @@ class _GameController:
         return True
 
     @property
-    def penalised(self) -> set[int]:
-        return self._penalised
+    def penalised(self) -> frozenset[int]:
+        """The indices of the robots penalised now."""
+        return frozenset(self._penalised)
 
 
 class _AgentController:

@@ -1,7 +1,7 @@
 """``playbook gamecontroller``: the project's GameController, driven from the terminal.
 
 Type one command per line: ``start`` (a half begins in INITIAL), ``ready``, ``set``, ``play``,
-``penalise N [TEAM [KIND]]``, ``unpenalise N [TEAM]``, ``goal [TEAM]``, ``finish``, ``status``,
+``penalise N [TEAM [KIND [SECONDS]]]``, ``unpenalise N [TEAM]``, ``goal [TEAM]``, ``finish``, ``status``,
 ``quit`` (end of input quits too). It sends version 15 packets at 2 Hz of wall time and
 listens on both team ports, counting each team's messages against its budget (counted in
 READY, SET and PLAYING) and reporting what is left in every packet.

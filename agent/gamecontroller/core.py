@@ -3,7 +3,7 @@ penalties with their timers and each team's message budget, as a pure state mach
 clock the caller advances (wall time from the terminal, simulated time inside a match).
 
 Commands (the terminal's words): ``start`` (a half begins, INITIAL), ``ready``, ``set``,
-``play``, ``penalise N [TEAM [KIND]]``, ``unpenalise N [TEAM]``, ``goal [TEAM]``, ``finish``. TEAM is
+``play``, ``penalise N [TEAM [KIND [SECONDS]]]``, ``unpenalise N [TEAM]``, ``goal [TEAM]``, ``finish``. TEAM is
 a team number and defaults to the first team. What ``data()`` returns is what goes on the wire.
 """
 
@@ -149,9 +149,16 @@ class GameControllerCore:
             except KeyError:
                 known = ", ".join(p.name for p in Penalty if p is not Penalty.NONE)
                 raise CommandError(f"unknown penalty {args[2]!r}; known: {known}") from None
-        until = self.now + self.config.penalty_seconds
-        self.penalties[(i, player)] = (kind, until)
-        return f"team {self.config.teams[i]} player {player} penalised for {self.config.penalty_seconds} s"
+        seconds = float(self.config.penalty_seconds)
+        if len(args) > 3:
+            try:
+                seconds = float(args[3])
+            except ValueError:
+                seconds = math.nan
+            if not 0.0 < seconds < math.inf:
+                raise CommandError(f"penalty seconds must be a number > 0, got {args[3]!r}")
+        self.penalties[(i, player)] = (kind, self.now + seconds)
+        return f"team {self.config.teams[i]} player {player} penalised for {seconds:g} s"
 
     def _cmd_unpenalise(self, args: list[str]) -> str:
         player, i = self._player_args(args)

@@ -160,7 +160,7 @@ class ProcessMatch:
         self.gc: DrivenGameController | None = None
         self._dir = tempfile.TemporaryDirectory(prefix="nbplaybook-match-")
         self._frame_synced = -1
-        self._penalised: set[int] = set()
+        self._penalised: dict[int, float] = {}
         self.pids: list[int] = []
         self._listen: socket.socket | None = None
         self._relay: socket.socket | None = None
@@ -190,7 +190,7 @@ class ProcessMatch:
             self._end_processes()
         self.seats = []
         self._frame_synced = -1
-        self._penalised = set()
+        self._penalised = {}
         seed = self.scenario.seed if seed is None else int(seed)
         self._seed = seed
         self._start()
@@ -539,20 +539,27 @@ def gamecontroller_settings(scenario: Scenario, teams: tuple[int, ...]) -> dict[
     }
 
 
-def referee_commands(match: Match, now: float, penalised: set[int]) -> tuple[list[str], set[int]]:
+def referee_commands(
+    match: Match, now: float, penalised: dict[int, float]
+) -> tuple[list[str], dict[int, float]]:
     """The GameController commands (driven mode's words) that tell it what the simulator's
     referee decided at ``now``: the game state, kick-off, score and time left, and who was
-    penalised or came back since ``penalised`` (robot indices); returns them and who is
-    penalised now."""
+    penalised, had a penalty lengthened, or came back since ``penalised`` (robot index -> end
+    of its penalty, s); returns them and who is penalised now. A penalty is sent with its own
+    length, so the robots' countdown is the referee's, whatever the match's default length."""
     ref = match.referee
     secs = max(0.0, match.scenario.match.seconds - now)
     kicking = TEAM_NUMBERS[ref.kickoff_team]
     lines = [f"sync {ref.state} {kicking} {ref.score[0]} {ref.score[1]} {secs:.3f}"]
-    now_penalised = {i for i, p in enumerate(ref.penalized(now).tolist()) if p}
-    for i in sorted(now_penalised ^ penalised):
-        spec = match.robots[i]
-        verb = "penalise" if i in now_penalised else "unpenalise"
-        lines.append(f"{verb} {spec.number} {TEAM_NUMBERS[spec.team]}")
+    until = ref.penalized_until.tolist()
+    now_penalised = {i: u for i, u in enumerate(until) if u > now}
+    for i in sorted(now_penalised.keys() | penalised.keys()):
+        spec, team = match.robots[i], TEAM_NUMBERS[match.robots[i].team]
+        if i not in now_penalised:
+            lines.append(f"unpenalise {spec.number} {team}")
+        elif penalised.get(i) != now_penalised[i]:
+            left = now_penalised[i] - now
+            lines.append(f"penalise {spec.number} {team} manual {left:.3f}")
     return lines, now_penalised
 
 

@@ -115,3 +115,23 @@ def test_simulate_command_with_agent_processes(tmp_path, capsys):
                           "processes", "--agents-team", "both", "-q"])  # fmt: skip
     assert code == 1
     assert "plays the simple policy" in capsys.readouterr().err
+
+
+def test_the_referee_s_penalties_reach_the_gamecontroller_with_their_own_length():
+    from coordination.sim.process_match import referee_commands
+
+    match = Match(_scenario(1))
+    match.reset()
+    until = match.referee.penalized_until
+    spec = match.robots[2]
+    until[2] = 7.25  # a scheduled penalty of its own length, not the match's default
+    lines, held = referee_commands(match, 5.0, {})
+    words = lines[1].split()
+    team = words[2]
+    assert words[:2] == ["penalise", str(spec.number)] and words[3:] == ["manual", "2.250"]
+    assert referee_commands(match, 6.0, held)[0][1:] == []  # nothing new: nothing said
+    until[2] = 30.0  # lengthened
+    lines, held = referee_commands(match, 6.0, held)
+    assert lines[1:] == [f"penalise {spec.number} {team} manual 24.000"]
+    lines, held = referee_commands(match, 30.0, held)
+    assert lines[1:] == [f"unpenalise {spec.number} {team}"] and held == {}

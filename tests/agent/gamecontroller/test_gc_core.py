@@ -73,6 +73,19 @@ def test_driven_by_a_referee_a_penalty_lasts_until_it_lets_the_robot_back():
     assert c.data().team(4).player(3).penalty is Penalty.NONE
 
 
+def test_a_penalty_given_its_own_length_counts_down_from_it():
+    # The simulated referee's scheduled penalties have their own lengths.
+    c = core(penalty_seconds=45, penalties_expire=False)
+    assert c.command("penalise 3 4 manual 12.5").endswith("penalised for 12.5 s")
+    c.advance(2.0)
+    assert c.data().team(4).player(3).secs_till_unpenalised == 11  # 10.5 s, rounded up
+    c.command("penalise 3 4 manual 20")  # lengthened: the countdown starts again
+    assert c.data().team(4).player(3).secs_till_unpenalised == 20
+    for bad in ("0", "-3", "inf", "nan", "soon"):
+        with pytest.raises(CommandError, match="penalty seconds must be a number > 0"):
+            c.command(f"penalise 2 4 manual {bad}")
+
+
 def test_budget_is_counted_in_ready_set_and_playing_only():
     c = core(budget=10)
     c.count_message(17)  # INITIAL: not counted
