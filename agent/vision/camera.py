@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
 
 import numpy as np
 
@@ -73,6 +73,11 @@ class Camera:
     @property
     def position(self) -> np.ndarray:
         return self.pose[:3, 3]
+
+    def pixel_rays(self) -> np.ndarray:
+        """``rays`` through every pixel's centre, row by row (H * W, 3): the directions in the
+        camera frame depend only on the intrinsics, so they are made once per image size."""
+        return _camera_directions(self.intrinsics) @ np.ascontiguousarray(self.rotation.T)
 
     def rays(self, u: np.ndarray, v: np.ndarray) -> np.ndarray:
         """Directions (N, 3) in the ground frame of rays through pixel coordinates (u, v)
@@ -154,3 +159,13 @@ def planar_pose(x: float, y: float, heading: float) -> np.ndarray:
     m[:2, :2] = [[c, -s], [s, c]]
     m[:2, 3] = (x, y)
     return m
+
+
+@lru_cache(maxsize=8)
+def _camera_directions(k: Intrinsics) -> np.ndarray:
+    """Camera-frame directions through every pixel centre, row by row (read-only)."""
+    vv, uu = np.mgrid[0 : k.height, 0 : k.width]
+    u, v = uu.ravel() + 0.5, vv.ravel() + 0.5
+    d = np.stack([np.ones_like(u, dtype=np.float64), (k.cx - u) / k.fx, (k.cy - v) / k.fy], axis=-1)
+    d.flags.writeable = False
+    return d

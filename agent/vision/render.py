@@ -120,9 +120,16 @@ def _ground(h: _Hits, o, d, scene: Scene) -> None:
     on_line = np.zeros(len(down), dtype=bool)
     for line in f.concrete_lines:
         ax, ay, bx, by = line.x1, line.y1, line.x2, line.y2
+        # Only points in the line's box widened by half its width can be on it: the exact
+        # test runs on those alone (a frame sees each line in a few of its pixels).
+        near = np.flatnonzero(
+            (gx >= min(ax, bx) - half) & (gx <= max(ax, bx) + half)
+            & (gy >= min(ay, by) - half) & (gy <= max(ay, by) + half)
+        )  # fmt: skip
+        px, py = gx[near], gy[near]
         ex, ey = bx - ax, by - ay
-        s = np.clip(((gx - ax) * ex + (gy - ay) * ey) / (ex * ex + ey * ey), 0.0, 1.0)
-        on_line |= np.hypot(gx - ax - s * ex, gy - ay - s * ey) <= half
+        s = np.clip(((px - ax) * ex + (py - ay) * ey) / (ex * ex + ey * ey), 0.0, 1.0)
+        on_line[near] |= np.hypot(px - ax - s * ex, py - ay - s * ey) <= half
     on_line |= np.abs(np.hypot(gx, gy) - f.centre_circle_diameter / 2.0) <= half
     mat = np.where(on_carpet, np.where(on_line, _M["line"], _M["carpet"]), _M["wall"])
     ids = np.where(on_carpet, np.where(on_line, ID_LINE, ID_CARPET), ID_NONE)
@@ -287,8 +294,7 @@ def render(
     w, hgt = intrinsics.width, intrinsics.height
     cam_field = planar_pose(*robot_pose) @ np.asarray(camera_pose, dtype=float)
     cam_f = Camera(intrinsics, cam_field)
-    vv, uu = np.mgrid[0:hgt, 0:w]
-    d = cam_f.rays(uu.ravel() + 0.5, vv.ravel() + 0.5)
+    d = cam_f.pixel_rays()
     o = cam_f.position
     hits = _Hits(w * hgt)
     _ground(hits, o, d, scene)

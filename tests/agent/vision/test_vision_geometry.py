@@ -96,3 +96,38 @@ def test_saved_frames_round_trip_with_truth(tmp_path):
     (tmp_path / "bad.npz").write_bytes(b"x")
     with pytest.raises(ValueError, match="bad.npz"):
         load_frame(tmp_path / "bad.npz")
+
+
+@pytest.mark.parametrize("size", [(640, 480), (320, 240), (37, 23)])
+def test_every_pixel_s_ray_is_the_ray_through_its_centre(size):
+    rng = np.random.default_rng(3)
+    k = Intrinsics(*size)
+    for _ in range(3):
+        cam = Camera(k, look_pose(*rng.uniform(-1, 1, 2), 0.5, rng.uniform(-0.5, 0.8)))
+        vv, uu = np.mgrid[0 : k.height, 0 : k.width]
+        assert np.array_equal(cam.pixel_rays(), cam.rays(uu.ravel() + 0.5, vv.ravel() + 0.5))
+
+
+def test_line_pixels_are_those_within_half_a_line_width_of_a_line():
+    # The renderer tests each line only near it; the set of line pixels must be the one the
+    # plain test over every ground pixel gives (segment distance <= half the line width).
+    from agent.vision.render import ID_CARPET, ID_LINE
+
+    for pitch, yaw, x in [(0.5, 0.0, -3.0), (0.35, 0.6, 0.5), (0.8, -1.2, 2.9)]:
+        r = view(Scene(ball=None), (x, 0.0, 0.0), pitch=pitch, yaw=yaw, effects=CLEAN)
+        cam = Camera(r.camera.intrinsics, r.camera_field)
+        k = cam.intrinsics
+        vv, uu = np.mgrid[0 : k.height, 0 : k.width]
+        gx, gy = cam.ground_point(uu.ravel() + 0.5, vv.ravel() + 0.5)
+        f, half = NAO2008, NAO2008.line_width / 2.0
+        near = np.zeros(gx.shape, dtype=bool)
+        for line in f.concrete_lines:
+            ex, ey = line.x2 - line.x1, line.y2 - line.y1
+            s = np.clip(((gx - line.x1) * ex + (gy - line.y1) * ey) / (ex * ex + ey * ey), 0, 1)
+            near |= np.hypot(gx - line.x1 - s * ex, gy - line.y1 - s * ey) <= half
+        near |= np.abs(np.hypot(gx, gy) - f.centre_circle_diameter / 2.0) <= half
+        near &= (np.abs(gx) <= f.carpet.x_max) & (np.abs(gy) <= f.carpet.y_max)
+        ground = np.isin(r.ids, (ID_LINE, ID_CARPET)).ravel()  # not hidden by a goal
+        lines = (r.ids == ID_LINE).ravel()[ground]
+        assert lines.sum() > 50
+        assert np.array_equal(lines, near[ground])
