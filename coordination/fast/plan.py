@@ -35,6 +35,8 @@ Kernels (every answer bit-identical to the reference's):
       ``i``'s target, the ball when ``i`` chases              (``LazyPlan.target(i)``)
   goalie_target(ti, tf, formation, *S) -> (role, sub_role, x, y, heading); role -1 (and
       zeros) when the goalie is inactive or the playbook has none (``.goalie_target()``)
+  plan_targets(ti, tf, formation, *S, out) -> n: every field slot's ``slot_target`` into
+      the rows of ``out`` (float64, at least ``PlanTables.max_slots`` x 5; codes as floats)
 ``CompiledPlaybook(pb)`` is a ``PlaybookSource`` (``plan(situation, formation=None)``) over
 these kernels, for Python callers and the tests.
 
@@ -83,6 +85,7 @@ import numpy as np
 from coordination.fast import jit
 from playbook import conditions as cond
 from playbook import positions as pos
+from playbook import runtime
 from playbook.model import ASSIGNMENTS, Playbook, Slot
 from playbook.situation import GAME_STATES, Situation
 
@@ -169,10 +172,10 @@ F_HALF_LENGTH = 5
 HEADER_FLOATS = 6
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class PlanTables:
     """A compiled playbook: ``ints`` and ``floats`` for the kernels (``ti``, ``tf``), and the
-    name tables of their codes."""
+    name tables of their codes. Compared by identity (the arrays have no single truth)."""
 
     ints: np.ndarray
     floats: np.ndarray
@@ -182,6 +185,13 @@ class PlanTables:
     sub_roles: tuple[str, ...]
     assignments: tuple[str, ...]
     goalie_number: int | None = field(default=None)
+
+    @property
+    def max_slots(self) -> int:
+        """The most field slots any formation has, whatever the number of players."""
+        cap = int(self.ints[H_SLOT_CAP])
+        spans = self.ints[self.ints[O_FORM_SLOTS] :][: 2 * (cap + 1) * len(self.formations)]
+        return int(spans[1::2].max(initial=0))
 
     def code(self, kind: str, name: str) -> int:
         """The code of ``name`` among ``kind`` ('strategies', 'formations', 'roles',
@@ -313,6 +323,8 @@ def _resolve_mirror(pb: Playbook, name: str) -> tuple[object, int]:
         of = model.of  # type: ignore[attr-defined]
         if of in seen:
             raise PlanCompileError(f"sub_roles.{name}: mirror chain loops at {of!r}")
+        if of not in pb.sub_roles:
+            raise PlanCompileError(f"sub_roles.{name}: mirror of unknown sub-role {of!r}")
         seen.add(of)
         model = pb.sub_roles[of].position
         flips ^= 1
@@ -397,6 +409,9 @@ def _flat(tables, names, dtype, header: list, offset: int) -> np.ndarray:
 def compile_playbook(pb: Playbook) -> PlanTables:
     """The flat tables of ``pb`` (see the module docstring); PlanCompileError naming the part
     it cannot compile."""
+    dangling = pb.check_references()
+    if dangling:
+        raise PlanCompileError(f"{pb.name}: {dangling[0]}")
     b = _Builder(pb)
     strat_span = [
         b.choice_span(pb.strategies[n].formations, b.formations, f"strategies.{n}.formations")
@@ -441,6 +456,9 @@ def compile_playbook(pb: Playbook) -> PlanTables:
 # the pair), so the helpers called per predicate or per number take scalars.
 
 
+_in_rect = jit(runtime.in_rect)  # the reference's own, compiled
+
+
 @jit
 def _resolve(field_players, max_field_players):
     """``evaluate.resolve_situation``: 0 asks for the full team."""
@@ -456,7 +474,7 @@ def _leaf(
     if k == COND_ALWAYS:
         return True
     if k == COND_BALL_IN:
-        return f0 - f4 <= bx <= f2 + f4 and f1 - f4 <= by <= f3 + f4
+        return _in_rect(bx, by, f0, f1, f2, f3, f4)
     if k == COND_BALL_SIDE:
         return (by >= 0.0) == (i0 == 1)
     if k == COND_BALL_LOST_FOR:
@@ -577,14 +595,10 @@ def formation_hold(ti, tf, formation):
 
 # ---------------------------------------------------------------- kernels: targets
 
-
-@jit
-def _clip(v, lo, hi):
-    if v < lo:
-        return lo
-    if v > hi:
-        return hi
-    return v
+# The reference's own functions, compiled (they call no other function of it).
+_clip = jit(runtime.clip)
+_heading_to = jit(runtime.heading_to)
+_push_out = jit(runtime.push_out_of_rect)
 
 
 @jit
@@ -660,28 +674,6 @@ def _path_point(ti, tf, path, time):
             return (tf[g] + u * (tf[g + 2] - tf[g]), tf[g + 1] + u * (tf[g + 3] - tf[g + 1]))
         s -= length
     return (tf[last + 2], tf[last + 3])
-
-
-@jit
-def _heading_to(fx, fy, tx, ty, fallback):
-    dx, dy = tx - fx, ty - fy
-    if abs(dx) < 1e-9 and abs(dy) < 1e-9:
-        return fallback
-    return math.atan2(dy, dx)
-
-
-@jit
-def _push_out(x, y, x_min, y_min, x_max, y_max, margin):
-    """``playbook.runtime.push_out_of_rect``."""
-    gx0, gy0, gx1, gy1 = x_min - margin, y_min - margin, x_max + margin, y_max + margin
-    if not (gx0 < x < gx1 and gy0 < y < gy1):
-        return (x, y)
-    best, bx, by = gx1 - x, gx1, y
-    if gy1 - y < best:
-        best, bx, by = gy1 - y, x, gy1
-    if y - gy0 < best:
-        best, bx, by = y - gy0, x, gy0
-    return (bx, by)
 
 
 @jit
@@ -762,6 +754,27 @@ def goalie_target(
             ball_lost_for,
         )  # fmt: skip
     return _target(ti, tf, role, sub, ball_x, ball_y, game_time, False)
+
+
+@jit
+def plan_targets(
+    ti, tf, formation, ball_x, ball_y, game_state, field_players, goalie_active,
+    since_kickoff, ball_lost_for, game_time, out,
+):  # fmt: skip
+    """Every field slot's target into ``out`` (float64, n x 5 or more): row i is
+    ``slot_target(ti, tf, formation, i, *S)`` with the codes as floats; returns n, the slot
+    count, and writes nothing when ``out`` has fewer than n rows (``PlanTables.max_slots``
+    rows always do). Mirrors ``[LazyPlan.target(i) for i in range(len(LazyPlan.roles))]``."""
+    n = slot_count(ti, tf, formation, field_players)
+    if out.shape[0] < n or out.shape[1] < 5:
+        return n
+    for i in range(n):
+        role, sub, x, y, h = slot_target(
+            ti, tf, formation, i, ball_x, ball_y, game_state, field_players, goalie_active,
+            since_kickoff, ball_lost_for, game_time,
+        )  # fmt: skip
+        out[i, 0], out[i, 1], out[i, 2], out[i, 3], out[i, 4] = role, sub, x, y, h
+    return n
 
 
 # ---------------------------------------------------------------- the answer, from Python

@@ -21,6 +21,7 @@ from coordination.fast.plan import (
     compile_playbook,
     goalie_target,
     plan_formation,
+    plan_targets,
     situation_numbers,
     slot_count,
     slot_target,
@@ -178,7 +179,7 @@ def _situations(pb, n, seed):
         kick = float(rng.choice([math.inf, float(rng.choice(secs)), rng.uniform(0, 20)]))
         gt = float(rng.choice([0.0, rng.uniform(-5.0, 700.0), rng.uniform(0, 1e5)]))
         state = GAME_STATES[k % len(GAME_STATES)]
-        players = int(rng.integers(0, 8))
+        players = int(rng.choice([*range(8), 11, 40]))
         out.append(Situation(bx, by, state, players, bool(rng.integers(2)), kick, lost, gt))
     return out
 
@@ -265,6 +266,27 @@ def test_the_kernels_run_inside_compiled_code():
             assert tuple(out[-1]) == (g.x, g.y, g.heading)
 
 
+@pytest.mark.parametrize("name", sorted(PLAYBOOKS))
+def test_every_slot_at_once_is_the_reference(name):
+    pb = PLAYBOOKS[name]
+    tables, ref = compile_playbook(pb), LibraryPlaybook(pb)
+    ti, tf = tables.ints, tables.floats
+    most = max(len(f.slots_for(n)) for f in pb.formations.values() for n in range(1, 12))
+    assert tables.max_slots == most
+    out = np.full((tables.max_slots, 5), np.nan)
+    for s in _situations(pb, 300, seed=5):
+        plan = ref.plan(s)
+        f = tables.formations.index(plan.name)
+        n = plan_targets(ti, tf, f, *situation_numbers(s), out)
+        assert n == len(plan.roles)
+        for i in range(n):
+            t = plan.target(i)
+            codes = (tables.roles.index(t.role), tables.sub_roles.index(t.sub_role))
+            assert tuple(out[i]) == (*codes, t.x, t.y, t.heading)
+    short = np.full((0, 5), np.nan)
+    assert plan_targets(ti, tf, 0, *situation_numbers(Situation(0.0, 0.0)), short) > 0
+
+
 @dataclass(frozen=True)
 class Spiral:
     """A position model the compiled plan does not know."""
@@ -313,6 +335,14 @@ def test_an_uncompilable_playbook_is_named():
         compile_playbook(odd)
 
 
+def test_a_dangling_name_is_named():
+    pb = PLAYBOOKS["spl7"]
+    strat = next(iter(pb.strategies.values()))
+    odd = Strategy(strat.name, (FormationChoice("Nowhere"),))
+    with pytest.raises(PlanCompileError, match="unknown formation 'Nowhere'"):
+        compile_playbook(replace(pb, strategies={**pb.strategies, strat.name: odd}))
+
+
 def test_a_mirror_loop_is_named():
     pb = PLAYBOOKS["spl7"]
     a, b = list(pb.sub_roles)[:2]
@@ -320,6 +350,9 @@ def test_a_mirror_loop_is_named():
     subs[a] = SubRole(a, pos.Mirror(b))
     subs[b] = SubRole(b, pos.Mirror(a))
     with pytest.raises(PlanCompileError, match=rf"sub_roles\.{a}: mirror chain loops"):
+        compile_playbook(replace(pb, sub_roles=subs))
+    subs[b] = SubRole(b, pos.Mirror("NOBODY"))
+    with pytest.raises(PlanCompileError, match=rf"sub_roles\.{a}: mirror of unknown sub-role"):
         compile_playbook(replace(pb, sub_roles=subs))
 
 
