@@ -787,7 +787,8 @@ def _in_slot(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi
     t = _target(lazy[0], lazy[1], lazy[2], plan_i, lazy[3], targets, index)
     bx, by = sf[F_BALL_X], sf[F_BALL_Y]
     known = si[I_KNOWN] != 0
-    on_ball = hypot(t[T_X] - bx, t[T_Y] - by) < ON_BALL_M
+    # In a chase_time formation only slot 0 plays the ball (#10, 4168b32).
+    on_ball = (index == 0 or not chase_plan) and hypot(t[T_X] - bx, t[T_Y] - by) < ON_BALL_M
     chasing = known and on_ball and _may_chase(cfg, bx, by)
     claim = known and index == 0 and chase_plan
     if claim:
