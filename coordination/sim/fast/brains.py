@@ -259,6 +259,8 @@ class TeamBank:
         self.active: frozenset[int] | None = None
         self.active_mask = np.zeros(fb.MAX_PLAYERS, dtype=np.bool_)
         self.taken: set[int] = set()
+        self._game: GameInfo | None = None
+        self._game_row = np.zeros(fb.N_INPUT - fb.X_NOW)
 
     def take(self, team: int, number: int) -> int:
         """Robot ``number``'s row, set up as ``PlaybookBrain.__init__`` does."""
@@ -267,6 +269,18 @@ class TeamBank:
         self.cfg[number] = fb.pack_config(self.config, self.playbook.field, team, number,
                                           self.goalie)  # fmt: skip
         return number
+
+    def game_row(self, game: GameInfo) -> np.ndarray:
+        """``game`` as ``inp[8:]`` (``coordination.fast.brain.X_NOW`` on), made once per
+        frame for the team (its robots get the same ``GameInfo``)."""
+        if game is not self._game:
+            self._game = game
+            self.set_active(game.active)
+            self._game_row[:] = (
+                game.now, fb.STATE_CODES[game.state], game.since_kickoff, game.kickoff_ours,
+                game.unexpected, game.budget_left, game.seconds_left, len(game.active),
+            )  # fmt: skip
+        return self._game_row
 
     def set_active(self, active: frozenset[int]) -> None:
         if active is not self.active:
@@ -352,12 +366,10 @@ class FastBrainController:
         """Copy the frame's inputs into the arrays; returns how many packets it heard."""
         p, g = inputs.perceived, inputs.game
         x, y, th = p.pose
-        self.inp[:] = (
-            x, y, th, p.ball[0], p.ball[1], p.ball_age, p.ball_frames, p.fallen, g.now,
-            fb.STATE_CODES[g.state], g.since_kickoff, g.kickoff_ours, g.unexpected,
-            g.budget_left, g.seconds_left, len(g.active),
-        )  # fmt: skip
-        self.bank.set_active(g.active)
+        b = p.ball
+        inp = self.inp
+        inp[:8] = (x, y, th, b[0], b[1], p.ball_age, p.ball_frames, p.fallen)
+        inp[8:] = self.bank.game_row(g)
         heard = inputs.heard
         if len(heard) > len(self.rows):
             self.rows = np.zeros((len(heard), fb.N_ROW))
