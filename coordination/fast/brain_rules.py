@@ -22,6 +22,8 @@ import math
 import numpy as np
 
 from coordination.fast import jit
+from coordination.fast.deciders import _beats as beats  # fastteam's, same arguments
+from coordination.fast.deciders import _newer as newer
 from coordination.fast.mathops import hypot, pypow, wrap_angle
 from coordination.fast.mathops import pymax as pmax
 from coordination.fast.mathops import pymin as pmin
@@ -156,26 +158,6 @@ def least(number: int, value: float, nums: np.ndarray, vals: np.ndarray, n: int)
         if not (value < v or (value == v and -number < -nums[i])):
             return False
     return True
-
-
-@jit
-def newer(b: float, a: float, order_s: float) -> int:
-    """``coordination.deciders._newer``: 1 True, 0 False, -1 None."""
-    if a == b:
-        return -1
-    if math.isinf(a) or math.isinf(b) or abs(a - b) > order_s:
-        return 1 if b < a else 0
-    return -1
-
-
-@jit
-def beats(nb: int, tb: float, na: int, ta: float, lambda_: float, nw: int) -> bool:
-    """``coordination.deciders._beats`` (``nw`` as ``newer`` returns it)."""
-    if tb < ta - lambda_:
-        return True
-    if abs(ta - tb) > lambda_:
-        return False
-    return nw == 1 if nw != -1 else nb > na
 
 
 @jit
