@@ -31,6 +31,7 @@ from typing import IO
 import numpy as np
 
 from coordination.brain import Decision, GameInfo, Perceived, PlaybookBrain
+from coordination.sim import fast as sim_fast
 from coordination.sim.controller import (
     BrainController,
     Controller,
@@ -38,6 +39,7 @@ from coordination.sim.controller import (
     Inputs,
     TeamDecoder,
 )
+from coordination.sim.fast.frame import FastFrame
 from coordination.sim.metrics import TEAM_NAMES, Metrics
 from coordination.sim.network import Network
 from coordination.sim.opponents import SimpleBrain
@@ -144,6 +146,7 @@ class Match:
         self._on_key: tuple[bool, ...] | None = None
         self._active_pair: tuple[frozenset[int], frozenset[int]] = (frozenset(), frozenset())
         self.kicks = 0
+        self._fast = FastFrame(self) if sim_fast.ENABLED else None  # the frames' fast path
         self._apply(self.referee.start())
         self._state = self.world.state()
         self._estimate = [tuple(p) for p in self._state.poses.tolist()]
@@ -254,6 +257,8 @@ class Match:
             raise RuntimeError("call reset() before step()")
         if self.done:
             return True
+        if self._fast is not None:
+            return self._fast.step()
         t0 = time.perf_counter()
         now = self.frame * self.decision_dt
         self.time = now

@@ -7,7 +7,9 @@ The speed-ups it turns off, each of which gives the same answers by construction
 - teammates predicted part by part when first read (``coordination.brain.mates.Predicted``);
   the reference predicts each whole by ``coordination.teammates.predict`` every frame;
 - the quick ``__init__`` of the records made every frame (``playbook.records.quick``); the
-  reference makes them with the dataclass's own.
+  reference makes them with the dataclass's own;
+- the simulator's frames on the fast path (``coordination.sim.fast.frame.FastFrame``:
+  compiled phases over arrays); the reference plays ``Match``'s own methods.
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from contextlib import contextmanager
 
 import coordination.sim.match  # noqa: F401  (every record the simulator makes is defined)
 from coordination.brain import mates
+from coordination.sim import fast as sim_fast
 from playbook.records import QUICKENED
 
 
@@ -24,6 +27,7 @@ def _fast_paths() -> list[tuple[object, str, object]]:
     """(owner, attribute, the reference's value) for every speed-up."""
     out: list[tuple[object, str, object]] = [
         (mates.Heard, "predicted", mates.predicted_by_reference),
+        (sim_fast, "ENABLED", False),
     ]
     out += [(cls, "__init__", own) for cls, (own, _) in QUICKENED.items()]
     return out
