@@ -2,7 +2,8 @@
 core, reported as wall seconds and real-time factor (simulated seconds per wall second).
 
     python benchmarks/sim_realtime.py [--scenario PATH] [--minutes M] [--seed S] [--repeat R]
-                                      [--profile N] [--phases]
+                                      [--profile N] [--phases] [--reference-phases]
+                                      [--no-reference] [--no-cold]
 
 The match is ``scenarios/five-a-side.yaml`` (SPL field, the spl7 playbook on both sides, five
 robots each, 6 messages a second per robot with 10 % loss, decisions at 30 Hz, physics at
@@ -17,8 +18,12 @@ add their own cost, spread over the phases.
 The same match is then played once more on the reference path
 (``coordination.sim.reference.reference_path``: every speed-up off, e.g. every teammate
 predicted whole by ``coordination.teammates.predict`` every frame), in the same process, and
-the ratio of the CPU times printed (``--no-reference`` skips it). Last, the peak resident
-memory of the process.
+the ratio of the CPU times printed (``--no-reference`` skips it). The fast path compiles its
+kernels with numba (``coordination.fast.jit``, cached on disk): the figures above are warm,
+and the cold cost is measured beside them by playing a 20 s match in a fresh process with an
+empty numba cache (``NUMBA_CACHE_DIR`` a new directory), then again with that cache
+(``--no-cold`` skips it). ``--reference-phases`` times the phases on the reference path too.
+Last, the peak resident memory of the process.
 """
 
 from __future__ import annotations
@@ -43,7 +48,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--repeat", type=int, default=1, metavar="R")
     p.add_argument("--profile", type=int, default=0, metavar="N")
     p.add_argument("--phases", action="store_true", help="time each phase of a frame")
+    p.add_argument(
+        "--reference-phases", action="store_true", help="time each phase on the reference path too"
+    )
     p.add_argument("--no-reference", action="store_true", help="skip the reference run")
+    p.add_argument("--no-cold", action="store_true", help="skip the cold-compile measurement")
     args = p.parse_args(argv)
 
     from coordination.sim import scenario
@@ -62,6 +71,16 @@ def main(argv: list[str] | None = None) -> int:
     print(f"goals {report['goals']}, chasers home {report['chasers']['home']}")
     if args.phases:
         _phases(sc)
+    if args.reference_phases:
+        from coordination.sim.reference import reference_path
+
+        with reference_path():
+            _phases(sc, REFERENCE_PHASES)
+    if not args.no_cold:
+        cold, cached = _cold(args.scenario)
+        print(f"first run in a fresh process ({COLD_SECONDS:g} s match, CPU): {cold:.2f} s with "
+              f"an empty numba cache, {cached:.2f} s with the cache on disk; cold compile "
+              f"cost {cold - cached:.2f} s")  # fmt: skip
     if not args.no_reference:
         from coordination.sim.reference import reference_path
 
@@ -73,6 +92,39 @@ def main(argv: list[str] | None = None) -> int:
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # KiB on Linux
     print(f"peak memory (resident) {peak:.0f} MB")
     return 0
+
+
+COLD_SECONDS = 20.0  # INITIAL, READY, SET and some PLAYING: every kernel is called
+_COLD = """
+import sys, time
+from coordination.sim import scenario
+from coordination.sim.match import Match
+sc = scenario.load(sys.argv[1]).with_minutes(float(sys.argv[2]) / 60.0)
+t0 = time.process_time()
+match = Match(sc)
+match.reset()
+match.run()
+print(time.process_time() - t0)
+"""
+
+
+def _cold(path: str) -> tuple[float, float]:
+    """CPU seconds of a short match in a fresh process, first with an empty numba cache
+    (every kernel compiled), then with the cache that run left on disk."""
+    import os
+    import subprocess
+    import tempfile
+
+    out = []
+    with tempfile.TemporaryDirectory() as cache:
+        env = dict(os.environ, NUMBA_CACHE_DIR=cache)
+        for _ in range(2):
+            done = subprocess.run(
+                [sys.executable, "-c", _COLD, path, str(COLD_SECONDS)], env=env, cwd=REPO,
+                check=True, capture_output=True, text=True,
+            )  # fmt: skip
+            out.append(float(done.stdout.split()[-1]))
+    return out[0], out[1]
 
 
 def _comparable(report: dict) -> dict:
@@ -105,24 +157,41 @@ def _play(sc, repeat: int, profile: int) -> tuple[tuple[float, float], dict]:
 
 # (label, module, class, method): the phases of a frame, outermost first. A phase's time
 # includes the phases it calls (the brain's decision is inside the robot's controller).
-PHASES = (
-    ("referee, ball placements", "coordination.sim.match", "Match", "_judge"),
-    ("perception, ball filters", "coordination.sim.match", "Match", "_perceive"),
-    ("network delivery", "coordination.sim.match", "Match", "_deliver"),
-    ("robots (controllers, walk, sending)", "coordination.sim.match", "Match", "_decide"),
+_ROBOTS = (
     ("  controller (decode, brain, encode)", "coordination.sim.controller", "BrainController",
      "step"),
     ("    brain: decide", "coordination.brain.playbook_brain", "PlaybookBrain", "decide"),
     ("    brain: send policy", "coordination.brain.playbook_brain", "PlaybookBrain",
      "should_send"),
+)  # fmt: skip
+REFERENCE_PHASES = (
+    ("referee, ball placements", "coordination.sim.match", "Match", "_judge"),
+    ("perception, ball filters", "coordination.sim.match", "Match", "_perceive"),
+    ("network delivery", "coordination.sim.match", "Match", "_deliver"),
+    ("robots (controllers, walk, sending)", "coordination.sim.match", "Match", "_decide"),
+    *_ROBOTS,
     ("world: drive", "coordination.sim.world", "World", "drive"),
     ("world: physics", "coordination.sim.world", "World", "step"),
     ("world: read state", "coordination.sim.world", "World", "state"),
     ("metrics", "coordination.sim.metrics", "Metrics", "frame"),
 )  # fmt: skip
+# The fast path's frame (coordination.sim.fast.frame.FastFrame): the walk is part of drive.
+FAST = "coordination.sim.fast.frame"
+PHASES = (
+    ("referee check, ball placements", FAST, "FastFrame", "_judge"),
+    ("  referee (acting frames)", "coordination.sim.match", "Match", "_judge"),
+    ("perception, ball filters", FAST, "FastFrame", "_perceive"),
+    ("network delivery", "coordination.sim.match", "Match", "_deliver"),
+    ("robots (controllers, sending)", FAST, "FastFrame", "_decide"),
+    *_ROBOTS,
+    ("walk and drive", FAST, "FastFrame", "_drive"),
+    ("world: physics", "coordination.sim.world", "World", "step"),
+    ("world: read state", FAST, "FastFrame", "_read"),
+    ("metrics", "coordination.sim.metrics", "Metrics", "frame"),
+)  # fmt: skip
 
 
-def _phases(sc) -> None:
+def _phases(sc, phases=PHASES) -> None:
     """Play the match once with a CPU timer around every phase; print their shares."""
     import importlib
 
@@ -132,7 +201,7 @@ def _phases(sc) -> None:
     calls: collections.Counter[str] = collections.Counter()
     clock = time.process_time
     saved = []
-    for label, module, cls_name, name in PHASES:
+    for label, module, cls_name, name in phases:
         cls = getattr(importlib.import_module(module), cls_name)
         fn = cls.__dict__[name]
         saved.append((cls, name, fn))
@@ -156,7 +225,7 @@ def _phases(sc) -> None:
         for cls, name, fn in saved:
             setattr(cls, name, fn)
     print(f"phases (timed run: {total:.2f} s CPU, {match.frame} frames):")
-    for label, *_ in PHASES:
+    for label, *_ in phases:
         each = 1e6 * spent[label] / max(1, calls[label])
         print(f"  {label:38s} {spent[label]:7.2f} s {100 * spent[label] / total:5.1f} %  "
               f"{calls[label]:8d} calls, {each:6.1f} us each")  # fmt: skip

@@ -30,8 +30,9 @@ from typing import IO
 
 import numpy as np
 
+import coordination.sim.fast as sim_fast
+import coordination.sim.fast.frame as fast_frame
 from coordination.brain import Decision, GameInfo, Perceived, PlaybookBrain
-from coordination.sim import fast as sim_fast
 from coordination.sim.controller import (
     BrainController,
     Controller,
@@ -39,7 +40,6 @@ from coordination.sim.controller import (
     Inputs,
     TeamDecoder,
 )
-from coordination.sim.fast.frame import FastFrame
 from coordination.sim.metrics import TEAM_NAMES, Metrics
 from coordination.sim.network import Network
 from coordination.sim.opponents import SimpleBrain
@@ -146,7 +146,7 @@ class Match:
         self._on_key: tuple[bool, ...] | None = None
         self._active_pair: tuple[frozenset[int], frozenset[int]] = (frozenset(), frozenset())
         self.kicks = 0
-        self._fast = FastFrame(self) if sim_fast.ENABLED else None  # the frames' fast path
+        self._fast = fast_frame.FastFrame(self) if sim_fast.ENABLED else None  # fast frames
         self._apply(self.referee.start())
         self._state = self.world.state()
         self._estimate = [tuple(p) for p in self._state.poses.tolist()]

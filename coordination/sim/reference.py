@@ -17,9 +17,9 @@ from __future__ import annotations
 from collections.abc import Iterator
 from contextlib import contextmanager
 
+import coordination.sim.fast as sim_fast
 import coordination.sim.match  # noqa: F401  (every record the simulator makes is defined)
 from coordination.brain import mates
-from coordination.sim import fast as sim_fast
 from playbook.records import QUICKENED
 
 
@@ -27,9 +27,9 @@ def _fast_paths() -> list[tuple[object, str, object]]:
     """(owner, attribute, the reference's value) for every speed-up."""
     out: list[tuple[object, str, object]] = [
         (mates.Heard, "predicted", mates.predicted_by_reference),
-        (sim_fast, "ENABLED", False),
     ]
     out += [(cls, "__init__", own) for cls, (own, _) in QUICKENED.items()]
+    out.append((sim_fast, "ENABLED", False))
     return out
 
 
