@@ -178,15 +178,13 @@ REFERENCE_PHASES = (
 # The fast path's frame (coordination.sim.fast.frame.FastFrame): the walk is part of drive.
 FAST = "coordination.sim.fast.frame"
 PHASES = (
-    ("referee check, ball placements", FAST, "FastFrame", "_judge"),
+    ("world read, referee check, perception", FAST, "FastFrame", "_judge"),
     ("  referee (acting frames)", "coordination.sim.match", "Match", "_judge"),
-    ("perception, ball filters", FAST, "FastFrame", "_perceive"),
     ("network delivery", "coordination.sim.match", "Match", "_deliver"),
     ("robots (controllers, sending)", FAST, "FastFrame", "_decide"),
     *_ROBOTS,
     ("walk and drive", FAST, "FastFrame", "_drive"),
     ("world: physics", "coordination.sim.world", "World", "step"),
-    ("world: read state", FAST, "FastFrame", "_read"),
     ("metrics", "coordination.sim.metrics", "Metrics", "frame"),
 )  # fmt: skip
 

@@ -152,34 +152,30 @@ def update(now, dt, seen, rel, estimate, ball, velocity, last_seen, frames_seen,
 
 
 @jit
-def perceive(now, dt, world_time, poses, fallen_until, on_field, bx, by, pose_error, normal,
-             uniform, p, ball, velocity, last_seen, frames_seen, t, teams):  # fmt: skip
+def perceive_into(now, dt, world_time, poses, fallen_until, on_field, bx, by, pose_error,
+                  normal, uniform, p, ball, velocity, last_seen, frames_seen, t, teams,
+                  estimate, views, fallen):  # fmt: skip
     """``Match._perceive`` and the team-frame views ``Match._decide`` hands its robots: who
-    has fallen (``World.fallen``), ``observe``, ``update``. Returns (pose estimates, world
-    frame; rows of (x, y, heading, ball x, ball y) in each robot's team frame; ball ages;
-    fallen)."""
+    has fallen (``World.fallen``), ``observe``, ``update``. Writes ``estimate`` (the pose
+    estimates, world frame), ``views`` (rows of x, y, heading, ball x, ball y in each robot's
+    team frame, then the ball's age) and ``fallen``."""
     n = poses.shape[0]
-    fallen = np.empty(n, dtype=np.bool_)
     can_see = np.empty(n, dtype=np.bool_)
     for i in range(n):
         fallen[i] = fallen_until[i] > world_time
-        can_see[i] = on_field[i] and not fallen[i]
-    estimate = np.empty((n, 3))
+        can_see[i] = on_field[i] != 0 and not fallen[i]
     seen = np.empty(n, dtype=np.bool_)
     rel = np.empty((n, 2))
     observe(pose_error, normal, uniform, poses, can_see, on_field, bx, by, p, dt, estimate,
             seen, rel)  # fmt: skip
     update(now, dt, seen, rel, estimate, ball, velocity, last_seen, frames_seen, t)
-    views = np.empty((n, 5))
-    ages = np.empty(n)
     for i in range(n):
         x, y, h = estimate[i, 0], estimate[i, 1], estimate[i, 2]
         ex, ey = ball[i, 0], ball[i, 1]
         if teams[i] == 1:
             x, y, h, ex, ey = -x, -y, wrap_angle(h + math.pi), -ex, -ey
         views[i, 0], views[i, 1], views[i, 2], views[i, 3], views[i, 4] = x, y, h, ex, ey
-        ages[i] = now - last_seen[i]
-    return estimate, views, ages, fallen
+        views[i, 5] = now - last_seen[i]
 
 
 class FastBallTracker:
@@ -193,6 +189,13 @@ class FastBallTracker:
         self.velocity_xy = np.zeros((n, 2))
         self.seen_at = np.full(n, -math.inf)
         self.frames = np.zeros(n, dtype=np.int64)
+
+    def use(self, ball_xy, velocity_xy, seen_at, frames) -> None:  # type: ignore[no-untyped-def]
+        """Keep the state in the given arrays from now on (values carried over)."""
+        for name, a in (("ball_xy", ball_xy), ("velocity_xy", velocity_xy),
+                        ("seen_at", seen_at), ("frames", frames)):  # fmt: skip
+            a[...] = getattr(self, name)
+            setattr(self, name, a)
 
     @property
     def ball(self) -> list[tuple[float, float]]:

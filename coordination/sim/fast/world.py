@@ -15,31 +15,32 @@ STILL, TARGET, VELOCITY = 0, 1, 2  # what a robot's controller asked for (``driv
 
 
 @jit
-def state(rec, records, bodies, n):
-    """``World.state``: ``rec`` is the batch's float records (angle, x, y, vx, vy per body),
-    record ``records[j]`` belongs to body ``bodies[j]`` (robots 0..n-1, then the ball).
-    Returns (poses, velocities, ball, ball_velocity)."""
-    rows = np.empty((n + 1, 5))
+def state_into(rec, records, bodies, n, poses, velocities, ball, ball_velocity):
+    """``World.state`` into the given arrays: ``rec`` is the batch's float records (angle, x,
+    y, vx, vy per body), record ``records[j]`` belongs to body ``bodies[j]`` (robots 0..n-1,
+    then the ball)."""
     for j in range(records.size):
         k = records[j] * 5
         b = bodies[j]
-        for f in range(5):
-            rows[b, f] = rec[k + f]
-    poses = np.empty((n, 3))
-    velocities = np.empty((n, 2))
-    for i in range(n):
-        poses[i, 0] = rows[i, 1]
-        poses[i, 1] = rows[i, 2]
-        poses[i, 2] = (rows[i, 0] + math.pi) % (2.0 * math.pi) - math.pi
-        velocities[i, 0] = rows[i, 3]
-        velocities[i, 1] = rows[i, 4]
-    ball = np.empty(2)
-    ball_velocity = np.empty(2)
-    ball[0] = rows[n, 1]
-    ball[1] = rows[n, 2]
-    ball_velocity[0] = rows[n, 3]
-    ball_velocity[1] = rows[n, 4]
-    return poses, velocities, ball, ball_velocity
+        if b == n:
+            ball[0] = rec[k + 1]
+            ball[1] = rec[k + 2]
+            ball_velocity[0] = rec[k + 3]
+            ball_velocity[1] = rec[k + 4]
+            continue
+        poses[b, 0] = rec[k + 1]
+        poses[b, 1] = rec[k + 2]
+        poses[b, 2] = (rec[k] + math.pi) % (2.0 * math.pi) - math.pi
+        velocities[b, 0] = rec[k + 3]
+        velocities[b, 1] = rec[k + 4]
+
+
+@jit
+def state(rec, records, bodies, n):
+    """``World.state`` as new arrays (poses, velocities, ball, ball_velocity)."""
+    out = (np.empty((n, 3)), np.empty((n, 2)), np.empty(2), np.empty(2))
+    state_into(rec, records, bodies, n, out[0], out[1], out[2], out[3])
+    return out
 
 
 @jit
