@@ -45,8 +45,8 @@ class FastFrame:
     def __init__(self, match) -> None:  # type: ignore[no-untyped-def]
         self.m = match
         w, n = match.world, match.n
-        b = self.b = fa.Blocks(n, w._n_records)
-        self.F, self.I = b.F, b.I
+        b = self.b = fa.Blocks(n)
+        self.P, self.F, self.I = b.P, b.F, b.I
         self.fallen = np.zeros(n, dtype=np.bool_)
         self.s = b["scalars"]
         b["referee"][:] = pack_referee(match.referee)
@@ -63,11 +63,9 @@ class FastFrame:
         match.referee.penalized_until = b["penalized"]
         match.tracker = FastBallTracker(n, old._bounds, old.config)
         match.tracker.use(b["ball_xy"], b["velocity_xy"], b["seen_at"], b["frames"])
-        w._drive = b["drive"]
-        w._drive_buf.set_float_buf(w._drive)
+        self.drive_rows = np.asarray(w._drive_rows, dtype=np.int64)
         b["records"][:] = w._records
         b["bodies"][:] = w._bodies
-        b["drive_rows"][:] = w._drive_rows
         b["teams"][:] = [s.team for s in match.robots]
         self.numbers = [s.number for s in match.robots]
         match.networks = [None if net is None else FastNetwork.of(net) for net in match.networks]
@@ -120,7 +118,7 @@ class FastFrame:
 
     def _read(self) -> WorldState:
         """``World.state``, into the blocks."""
-        fa.read(self.F, self.I, self._records())
+        fa.read(self.P, self.F, self.I, self._records())
         return self.ws
 
     def _sync_on(self) -> None:
@@ -146,7 +144,7 @@ class FastFrame:
         placing = m._placements and m._placements[0].at_s <= now
         rec = self._records()
         unexpected = False
-        if placing or not fa.start(self.F, self.I, self.fallen, rec, normal, uniform, True):
+        if placing or not fa.start(self.P, self.F, self.I, self.fallen, rec, normal, uniform, True):
             ws, unexpected = m._judge(now)
             if ws is None:
                 return None
@@ -156,7 +154,7 @@ class FastFrame:
             b["velocities"][:] = ws.velocities
             b["ball"][:] = ws.ball
             b["ball_velocity"][:] = ws.ball_velocity
-            fa.start(self.F, self.I, self.fallen, rec, normal, uniform, False)
+            fa.start(self.P, self.F, self.I, self.fallen, rec, normal, uniform, False)
         self.views = self.b["views"].tolist()
         self.ages = [v[5] for v in self.views]
         return unexpected
@@ -220,5 +218,5 @@ class FastFrame:
         if kicked:
             bv = w.ball_body.velocity
             self.s[fa.S_BVX], self.s[fa.S_BVY] = bv.x, bv.y
-        fa.finish(self.F, self.I, kicked)
+        fa.finish(self.P, self.F, self.I, self.drive_rows, w._drive, kicked)
         batch.set_space_bodies(w.space, _DRIVE_FIELDS, w._drive_buf)

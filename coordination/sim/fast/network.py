@@ -86,6 +86,14 @@ def send(s, now, interval, first_due, anchor, has_sent, broken, draws, loss, bur
 
 
 @jit
+def _later(queue, i, j):
+    """Packet ``i`` leaves after packet ``j``: later arrival, or the same and sent later."""
+    if queue[i, Q_ARRIVAL] != queue[j, Q_ARRIVAL]:
+        return queue[i, Q_ARRIVAL] > queue[j, Q_ARRIVAL]
+    return queue[i, Q_ORDER] > queue[j, Q_ORDER]
+
+
+@jit
 def deliver(now, queue, size, forced_deaf, deaf_slots, deaf_starts, deaf_ends, out):
     """``Network.deliver``: the packets due by ``now`` leave the queue in (arrival, order)
     order; those for a receiver deaf at their arrival are dropped. Writes the delivered rows
@@ -100,27 +108,28 @@ def deliver(now, queue, size, forced_deaf, deaf_slots, deaf_starts, deaf_ends, o
     for a in range(1, k):  # insertion sort by (arrival, order): a handful of packets
         x = due[a]
         b = a - 1
-        while b >= 0 and (queue[due[b], Q_ARRIVAL], queue[due[b], Q_ORDER]) > (
-            queue[x, Q_ARRIVAL], queue[x, Q_ORDER]):  # fmt: skip
+        while b >= 0 and _later(queue, due[b], x):
             due[b + 1] = due[b]
             b -= 1
         due[b + 1] = x
     got = 0
     deaf_n = 0
     for a in range(k):
-        q = queue[due[a]]
-        r = int(q[Q_RECEIVER])
-        if forced_deaf[r] or in_window(r, q[Q_ARRIVAL], deaf_slots, deaf_starts, deaf_ends):
+        i = due[a]
+        r = int(queue[i, Q_RECEIVER])
+        if forced_deaf[r] or in_window(r, queue[i, Q_ARRIVAL], deaf_slots, deaf_starts,
+                                       deaf_ends):  # fmt: skip
             deaf_n += 1
             continue
-        out[got, :] = q
+        for c in range(6):
+            out[got, c] = queue[i, c]
         got += 1
     kept = 0
     oldest = -1.0
     for i in range(size):
         if queue[i, Q_ARRIVAL] > now:
-            if kept != i:
-                queue[kept, :] = queue[i]
+            for c in range(6):
+                queue[kept, c] = queue[i, c]
             if oldest < 0.0 or queue[kept, Q_PAYLOAD] < oldest:
                 oldest = queue[kept, Q_PAYLOAD]
             kept += 1
