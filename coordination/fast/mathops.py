@@ -2,7 +2,8 @@
 
 ``math.hypot`` and ``math.dist`` in CPython 3.11 do not call the C library's ``hypot``: they
 scale by a power of two, square and sum in double-length arithmetic and correct the square
-root once (``vector_norm`` in Modules/mathmodule.c), which is nearer the true value than
+root once (``vector_norm`` in Modules/mathmodule.c; below the normal range it divides by the larger
+value instead), which is nearer the true value than
 glibc's ``hypot`` and differs from it in the last bit for about one input in 170. numba's
 ``math.hypot`` is glibc's, so the compiled copies call ``hypot`` / ``dist2`` here instead.
 ``pymin`` / ``pymax`` are Python's two-argument ``min`` / ``max`` (the first argument unless
@@ -14,6 +15,10 @@ Kernels:
 - ``dist2(ax, ay, bx, by) -> float``: ``math.dist((ax, ay), (bx, by))``.
 - ``wrap_angle(a) -> float``: ``playbook.runtime.wrap_angle``.
 - ``pymin(a, b)``, ``pymax(a, b)``: ``min(a, b)``, ``max(a, b)``.
+- ``pypow(x, y) -> float``: ``x ** y`` for floats: the C library's ``pow``, as CPython calls
+  it (``x ** 2`` is not ``x * x``: glibc's ``pow`` is off by an ulp from the correctly
+  rounded square for about one input in a thousand, and LLVM would rewrite a ``pow(x, 2.0)``
+  it recognised into ``x * x``, so it is called by its other name, ``powf64``).
 """
 
 from __future__ import annotations
@@ -22,11 +27,10 @@ import math
 
 from coordination.fast import JIT_ENABLED, jit
 
-_DBL_MIN = 2.2250738585072014e-308
-
 if JIT_ENABLED:
     from llvmlite import ir
     from numba import types
+    from numba.core import cgutils
     from numba.extending import intrinsic
 
     @intrinsic
@@ -42,14 +46,43 @@ if JIT_ENABLED:
 
         return sig, codegen
 
+    @intrinsic
+    def _libm_pow(typingctx, x, y):  # type: ignore[no-untyped-def]
+        """glibc's ``pow`` under its alias ``powf64``, which LLVM does not rewrite."""
+        sig = types.float64(types.float64, types.float64)
+
+        def codegen(context, builder, signature, args):  # type: ignore[no-untyped-def]
+            d = ir.DoubleType()
+            fnty = ir.FunctionType(d, [d, d])
+            fn = cgutils.get_or_insert_function(builder.module, fnty, "powf64")
+            return builder.call(fn, args)
+
+        return sig, codegen
+
+    @jit
+    def pypow(x: float, y: float) -> float:
+        """``x ** y`` on floats (finite results; CPython raises where this gives inf/NaN)."""
+        return _libm_pow(x, y)
+
     @jit
     def _norm2(a: float, b: float, top: float) -> float:
         """CPython 3.11's ``vector_norm`` of two absolute values, ``top`` the larger."""
         _, top_e = math.frexp(top)
         if top_e < -1023:
-            # ldexp(1.0, -top_e) would overflow: make subnormals normal first (CPython
-            # recurses once; one level is all it ever takes).
-            return _DBL_MIN * _norm2_normal(a / _DBL_MIN, b / _DBL_MIN, top / _DBL_MIN)
+            # ldexp(1.0, -top_e) would overflow: CPython 3.11 divides by the largest instead.
+            csum = 1.0
+            frac = 0.0
+            x = a / top
+            x = x * x
+            old = csum
+            csum += x
+            frac += (old - csum) + x
+            x = b / top
+            x = x * x
+            old = csum
+            csum += x
+            frac += (old - csum) + x
+            return top * math.sqrt(csum - 1.0 + frac)
         return _norm2_normal(a, b, top)
 
     @jit
@@ -104,6 +137,9 @@ if JIT_ENABLED:
 
 else:
     hypot = math.hypot  # the reference itself: plain Python has no fma to mirror it with
+
+    def pypow(x: float, y: float) -> float:
+        return x**y
 
 
 @jit

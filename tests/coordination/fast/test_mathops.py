@@ -7,7 +7,7 @@ import math
 import numpy as np
 from fast_equal import check
 
-from coordination.fast.mathops import dist2, hypot, pymax, pymin, wrap_angle
+from coordination.fast.mathops import dist2, hypot, pymax, pymin, pypow, wrap_angle
 from playbook.runtime import wrap_angle as ref_wrap
 
 EDGES = [0.0, -0.0, 1.0, -1.0, 3.0, 4.0, 5e-324, 1e-310, 1e-300, 1e300, 1.7e308, math.inf,
@@ -18,6 +18,7 @@ def test_hypot_is_cpythons_on_field_sized_and_extreme_values():
     rng = np.random.default_rng(16)
     pairs = [tuple(p) for p in rng.normal(0.0, 5.0, (20000, 2))]
     pairs += [tuple(p) for p in np.exp(rng.uniform(-690.0, 700.0, (5000, 2)))]
+    pairs += [tuple(p) for p in rng.normal(0.0, 1e-310, (5000, 2))]  # subnormal
     pairs += [tuple(p) for p in rng.integers(-20, 20, (2000, 2)).astype(float) * 0.25]
     pairs += [(a, b) for a in EDGES for b in EDGES]
     for a, b in pairs:
@@ -34,3 +35,11 @@ def test_wrap_angle_min_max_are_pythons():
         for b in EDGES:
             check(lambda: min(a, b), lambda: pymin(a, b), (a, b))
             check(lambda: max(a, b), lambda: pymax(a, b), (a, b))
+
+
+def test_pow_is_cpythons():
+    rng = np.random.default_rng(18)
+    values = rng.uniform(0.05, 5.0, 20000).tolist() + np.exp(rng.uniform(-100, 100, 5000)).tolist()
+    for a in values:
+        for y in (2.0, 0.5, 3.0):
+            check(lambda: a**y, lambda: pypow(a, y), (a, y))
