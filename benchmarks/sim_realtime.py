@@ -160,6 +160,8 @@ def _play(sc, repeat: int, profile: int) -> tuple[tuple[float, float], dict]:
 _ROBOTS = (
     ("  controller (decode, brain, encode)", "coordination.sim.controller", "BrainController",
      "step"),
+    ("  controller (compiled brain)", "coordination.sim.fast.brains", "FastBrainController",
+     "step"),
     ("    brain: decide", "coordination.brain.playbook_brain", "PlaybookBrain", "decide"),
     ("    brain: send policy", "coordination.brain.playbook_brain", "PlaybookBrain",
      "should_send"),

@@ -69,6 +69,7 @@ class FastFrame:
         b["teams"][:] = [s.team for s in match.robots]
         self.numbers = [s.number for s in match.robots]
         match.networks = [None if net is None else FastNetwork.of(net) for net in match.networks]
+        self.timelines = [bool(t.loss_changes) for t in match.scenario.teams]
         self.slots = [
             None if net is None else net.slot[s.number]
             for s, net in ((s, match.networks[s.team]) for s in match.robots)
@@ -91,7 +92,7 @@ class FastFrame:
         state_now = m.referee.state
         dt = m.decision_dt
         m._estimate = self.b["estimate"]
-        inbox = m._deliver(now)
+        inbox = self._deliver(now)
         kicked = self._decide(now, state_now, unexpected, inbox)
         self._drive(kicked)
         world = m.world
@@ -158,6 +159,24 @@ class FastFrame:
         self.views = self.b["views"].tolist()
         self.ages = [v[5] for v in self.views]
         return unexpected
+
+    def _deliver(self, now: float) -> dict[int, list[bytes]]:
+        """``Match._deliver`` on ``FastNetwork.arrivals`` (a team without scheduled loss
+        changes has no timeline to look at)."""
+        m = self.m
+        inbox: dict[int, list[bytes]] = {}
+        m._delivered = delivered = []
+        m._sent = []
+        index = m._index
+        for t, net in enumerate(m.networks):
+            if net is None:
+                continue
+            if self.timelines[t]:
+                m._timeline(t, net, now)
+            for receiver, sender, payload, _ in net.arrivals(now):
+                inbox.setdefault(index[(t, receiver)], []).append(payload)
+                delivered.append((t, sender, receiver))
+        return inbox
 
     def _decide(self, now, state_now, unexpected, inbox) -> bool:
         """``Match._decide`` up to the walk: every robot's controller in turn, the sends in
