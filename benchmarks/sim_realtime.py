@@ -77,10 +77,12 @@ def main(argv: list[str] | None = None) -> int:
         with reference_path():
             _phases(sc, REFERENCE_PHASES)
     if not args.no_cold:
-        cold, cached = _cold(args.scenario)
+        cold, cached, modules = _cold(args.scenario)
         print(f"first run in a fresh process ({COLD_SECONDS:g} s match, CPU): {cold:.2f} s with "
               f"an empty numba cache, {cached:.2f} s with the cache on disk; cold compile "
               f"cost {cold - cached:.2f} s")  # fmt: skip
+        print("  compiling, by module (wall s): "
+              + ", ".join(f"{name} {s:.1f}" for name, s in modules))  # fmt: skip
     if not args.no_reference:
         from coordination.sim.reference import reference_path
 
@@ -96,21 +98,36 @@ def main(argv: list[str] | None = None) -> int:
 
 COLD_SECONDS = 20.0  # INITIAL, READY, SET and some PLAYING: every kernel is called
 _COLD = """
-import sys, time
+import collections, json, sys, time
+from numba.core import event
 from coordination.sim import scenario
 from coordination.sim.match import Match
 sc = scenario.load(sys.argv[1]).with_minutes(float(sys.argv[2]) / 60.0)
-t0 = time.process_time()
-match = Match(sc)
-match.reset()
-match.run()
-print(time.process_time() - t0)
+by_module = collections.Counter()
+with event.install_recorder("numba:compile") as rec:
+    t0 = time.process_time()
+    match = Match(sc)
+    match.reset()
+    match.run()
+    cpu = time.process_time() - t0
+depth, began = 0, 0.0
+for ts, e in rec.buffer:  # the outermost compilations hold the nested ones
+    if e.is_start:
+        depth += 1
+        began = ts if depth == 1 else began
+    else:
+        depth -= 1
+        if depth == 0:
+            by_module[e.data["dispatcher"].py_func.__module__] += ts - began
+print(json.dumps([cpu, by_module.most_common()]))
 """
 
 
-def _cold(path: str) -> tuple[float, float]:
+def _cold(path: str) -> tuple[float, float, list]:
     """CPU seconds of a short match in a fresh process, first with an empty numba cache
-    (every kernel compiled), then with the cache that run left on disk."""
+    (every kernel compiled), then with the cache that run left on disk; and the first run's
+    compile time (wall) by module of the compiled functions."""
+    import json
     import os
     import subprocess
     import tempfile
@@ -123,8 +140,8 @@ def _cold(path: str) -> tuple[float, float]:
                 [sys.executable, "-c", _COLD, path, str(COLD_SECONDS)], env=env, cwd=REPO,
                 check=True, capture_output=True, text=True,
             )  # fmt: skip
-            out.append(float(done.stdout.split()[-1]))
-    return out[0], out[1]
+            out.append(json.loads(done.stdout.splitlines()[-1]))
+    return out[0][0], out[1][0], out[0][1]
 
 
 def _comparable(report: dict) -> dict:
@@ -182,7 +199,7 @@ FAST = "coordination.sim.fast.frame"
 PHASES = (
     ("world read, referee check, perception", FAST, "FastFrame", "_judge"),
     ("  referee (acting frames)", "coordination.sim.match", "Match", "_judge"),
-    ("network delivery", "coordination.sim.match", "Match", "_deliver"),
+    ("network delivery", FAST, "FastFrame", "_deliver"),
     ("robots (controllers, sending)", FAST, "FastFrame", "_decide"),
     *_ROBOTS,
     ("walk and drive", FAST, "FastFrame", "_drive"),
