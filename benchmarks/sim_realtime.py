@@ -21,8 +21,9 @@ predicted whole by ``coordination.teammates.predict`` every frame), in the same 
 the ratio of the CPU times printed (``--no-reference`` skips it). The fast path compiles its
 kernels with numba (``coordination.fast.jit``, cached on disk): the figures above are warm,
 and the cold cost is measured beside them by playing a 20 s match in a fresh process with an
-empty numba cache (``NUMBA_CACHE_DIR`` a new directory), then again with that cache
-(``--no-cold`` skips it). ``--reference-phases`` times the phases on the reference path too.
+empty numba cache (``NUMBA_CACHE_DIR`` a new directory), then again with that cache, once
+with every kernel and once with the simulator's alone (the compiled brain off; ``--no-cold``
+skips both). ``--reference-phases`` times the phases on the reference path too.
 Last, the peak resident memory of the process.
 """
 
@@ -77,12 +78,11 @@ def main(argv: list[str] | None = None) -> int:
         with reference_path():
             _phases(sc, REFERENCE_PHASES)
     if not args.no_cold:
-        cold, cached, modules = _cold(args.scenario)
-        print(f"first run in a fresh process ({COLD_SECONDS:g} s match, CPU): {cold:.2f} s with "
-              f"an empty numba cache, {cached:.2f} s with the cache on disk; cold compile "
-              f"cost {cold - cached:.2f} s")  # fmt: skip
-        print("  compiling, by module (wall s): "
-              + ", ".join(f"{name} {s:.1f}" for name, s in modules))  # fmt: skip
+        for what, label in (("all", "every kernel"), ("simulator", "the simulator's alone")):
+            cold, cached = _cold(args.scenario, what)
+            print(f"first run in a fresh process ({COLD_SECONDS:g} s match, CPU, {label}): "
+                  f"{cold:.2f} s with an empty numba cache, {cached:.2f} s with the cache on "
+                  f"disk; cold compile cost {cold - cached:.2f} s")  # fmt: skip
     if not args.no_reference:
         from coordination.sim.reference import reference_path
 
@@ -98,36 +98,28 @@ def main(argv: list[str] | None = None) -> int:
 
 COLD_SECONDS = 20.0  # INITIAL, READY, SET and some PLAYING: every kernel is called
 _COLD = """
-import collections, json, sys, time
-from numba.core import event
+import sys, time
+if sys.argv[3] == "simulator":  # the compiled brain off: the simulator's own kernels only
+    try:
+        import coordination.sim.fast.brains as brains
+        brains.ENABLED = False
+    except ImportError:
+        pass
 from coordination.sim import scenario
 from coordination.sim.match import Match
 sc = scenario.load(sys.argv[1]).with_minutes(float(sys.argv[2]) / 60.0)
-by_module = collections.Counter()
-with event.install_recorder("numba:compile") as rec:
-    t0 = time.process_time()
-    match = Match(sc)
-    match.reset()
-    match.run()
-    cpu = time.process_time() - t0
-depth, began = 0, 0.0
-for ts, e in rec.buffer:  # the outermost compilations hold the nested ones
-    if e.is_start:
-        depth += 1
-        began = ts if depth == 1 else began
-    else:
-        depth -= 1
-        if depth == 0:
-            by_module[e.data["dispatcher"].py_func.__module__] += ts - began
-print(json.dumps([cpu, by_module.most_common()]))
+t0 = time.process_time()
+match = Match(sc)
+match.reset()
+match.run()
+print(time.process_time() - t0)
 """
 
 
-def _cold(path: str) -> tuple[float, float, list]:
+def _cold(path: str, what: str = "all") -> tuple[float, float]:
     """CPU seconds of a short match in a fresh process, first with an empty numba cache
-    (every kernel compiled), then with the cache that run left on disk; and the first run's
-    compile time (wall) by module of the compiled functions."""
-    import json
+    (every kernel compiled), then with the cache that run left on disk. ``what``: "all", or
+    "simulator" for the simulator's kernels alone (the compiled brain off)."""
     import os
     import subprocess
     import tempfile
@@ -137,11 +129,11 @@ def _cold(path: str) -> tuple[float, float, list]:
         env = dict(os.environ, NUMBA_CACHE_DIR=cache)
         for _ in range(2):
             done = subprocess.run(
-                [sys.executable, "-c", _COLD, path, str(COLD_SECONDS)], env=env, cwd=REPO,
-                check=True, capture_output=True, text=True,
+                [sys.executable, "-c", _COLD, path, str(COLD_SECONDS), what], env=env,
+                cwd=REPO, check=True, capture_output=True, text=True,
             )  # fmt: skip
-            out.append(json.loads(done.stdout.splitlines()[-1]))
-    return out[0][0], out[1][0], out[0][1]
+            out.append(float(done.stdout.split()[-1]))
+    return out[0], out[1]
 
 
 def _comparable(report: dict) -> dict:

@@ -75,30 +75,47 @@ class Blocks:
 
 
 @jit
-def _f(fl, ix, k, cols):
-    at = ix[HEAD + k]
-    return fl[at : at + ix[0], :cols]
-
-
-@jit
-def _p(pl, ix, k, size):
-    at = ix[HEAD + k]
-    return pl[at : at + size]
-
-
-@jit
-def _i(ix, k, size):
-    at = ix[HEAD + k]
-    return ix[at : at + size]
+def _blocks(pl, fl, ix):
+    """Every block as its view, in ``_BLOCKS`` order (one function: a helper per block kind
+    would be compiled again for every block index, numba typing constants as literals)."""
+    n = ix[0]
+    o = ix[HEAD : HEAD + B_MODE + 1]
+    return (
+        pl[o[B_SCALARS] : o[B_SCALARS] + 10],
+        pl[o[B_REFEREE] : o[B_REFEREE] + R_BOX_LIMIT + 1],
+        pl[o[B_PERCEPTION] : o[B_PERCEPTION] + P_SIGMA_TH + 1],
+        pl[o[B_TRACKER] : o[B_TRACKER] + T_HY + 1],
+        pl[o[B_WALK] : o[B_WALK] + W_ARRIVE_RAD + 1],
+        pl[o[B_PENALIZED] : o[B_PENALIZED] + n],
+        pl[o[B_SEEN_AT] : o[B_SEEN_AT] + n],
+        pl[o[B_FALLEN_UNTIL] : o[B_FALLEN_UNTIL] + n],
+        pl[o[B_BUSY_UNTIL] : o[B_BUSY_UNTIL] + n],
+        pl[o[B_BALL] : o[B_BALL] + 2],
+        pl[o[B_BALL_VELOCITY] : o[B_BALL_VELOCITY] + 2],
+        fl[o[B_POSE_ERROR] : o[B_POSE_ERROR] + n, :3],
+        fl[o[B_BALL_XY] : o[B_BALL_XY] + n, :2],
+        fl[o[B_VELOCITY_XY] : o[B_VELOCITY_XY] + n, :2],
+        fl[o[B_COMMAND] : o[B_COMMAND] + n, :3],
+        fl[o[B_ASKED] : o[B_ASKED] + n, :3],
+        fl[o[B_POSES] : o[B_POSES] + n, :3],
+        fl[o[B_VELOCITIES] : o[B_VELOCITIES] + n, :2],
+        fl[o[B_ESTIMATE] : o[B_ESTIMATE] + n, :3],
+        fl[o[B_VIEWS] : o[B_VIEWS] + n, :6],
+        ix[o[B_RECORDS] : o[B_RECORDS] + n + 1],
+        ix[o[B_BODIES] : o[B_BODIES] + n + 1],
+        ix[o[B_TEAMS] : o[B_TEAMS] + n],
+        ix[o[B_ON] : o[B_ON] + n],
+        ix[o[B_FRAMES] : o[B_FRAMES] + n],
+        ix[o[B_MODE] : o[B_MODE] + n],
+    )
 
 
 @jit
 def read(pl, fl, ix, rec):
     """``World.state`` from the batch records ``rec`` into the blocks."""
-    n = ix[0]
-    state_into(rec, _i(ix, B_RECORDS, n + 1), _i(ix, B_BODIES, n + 1), n, _f(fl, ix, B_POSES, 3),
-               _f(fl, ix, B_VELOCITIES, 2), _p(pl, ix, B_BALL, 2),
-               _p(pl, ix, B_BALL_VELOCITY, 2))  # fmt: skip
+    b = _blocks(pl, fl, ix)
+    state_into(rec, b[B_RECORDS], b[B_BODIES], ix[0], b[B_POSES], b[B_VELOCITIES], b[B_BALL],
+               b[B_BALL_VELOCITY])  # fmt: skip
 
 
 @jit
@@ -108,24 +125,19 @@ def start(pl, fl, ix, fallen, rec, normal, uniform, from_records):
     without ``from_records``: the world state is in its blocks already, the referee has
     acted), perception, the ball filters and the robots' views (``fallen``: who has fallen).
     Returns whether it was quiet."""
-    n = ix[0]
-    s = _p(pl, ix, B_SCALARS, 10)
-    poses = _f(fl, ix, B_POSES, 3)
-    ball = _p(pl, ix, B_BALL, 2)
-    on = _i(ix, B_ON, n)
-    teams = _i(ix, B_TEAMS, n)
+    b = _blocks(pl, fl, ix)
+    s, poses, ball, on, teams = b[B_SCALARS], b[B_POSES], b[B_BALL], b[B_ON], b[B_TEAMS]
     if from_records:
-        read(pl, fl, ix, rec)
+        state_into(rec, b[B_RECORDS], b[B_BODIES], ix[0], poses, b[B_VELOCITIES], ball,
+                   b[B_BALL_VELOCITY])  # fmt: skip
         if not quiet(s[S_NOW], s[S_CODE], s[S_SINCE], s[S_PENDING], s[S_ILL0], s[S_ILL1],
-                     _p(pl, ix, B_REFEREE, R_BOX_LIMIT + 1), ball[0], ball[1], poses, on,
-                     _p(pl, ix, B_PENALIZED, n), teams):  # fmt: skip
+                     b[B_REFEREE], ball[0], ball[1], poses, on, b[B_PENALIZED],
+                     teams):  # fmt: skip
             return False
-    perceive_into(s[S_NOW], s[S_DT], s[S_WORLD_TIME], poses, _p(pl, ix, B_FALLEN_UNTIL, n), on,
-                  ball[0], ball[1], _f(fl, ix, B_POSE_ERROR, 3), normal, uniform,
-                  _p(pl, ix, B_PERCEPTION, P_SIGMA_TH + 1), _f(fl, ix, B_BALL_XY, 2),
-                  _f(fl, ix, B_VELOCITY_XY, 2), _p(pl, ix, B_SEEN_AT, n), _i(ix, B_FRAMES, n),
-                  _p(pl, ix, B_TRACKER, T_HY + 1), teams, _f(fl, ix, B_ESTIMATE, 3),
-                  _f(fl, ix, B_VIEWS, 6), fallen)  # fmt: skip
+    perceive_into(s[S_NOW], s[S_DT], s[S_WORLD_TIME], poses, b[B_FALLEN_UNTIL], on, ball[0],
+                  ball[1], b[B_POSE_ERROR], normal, uniform, b[B_PERCEPTION], b[B_BALL_XY],
+                  b[B_VELOCITY_XY], b[B_SEEN_AT], b[B_FRAMES], b[B_TRACKER], teams,
+                  b[B_ESTIMATE], b[B_VIEWS], fallen)  # fmt: skip
     return True
 
 
@@ -134,13 +146,10 @@ def finish(pl, fl, ix, drive_rows, out, kicked):
     """``Match._walk`` and ``World.drive`` for every robot (``drive``) over the blocks, the
     batch records into ``out`` by ``drive_rows``. The ball's velocity is the one read at the
     start of the frame unless ``kicked`` (then the scalars hold the body's)."""
-    n = ix[0]
-    s = _p(pl, ix, B_SCALARS, 10)
+    b = _blocks(pl, fl, ix)
+    s = b[B_SCALARS]
     if not kicked:
-        bv = _p(pl, ix, B_BALL_VELOCITY, 2)
-        s[S_BVX], s[S_BVY] = bv[0], bv[1]
-    drive(_i(ix, B_MODE, n), _f(fl, ix, B_ASKED, 3), _f(fl, ix, B_ESTIMATE, 3),
-          _i(ix, B_TEAMS, n), _f(fl, ix, B_COMMAND, 3), _p(pl, ix, B_FALLEN_UNTIL, n),
-          _p(pl, ix, B_BUSY_UNTIL, n), _i(ix, B_ON, n), s[S_WORLD_TIME],
-          _p(pl, ix, B_WALK, W_ARRIVE_RAD + 1), s[S_DT], _f(fl, ix, B_POSES, 3), s[S_BVX],
+        s[S_BVX], s[S_BVY] = b[B_BALL_VELOCITY][0], b[B_BALL_VELOCITY][1]
+    drive(b[B_MODE], b[B_ASKED], b[B_ESTIMATE], b[B_TEAMS], b[B_COMMAND], b[B_FALLEN_UNTIL],
+          b[B_BUSY_UNTIL], b[B_ON], s[S_WORLD_TIME], b[B_WALK], s[S_DT], b[B_POSES], s[S_BVX],
           s[S_BVY], drive_rows, out)  # fmt: skip
