@@ -171,6 +171,8 @@ _ROBOTS = (
      "step"),
     ("  controller (compiled brain)", "coordination.sim.fast.brains", "FastBrainController",
      "step"),
+    ("  team of compiled brains, one call", "coordination.sim.fast.brains", "TeamBank",
+     "decide"),
     ("    brain: decide", "coordination.brain.playbook_brain", "PlaybookBrain", "decide"),
     ("    brain: send policy", "coordination.brain.playbook_brain", "PlaybookBrain",
      "should_send"),

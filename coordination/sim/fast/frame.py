@@ -35,6 +35,17 @@ from coordination.sim.world import _DRIVE_FIELDS, _STATE_FIELDS, WorldState
 _TALKING_STATES = frozenset(("READY", "SET", "PLAYING"))  # as Match's
 
 
+class _Frame:
+    """What one frame's robots share while they decide."""
+
+    def __init__(self, now: float, talking: bool, frames: list, fallen: list, inbox: dict):
+        self.now, self.talking, self.frames, self.fallen, self.inbox = (
+            now, talking, frames, fallen, inbox)  # fmt: skip
+        self.due: list[list[bool] | None] = [None, None]
+        self.left = [0.0, 0.0]
+        self.kicks: list[int] = []
+
+
 class FastFrame:
     """Plays ``match``'s frames. Made in ``Match.reset`` before the referee's first actions:
     it moves the per-robot state of the world (commands, fallen and busy clocks), the
@@ -70,12 +81,22 @@ class FastFrame:
         self.numbers = [s.number for s in match.robots]
         match.networks = [None if net is None else FastNetwork.of(net) for net in match.networks]
         self.timelines = [bool(t.loss_changes) for t in match.scenario.teams]
+        self.team_rows = [[i for i, s in enumerate(match.robots) if s.team == t] for t in (0, 1)]
+        self.banks = [self._bank_of(rows) for rows in self.team_rows]
         self.slots = [
             None if net is None else net.slot[s.number]
             for s, net in ((s, match.networks[s.team]) for s in match.robots)
         ]
         self.ws = WorldState(b["poses"], b["velocities"], b["ball"], b["ball_velocity"])
         self._on_key: tuple[bool, ...] | None = None
+
+    def _bank_of(self, rows: list[int]):  # type: ignore[no-untyped-def]
+        """The one ``TeamBank`` every controller of ``rows`` belongs to, or None."""
+        banks = {id(b): b for b in (getattr(self.m.controllers[i], "bank", None) for i in rows)}
+        if len(banks) != 1:
+            return None
+        (bank,) = banks.values()
+        return bank
 
     def step(self) -> bool:
         """``Match.step`` after its checks."""
@@ -179,57 +200,90 @@ class FastFrame:
         return inbox
 
     def _decide(self, now, state_now, unexpected, inbox) -> bool:
-        """``Match._decide`` up to the walk: every robot's controller in turn, the sends in
-        the same order; the walk targets go to the blocks, the kicks after the loop (in robot
-        order: nothing in the loop reads what a kick changes). Returns whether a kick
-        happened."""
+        """``Match._decide`` up to the walk: every robot's controller in robot order, the
+        sends in the same order; the walk targets go to the blocks, the kicks after the loop
+        (in robot order: nothing in the loop reads what a kick changes). A team whose robots
+        are all compiled brains of one bank (``coordination.sim.fast.brains.TeamBank``)
+        decides in one call. Returns whether a kick happened."""
         m = self.m
         games = m._games(now, state_now, unexpected)
         talking = state_now in _TALKING_STATES
-        world = m.world
-        on_field = world.on_field
-        frames_seen = self.b["frames"].tolist()
-        fallen = self.fallen.tolist()
-        views = self.views
-        decisions, networks, sent = m.decisions, m.networks, m._sent
-        robots, numbers, slots = m.robots, self.numbers, self.slots
-        mode, asked = self.b["mode"], self.b["asked"]
-        due = [None if net is None or not talking else net.due_now(now).tolist()
-               for net in networks]  # fmt: skip
-        left = [0.0 if net is None else net.budget_left for net in networks]
-        kicks = []
-        for i, controller in enumerate(m.controllers):
-            if not on_field[i]:
-                decisions[i] = None
-                mode[i] = STILL
+        on_field = m.world.on_field
+        frame = _Frame(now, talking, self.b["frames"].tolist(), self.fallen.tolist(), inbox)
+        for team, net in enumerate(m.networks):
+            frame.due[team] = None if net is None or not talking else net.due_now(now).tolist()
+            frame.left[team] = 0.0 if net is None else net.budget_left
+        decisions, mode = m.decisions, self.b["mode"]
+        for team, rows in enumerate(self.team_rows):
+            on = []
+            for i in rows:
+                if on_field[i]:
+                    on.append(i)
+                else:
+                    decisions[i] = None
+                    mode[i] = STILL
+            if not on:
                 continue
-            team, number = robots[i].team, numbers[i]
-            x, y, h, bx, by, age = views[i]
-            p = Perceived((x, y, h), (bx, by), age, frames_seen[i], fallen[i])
-            net = networks[team]
-            may_send = talking and net is not None and due[team][slots[i]] and left[team] > 0
-            out = controller.step(Inputs(p, tuple(inbox.get(i, ())), games[team], may_send))
-            decisions[i] = out.decision
-            if out.velocity is not None:
-                mode[i] = VELOCITY
-                asked[i] = out.velocity
-            elif out.target is None:
-                mode[i] = STILL
+            bank = self.banks[team]
+            if bank is None:
+                self._each(team, on, games[team], frame)
             else:
-                mode[i] = TARGET
-                asked[i] = out.target
-            if out.kick:
-                kicks.append(i)
-            if may_send and out.message is not None:
-                net.transmit(number, now, out.message)
-                left[team] -= 1
-                sent.append((team, number))
+                self._bank(team, bank, on, games[team], frame)
         kicked = False
-        for i in kicks:
-            if world.kick(i):
+        for i in frame.kicks:
+            if m.world.kick(i):
                 m.kicks += 1
                 kicked = True
         return kicked
+
+    def _each(self, team: int, on: list[int], game, frame: _Frame) -> None:
+        """The robots ``on`` of ``team``, one controller step each."""
+        m = self.m
+        controllers, views, slots, due = m.controllers, self.views, self.slots, frame.due[team]
+        net = m.networks[team]
+        for i in on:
+            x, y, h, bx, by, age = views[i]
+            p = Perceived((x, y, h), (bx, by), age, frame.frames[i], frame.fallen[i])
+            may_send = frame.talking and net is not None and due[slots[i]] and frame.left[team] > 0
+            out = controllers[i].step(Inputs(p, tuple(frame.inbox.get(i, ())), game, may_send))
+            self._act(i, team, out, may_send, frame)
+
+    def _bank(self, team: int, bank, on: list[int], game, frame: _Frame) -> None:
+        """The robots ``on`` of ``team``, all compiled brains of ``bank``, in one call (it
+        answers what each controller's ``step`` would, in robot order)."""
+        m = self.m
+        controllers, views, slots = m.controllers, self.views, self.slots
+        due = frame.due[team]
+        outs, _ = bank.decide(
+            [controllers[i].slot for i in on], [views[i] for i in on],
+            [frame.frames[i] for i in on], [frame.fallen[i] for i in on], game,
+            [tuple(frame.inbox.get(i, ())) for i in on],
+            [False] * len(on) if due is None else [due[slots[i]] for i in on],
+            frame.left[team], frame.talking,
+        )  # fmt: skip
+        for i, out in zip(on, outs, strict=True):
+            self._act(i, team, out, out.message is not None, frame)
+
+    def _act(self, i: int, team: int, out, may_send: bool, frame: _Frame) -> None:
+        """Robot ``i``'s output: its decision, its walk target, its kick, its packet."""
+        m = self.m
+        m.decisions[i] = out.decision
+        mode = self.b["mode"]
+        if out.velocity is not None:
+            mode[i] = VELOCITY
+            self.b["asked"][i] = out.velocity
+        elif out.target is None:
+            mode[i] = STILL
+        else:
+            mode[i] = TARGET
+            self.b["asked"][i] = out.target
+        if out.kick:
+            frame.kicks.append(i)
+        if may_send and out.message is not None:
+            number = self.numbers[i]
+            m.networks[team].transmit(number, frame.now, out.message)
+            frame.left[team] -= 1
+            m._sent.append((team, number))
 
     def _drive(self, kicked: bool) -> None:
         """``Match._walk`` and ``World.drive`` for every robot in one call."""
