@@ -10,8 +10,7 @@ where it acts, the metrics' role and formation names, and pymunk itself.
 A match reset while ``coordination.sim.fast.ENABLED`` holds (the default) plays on this
 path; the reference path (``coordination.sim.reference.reference_path``) plays ``Match``'s
 own methods. tests/coordination/sim/test_reference_equality.py holds the two to the same
-frames. One difference no frame shows: on the final whistle's instant the perception
-generator has drawn its frame's numbers (the reference stops before perceiving).
+frames.
 """
 
 from __future__ import annotations
@@ -155,6 +154,9 @@ class FastFrame:
         the world read and perception. Returns whether the ball went out or a robot was
         penalised (None once FINISHED)."""
         m = self.m
+        if now >= m.referee.match_seconds:  # the final whistle: no frame is played
+            m._judge(now)
+            return None
         s = self.s
         s[fa.S_NOW], s[fa.S_DT], s[fa.S_WORLD_TIME] = now, m.decision_dt, m.world.time
         s[fa.S_CODE : fa.S_ILL1 + 1] = quiet_inputs(m.referee)

@@ -49,6 +49,9 @@ def _frames(sc, knobs, controllers=None):
         knobs(match)
         snap = match.snapshot()
         out.append((tuple(match.decisions), snap, match.kicks, match.world.falls))
+    gens = [match.world._rng, match.perception._rng, match.referee._rng]
+    gens += [net._rng for net in match.networks if net is not None]
+    out.append([str(g.bit_generator.state) for g in gens])  # every draw made, none more
     return out, match.report()
 
 
@@ -76,6 +79,7 @@ def test_the_fast_frame_is_the_reference_through_every_event(velocity):
     with reference_path():
         ref, ref_report = _frames(sc, _knobs, controllers)
     assert len(fast) == len(ref) > 500
+    assert fast[-1] == ref[-1]  # the generators end where the reference's do
     for k, (a, b) in enumerate(zip(fast, ref, strict=True)):
         assert a == b, f"frame {k}"
     wall = ("wall_seconds", "realtime_factor")
