@@ -30,6 +30,8 @@ from typing import IO
 
 import numpy as np
 
+import coordination.sim.fast as sim_fast
+import coordination.sim.fast.frame as fast_frame
 from coordination.brain import Decision, GameInfo, Perceived, PlaybookBrain
 from coordination.sim.controller import (
     BrainController,
@@ -145,6 +147,7 @@ class Match:
         self._on_key: tuple[bool, ...] | None = None
         self._active_pair: tuple[frozenset[int], frozenset[int]] = (frozenset(), frozenset())
         self.kicks = 0
+        self._fast = fast_frame.FastFrame(self) if sim_fast.ENABLED else None  # fast frames
         self._apply(self.referee.start())
         self._state = self.world.state()
         self._estimate = [tuple(p) for p in self._state.poses.tolist()]
@@ -259,6 +262,8 @@ class Match:
             raise RuntimeError("call reset() before step()")
         if self.done:
             return True
+        if self._fast is not None:
+            return self._fast.step()
         t0 = time.perf_counter()
         now = self.frame * self.decision_dt
         self.time = now

@@ -1,0 +1,297 @@
+"""``Match.step`` restructured for speed: one decision frame with every body read once into
+arrays, two compiled calls (``coordination.sim.fast.arrays.start``: world read, referee's
+quiet check, perception, ball filters and the robots' views; ``finish``: walk and drive)
+around the robots' controllers, the velocities written back in one batch, the same pymunk
+calls in the same order as the reference, and the random numbers drawn by the reference's
+generator calls in its order. What stays Python: the controllers (a robot's brain is
+whatever the match hosts), the network's queue of packets (bytes), the referee on the frames
+where it acts, the metrics' role and formation names, and pymunk itself.
+
+A match reset while ``coordination.sim.fast.ENABLED`` holds (the default) plays on this
+path; the reference path (``coordination.sim.reference.reference_path``) plays ``Match``'s
+own methods. tests/coordination/sim/test_reference_equality.py holds the two to the same
+frames.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import pymunk.batch as batch
+
+from coordination.brain import Perceived
+from coordination.sim.controller import Inputs
+from coordination.sim.fast import arrays as fa
+from coordination.sim.fast.network import FastNetwork
+from coordination.sim.fast.perception import FastBallTracker, pack_perception, pack_tracker
+from coordination.sim.fast.referee import pack_referee, quiet_inputs
+from coordination.sim.fast.walk import pack_walk
+from coordination.sim.fast.world import STILL, TARGET, VELOCITY
+from coordination.sim.referee import PLAYING
+from coordination.sim.world import _DRIVE_FIELDS, _STATE_FIELDS, WorldState
+
+_TALKING_STATES = frozenset(("READY", "SET", "PLAYING"))  # as Match's
+
+
+class _Frame:
+    """What one frame's robots share while they decide."""
+
+    def __init__(self, now: float, talking: bool, frames: list, fallen: list, inbox: dict):
+        self.now, self.talking, self.frames, self.fallen, self.inbox = (
+            now, talking, frames, fallen, inbox)  # fmt: skip
+        self.due: list[list[bool] | None] = [None, None]
+        self.left = [0.0, 0.0]
+        self.kicks: list[int] = []
+
+
+class FastFrame:
+    """Plays ``match``'s frames. Made in ``Match.reset`` before the referee's first actions:
+    it moves the per-robot state of the world (commands, fallen and busy clocks), the
+    perception (pose errors), the referee (penalty clocks) and a ``FastBallTracker`` into
+    the blocks of ``coordination.sim.fast.arrays.Blocks``; their own methods keep writing
+    them there."""
+
+    def __init__(self, match) -> None:  # type: ignore[no-untyped-def]
+        self.m = match
+        w, n = match.world, match.n
+        b = self.b = fa.Blocks(n)
+        self.P, self.F, self.I = b.P, b.F, b.I
+        self.fallen = np.zeros(n, dtype=np.bool_)
+        self.s = b["scalars"]
+        b["referee"][:] = pack_referee(match.referee)
+        b["perception"][:] = pack_perception(match.perception.config)
+        old = match.tracker
+        b["tracker"][:] = pack_tracker(old.config, old._bounds)
+        b["walk"][:] = pack_walk(w.limits)
+        for name in ("command", "fallen_until", "busy_until"):
+            b[name][:] = getattr(w, name)
+            setattr(w, name, b[name])
+        b["pose_error"][:] = match.perception.pose_error
+        match.perception.pose_error = b["pose_error"]
+        b["penalized"][:] = match.referee.penalized_until
+        match.referee.penalized_until = b["penalized"]
+        match.tracker = FastBallTracker(n, old._bounds, old.config)
+        match.tracker.use(b["ball_xy"], b["velocity_xy"], b["seen_at"], b["frames"])
+        self.drive_rows = np.asarray(w._drive_rows, dtype=np.int64)
+        b["records"][:] = w._records
+        b["bodies"][:] = w._bodies
+        b["teams"][:] = [s.team for s in match.robots]
+        self.numbers = [s.number for s in match.robots]
+        match.networks = [None if net is None else FastNetwork.of(net) for net in match.networks]
+        self.timelines = [bool(t.loss_changes) for t in match.scenario.teams]
+        self.team_rows = [[i for i, s in enumerate(match.robots) if s.team == t] for t in (0, 1)]
+        self.banks = [self._bank_of(rows) for rows in self.team_rows]
+        self.slots = [
+            None if net is None else net.slot[s.number]
+            for s, net in ((s, match.networks[s.team]) for s in match.robots)
+        ]
+        self.ws = WorldState(b["poses"], b["velocities"], b["ball"], b["ball_velocity"])
+        self._on_key: tuple[bool, ...] | None = None
+
+    def _bank_of(self, rows: list[int]):  # type: ignore[no-untyped-def]
+        """The one ``TeamBank`` every controller of ``rows`` belongs to, or None."""
+        banks = {id(b): b for b in (getattr(self.m.controllers[i], "bank", None) for i in rows)}
+        if len(banks) != 1:
+            return None
+        (bank,) = banks.values()
+        return bank
+
+    def step(self) -> bool:
+        """``Match.step`` after its checks."""
+        m = self.m
+        t0 = time.perf_counter()
+        now = m.frame * m.decision_dt
+        m.time = now
+        unexpected = self._judge(now)
+        if unexpected is None:
+            m._state = self._read()
+            m.done = True
+            m._wall += time.perf_counter() - t0
+            return True
+        state_now = m.referee.state
+        dt = m.decision_dt
+        m._estimate = self.b["estimate"]
+        inbox = self._deliver(now)
+        kicked = self._decide(now, state_now, unexpected, inbox)
+        self._drive(kicked)
+        world = m.world
+        for _ in range(m.physics_substeps):
+            world.step(m.physics_dt)
+        ws = self.ws
+        if state_now == PLAYING:
+            m.metrics.frame(dt, m.decisions, self.ages, ws.poses, m._backup_xy)
+        else:
+            m.metrics.not_playing()
+        m._state = ws
+        if m.replay is not None:
+            m.replay.add(m.snapshot())
+        m.frame += 1
+        m._wall += time.perf_counter() - t0
+        return False
+
+    def _records(self) -> np.ndarray:
+        w = self.m.world
+        buf = w._read_buf
+        buf.clear()
+        batch.get_space_bodies(w.space, _STATE_FIELDS, buf)
+        return np.frombuffer(buf.float_buf(), dtype=np.float64)
+
+    def _read(self) -> WorldState:
+        """``World.state``, into the blocks."""
+        fa.read(self.P, self.F, self.I, self._records())
+        return self.ws
+
+    def _sync_on(self) -> None:
+        key = tuple(self.m.world.on_field)
+        if key != self._on_key:  # who is on the field changes only now and then
+            self._on_key = key
+            self.b["on"][:] = key
+
+    def _judge(self, now: float) -> bool | None:
+        """``Match._judge`` and ``Match._perceive``: the compiled frame start; on a frame
+        where the referee or a ball placement acts, the reference's own ``_judge`` between
+        the world read and perception. Returns whether the ball went out or a robot was
+        penalised (None once FINISHED)."""
+        m = self.m
+        if now >= m.referee.match_seconds:  # the final whistle: no frame is played
+            m._judge(now)
+            return None
+        s = self.s
+        s[fa.S_NOW], s[fa.S_DT], s[fa.S_WORLD_TIME] = now, m.decision_dt, m.world.time
+        s[fa.S_CODE : fa.S_ILL1 + 1] = quiet_inputs(m.referee)
+        self._sync_on()
+        rng = m.perception._rng
+        n = m.n
+        normal = rng.normal(0.0, 1.0, (n, 3))
+        uniform = rng.random((n, 3))
+        placing = m._placements and m._placements[0].at_s <= now
+        rec = self._records()
+        unexpected = False
+        if placing or not fa.start(self.P, self.F, self.I, self.fallen, rec, normal, uniform, True):
+            ws, unexpected = m._judge(now)
+            if ws is None:
+                return None
+            self._sync_on()
+            b = self.b
+            b["poses"][:] = ws.poses
+            b["velocities"][:] = ws.velocities
+            b["ball"][:] = ws.ball
+            b["ball_velocity"][:] = ws.ball_velocity
+            fa.start(self.P, self.F, self.I, self.fallen, rec, normal, uniform, False)
+        self.views = self.b["views"].tolist()
+        self.ages = [v[5] for v in self.views]
+        return unexpected
+
+    def _deliver(self, now: float) -> dict[int, list[bytes]]:
+        """``Match._deliver`` on ``FastNetwork.arrivals`` (a team without scheduled loss
+        changes has no timeline to look at)."""
+        m = self.m
+        inbox: dict[int, list[bytes]] = {}
+        m._delivered = delivered = []
+        m._sent = []
+        index = m._index
+        for t, net in enumerate(m.networks):
+            if net is None:
+                continue
+            if self.timelines[t]:
+                m._timeline(t, net, now)
+            for receiver, sender, payload, _ in net.arrivals(now):
+                inbox.setdefault(index[(t, receiver)], []).append(payload)
+                delivered.append((t, sender, receiver))
+        return inbox
+
+    def _decide(self, now, state_now, unexpected, inbox) -> bool:
+        """``Match._decide`` up to the walk: every robot's controller in robot order, the
+        sends in the same order; the walk targets go to the blocks, the kicks after the loop
+        (in robot order: nothing in the loop reads what a kick changes). A team whose robots
+        are all compiled brains of one bank (``coordination.sim.fast.brains.TeamBank``)
+        decides in one call. Returns whether a kick happened."""
+        m = self.m
+        games = m._games(now, state_now, unexpected)
+        talking = state_now in _TALKING_STATES
+        on_field = m.world.on_field
+        frame = _Frame(now, talking, self.b["frames"].tolist(), self.fallen.tolist(), inbox)
+        for team, net in enumerate(m.networks):
+            frame.due[team] = None if net is None or not talking else net.due_now(now).tolist()
+            frame.left[team] = 0.0 if net is None else net.budget_left
+        decisions, mode = m.decisions, self.b["mode"]
+        for team, rows in enumerate(self.team_rows):
+            on = []
+            for i in rows:
+                if on_field[i]:
+                    on.append(i)
+                else:
+                    decisions[i] = None
+                    mode[i] = STILL
+            if not on:
+                continue
+            bank = self.banks[team]
+            if bank is None:
+                self._each(team, on, games[team], frame)
+            else:
+                self._bank(team, bank, on, games[team], frame)
+        kicked = False
+        for i in frame.kicks:
+            if m.world.kick(i):
+                m.kicks += 1
+                kicked = True
+        return kicked
+
+    def _each(self, team: int, on: list[int], game, frame: _Frame) -> None:
+        """The robots ``on`` of ``team``, one controller step each."""
+        m = self.m
+        controllers, views, slots, due = m.controllers, self.views, self.slots, frame.due[team]
+        net = m.networks[team]
+        for i in on:
+            x, y, h, bx, by, age = views[i]
+            p = Perceived((x, y, h), (bx, by), age, frame.frames[i], frame.fallen[i])
+            may_send = frame.talking and net is not None and due[slots[i]] and frame.left[team] > 0
+            out = controllers[i].step(Inputs(p, tuple(frame.inbox.get(i, ())), game, may_send))
+            self._act(i, team, out, may_send, frame)
+
+    def _bank(self, team: int, bank, on: list[int], game, frame: _Frame) -> None:
+        """The robots ``on`` of ``team``, all compiled brains of ``bank``, in one call (it
+        answers what each controller's ``step`` would, in robot order)."""
+        m = self.m
+        controllers, views, slots = m.controllers, self.views, self.slots
+        due = frame.due[team]
+        outs, _ = bank.decide(
+            [controllers[i].slot for i in on], [views[i] for i in on],
+            [frame.frames[i] for i in on], [frame.fallen[i] for i in on], game,
+            [tuple(frame.inbox.get(i, ())) for i in on],
+            [False] * len(on) if due is None else [due[slots[i]] for i in on],
+            frame.left[team], frame.talking,
+        )  # fmt: skip
+        for i, out in zip(on, outs, strict=True):
+            self._act(i, team, out, out.message is not None, frame)
+
+    def _act(self, i: int, team: int, out, may_send: bool, frame: _Frame) -> None:
+        """Robot ``i``'s output: its decision, its walk target, its kick, its packet."""
+        m = self.m
+        m.decisions[i] = out.decision
+        mode = self.b["mode"]
+        if out.velocity is not None:
+            mode[i] = VELOCITY
+            self.b["asked"][i] = out.velocity
+        elif out.target is None:
+            mode[i] = STILL
+        else:
+            mode[i] = TARGET
+            self.b["asked"][i] = out.target
+        if out.kick:
+            frame.kicks.append(i)
+        if may_send and out.message is not None:
+            number = self.numbers[i]
+            m.networks[team].transmit(number, frame.now, out.message)
+            frame.left[team] -= 1
+            m._sent.append((team, number))
+
+    def _drive(self, kicked: bool) -> None:
+        """``Match._walk`` and ``World.drive`` for every robot in one call."""
+        w = self.m.world
+        if kicked:
+            bv = w.ball_body.velocity
+            self.s[fa.S_BVX], self.s[fa.S_BVY] = bv.x, bv.y
+        fa.finish(self.P, self.F, self.I, self.drive_rows, w._drive, kicked)
+        batch.set_space_bodies(w.space, _DRIVE_FIELDS, w._drive_buf)
