@@ -309,8 +309,9 @@ class TeamBank:
             at.append(len(flat))
         rows = np.array(flat) if flat else np.zeros((1, fb.N_ROW))
         inp = self.inp
-        for k, r in enumerate(slots):
-            inp[r, :8] = (*views[k], frames[k], fallen[k])
+        inp[order, :6] = views
+        inp[order, 6] = frames
+        inp[order, 7] = fallen
         inp[order, 8:] = (
             now, fb.STATE_CODES[game.state], game.since_kickoff, game.kickoff_ours,
             game.unexpected, game.budget_left, game.seconds_left, len(game.active),
