@@ -284,8 +284,13 @@ class Match:
         self.world.drive(commands, dt, [p[2] for p in poses])
         for _ in range(self.physics_substeps):
             self.world.step(self.physics_dt)
+        return self._end_frame(state, ages, poses, ws, t0)
+
+    def _end_frame(self, state: str, ages, poses, ws, t0: float) -> bool:
+        """A played frame's metrics, replay record and clocks (the fast frame ends here
+        too); returns False (the match goes on)."""
         if state == PLAYING:
-            self.metrics.frame(dt, self.decisions, ages, poses, self._backup_xy)
+            self.metrics.frame(self.decision_dt, self.decisions, ages, poses, self._backup_xy)
         else:
             self.metrics.not_playing()
         self._state = ws

@@ -28,7 +28,6 @@ from coordination.sim.fast.perception import FastBallTracker, pack_perception, p
 from coordination.sim.fast.referee import pack_referee, quiet_inputs
 from coordination.sim.fast.walk import pack_walk
 from coordination.sim.fast.world import STILL, TARGET, VELOCITY
-from coordination.sim.referee import PLAYING
 from coordination.sim.world import _DRIVE_FIELDS, _STATE_FIELDS, WorldState
 
 _TALKING_STATES = frozenset(("READY", "SET", "PLAYING"))  # as Match's
@@ -110,7 +109,6 @@ class FastFrame:
             m._wall += time.perf_counter() - t0
             return True
         state_now = m.referee.state
-        dt = m.decision_dt
         m._estimate = self.b["estimate"]
         inbox = self._deliver(now)
         kicked = self._decide(now, state_now, unexpected, inbox)
@@ -118,17 +116,7 @@ class FastFrame:
         world = m.world
         for _ in range(m.physics_substeps):
             world.step(m.physics_dt)
-        ws = self.ws
-        if state_now == PLAYING:
-            m.metrics.frame(dt, m.decisions, self.ages, ws.poses, m._backup_xy)
-        else:
-            m.metrics.not_playing()
-        m._state = ws
-        if m.replay is not None:
-            m.replay.add(m.snapshot())
-        m.frame += 1
-        m._wall += time.perf_counter() - t0
-        return False
+        return m._end_frame(state_now, self.ages, self.ws.poses, self.ws, t0)
 
     def _records(self) -> np.ndarray:
         w = self.m.world
