@@ -87,3 +87,22 @@ def test_the_fast_frame_is_the_reference_through_every_event(velocity):
         k: v for k, v in ref_report.items() if k not in wall
     }
     assert fast_report["penalties"] == 2
+
+
+def test_the_reference_path_plays_match_own_methods_and_the_default_the_fast_frame():
+    import coordination.sim.fast as sim_fast
+    from coordination.sim.fast.frame import FastFrame
+    from coordination.sim.match import Match
+    from coordination.sim.perception import BallTracker
+    from coordination.sim.reference import reference_path
+
+    sc = _scenario()
+    fast = Match(sc)
+    fast.reset()
+    assert isinstance(fast._fast, FastFrame) and sim_fast.ENABLED
+    with reference_path():
+        assert not sim_fast.ENABLED
+        ref = Match(sc)
+        ref.reset()
+    assert ref._fast is None and type(ref.tracker) is BallTracker
+    assert sim_fast.ENABLED
