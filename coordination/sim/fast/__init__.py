@@ -4,6 +4,9 @@ Compiled with ``coordination.fast.jit``.
 
 ``ENABLED``: whether a match reset from now on plays its frames on the fast path
 (``coordination.sim.fast.frame.FastFrame``); ``coordination.sim.reference.reference_path``
-turns it off."""
+turns it off. Off without the JIT (``NBPLAYBOOK_NO_JIT=1``): uncompiled, the kernels are
+slower than the reference (set it to play them as plain Python)."""
 
-ENABLED = True
+from coordination.fast import JIT_ENABLED
+
+ENABLED = JIT_ENABLED

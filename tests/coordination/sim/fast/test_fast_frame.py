@@ -99,10 +99,10 @@ def test_the_reference_path_plays_match_own_methods_and_the_default_the_fast_fra
     sc = _scenario()
     fast = Match(sc)
     fast.reset()
-    assert isinstance(fast._fast, FastFrame) and sim_fast.ENABLED
+    assert isinstance(fast._fast, FastFrame) == sim_fast.ENABLED
     with reference_path():
         assert not sim_fast.ENABLED
         ref = Match(sc)
         ref.reset()
     assert ref._fast is None and type(ref.tracker) is BallTracker
-    assert sim_fast.ENABLED
+    assert sim_fast.ENABLED == isinstance(fast._fast, FastFrame)
