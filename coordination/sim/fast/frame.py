@@ -3,9 +3,10 @@ arrays, two compiled calls (``coordination.sim.fast.arrays.start``: world read, 
 quiet check, perception, ball filters and the robots' views; ``finish``: walk and drive)
 around the robots' controllers, the velocities written back in one batch, the same pymunk
 calls in the same order as the reference, and the random numbers drawn by the reference's
-generator calls in its order. What stays Python: the controllers (a robot's brain is
-whatever the match hosts), the network's queue of packets (bytes), the referee on the frames
-where it acts, the metrics' role and formation names, and pymunk itself.
+generator calls in its order. A team of compiled brains (``coordination.sim.fast.brains``)
+decides in one call. What stays Python: any other controller (a robot's brain is whatever
+the match hosts), the packets' bytes, the referee on the frames where it acts, the metrics'
+role and formation names, and pymunk itself.
 
 A match reset while ``coordination.sim.fast.ENABLED`` holds (the default) plays on this
 path; the reference path (``coordination.sim.reference.reference_path``) plays ``Match``'s
@@ -49,7 +50,8 @@ class FastFrame:
     it moves the per-robot state of the world (commands, fallen and busy clocks), the
     perception (pose errors), the referee (penalty clocks) and a ``FastBallTracker`` into
     the blocks of ``coordination.sim.fast.arrays.Blocks``; their own methods keep writing
-    them there."""
+    them there. ``Match._state`` and ``Match._estimate`` are views of the blocks: the next
+    frame overwrites them (a ``Snapshot`` copies what it shows)."""
 
     def __init__(self, match) -> None:  # type: ignore[no-untyped-def]
         self.m = match
