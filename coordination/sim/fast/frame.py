@@ -3,9 +3,10 @@ arrays, two compiled calls (``coordination.sim.fast.arrays.start``: world read, 
 quiet check, perception, ball filters and the robots' views; ``finish``: walk and drive)
 around the robots' controllers, the velocities written back in one batch, the same pymunk
 calls in the same order as the reference, and the random numbers drawn by the reference's
-generator calls in its order. What stays Python: the controllers (a robot's brain is
-whatever the match hosts), the network's queue of packets (bytes), the referee on the frames
-where it acts, the metrics' role and formation names, and pymunk itself.
+generator calls in its order. A team of compiled brains (``coordination.sim.fast.brains``)
+decides in one call. What stays Python: any other controller (a robot's brain is whatever
+the match hosts), the packets' bytes, the referee on the frames where it acts, the metrics'
+role and formation names, and pymunk itself.
 
 A match reset while ``coordination.sim.fast.ENABLED`` holds (the default) plays on this
 path; the reference path (``coordination.sim.reference.reference_path``) plays ``Match``'s
@@ -28,7 +29,6 @@ from coordination.sim.fast.perception import FastBallTracker, pack_perception, p
 from coordination.sim.fast.referee import pack_referee, quiet_inputs
 from coordination.sim.fast.walk import pack_walk
 from coordination.sim.fast.world import STILL, TARGET, VELOCITY
-from coordination.sim.referee import PLAYING
 from coordination.sim.world import _DRIVE_FIELDS, _STATE_FIELDS, WorldState
 
 _TALKING_STATES = frozenset(("READY", "SET", "PLAYING"))  # as Match's
@@ -50,7 +50,8 @@ class FastFrame:
     it moves the per-robot state of the world (commands, fallen and busy clocks), the
     perception (pose errors), the referee (penalty clocks) and a ``FastBallTracker`` into
     the blocks of ``coordination.sim.fast.arrays.Blocks``; their own methods keep writing
-    them there."""
+    them there. ``Match._state`` and ``Match._estimate`` are views of the blocks: the next
+    frame overwrites them (a ``Snapshot`` copies what it shows)."""
 
     def __init__(self, match) -> None:  # type: ignore[no-untyped-def]
         self.m = match
@@ -110,7 +111,6 @@ class FastFrame:
             m._wall += time.perf_counter() - t0
             return True
         state_now = m.referee.state
-        dt = m.decision_dt
         m._estimate = self.b["estimate"]
         inbox = self._deliver(now)
         kicked = self._decide(now, state_now, unexpected, inbox)
@@ -118,17 +118,7 @@ class FastFrame:
         world = m.world
         for _ in range(m.physics_substeps):
             world.step(m.physics_dt)
-        ws = self.ws
-        if state_now == PLAYING:
-            m.metrics.frame(dt, m.decisions, self.ages, ws.poses, m._backup_xy)
-        else:
-            m.metrics.not_playing()
-        m._state = ws
-        if m.replay is not None:
-            m.replay.add(m.snapshot())
-        m.frame += 1
-        m._wall += time.perf_counter() - t0
-        return False
+        return m._end_frame(state_now, self.ages, self.ws.poses, self.ws, t0)
 
     def _records(self) -> np.ndarray:
         w = self.m.world
