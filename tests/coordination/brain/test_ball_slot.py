@@ -8,18 +8,10 @@ import pytest
 from coordination.brain import BrainConfig, GameInfo, Perceived, PlaybookBrain
 from coordination.messages import TeamMessage
 from coordination.sim.skills import SIM_SKILLS
+from playbook.evaluate import Target
 from playbook.field import FIELDS
 
 BALL = (2.0, 0.0)
-
-
-@dataclass(frozen=True)
-class Target:
-    role: str
-    sub_role: str
-    x: float
-    y: float
-    heading: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -33,7 +25,7 @@ class Answer:
     roles: tuple[str, ...] = ("CHASER", "SUPPORTER")
 
     def target(self, i: int) -> Target:
-        return Target(self.roles[i], "", *BALL)
+        return Target(self.roles[i], "", *BALL, 0.0)
 
     def goalie_target(self) -> None:
         return None
