@@ -86,10 +86,13 @@ def checked_slider(
         if not isinstance(value, int | float):
             value = math.nan
         if not (math.isfinite(value) and lo <= value <= hi):
+            # The box is put back before the note is shown: messages reach the page in order,
+            # so once the note shows, so does the value in use (and typing on is safe).
+            shown = in_use()
+            handle.value = shown
             note.content = refusal(
-                f"{handle.label}: {value:g} is outside {lo:g} .. {hi:g}", f"{in_use():g}"
+                f"{handle.label}: {value:g} is outside {lo:g} .. {hi:g}", f"{shown:g}"
             )
-            handle.value = in_use()
             return
         note.content = ""
         apply(float(value))
@@ -137,8 +140,8 @@ class _TypedBox(Generic[V]):
         try:
             self._apply(self._parse(text))
         except ValueError as err:
+            self.text.value = in_use  # before the note, as in checked_slider
             self.note.content = refusal(str(err), in_use)
-            self.text.value = in_use
             return False
         self.note.content = ""
         return True

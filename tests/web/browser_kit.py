@@ -78,6 +78,49 @@ def synced(app, page) -> None:
     drawn(page)
 
 
+# Resolves to the middle of the element once it holds still (a folder that was just opened
+# slides its contents into place) and a click there would reach it (no notice or sliding
+# panel over it); or to null at the deadline. Still: no transition or animation is running
+# in the page, or its box is the same as one animation frame before. Playwright's own
+# actionability wait always waits frames, with retries spaced out to a second: far slower
+# in software WebGL.
+_STEADY_CENTRE = """(el, ms) => new Promise(done => {
+    const deadline = performance.now() + ms;
+    let last = null;
+    const reaches = (x, y) => {
+        const hit = document.elementFromPoint(x, y);
+        if (!hit) return false;
+        const label = hit.closest("label");
+        return hit === el || el.contains(hit) || (label !== null && label.control === el);
+    };
+    const look = () => {
+        let r = el.getBoundingClientRect();
+        if (r.top < 0 || r.left < 0 || r.bottom > innerHeight || r.right > innerWidth) {
+            el.scrollIntoViewIfNeeded(false);
+            r = el.getBoundingClientRect();
+        }
+        const x = r.left + r.width / 2, y = r.top + r.height / 2;
+        const still = (last !== null && r.left === last.left && r.top === last.top
+            && r.width === last.width && r.height === last.height)
+            || !document.getAnimations().some(a => a.playState === "running");
+        last = r;
+        if (still && r.width > 0 && r.height > 0 && reaches(x, y)) return done([x, y]);
+        if (performance.now() > deadline) return done(null);
+        requestAnimationFrame(look);
+    };
+    look();
+})"""
+
+
+def tap(page, locator) -> None:
+    """Clicks the middle of an element once it is attached, in view, holding still and not
+    covered, so the click cannot land where the element was a frame ago."""
+    centre = locator.evaluate(_STEADY_CENTRE, WAIT_MS)
+    if centre is None:
+        raise AssertionError(f"{locator} did not hold still where a click reaches it")
+    page.mouse.click(*centre)
+
+
 def screenshot(page, name: str) -> Path:
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
     path = ARTIFACTS / f"{name}.png"

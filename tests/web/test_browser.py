@@ -17,7 +17,7 @@ from collections.abc import Callable
 from contextlib import redirect_stdout
 
 import pytest
-from browser_kit import WAIT_MS, drawn, screenshot, synced, wait_for
+from browser_kit import WAIT_MS, drawn, screenshot, synced, tap, wait_for
 from conftest import open_tab
 from PIL import Image
 
@@ -55,10 +55,18 @@ def to_screen(app, page, xy: tuple[float, float], z: float = 0.07) -> tuple[floa
 
 
 def mouse_drag(
-    page, start: tuple[float, float], end: tuple[float, float], settled: Callable[[], object]
+    page,
+    start: tuple[float, float],
+    end: tuple[float, float],
+    settled: Callable[[], object],
+    dragger=None,
 ) -> None:
     """A left drag from start to end. ``settled`` says when the server has seen the pointer
-    at the end: the button is released only then, so no throttled update is cut off."""
+    at the end: the button is released only then, so no throttled update is cut off. With
+    the editor's ``dragger`` (a drag of a node), it returns once the release is applied
+    too, so what the test does next cannot overtake the drag's last edit."""
+    started = dragger.started if dragger is not None else 0
+    ended = dragger.ended if dragger is not None else 0
     page.mouse.move(*start)
     page.mouse.down()
     # Few steps: each pointer move waits for the software renderer. The first passes the
@@ -67,17 +75,19 @@ def mouse_drag(
         start[0] + (end[0] - start[0]) * 0.25, start[1] + (end[1] - start[1]) * 0.25, steps=2
     )
     page.mouse.move(*end, steps=2)
-    wait_for(settled, what="the drag to reach the server")
-    page.mouse.up()
-
-
-def tap(page, locator) -> None:
-    """Clicks the middle of an element without Playwright's wait for it to hold still: in
-    software WebGL a frame takes long enough to make that wait cost a second a click."""
-    locator.wait_for(timeout=WAIT_MS)
-    locator.scroll_into_view_if_needed(timeout=WAIT_MS)
-    box = locator.bounding_box()
-    page.mouse.click(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    try:
+        wait_for(settled, what="the drag to reach the server")
+    except AssertionError as err:
+        if dragger is not None:
+            took = dragger.started > started
+            raise AssertionError(
+                f"{err} (the press {'took' if took else 'missed'} the node)"
+            ) from None
+        raise
+    finally:
+        page.mouse.up()
+    if dragger is not None:
+        wait_for(lambda: dragger.ended > ended, what="the drag's release to be applied")
 
 
 def show_tab(page, name: str) -> None:
@@ -141,6 +151,7 @@ def test_page_loads_and_draws_the_field_from_above(app, page):
     wait_for(lambda: seen, what="the drag's rect-select to reach the server")
     view = [float(a - b) for a, b in zip(cam.look_at, cam.position, strict=True)]
     assert math.hypot(view[0], view[1]) < 1e-3 * abs(view[2])
+
     # The picture: mostly carpet, with line work and the red robots on it. A loaded machine
     # may still be drawing the scene: look again until it is all there, or time out.
     def field_drawn() -> bool:
@@ -164,7 +175,7 @@ def test_dragging_a_point_and_saving_changes_the_yaml(app, page, playbook_file):
         return at if math.dist(at, goal) < 0.03 else None
 
     synced(app, page)  # the handle is on the page before the mouse goes for it
-    mouse_drag(page, to_screen(app, page, start_xy), to_screen(app, page, goal), settled=moved)
+    mouse_drag(page, to_screen(app, page, start_xy), to_screen(app, page, goal), moved, app.dragger)
     at = wait_for(moved, what="the drag to reach the model")
     assert app.dragger.idle()
     tap(page, page.get_by_role("button", name="Save", exact=True))
@@ -213,7 +224,7 @@ def test_moving_the_ball_in_preview_agrees_with_playbook_show(app, page, playboo
             return math.dist(app.preview.settings.ball, g) < 0.05
 
         start_xy, goal_xy = to_screen(app, page, start, 0.13), to_screen(app, page, goal, 0.13)
-        mouse_drag(page, start_xy, goal_xy, settled=arrived)
+        mouse_drag(page, start_xy, goal_xy, arrived, app.dragger)
         wait_for(arrived, what="the ball to move")
         assert app.dragger.idle()
         want = f"ball ({app.preview.settings.ball[0]:.3f}, {app.preview.settings.ball[1]:.3f})"

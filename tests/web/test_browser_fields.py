@@ -18,16 +18,17 @@ def type_into(page, label: str, text: str, set_button: str | None = None, handle
     """Types ``text`` key by key into the box of row ``label``; then presses Enter, or waits
     for the server to hold the whole text (``handle``) and clicks ``set_button``."""
     box = row(page, label).locator("input").last
-    box.click()
+    tap(page, box)
     box.press("Control+a")
     box.press_sequentially(text, delay=10)
     if set_button is None:
+        # Not blurred: a slider's box clamps its number into range when it loses focus and
+        # sends that, which would overtake the server's refusal of what was typed.
         box.press("Enter")
-        box.blur()
         return
     if handle is not None:
         wait_for(lambda: handle.value == text, what=f"{label} to reach the server")
-    page.get_by_role("button", name=set_button, exact=True).click()
+    tap(page, page.get_by_role("button", name=set_button, exact=True))
 
 
 def box_value(page, label: str) -> str:
@@ -106,10 +107,10 @@ def test_a_refusal_shows_where_it_was_caused_and_goes_when_done(app, page):
     show_tab(page, "Edit")
     create = page.get_by_role("button", name="Create", exact=True)
     if not create.is_visible():
-        page.get_by_text("Create, rename, delete").click()
+        tap(page, page.get_by_text("Create, rename, delete"))
     type_into(page, "New name", "9 bad name")
     wait_for(lambda: app.tree.name.value == "9 bad name", what="the name to reach the server")
-    create.click()
+    tap(page, create)
     wait_for(lambda: app.state.message, what="the refusal")
     first_line = app.state.message.splitlines()[0]
     note = page.get_by_text(first_line[:40]).first
@@ -124,7 +125,7 @@ def test_a_refusal_shows_where_it_was_caused_and_goes_when_done(app, page):
     # The next action that succeeds takes the note away.
     type_into(page, "New name", "GOOD_NAME")
     wait_for(lambda: app.tree.name.value == "GOOD_NAME", what="the name to reach the server")
-    create.click()
+    tap(page, create)
     wait_for(lambda: "GOOD_NAME" in app.state.playbook.sub_roles, what="the create")
     note.wait_for(state="detached", timeout=WAIT_MS)
     app.state.undo()
@@ -173,7 +174,7 @@ def click_node(page, app, label: str, done) -> None:
 
     for _ in range(3):
         wait_for(still, what="the outline to settle")
-        page.get_by_role("button", name=label, exact=True).click()
+        tap(page, page.get_by_role("button", name=label, exact=True))
         try:
             wait_for(done, timeout=4, what=f"the click on {label.strip()}")
             return
@@ -218,15 +219,16 @@ def test_samples_flow_with_the_mouse(app, page):
     robot = wait_for(lambda: app.model_view.handles.node("robot"), what="the robot to place")
     start = (float(robot.position[0]), float(robot.position[1]))
     goal = (start[0] - 0.4, start[1] + 0.3)
+
     def placed():
         pending = app.model_view.pending
         return pending is not None and abs(pending[2][0] - goal[0]) < 0.05
 
     synced(app, page)  # the handle is on the page before the mouse goes for it
-    mouse_drag(page, to_screen(app, page, start), to_screen(app, page, goal), settled=placed)
+    mouse_drag(page, to_screen(app, page, start), to_screen(app, page, goal), placed, app.dragger)
     wait_for(placed, what="the robot to be placed")
     count = len(app.state.playbook.sub_roles["DEFEND_NORMAL"].position.samples)
-    page.get_by_role("button", name="Record", exact=True).click()
+    tap(page, page.get_by_role("button", name="Record", exact=True))
     wait_for(
         lambda: len(app.state.playbook.sub_roles["DEFEND_NORMAL"].position.samples) == count + 1,
         what="the recorded sample",

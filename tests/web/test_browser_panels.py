@@ -18,8 +18,10 @@ from PIL import Image
 from test_browser import _upload, mouse_drag, show_editor, show_tab, tap, to_screen
 
 from web.captions import caption_box
+from web.editor import structure as st
 from web.editor.state import Selection
 from web.markers import OPPONENTS, ROBOT_RADIUS, TEAM
+from web.typed import show_pair
 
 pytestmark = pytest.mark.browser
 HELIOS = Path(__file__).resolve().parents[1] / "playbook" / "data" / "helios" / "v2-three.conf"
@@ -60,11 +62,32 @@ def choose(page, label: str, option: str, handle) -> None:
     wait_for(lambda: handle.value == option, what=f"{label}: {option}")
 
 
+def box_shows(page, label: str, text: str) -> None:
+    """Waits until the page's box of row ``label`` shows ``text``: the server's rewrite of
+    the box has arrived, so what is typed next is not overwritten."""
+    box = exact_row(page, label).locator("input").last
+    wait_for(lambda: box.input_value() == text, what=f"{label} to show {text!r}")
+
+
+def pick_handle(page, fields, label: str) -> str:
+    """Picks a handle in the typed field's dropdown and waits until its box shows the
+    handle's place (the pick is applied on the server after the dropdown's value arrives);
+    returns that text."""
+    choose(page, "Which handle", label, fields.handle)
+    entry = wait_for(
+        lambda: (e := fields._entry()) is not None and e.label == label and e,
+        what=f"{label} to be picked",
+    )
+    shown = show_pair(entry.value)
+    box_shows(page, "Handle at (m)", shown)
+    return shown
+
+
 def drag_handle(app, page, key: str, goal, done) -> None:
     node = wait_for(lambda: app.model_view.handles.node(key), what=f"the {key} handle")
     start = (float(node.position[0]), float(node.position[1]))
     synced(app, page)  # the handle is on the page before the mouse goes for it
-    mouse_drag(page, to_screen(app, page, start), to_screen(app, page, goal), settled=done)
+    mouse_drag(page, to_screen(app, page, start), to_screen(app, page, goal), done, app.dragger)
     wait_for(done, what=f"the drag of {key}")
     app.dragger.idle()
 
@@ -117,7 +140,7 @@ def test_a_typed_field_for_box_corners_and_a_dragged_handle_is_picked(app, page)
     app.state.select(Selection("sWin", "Goalbox", "GOALIE", "GOALIE_CHASE"))
     fields = app.extras.handle_fields
     wait_for(lambda: "max corner" in fields.handle.options, what="the box's handles")
-    choose(page, "Which handle", "max corner", fields.handle)
+    pick_handle(page, fields, "max corner")
     type_in(page, "Handle at (m)", "-2.5, 1.2", fields.box.text)
     tap(page, button(page, "Set handle at"))
 
@@ -154,16 +177,15 @@ def test_typed_sample_and_waypoint_fields(app, page):
         return s.ball, s.target
 
     wait_for(lambda: "sample 2: ball" in fields.handle.options, what="the samples' handles")
-    choose(page, "Which handle", "sample 2: where it stands", fields.handle)
-    wait_for(lambda: fields.box.text.value == "-1.600, 0.000", what="the sample's place")
+    assert pick_handle(page, fields, "sample 2: where it stands") == "-1.600, 0.000"
     type_in(page, "Handle at (m)", "-1.7, 0.1", fields.box.text)
     tap(page, button(page, "Set handle at"))
     wait_for(lambda: sample(2) == ((0.0, 0.0), (-1.7, 0.1)), what="the typed place")
-    choose(page, "Which handle", "sample 2: ball", fields.handle)
+    assert pick_handle(page, fields, "sample 2: ball") == "0.000, 0.000"
     type_in(page, "Handle at (m)", "0, 2", fields.box.text)  # sample 3's ball: refused
     tap(page, button(page, "Set handle at"))
     page.get_by_text("already has the ball").first.wait_for(timeout=WAIT_MS)
-    wait_for(lambda: fields.box.text.value == "0.000, 0.000", what="the ball in use")
+    box_shows(page, "Handle at (m)", "0.000, 0.000")  # the ball in use
     assert sample(2) == ((0.0, 0.0), (-1.7, 0.1))
     type_in(page, "Handle at (m)", "0.5, 0.2", fields.box.text)
     tap(page, button(page, "Set handle at"))
@@ -177,11 +199,11 @@ def test_typed_sample_and_waypoint_fields(app, page):
         return app.state.playbook.sub_roles["SEARCH_ROAM"].position.waypoints[2]
 
     synced(app, page)  # the page has the path's handles in its dropdown before it is opened
-    choose(page, "Which handle", "waypoint 2", fields.handle)
-    wait_for(lambda: fields.box.text.value == "2.200, -1.300", what="the waypoint")
+    assert pick_handle(page, fields, "waypoint 2") == "2.200, -1.300"
     type_in(page, "Handle at (m)", "9, 0", fields.box.text)  # off the field: refused
     tap(page, button(page, "Set handle at"))
     page.get_by_text("is outside").first.wait_for(timeout=WAIT_MS)
+    box_shows(page, "Handle at (m)", "2.200, -1.300")  # the waypoint in use
     assert waypoint() == (2.2, -1.3)
     type_in(page, "Handle at (m)", "1.5, -1", fields.box.text)
     tap(page, button(page, "Set handle at"))
@@ -226,6 +248,11 @@ def test_conditions_typed_refused_and_reordered(app, page):
         what="the formations' choices",
     )
     choose(page, "Choice", kickoff_play, panel.choice)
+    # The server then shows the choice's condition in the box: typing starts once the page
+    # has it, or the rewrite would land in the middle of the typing.
+    shown = st.choice_views(app.state.document, "strategy", "sWin")[3].when
+    wait_for(lambda: (panel._index, panel._shown) == (3, shown), what="KickoffPlay's when")
+    box_shows(page, "When", shown)
     type_in(page, "When", "{since_kickoff_below: 15}", panel.when)
     tap(page, button(page, "Set when"))
 
@@ -258,6 +285,8 @@ def test_formation_slots_assign_hold_and_players(app, page):
     open_folder(page, "Formation slots", "Slots")
     before = [s.role for s in app.state.playbook.formations["Normal"].roles]
     choose(page, "Slot", f"1: {before[1]}", panel.slot)
+    # Slot down acts on the slot the server holds as picked, set after the value arrives.
+    wait_for(lambda: panel._index == 1, what="slot 1 to be picked")
     tap(page, button(page, "Slot down"))
     wait_for(
         lambda: (
@@ -368,7 +397,8 @@ def test_captions_of_bunched_robots_do_not_stack(app, page):
         return math.dist(app.preview.settings.ball, goal) < 0.06
 
     synced(app, page)
-    mouse_drag(page, to_screen(app, page, start, 0.13), to_screen(app, page, goal, 0.13), arrived)
+    start_xy, goal_xy = to_screen(app, page, start, 0.13), to_screen(app, page, goal, 0.13)
+    mouse_drag(page, start_xy, goal_xy, arrived, app.dragger)
     wait_for(arrived, what="the ball near our goal")
     synced(app, page)
     shown = [m for m in app.preview.robots.markers if m._look is not None and m._look.visible]

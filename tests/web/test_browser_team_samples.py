@@ -79,7 +79,9 @@ def steady(locator) -> None:
 def drag_to(app, page, node, goal, arrived, z=0.07):
     start = (float(node.position[0]), float(node.position[1]))
     synced(app, page)  # the node is on the page before the mouse goes for it
-    mouse_drag(page, to_screen(app, page, start, z), to_screen(app, page, goal, z), arrived)
+    mouse_drag(
+        page, to_screen(app, page, start, z), to_screen(app, page, goal, z), arrived, app.dragger
+    )
     wait_for(arrived, what=f"the drag to {goal}")
     assert app.dragger.idle()
 

@@ -137,8 +137,9 @@ class ConditionsPanel:
 
     def _refused(self, message: str) -> None:
         in_use = self._shown or ALWAYS_SHOWN
-        self.note.content = "\n\n".join(refusal(line, in_use) for line in message.splitlines())
+        # The box first: once the page shows the note, it shows the condition in use too.
         self.when.value = self._shown or ""
+        self.note.content = "\n\n".join(refusal(line, in_use) for line in message.splitlines())
 
     def _act(self, action: str) -> None:
         if self._owner is None:

@@ -42,6 +42,10 @@ class Dragger:
         self._stopped = False
         self.last_applied: dict[str, float] = {}  # key -> perf_counter() after its handler ran
         self.last_latency: float | None = None  # received -> applied, seconds, newest drag step
+        # Drags whose start / end has been applied: a test tells by them that its press took
+        # hold of a node and when its release is in the model.
+        self.started = 0
+        self.ended = 0
         self._thread = threading.Thread(target=self._run, name="web-drag", daemon=True)
         self._thread.start()
 
@@ -100,6 +104,8 @@ class Dragger:
                 done = time.perf_counter()
                 with self._cond:
                     self._busy = False
+                    self.started += move.phase == "start"
+                    self.ended += move.phase == "end"
                     self.last_applied[move.key] = done
                     self.last_latency = done - move.received
                     self._cond.notify_all()

@@ -111,10 +111,10 @@ class FormationPanel:
         return True
 
     def _refused(self, message: str) -> None:
+        self.slots.value = self._shown or ""  # before the note, as in web.typed
         self.slots_note.content = "\n\n".join(
             refusal(line, self._shown or "") for line in message.splitlines()
         )
-        self.slots.value = self._shown or ""
 
     def _move(self, action: str) -> None:
         name, players, index = self.name, self.players, self._index

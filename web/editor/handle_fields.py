@@ -148,6 +148,8 @@ class HandleFields:
         if tuple(self.handle.options) != labels:
             self.handle.options = labels
         self.handle.value = e.label if e is not None else ""
-        self.handle.visible = self.box.visible = bool(found)
         if e is not None:
             self.box.show(e.value)
+        # After the value: a box that appears on the page already holds it (messages arrive
+        # in order), so what is typed into it is never overwritten.
+        self.handle.visible = self.box.visible = bool(found)

@@ -470,10 +470,10 @@ class ModelView:
             self.kind.value = kind
         self.kind.visible = has
         self.variant.visible = kind == "ball_offset"
-        self.value.visible = kind in ("point", "ball_offset")
         sampled = kind == "samples"
         self.sample.visible = self.sample_actions.visible = self.mirror.visible = sampled
         if not has:
+            self.value.visible = False
             return
         if kind == "ball_offset" and name is not None:
             lo, hi = docs.limits(self.state.document, name)
@@ -486,6 +486,9 @@ class ModelView:
         if kind in ("point", "ball_offset"):
             value = docs.pair(pos["at"] if kind == "point" else pos.get("offset", (0.0, 0.0)))
             self.value.show(value)
+        # Shown after its value is written: messages reach the page in order, so a box that
+        # appears already holds its value, and typing into it is never overwritten.
+        self.value.visible = kind in ("point", "ball_offset")
         if sampled and name is not None:
             labels = tuple(
                 f"{i}: ball ({b[0]:.2f}, {b[1]:.2f}) -> ({a[0]:.2f}, {a[1]:.2f})"

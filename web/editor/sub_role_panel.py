@@ -145,8 +145,8 @@ class SubRolePanel:
             self.angle.visible = False
             return
         self.heading.value = HEADING_LABELS.get(kind, HEADING_LABELS["face_ball"])
-        self.angle.visible = kind == "fixed"
         self.angle.show(angle)
+        self.angle.visible = kind == "fixed"  # after its value, as in handle_fields
         for flag, box in self.flags.items():
             box.value = flag in flags
         self.membership.content = membership_markdown(name, roles)
