@@ -40,20 +40,19 @@ def wait_for(
         time.sleep(0.05)
 
 
+# Presses the close button of every notice that has an id and returns those ids. Pressed in
+# the page: Playwright's click waits for the notice to stop sliding in, which on a loaded
+# machine outlasted any short timeout and left the notice over the field.
+_CLOSE_NOTICES = """() => [...document.querySelectorAll(".mantine-Notification-root")]
+    .map(n => [n.id, n.querySelector(".mantine-Notification-closeButton")])
+    .filter(([id, close]) => id && close)
+    .map(([id, close]) => { close.click(); return id; })"""
+
+
 def dismiss_notifications(page) -> list[str]:
     """Closes notices over the field (viser's "software WebGL" one covers its top-left);
     returns the ids of those it closed."""
-    ids = page.locator(".mantine-Notification-root").evaluate_all("els => els.map(e => e.id)")
-    closed = []
-    for notice in ids:
-        if not notice:
-            continue
-        try:
-            page.locator(f"[id='{notice}'] .mantine-Notification-closeButton").click(timeout=1000)
-        except Exception:
-            continue
-        closed.append(notice)
-    return closed
+    return page.evaluate(_CLOSE_NOTICES)
 
 
 _NEXT_FRAMES = "() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))"
@@ -78,15 +77,23 @@ def synced(app, page) -> None:
     drawn(page)
 
 
-# Resolves to the middle of the element once it holds still (a folder that was just opened
-# slides its contents into place) and a click there would reach it (no notice or sliding
-# panel over it); or to null at the deadline. Still: no transition or animation is running
-# in the page, or its box is the same as one animation frame before. Playwright's own
-# actionability wait always waits frames, with retries spaced out to a second: far slower
-# in software WebGL.
+# Resolves to the middle of the element once it holds still and a click there would reach
+# it (no notice or sliding panel over it), or to null at the deadline. Still: the same box
+# for two frames in a row while the page has no server message left to apply (a folder
+# that was just opened slides its contents into place; a message that is still to be
+# applied may move the rows). Playwright's own actionability wait does the same with
+# retries spaced out to a second, far slower in software WebGL.
 _STEADY_CENTRE = """(el, ms) => new Promise(done => {
     const deadline = performance.now() + ms;
-    let last = null;
+    const queue = () => (window.__viserMutable?.messageQueue ?? []).length;
+    const scroller = () => {
+        for (let p = el.parentElement; p !== null && p !== document.body; p = p.parentElement) {
+            const y = getComputedStyle(p).overflowY;
+            if ((y === "auto" || y === "scroll") && p.scrollHeight > p.clientHeight) return p;
+        }
+        return null;
+    };
+    let last = null, still = 0;
     const reaches = (x, y) => {
         const hit = document.elementFromPoint(x, y);
         if (!hit) return false;
@@ -94,31 +101,87 @@ _STEADY_CENTRE = """(el, ms) => new Promise(done => {
         return hit === el || el.contains(hit) || (label !== null && label.control === el);
     };
     const look = () => {
+        if (!el.isConnected) return done("gone");  // remade: the locator finds the new one
         let r = el.getBoundingClientRect();
-        if (r.top < 0 || r.left < 0 || r.bottom > innerHeight || r.right > innerWidth) {
-            el.scrollIntoViewIfNeeded(false);
-            r = el.getBoundingClientRect();
+        if (r.top < 0 || r.bottom > innerHeight) {
+            // Into the middle of the panel's scroller, never by scrolling the page itself:
+            // the editor fills the window, and a scrolled page moves the field off it.
+            const box = scroller();
+            if (box !== null) {
+                const b = box.getBoundingClientRect();
+                box.scrollTop += r.top + r.height / 2 - (b.top + b.height / 2);
+                r = el.getBoundingClientRect();
+            }
         }
         const x = r.left + r.width / 2, y = r.top + r.height / 2;
-        const still = (last !== null && r.left === last.left && r.top === last.top
-            && r.width === last.width && r.height === last.height)
-            || !document.getAnimations().some(a => a.playState === "running");
+        const same = last !== null && r.left === last.left && r.top === last.top
+            && r.width === last.width && r.height === last.height;
+        still = same && queue() === 0 && r.width > 0 && r.height > 0 ? still + 1 : 0;
         last = r;
-        if (still && r.width > 0 && r.height > 0 && reaches(x, y)) return done([x, y]);
+        if (still >= 2 && reaches(x, y)) return done([x, y]);
         if (performance.now() > deadline) return done(null);
         requestAnimationFrame(look);
     };
     look();
 })"""
 
+# Resolves to true once scene node ``name`` stands at (x, y) (within 0.1 mm), shown, with
+# every received message applied, and the scene has been drawn after that (the pointer's
+# hit test uses the node's matrices of the last drawing); false at the deadline. A message
+# that has arrived is applied on a later frame, and a new node is made by React later still:
+# on a loaded machine that can be many frames after the page has the message.
+_SCENE_HAS = """([name, x, y, ms]) => new Promise(done => {
+    const viewer = window.__viserMutable, info = window.__viserTestpoints.rendererInfo;
+    const deadline = performance.now() + ms;
+    let frame = null;
+    const look = () => {
+        const node = viewer.nodeRefFromName[name];
+        let shown = node !== undefined && Math.abs(node.position.x - x) < 1e-4
+            && Math.abs(node.position.y - y) < 1e-4;
+        for (let n = node; shown && n; n = n.parent) shown = n.visible;
+        if (!shown || viewer.messageQueue.length > 0) {
+            frame = null;
+        } else if (frame === null) {
+            frame = info.render.frame;
+            viewer.requestRender();
+        } else if (info.render.frame > frame) {
+            return done(true);
+        }
+        if (performance.now() > deadline) return done(false);
+        requestAnimationFrame(look);
+    };
+    look();
+})"""
+
+
+def scene_has(page, handle, xy: tuple[float, float] | None = None) -> None:
+    """Waits until the page has drawn scene node ``handle`` where the server holds it (or
+    at ``xy``), so a press or a click there reaches it."""
+    x, y = xy if xy is not None else (float(handle.position[0]), float(handle.position[1]))
+    if not page.evaluate(_SCENE_HAS, [handle.name, x, y, WAIT_MS]):
+        raise AssertionError(f"the page did not draw {handle.name} at ({x:.3f}, {y:.3f})")
+
 
 def tap(page, locator) -> None:
     """Clicks the middle of an element once it is attached, in view, holding still and not
     covered, so the click cannot land where the element was a frame ago."""
-    centre = locator.evaluate(_STEADY_CENTRE, WAIT_MS)
-    if centre is None:
+    deadline = time.monotonic() + WAIT_MS / 1000
+    centre = "gone"
+    while centre == "gone" and time.monotonic() < deadline:
+        centre = locator.evaluate(_STEADY_CENTRE, WAIT_MS)
+    if not isinstance(centre, list):
         raise AssertionError(f"{locator} did not hold still where a click reaches it")
     page.mouse.click(*centre)
+
+
+def pick_option(page, box, option: str) -> None:
+    """Picks ``option`` of a dropdown (viser's searchable select) whose input is ``box``. The
+    option's text is typed as the search first: the dropdown lists only options matching
+    its search, and a search left over from an earlier value (the server relabels the
+    options) could list none."""
+    tap(page, box)
+    box.fill(option)
+    tap(page, page.get_by_role("option", name=option, exact=True))
 
 
 def screenshot(page, name: str) -> Path:

@@ -12,7 +12,15 @@ from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import pytest
-from browser_kit import CHROMIUM, CHROMIUM_ARGS, VIEWPORT, WAIT_MS, dismiss_notifications, wait_for
+from browser_kit import (
+    ARTIFACTS,
+    CHROMIUM,
+    CHROMIUM_ARGS,
+    VIEWPORT,
+    WAIT_MS,
+    dismiss_notifications,
+    wait_for,
+)
 
 from web.commands.edit import default_playbook
 
@@ -88,6 +96,33 @@ def pytest_collection_modifyitems(config, items) -> None:
         # browser test that fails is run again (at most twice) and the summary says "rerun".
         if not item.get_closest_marker("flaky"):
             item.add_marker(pytest.mark.flaky(reruns=2))
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    """A browser test that fails leaves a picture of its tab and the page's pointer state in
+    test-artifacts/web/FAILED_<test>.png and its report: what the page showed then."""
+    outcome = yield
+    report = outcome.get_result()
+    page = item.funcargs.get("page") or item.funcargs.get("team_page")
+    if report.when != "call" or not report.failed or page is None:
+        return
+    try:
+        ARTIFACTS.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(ARTIFACTS / f"FAILED_{item.name}.png"), timeout=5000)
+        state = page.evaluate(_POINTER_STATE)
+    except Exception as err:  # the page may be gone; the failure itself is what matters
+        state = f"no page state: {err}"
+    report.sections.append(("page state", str(state)))
+
+
+_POINTER_STATE = """() => ({
+    gesture: JSON.stringify(window.__viserPointer?.getGesture() ?? null),
+    cameraLocks: window.__viserPointer?.cameraLockReasons() ?? null,
+    queued: (window.__viserMutable?.messageQueue ?? []).length,
+    scrolled: [scrollX, scrollY, document.scrollingElement.scrollTop],
+    focused: document.activeElement?.outerHTML.slice(0, 200) ?? null,
+})"""
 
 
 @pytest.fixture(scope="module")

@@ -17,7 +17,16 @@ from collections.abc import Callable
 from contextlib import redirect_stdout
 
 import pytest
-from browser_kit import WAIT_MS, drawn, screenshot, synced, tap, wait_for
+from browser_kit import (
+    WAIT_MS,
+    drawn,
+    pick_option,
+    scene_has,
+    screenshot,
+    synced,
+    tap,
+    wait_for,
+)
 from conftest import open_tab
 from PIL import Image
 
@@ -54,17 +63,48 @@ def to_screen(app, page, xy: tuple[float, float], z: float = 0.07) -> tuple[floa
     )
 
 
+def reach_px(app, page, radius: float, z: float = 0.07) -> float:
+    """How far from a node's middle, in page pixels, a press still lands on a node of
+    ``radius`` metres at height z."""
+    a, b = to_screen(app, page, (0.0, 0.0), z), to_screen(app, page, (1.0, 0.0), z)
+    return 0.8 * radius * (b[0] - a[0])
+
+
+# The first of the node's middle and spots around it (within ``reach`` pixels) where the
+# canvas itself is under the pointer: a robot's number or caption label (HTML over the
+# canvas) sits on the middle of a handle where the robot stands on it (a point, the ball
+# under the chaser), and a press on the label moves the camera instead of the node.
+_FREE_SPOT = """([x, y, reach]) => {
+    const spots = [[0, 0]];
+    for (const f of [0.5, 1.0]) for (let k = 0; k < 8; k++) {
+        const a = k * Math.PI / 4;
+        spots.push([f * reach * Math.cos(a), f * reach * Math.sin(a)]);
+    }
+    const free = ([dx, dy]) => document.elementFromPoint(x + dx, y + dy)?.tagName === "CANVAS";
+    return spots.find(free) ?? null;
+}"""
+
+
 def mouse_drag(
     page,
     start: tuple[float, float],
     end: tuple[float, float],
     settled: Callable[[], object],
     dragger=None,
+    reach: float = 0.0,
 ) -> None:
     """A left drag from start to end. ``settled`` says when the server has seen the pointer
     at the end: the button is released only then, so no throttled update is cut off. With
     the editor's ``dragger`` (a drag of a node), it returns once the release is applied
-    too, so what the test does next cannot overtake the drag's last edit."""
+    too, so what the test does next cannot overtake the drag's last edit. With ``reach``
+    (``reach_px``) the press goes where no label covers the node, start and end shifted
+    alike (the node keeps its offset from the pointer)."""
+    if reach > 0:
+        shift = page.evaluate(_FREE_SPOT, [start[0], start[1], reach])
+        if shift is None:
+            raise AssertionError(f"labels cover the node at {start} all round")
+        start = (start[0] + shift[0], start[1] + shift[1])
+        end = (end[0] + shift[0], end[1] + shift[1])
     started = dragger.started if dragger is not None else 0
     ended = dragger.ended if dragger is not None else 0
     page.mouse.move(*start)
@@ -100,6 +140,13 @@ def show_editor(app, page) -> None:
     if app.mode != "Editor":
         show_tab(page, "Edit")
     wait_for(lambda: app.mode == "Editor", what="the editor view")
+
+
+def select(app, page, selection: Selection) -> None:
+    """Selects from the server, as a script would, and waits until the page has what that
+    sent (the panel's rows change), so the next click goes where the rows now are."""
+    app.state.select(selection)
+    synced(app, page)
 
 
 def row(page, label: str):
@@ -164,7 +211,7 @@ def test_page_loads_and_draws_the_field_from_above(app, page):
 def test_dragging_a_point_and_saving_changes_the_yaml(app, page, playbook_file):
     show_editor(app, page)
     show_tab(page, "Edit")
-    app.state.select(Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
+    select(app, page, Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
     handle = wait_for(lambda: app.model_view.handles.node("point"), what="the point handle")
     start_xy = (float(handle.position[0]), float(handle.position[1]))
     assert start_xy == (-0.2, 0.0)
@@ -174,8 +221,9 @@ def test_dragging_a_point_and_saving_changes_the_yaml(app, page, playbook_file):
         at = app.state.playbook.sub_roles["MIDFIELD_WAIT"].position.at
         return at if math.dist(at, goal) < 0.03 else None
 
-    synced(app, page)  # the handle is on the page before the mouse goes for it
-    mouse_drag(page, to_screen(app, page, start_xy), to_screen(app, page, goal), moved, app.dragger)
+    scene_has(page, handle)  # the handle is drawn before the mouse goes for it
+    a, b = to_screen(app, page, start_xy), to_screen(app, page, goal)
+    mouse_drag(page, a, b, moved, app.dragger, reach_px(app, page, 0.09))
     at = wait_for(moved, what="the drag to reach the model")
     assert app.dragger.idle()
     tap(page, page.get_by_role("button", name="Save", exact=True))
@@ -213,8 +261,7 @@ def test_moving_the_ball_in_preview_agrees_with_playbook_show(app, page, playboo
     show_tab(page, "Preview")
     page.get_by_text("ball (0.000, 0.000)").wait_for(timeout=WAIT_MS)
     # Walking the tree forced a formation on the preview; let the playbook choose again.
-    tap(page, row(page, "Formation").locator("input").first)
-    tap(page, page.get_by_role("option", name=AUTO))
+    pick_option(page, row(page, "Formation").locator("input").first, AUTO)
     wait_for(lambda: app.preview.settings.formation is None, what="the formation to be automatic")
     for k, goal in enumerate([(-2.2, 0.4), (1.3, -1.1)]):
         ball = app.preview.ball.handle
@@ -224,7 +271,8 @@ def test_moving_the_ball_in_preview_agrees_with_playbook_show(app, page, playboo
             return math.dist(app.preview.settings.ball, g) < 0.05
 
         start_xy, goal_xy = to_screen(app, page, start, 0.13), to_screen(app, page, goal, 0.13)
-        mouse_drag(page, start_xy, goal_xy, arrived, app.dragger)
+        scene_has(page, ball, start)
+        mouse_drag(page, start_xy, goal_xy, arrived, app.dragger, reach_px(app, page, 0.08, 0.13))
         wait_for(arrived, what="the ball to move")
         assert app.dragger.idle()
         want = f"ball ({app.preview.settings.ball[0]:.3f}, {app.preview.settings.ball[1]:.3f})"

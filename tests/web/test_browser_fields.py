@@ -3,11 +3,12 @@ next to the box they were typed in, and the box then shows the value in use."""
 
 from __future__ import annotations
 
+import math
 import re
 
 import pytest
-from browser_kit import WAIT_MS, screenshot, synced, wait_for
-from test_browser import row, show_editor, show_tab, tap
+from browser_kit import WAIT_MS, scene_has, screenshot, tap, wait_for
+from test_browser import row, select, show_editor, show_tab
 
 from web.editor.state import Selection
 
@@ -38,7 +39,7 @@ def box_value(page, label: str) -> str:
 def test_typed_point_is_refused_unless_one_number_in_range(app, page):
     show_editor(app, page)
     show_tab(page, "Edit")
-    app.state.select(Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
+    select(app, page, Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
 
     def at():
         return app.state.playbook.sub_roles["MIDFIELD_WAIT"].position.at
@@ -138,13 +139,20 @@ def test_clicking_a_robot_selects_its_sub_role(app, page):
 
     show_editor(app, page)
     show_tab(page, "Edit")
-    app.state.select(Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
+    select(app, page, Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
     wait_for(lambda: app.state.selection.sub_role == "MIDFIELD_WAIT", what="the selection")
     plan = app.preview.plan
     other = next(t for t in plan.targets if t.sub_role != "MIDFIELD_WAIT" and t.role != "ATTACKER")
     # Off the middle, where the number label sits over the disc.
     spot = (other.x + ROBOT_RADIUS * 0.6, other.y - ROBOT_RADIUS * 0.3)
     x, y = to_screen(app, page, spot, Z_ROBOT)
+    # The selection may have shown another formation: the click goes in once the page has
+    # drawn the robot where it now stands.
+    marker = min(
+        (m for m in app.preview.robots.markers if m._look is not None and m._look.visible),
+        key=lambda m: math.dist((m._look.x, m._look.y), (other.x, other.y)),
+    )
+    scene_has(page, marker.frame)
     page.mouse.click(x, y)
     wait_for(
         lambda: (
@@ -188,7 +196,7 @@ def test_clicking_a_node_of_the_tree_selects_it(app, page):
 
     show_editor(app, page)
     show_tab(page, "Edit")
-    app.state.select(Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
+    select(app, page, Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
     click_node(
         page, app, f"{INDENT}Formation: Normal", lambda: app.state.selection.formation == "Normal"
     )
@@ -208,10 +216,10 @@ def test_clicking_a_node_of_the_tree_selects_it(app, page):
 
 def test_samples_flow_with_the_mouse(app, page):
     """The walkthrough's samples flow: ball typed, robot dragged on the canvas, Record."""
-    from test_browser import mouse_drag, to_screen
+    from test_browser import mouse_drag, reach_px, to_screen
 
     show_editor(app, page)
-    app.state.select(Selection("sWin", "Normal", "DEFENDER", "DEFEND_NORMAL"))
+    select(app, page, Selection("sWin", "Normal", "DEFENDER", "DEFEND_NORMAL"))
     show_tab(page, "Preview")
     type_into(page, "Ball (m)", "1.2, -0.8", "Set ball", app.preview.ball_input.text)
     wait_for(lambda: app.preview.settings.ball == (1.2, -0.8), what="the typed ball")
@@ -224,8 +232,9 @@ def test_samples_flow_with_the_mouse(app, page):
         pending = app.model_view.pending
         return pending is not None and abs(pending[2][0] - goal[0]) < 0.05
 
-    synced(app, page)  # the handle is on the page before the mouse goes for it
-    mouse_drag(page, to_screen(app, page, start), to_screen(app, page, goal), placed, app.dragger)
+    scene_has(page, robot)  # the handle is drawn before the mouse goes for it
+    a, b = to_screen(app, page, start), to_screen(app, page, goal)
+    mouse_drag(page, a, b, placed, app.dragger, reach_px(app, page, 0.14))
     wait_for(placed, what="the robot to be placed")
     count = len(app.state.playbook.sub_roles["DEFEND_NORMAL"].position.samples)
     tap(page, page.get_by_role("button", name="Record", exact=True))

@@ -13,9 +13,9 @@ import re
 from pathlib import Path
 
 import pytest
-from browser_kit import WAIT_MS, screenshot, synced, wait_for
+from browser_kit import WAIT_MS, pick_option, scene_has, screenshot, synced, tap, wait_for
 from PIL import Image
-from test_browser import _upload, mouse_drag, show_editor, show_tab, tap, to_screen
+from test_browser import _upload, mouse_drag, reach_px, select, show_editor, show_tab, to_screen
 
 from web.captions import caption_box
 from web.editor import structure as st
@@ -57,8 +57,7 @@ def type_in(page, label: str, text: str, handle) -> None:
 
 
 def choose(page, label: str, option: str, handle) -> None:
-    tap(page, exact_row(page, label).locator("input").first)
-    tap(page, page.get_by_role("option", name=option, exact=True))
+    pick_option(page, exact_row(page, label).locator("input").first, option)
     wait_for(lambda: handle.value == option, what=f"{label}: {option}")
 
 
@@ -86,8 +85,12 @@ def pick_handle(page, fields, label: str) -> str:
 def drag_handle(app, page, key: str, goal, done) -> None:
     node = wait_for(lambda: app.model_view.handles.node(key), what=f"the {key} handle")
     start = (float(node.position[0]), float(node.position[1]))
-    synced(app, page)  # the handle is on the page before the mouse goes for it
-    mouse_drag(page, to_screen(app, page, start), to_screen(app, page, goal), done, app.dragger)
+    scene_has(page, node)  # the handle is drawn before the mouse goes for it
+    look = app.model_view.handles._looks[key]
+    reach = reach_px(app, page, look.size * (0.8 if look.shape == "square" else 1.0))
+    mouse_drag(
+        page, to_screen(app, page, start), to_screen(app, page, goal), done, app.dragger, reach
+    )
     wait_for(done, what=f"the drag of {key}")
     app.dragger.idle()
 
@@ -95,7 +98,7 @@ def drag_handle(app, page, key: str, goal, done) -> None:
 def test_snap_to_grid_and_to_symmetry(app, page):
     show_editor(app, page)
     show_tab(page, "Edit")
-    app.state.select(Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
+    select(app, page, Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
     snap = app.extras.snap
     open_folder(page, "Snap", "Snap to grid")
     tap(page, exact_row(page, "Snap to grid").locator("input").first)
@@ -137,7 +140,7 @@ def test_snap_to_grid_and_to_symmetry(app, page):
 def test_a_typed_field_for_box_corners_and_a_dragged_handle_is_picked(app, page):
     show_editor(app, page)
     show_tab(page, "Edit")
-    app.state.select(Selection("sWin", "Goalbox", "GOALIE", "GOALIE_CHASE"))
+    select(app, page, Selection("sWin", "Goalbox", "GOALIE", "GOALIE_CHASE"))
     fields = app.extras.handle_fields
     wait_for(lambda: "max corner" in fields.handle.options, what="the box's handles")
     pick_handle(page, fields, "max corner")
@@ -169,7 +172,7 @@ def test_typed_sample_and_waypoint_fields(app, page):
     # (strategies/nbites2008.yaml); SEARCH_ROAM's waypoint 2 is (2.2, -1.3).
     show_editor(app, page)
     show_tab(page, "Edit")
-    app.state.select(Selection("sWin", "Normal", "DEFENDER", "DEFEND_NORMAL"))
+    select(app, page, Selection("sWin", "Normal", "DEFENDER", "DEFEND_NORMAL"))
     fields = app.extras.handle_fields
 
     def sample(i):
@@ -192,7 +195,7 @@ def test_typed_sample_and_waypoint_fields(app, page):
     wait_for(lambda: sample(2) == ((0.5, 0.2), (-1.7, 0.1)), what="the typed ball")
     screenshot(page, "15_typed_sample_ball")
 
-    app.state.select(Selection("sWin", "Finder", "SEARCHER", "SEARCH_ROAM"))
+    select(app, page, Selection("sWin", "Finder", "SEARCHER", "SEARCH_ROAM"))
     wait_for(lambda: "waypoint 2" in fields.handle.options, what="the path's waypoints")
 
     def waypoint():
@@ -219,11 +222,10 @@ def test_typed_sample_and_waypoint_fields(app, page):
 def test_position_type_team_samples_points_to_the_team_samples_panel(app, page):
     show_editor(app, page)
     show_tab(page, "Edit")
-    app.state.select(Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
+    select(app, page, Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
     kind = app.model_view.kind
     wait_for(lambda: kind.value == "point", what="the position type")
-    tap(page, exact_row(page, "Position type").locator("input").first)
-    tap(page, page.get_by_role("option", name="team_samples", exact=True))
+    pick_option(page, exact_row(page, "Position type").locator("input").first, "team_samples")
     page.get_by_text("open Edit > Team samples").first.wait_for(timeout=WAIT_MS)
     page.get_by_text("Start team samples from the preview, which makes").first.wait_for()
     wait_for(lambda: kind.value == "point", what="the type in use back in the box")
@@ -237,7 +239,7 @@ def test_position_type_team_samples_points_to_the_team_samples_panel(app, page):
 def test_conditions_typed_refused_and_reordered(app, page):
     show_editor(app, page)
     show_tab(page, "Edit")
-    app.state.select(Selection("sWin", "Normal", "ATTACKER", "ATTACK_RIGHT_WING"))
+    select(app, page, Selection("sWin", "Normal", "ATTACKER", "ATTACK_RIGHT_WING"))
     panel = app.extras.conditions
     open_folder(page, "Choices and slots", "Conditions (when)")
     open_folder(page, "Conditions (when)", "When")
@@ -279,7 +281,7 @@ def test_conditions_typed_refused_and_reordered(app, page):
 def test_formation_slots_assign_hold_and_players(app, page):
     show_editor(app, page)
     show_tab(page, "Edit")
-    app.state.select(Selection("sWin", "Normal", "CHASER", "CHASE_NORMAL"))
+    select(app, page, Selection("sWin", "Normal", "CHASER", "CHASE_NORMAL"))
     panel = app.extras.formation
     open_folder(page, "Choices and slots", "Conditions (when)")
     open_folder(page, "Formation slots", "Slots")
@@ -305,6 +307,10 @@ def test_formation_slots_assign_hold_and_players(app, page):
     type_in(page, "Field players", "2", panel.count)
     tap(page, button(page, "Add list"))
     wait_for(lambda: 2 in app.state.playbook.formations["Normal"].roles_by_players, what="rbp")
+    # The panel then shows the new list's slots in the box: typing starts once the page has
+    # them, or the rewrite would land in the middle of the typing.
+    shown = wait_for(lambda: panel.players == 2 and panel._shown, what="the new list shown")
+    box_shows(page, "Slots", shown)
     type_in(page, "Slots", "CHASER, NOBODY", panel.slots)
     tap(page, button(page, "Set slots"))
     page.get_by_text("slot 2: 'NOBODY' is not a role of this playbook").first.wait_for()
@@ -388,7 +394,7 @@ def _naive_overlaps(looks) -> bool:
 def test_captions_of_bunched_robots_do_not_stack(app, page):
     show_editor(app, page)
     show_tab(page, "Edit")
-    app.state.select(Selection("sWin", "Normal", "DEFENDER", "DEFEND_NORMAL"))
+    select(app, page, Selection("sWin", "Normal", "DEFENDER", "DEFEND_NORMAL"))
     ball = app.preview.ball.handle
     start = (float(ball.position[0]), float(ball.position[1]))
     goal = (-2.35, 0.25)
@@ -396,9 +402,9 @@ def test_captions_of_bunched_robots_do_not_stack(app, page):
     def arrived():
         return math.dist(app.preview.settings.ball, goal) < 0.06
 
-    synced(app, page)
+    scene_has(page, ball, start)
     start_xy, goal_xy = to_screen(app, page, start, 0.13), to_screen(app, page, goal, 0.13)
-    mouse_drag(page, start_xy, goal_xy, arrived, app.dragger)
+    mouse_drag(page, start_xy, goal_xy, arrived, app.dragger, reach_px(app, page, 0.08, 0.13))
     wait_for(arrived, what="the ball near our goal")
     synced(app, page)
     shown = [m for m in app.preview.robots.markers if m._look is not None and m._look.visible]

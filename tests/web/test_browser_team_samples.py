@@ -16,9 +16,9 @@ import shutil
 from pathlib import Path
 
 import pytest
-from browser_kit import WAIT_MS, screenshot, synced, wait_for
+from browser_kit import WAIT_MS, pick_option, scene_has, screenshot, synced, tap, wait_for
 from conftest import open_tab
-from test_browser import _upload, mouse_drag, row, show_editor, show_tab, tap, to_screen
+from test_browser import _upload, mouse_drag, reach_px, row, show_editor, show_tab, to_screen
 from test_browser_panels import choose, exact_row, type_in
 
 from playbook.io import load
@@ -62,26 +62,11 @@ def near(a, b, tol=0.03):
     return math.dist(a, b) < tol
 
 
-def steady(locator) -> None:
-    """Wait until an element stops moving (a folder that was just opened slides its contents
-    into place), so a click lands on it."""
-    last: list = [None]
-
-    def still():
-        box = locator.bounding_box()
-        same = box is not None and box == last[0]
-        last[0] = box
-        return same
-
-    wait_for(still, what="the panel to settle")
-
-
-def drag_to(app, page, node, goal, arrived, z=0.07):
+def drag_to(app, page, node, goal, arrived, z=0.07, radius=0.1):
     start = (float(node.position[0]), float(node.position[1]))
-    synced(app, page)  # the node is on the page before the mouse goes for it
-    mouse_drag(
-        page, to_screen(app, page, start, z), to_screen(app, page, goal, z), arrived, app.dragger
-    )
+    scene_has(page, node, start)  # the node is drawn before the mouse goes for it
+    a, b = to_screen(app, page, start, z), to_screen(app, page, goal, z)
+    mouse_drag(page, a, b, arrived, app.dragger, reach_px(app, page, radius, z))
     wait_for(arrived, what=f"the drag to {goal}")
     assert app.dragger.idle()
 
@@ -93,12 +78,11 @@ def test_drag_the_robots_and_record_a_team_sample(team_app, team_page):
     tap(page, page.get_by_text("Team samples", exact=True))
     record = page.get_by_role("button", name="Record team sample")
     record.wait_for(timeout=WAIT_MS)
-    steady(record)
 
     ball = (1.0, -1.0)
     drag_to(
         app, page, app.preview.ball.handle, ball,
-        lambda: near(app.preview.settings.ball, ball, 0.05), z=0.13,
+        lambda: near(app.preview.settings.ball, ball, 0.05), z=0.13, radius=0.08,
     )  # fmt: skip
     ball = app.preview.settings.ball  # where the mouse left it, to the millimetre
     striker = wait_for(lambda: app.team.handles.node("robot/STRIKER"), what="the robot handle")
@@ -130,13 +114,7 @@ def test_drag_the_robots_and_record_a_team_sample(team_app, team_page):
 
 def test_the_table_edits_reorders_deletes_and_saves(team_app, team_page, team_file):
     app, page = team_app, team_page
-    picker = row(page, "Table row").locator("input").first
-    steady(picker)
-    tap(page, picker)
-    option = page.get_by_role("option", name="2: ball (0.000, 1.500)")
-    option.wait_for(timeout=WAIT_MS)
-    steady(option)
-    tap(page, option)
+    pick_option(page, row(page, "Table row").locator("input").first, "2: ball (0.000, 1.500)")
     wait_for(lambda: app.team.row.value.startswith("2:"), what="row 2 to be picked")
     box = row(page, "LEFT_WING (m)").locator("input").first
     wait_for(lambda: box.input_value() == "-0.500, 1.800", what="row 2's values in the boxes")
@@ -236,7 +214,6 @@ def test_start_team_samples_from_the_preview(browser, tmp_path):
         show_tab(page, "Edit")
         tap(page, page.get_by_text("Team samples", exact=True))
         start = page.get_by_role("button", name="Start team samples from the preview")
-        steady(start)
         tap(page, start)
         wait_for(lambda: app.state.playbook.formations["Normal"].samples, what="the first sample")
         formation = app.state.playbook.formations["Normal"]
