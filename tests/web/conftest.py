@@ -65,7 +65,13 @@ def open_tab(browser, app, before_load: Callable[[object], None] | None = None):
     page = browser.new_page()
     if before_load is not None:
         before_load(page)
-    page.goto(app.url, timeout=WAIT_MS)
+    # The page's console says when viser changes the drawing's resolution (below).
+    page.console_lines = []  # type: ignore[attr-defined]
+    page.on("console", lambda message: page.console_lines.append(message.text))
+    # fixedDpr: viser lowers the canvas resolution while frames are slow (software WebGL on a
+    # loaded machine), and after such a change the tab drew the field scaled up and shifted,
+    # with presses mapped to the wrong places; the tests hold the resolution fixed.
+    page.goto(f"{app.url}&fixedDpr=1", timeout=WAIT_MS)
     page.get_by_role("button", name="Preview", exact=True).wait_for(timeout=WAIT_MS)
     new = wait_for(lambda: set(app.server.get_clients()) - before, what="the tab to connect")
     client_id = min(new)
@@ -121,6 +127,7 @@ def pytest_runtest_makereport(item, call):
         ARTIFACTS.mkdir(parents=True, exist_ok=True)
         page.screenshot(path=str(ARTIFACTS / f"FAILED_{item.name}.png"), timeout=5000)
         state = page.evaluate(_POINTER_STATE)
+        state["console"] = [t for t in getattr(page, "console_lines", []) if "DPR" in t]
     except Exception as err:  # the page may be gone; the failure itself is what matters
         state = f"no page state: {err}"
     report.sections.append(("page state", str(state)))
