@@ -88,8 +88,11 @@ def test_speed_and_loss_past_their_sliders_are_refused(app, page):
     # before the last "0" arrives.
     refused = re.compile(r"Speed \(x real time\): 10+ is outside 0\.25 \.\. 8; still 1")
     page.get_by_text(refused).first.wait_for(timeout=WAIT_MS)
-    assert app.live.runner.speed == speed == app.live.speed.value
+    # Each keystroke's refusal runs on its own: the note of "10" can show while "100" still
+    # waits to be refused. Done when the server's slider and the box hold the speed in use.
+    wait_for(lambda: app.live.speed.value == speed, what="the slider back at the speed in use")
     wait_for(lambda: box_value(page, "Speed (x real time)") == f"{speed:g}", what="speed in use")
+    assert app.live.runner.speed == speed
     assert "at 100x" not in page.locator("body").inner_text()
     if not row(page, "Packet loss").is_visible():
         tap(page, page.get_by_text("Network", exact=True).first)
