@@ -77,6 +77,7 @@ class EditorApp:
         with tabs.add_tab("Edit", viser.Icon.PENCIL):
             self.notes = Notes(self.state)
             self.files = FilesPanel(gui, self.state, self.notes)
+            self.files.settle = self.dragger.idle
             with gui.add_folder("Tree"):
                 self.tree = TreePanel(gui, self.state, self.notes)
                 tree_box = gui.add_folder("Choices and slots", expand_by_default=False)

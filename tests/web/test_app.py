@@ -195,3 +195,30 @@ def test_a_change_on_disk_is_said_at_once_not_at_save(app):
     assert app.state.reload()
     assert not app.state.changed_on_disk and not app.files.save_anyway.visible
     assert "changed on disk" not in app.files.status.content
+
+
+def test_save_right_after_a_release_saves_the_drag_and_leaves_nothing_unsaved(app):
+    """Save clicked while the drag thread still applies the release (a loaded machine): the
+    save waits for it, so the file has the drag and the document is not left unsaved."""
+    import threading
+
+    from playbook.io import load
+
+    select(app, "Normal", "ATTACKER", "WAIT")
+    handler = app.model_view.handles._dispatch("point")
+    released = threading.Event()
+
+    def slow(phase: str, xy: tuple[float, float]) -> None:
+        if phase == "end":
+            released.wait(5.0)
+        handler(phase, xy)
+
+    name = "/edit/handles/point"
+    for phase, xy in (("start", (-0.2, 0.0)), ("update", (-1.0, 1.0)), ("end", (-1.0, 1.0))):
+        app.dragger.post(name, phase, xy, slow)
+    threading.Timer(0.3, released.set).start()
+    for click in app.files.save._impl.update_cb:  # as viser calls it, off the drag thread
+        click(None)
+    assert app.dragger.idle(5.0)
+    assert not app.state.dirty
+    assert load(app.state.path).sub_roles["WAIT"].position.at == (-1.0, 1.0)

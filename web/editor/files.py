@@ -9,7 +9,7 @@ sub-roles).
 
 from __future__ import annotations
 
-from collections.abc import MutableMapping
+from collections.abc import Callable, MutableMapping
 from pathlib import PurePath
 
 import viser
@@ -170,15 +170,19 @@ def _players(text: str) -> list[int] | None:
 class FilesPanel:
     def __init__(self, gui: viser.GuiApi, state: EditorState, notes: Notes | None = None) -> None:
         self.state = state
+        # Waits until the drags posted so far are in the document (the app's Dragger.idle):
+        # the release of a drag is applied on the drag thread, a click on viser's pool, so a
+        # Save right after a release could write before it and leave it unsaved.
+        self.settle: Callable[[], object] = lambda: None
         self.status = gui.add_markdown("")
         history = gui.add_button_group("History", ("Undo", "Redo"))
         history.on_click(lambda e: state.undo() if e.target.value == "Undo" else state.redo())
         self.save = gui.add_button("Save", icon=viser.Icon.DEVICE_FLOPPY)
-        self.save.on_click(lambda _e: state.save())
+        self.save.on_click(lambda _e: (self.settle(), state.save()))
         self.save_anyway = gui.add_button(
             "Save anyway (overwrite the file)", color="red", visible=False
         )
-        self.save_anyway.on_click(lambda _e: state.save(force=True))
+        self.save_anyway.on_click(lambda _e: (self.settle(), state.save(force=True)))
         self.reload = gui.add_button("Reload from disk")
         self.reload.on_click(lambda _e: state.reload())
         self.export = gui.add_button("Export Python module", icon=viser.Icon.DOWNLOAD)
