@@ -95,6 +95,8 @@ def open_tab(browser, app, before_load: Callable[[object], None] | None = None):
     return page
 
 
+BROWSER_RERUNS = 1
+
 # Loading the page in software WebGL takes seconds, so the single-tab tests share one editor
 # and one tab, in file order; each sets up the view it needs.
 
@@ -108,10 +110,12 @@ def pytest_collection_modifyitems(config, items) -> None:
             continue
         if not item.get_closest_marker("xdist_group"):
             item.add_marker(pytest.mark.xdist_group(item.module.__name__))
-        # Software-rendered WebGL on two busy cores sometimes misses a click or a redraw; a
-        # browser test that fails is run again (at most twice) and the summary says "rerun".
+        # Every wait polls what the test needs (the model, the page, the drawn scene); with
+        # those, runs on a loaded machine came out clean (the figures are in the commit
+        # that lowered this from two). One rerun stays as insurance against what is left;
+        # scripts/test.sh lists each rerun by name (-rR), so none goes unseen.
         if not item.get_closest_marker("flaky"):
-            item.add_marker(pytest.mark.flaky(reruns=2))
+            item.add_marker(pytest.mark.flaky(reruns=BROWSER_RERUNS))
 
 
 @pytest.hookimpl(hookwrapper=True)
