@@ -7,7 +7,6 @@ Set PLAYBOOK_CHROMIUM to use another Chromium binary; without one the browser te
 
 from __future__ import annotations
 
-import math
 import shutil
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -77,14 +76,17 @@ def open_tab(browser, app, before_load: Callable[[object], None] | None = None):
     client_id = min(new)
     wait_for(lambda: client_id in app.field._fitted, what="the camera to be fitted")
     # The fitted pose is sent after that; the tests map field points to the screen from the
-    # camera the tab reports, so they start once it reports the fitted pose.
+    # camera the tab reports, so they start once it reports a view straight down on the
+    # field's middle (the initial camera looks from the side). Not its height: that follows
+    # the window's shape at the fit, and the tab may report another shape since.
     camera = app.server.get_clients()[client_id].camera
 
-    def at_fitted_pose() -> bool:
-        want, _ = app.field.camera_pose(camera.aspect or 1.6)
-        return math.dist(tuple(float(v) for v in camera.position), want) < 1e-3
+    def centred() -> bool:
+        px, py, _ = (float(v) for v in camera.position)
+        lx, ly, _ = (float(v) for v in camera.look_at)
+        return max(abs(px), abs(py), abs(lx), abs(ly)) < 1e-3
 
-    wait_for(at_fitted_pose, what="the camera to report the fitted view")
+    wait_for(centred, what="the camera to report the fitted view")
     # The software-WebGL notice comes once the renderer has started; close it.
     try:
         page.locator("#webgl-software-rendering").wait_for(timeout=3000)
