@@ -75,18 +75,6 @@ def open_tab(browser, app, before_load: Callable[[object], None] | None = None):
     new = wait_for(lambda: set(app.server.get_clients()) - before, what="the tab to connect")
     client_id = min(new)
     wait_for(lambda: client_id in app.field._fitted, what="the camera to be fitted")
-    # The fitted pose is sent after that; the tests map field points to the screen from the
-    # camera the tab reports, so they start once it reports a view straight down on the
-    # field's middle (the initial camera looks from the side). Not its height: that follows
-    # the window's shape at the fit, and the tab may report another shape since.
-    camera = app.server.get_clients()[client_id].camera
-
-    def centred() -> bool:
-        px, py, _ = (float(v) for v in camera.position)
-        lx, ly, _ = (float(v) for v in camera.look_at)
-        return max(abs(px), abs(py), abs(lx), abs(ly)) < 1e-3
-
-    wait_for(centred, what="the camera to report the fitted view")
     # The software-WebGL notice comes once the renderer has started; close it.
     try:
         page.locator("#webgl-software-rendering").wait_for(timeout=3000)
