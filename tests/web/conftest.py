@@ -12,7 +12,15 @@ from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import pytest
-from browser_kit import CHROMIUM, CHROMIUM_ARGS, VIEWPORT, WAIT_MS, dismiss_notifications, wait_for
+from browser_kit import (
+    ARTIFACTS,
+    CHROMIUM,
+    CHROMIUM_ARGS,
+    VIEWPORT,
+    WAIT_MS,
+    dismiss_notifications,
+    wait_for,
+)
 
 from web.commands.edit import default_playbook
 
@@ -56,7 +64,13 @@ def open_tab(browser, app, before_load: Callable[[object], None] | None = None):
     page = browser.new_page()
     if before_load is not None:
         before_load(page)
-    page.goto(app.url, timeout=WAIT_MS)
+    # The page's console says when viser changes the drawing's resolution (below).
+    page.console_lines = []  # type: ignore[attr-defined]
+    page.on("console", lambda message: page.console_lines.append(message.text))
+    # fixedDpr: viser lowers the canvas resolution while frames are slow (software WebGL on a
+    # loaded machine), and after such a change the tab drew the field scaled up and shifted,
+    # with presses mapped to the wrong places; the tests hold the resolution fixed.
+    page.goto(f"{app.url}&fixedDpr=1", timeout=WAIT_MS)
     page.get_by_role("button", name="Preview", exact=True).wait_for(timeout=WAIT_MS)
     new = wait_for(lambda: set(app.server.get_clients()) - before, what="the tab to connect")
     client_id = min(new)
@@ -71,6 +85,8 @@ def open_tab(browser, app, before_load: Callable[[object], None] | None = None):
     return page
 
 
+BROWSER_RERUNS = 1
+
 # Loading the page in software WebGL takes seconds, so the single-tab tests share one editor
 # and one tab, in file order; each sets up the view it needs.
 
@@ -84,10 +100,40 @@ def pytest_collection_modifyitems(config, items) -> None:
             continue
         if not item.get_closest_marker("xdist_group"):
             item.add_marker(pytest.mark.xdist_group(item.module.__name__))
-        # Software-rendered WebGL on two busy cores sometimes misses a click or a redraw; a
-        # browser test that fails is run again (at most twice) and the summary says "rerun".
+        # Every wait polls what the test needs (the model, the page, the drawn scene); with
+        # those, runs on a loaded machine came out clean (the figures are in the commit
+        # that lowered this from two). One rerun stays as insurance against what is left;
+        # scripts/test.sh lists each rerun by name (-rR), so none goes unseen.
         if not item.get_closest_marker("flaky"):
-            item.add_marker(pytest.mark.flaky(reruns=2))
+            item.add_marker(pytest.mark.flaky(reruns=BROWSER_RERUNS))
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    """A browser test that fails leaves a picture of its tab and the page's pointer state in
+    test-artifacts/web/FAILED_<test>.png and its report: what the page showed then."""
+    outcome = yield
+    report = outcome.get_result()
+    page = item.funcargs.get("page") or item.funcargs.get("team_page")
+    if report.when != "call" or not report.failed or page is None:
+        return
+    try:
+        ARTIFACTS.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(ARTIFACTS / f"FAILED_{item.name}.png"), timeout=5000)
+        state = page.evaluate(_POINTER_STATE)
+        state["console"] = [t for t in getattr(page, "console_lines", []) if "DPR" in t]
+    except Exception as err:  # the page may be gone; the failure itself is what matters
+        state = f"no page state: {err}"
+    report.sections.append(("page state", str(state)))
+
+
+_POINTER_STATE = """() => ({
+    gesture: JSON.stringify(window.__viserPointer?.getGesture() ?? null),
+    cameraLocks: window.__viserPointer?.cameraLockReasons() ?? null,
+    queued: (window.__viserMutable?.messageQueue ?? []).length,
+    scrolled: [scrollX, scrollY, document.scrollingElement.scrollTop],
+    focused: document.activeElement?.outerHTML.slice(0, 200) ?? null,
+})"""
 
 
 @pytest.fixture(scope="module")

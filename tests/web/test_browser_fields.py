@@ -3,11 +3,12 @@ next to the box they were typed in, and the box then shows the value in use."""
 
 from __future__ import annotations
 
+import math
 import re
 
 import pytest
-from browser_kit import WAIT_MS, screenshot, synced, wait_for
-from test_browser import row, show_editor, show_tab, tap
+from browser_kit import WAIT_MS, scene_has, screenshot, tap, wait_for
+from test_browser import row, select, show_editor, show_tab
 
 from web.editor.state import Selection
 
@@ -18,16 +19,17 @@ def type_into(page, label: str, text: str, set_button: str | None = None, handle
     """Types ``text`` key by key into the box of row ``label``; then presses Enter, or waits
     for the server to hold the whole text (``handle``) and clicks ``set_button``."""
     box = row(page, label).locator("input").last
-    box.click()
+    tap(page, box)
     box.press("Control+a")
     box.press_sequentially(text, delay=10)
     if set_button is None:
+        # Not blurred: a slider's box clamps its number into range when it loses focus and
+        # sends that, which would overtake the server's refusal of what was typed.
         box.press("Enter")
-        box.blur()
         return
     if handle is not None:
         wait_for(lambda: handle.value == text, what=f"{label} to reach the server")
-    page.get_by_role("button", name=set_button, exact=True).click()
+    tap(page, page.get_by_role("button", name=set_button, exact=True))
 
 
 def box_value(page, label: str) -> str:
@@ -37,7 +39,7 @@ def box_value(page, label: str) -> str:
 def test_typed_point_is_refused_unless_one_number_in_range(app, page):
     show_editor(app, page)
     show_tab(page, "Edit")
-    app.state.select(Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
+    select(app, page, Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
 
     def at():
         return app.state.playbook.sub_roles["MIDFIELD_WAIT"].position.at
@@ -86,8 +88,11 @@ def test_speed_and_loss_past_their_sliders_are_refused(app, page):
     # before the last "0" arrives.
     refused = re.compile(r"Speed \(x real time\): 10+ is outside 0\.25 \.\. 8; still 1")
     page.get_by_text(refused).first.wait_for(timeout=WAIT_MS)
-    assert app.live.runner.speed == speed == app.live.speed.value
+    # Each keystroke's refusal runs on its own: the note of "10" can show while "100" still
+    # waits to be refused. Done when the server's slider and the box hold the speed in use.
+    wait_for(lambda: app.live.speed.value == speed, what="the slider back at the speed in use")
     wait_for(lambda: box_value(page, "Speed (x real time)") == f"{speed:g}", what="speed in use")
+    assert app.live.runner.speed == speed
     assert "at 100x" not in page.locator("body").inner_text()
     if not row(page, "Packet loss").is_visible():
         tap(page, page.get_by_text("Network", exact=True).first)
@@ -106,10 +111,10 @@ def test_a_refusal_shows_where_it_was_caused_and_goes_when_done(app, page):
     show_tab(page, "Edit")
     create = page.get_by_role("button", name="Create", exact=True)
     if not create.is_visible():
-        page.get_by_text("Create, rename, delete").click()
+        tap(page, page.get_by_text("Create, rename, delete"))
     type_into(page, "New name", "9 bad name")
     wait_for(lambda: app.tree.name.value == "9 bad name", what="the name to reach the server")
-    create.click()
+    tap(page, create)
     wait_for(lambda: app.state.message, what="the refusal")
     first_line = app.state.message.splitlines()[0]
     note = page.get_by_text(first_line[:40]).first
@@ -124,7 +129,7 @@ def test_a_refusal_shows_where_it_was_caused_and_goes_when_done(app, page):
     # The next action that succeeds takes the note away.
     type_into(page, "New name", "GOOD_NAME")
     wait_for(lambda: app.tree.name.value == "GOOD_NAME", what="the name to reach the server")
-    create.click()
+    tap(page, create)
     wait_for(lambda: "GOOD_NAME" in app.state.playbook.sub_roles, what="the create")
     note.wait_for(state="detached", timeout=WAIT_MS)
     app.state.undo()
@@ -137,13 +142,20 @@ def test_clicking_a_robot_selects_its_sub_role(app, page):
 
     show_editor(app, page)
     show_tab(page, "Edit")
-    app.state.select(Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
+    select(app, page, Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
     wait_for(lambda: app.state.selection.sub_role == "MIDFIELD_WAIT", what="the selection")
     plan = app.preview.plan
     other = next(t for t in plan.targets if t.sub_role != "MIDFIELD_WAIT" and t.role != "ATTACKER")
     # Off the middle, where the number label sits over the disc.
     spot = (other.x + ROBOT_RADIUS * 0.6, other.y - ROBOT_RADIUS * 0.3)
     x, y = to_screen(app, page, spot, Z_ROBOT)
+    # The selection may have shown another formation: the click goes in once the page has
+    # drawn the robot where it now stands.
+    marker = min(
+        (m for m in app.preview.robots.markers if m._look is not None and m._look.visible),
+        key=lambda m: math.dist((m._look.x, m._look.y), (other.x, other.y)),
+    )
+    scene_has(page, marker.frame)
     page.mouse.click(x, y)
     wait_for(
         lambda: (
@@ -173,7 +185,7 @@ def click_node(page, app, label: str, done) -> None:
 
     for _ in range(3):
         wait_for(still, what="the outline to settle")
-        page.get_by_role("button", name=label, exact=True).click()
+        tap(page, page.get_by_role("button", name=label, exact=True))
         try:
             wait_for(done, timeout=4, what=f"the click on {label.strip()}")
             return
@@ -187,7 +199,7 @@ def test_clicking_a_node_of_the_tree_selects_it(app, page):
 
     show_editor(app, page)
     show_tab(page, "Edit")
-    app.state.select(Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
+    select(app, page, Selection("sWin", "Goalbox", "ATTACKER", "MIDFIELD_WAIT"))
     click_node(
         page, app, f"{INDENT}Formation: Normal", lambda: app.state.selection.formation == "Normal"
     )
@@ -207,10 +219,10 @@ def test_clicking_a_node_of_the_tree_selects_it(app, page):
 
 def test_samples_flow_with_the_mouse(app, page):
     """The walkthrough's samples flow: ball typed, robot dragged on the canvas, Record."""
-    from test_browser import mouse_drag, to_screen
+    from test_browser import mouse_drag, reach_px, to_screen
 
     show_editor(app, page)
-    app.state.select(Selection("sWin", "Normal", "DEFENDER", "DEFEND_NORMAL"))
+    select(app, page, Selection("sWin", "Normal", "DEFENDER", "DEFEND_NORMAL"))
     show_tab(page, "Preview")
     type_into(page, "Ball (m)", "1.2, -0.8", "Set ball", app.preview.ball_input.text)
     wait_for(lambda: app.preview.settings.ball == (1.2, -0.8), what="the typed ball")
@@ -218,15 +230,17 @@ def test_samples_flow_with_the_mouse(app, page):
     robot = wait_for(lambda: app.model_view.handles.node("robot"), what="the robot to place")
     start = (float(robot.position[0]), float(robot.position[1]))
     goal = (start[0] - 0.4, start[1] + 0.3)
+
     def placed():
         pending = app.model_view.pending
         return pending is not None and abs(pending[2][0] - goal[0]) < 0.05
 
-    synced(app, page)  # the handle is on the page before the mouse goes for it
-    mouse_drag(page, to_screen(app, page, start), to_screen(app, page, goal), settled=placed)
+    scene_has(page, robot)  # the handle is drawn before the mouse goes for it
+    a, b = to_screen(app, page, start), to_screen(app, page, goal)
+    mouse_drag(page, a, b, placed, app.dragger, reach_px(app, page, 0.14))
     wait_for(placed, what="the robot to be placed")
     count = len(app.state.playbook.sub_roles["DEFEND_NORMAL"].position.samples)
-    page.get_by_role("button", name="Record", exact=True).click()
+    tap(page, page.get_by_role("button", name="Record", exact=True))
     wait_for(
         lambda: len(app.state.playbook.sub_roles["DEFEND_NORMAL"].position.samples) == count + 1,
         what="the recorded sample",
