@@ -76,8 +76,12 @@ def _play(path, monkeypatch):
     from coordination.sim.match import Match
     from coordination.sim.scenario import load
 
+    from coordination.sim.reference import reference_path
+
     calls: dict = defaultdict(list)
-    with monkeypatch.context() as m:
+    # The reference brain plays (the match's default is the compiled one), so that its every
+    # call of a mirrored function is recorded.
+    with monkeypatch.context() as m, reference_path():
         _record(m, calls)
         match = Match(load(path).with_minutes(SECONDS / 60.0).with_seed(8))
         match.reset()
