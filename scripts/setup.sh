@@ -8,3 +8,5 @@ if [ ! -x .venv/bin/python ]; then
 fi
 .venv/bin/python -m pip install -q --disable-pip-version-check --upgrade pip
 .venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test]'
+# The simulator's compiled fast path, compiled once now rather than during the first match.
+.venv/bin/python -m coordination.sim.fast.warm

@@ -74,9 +74,8 @@ def _policy(name):
 
 def _play(path, monkeypatch):
     from coordination.sim.match import Match
-    from coordination.sim.scenario import load
-
     from coordination.sim.reference import reference_path
+    from coordination.sim.scenario import load
 
     calls: dict = defaultdict(list)
     # The reference brain plays (the match's default is the compiled one), so that its every
