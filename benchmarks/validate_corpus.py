@@ -32,8 +32,10 @@ def report(title: str, files: list[Path], want_status: int) -> None:
         times.append((seconds, f.name))
     times.sort(reverse=True)
     total = sum(t for t, _ in times)
-    print(f"{title}: {len(times)} files, total {total:.3f} s, mean {total / len(times):.3f} s, "
-          f"worst {times[0][0]:.3f} s ({times[0][1]})")
+    print(
+        f"{title}: {len(times)} files, total {total:.3f} s, mean {total / len(times):.3f} s, "
+        f"worst {times[0][0]:.3f} s ({times[0][1]})"
+    )
 
 
 if __name__ == "__main__":

@@ -32,7 +32,9 @@ class Rect:
         )
 
     def grown(self, margin: float) -> Rect:
-        return Rect(self.x_min - margin, self.y_min - margin, self.x_max + margin, self.y_max + margin)
+        return Rect(
+            self.x_min - margin, self.y_min - margin, self.x_max + margin, self.y_max + margin
+        )
 
 
 @dataclass(frozen=True)
@@ -190,20 +192,24 @@ def _box(field: FieldGeometry, side: int, depth: float, width: float) -> Rect:
 def _regions(field: FieldGeometry) -> MappingProxyType[str, Rect]:
     hl, hw = field.half_length, field.half_width
     third = field.length / 3.0
-    return MappingProxyType({
-        "field": field.bounds,
-        "own_half": Rect(-hl, -hw, 0.0, hw),
-        "opponent_half": Rect(0.0, -hw, hl, hw),
-        "left_half": Rect(-hl, 0.0, hl, hw),
-        "right_half": Rect(-hl, -hw, hl, 0.0),
-        "back_third": Rect(-hl, -hw, -hl + third, hw),
-        "middle_third": Rect(-hl + third, -hw, hl - third, hw),
-        "front_third": Rect(hl - third, -hw, hl, hw),
-        "own_goal_box": _box(field, -1, field.goal_area_depth, field.goal_area_width),
-        "own_penalty_area": _box(field, -1, field.penalty_area_depth, field.penalty_area_width),
-        "opponent_goal_box": _box(field, 1, field.goal_area_depth, field.goal_area_width),
-        "opponent_penalty_area": _box(field, 1, field.penalty_area_depth, field.penalty_area_width),
-    })
+    return MappingProxyType(
+        {
+            "field": field.bounds,
+            "own_half": Rect(-hl, -hw, 0.0, hw),
+            "opponent_half": Rect(0.0, -hw, hl, hw),
+            "left_half": Rect(-hl, 0.0, hl, hw),
+            "right_half": Rect(-hl, -hw, hl, 0.0),
+            "back_third": Rect(-hl, -hw, -hl + third, hw),
+            "middle_third": Rect(-hl + third, -hw, hl - third, hw),
+            "front_third": Rect(hl - third, -hw, hl, hw),
+            "own_goal_box": _box(field, -1, field.goal_area_depth, field.goal_area_width),
+            "own_penalty_area": _box(field, -1, field.penalty_area_depth, field.penalty_area_width),
+            "opponent_goal_box": _box(field, 1, field.goal_area_depth, field.goal_area_width),
+            "opponent_penalty_area": _box(
+                field, 1, field.penalty_area_depth, field.penalty_area_width
+            ),
+        }
+    )
 
 
 def _boxes(field: FieldGeometry) -> tuple[tuple[str, float, float], ...]:
@@ -323,4 +329,6 @@ NAO2008 = FieldGeometry(
     ball_diameter=0.08,
 )
 
-FIELDS: MappingProxyType[str, FieldGeometry] = MappingProxyType({SPL.name: SPL, NAO2008.name: NAO2008})
+FIELDS: MappingProxyType[str, FieldGeometry] = MappingProxyType(
+    {SPL.name: SPL, NAO2008.name: NAO2008}
+)

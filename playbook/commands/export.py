@@ -30,8 +30,9 @@ def main(argv: list[str] | None = None) -> int:
     from playbook.io import write_atomic
 
     if args.output is not None and _same_file(args.output, args.file):
-        print(f"{args.output}: is the playbook being exported; choose another output",
-              file=sys.stderr)
+        print(
+            f"{args.output}: is the playbook being exported; choose another output", file=sys.stderr
+        )
         return 1
 
     pb = load_or_report(args.file)

@@ -33,11 +33,20 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--ball", type=_pair, required=True, metavar="X,Y", help="ball position (m)")
     p.add_argument("--strategy", help="force this strategy")
     p.add_argument("--formation", help="force this formation")
-    p.add_argument("--players", type=whole(1, what="field players"), help="active field players (default: all)")
+    p.add_argument(
+        "--players", type=whole(1, what="field players"), help="active field players (default: all)"
+    )
     p.add_argument("--state", choices=GAME_STATES, default="PLAYING", help="game state")
     p.add_argument("--no-goalie", action="store_true", help="the goalie is not on the field")
-    p.add_argument("--since-kickoff", type=real(0.0, what="seconds", finite=False), default=math.inf, metavar="S")
-    p.add_argument("--ball-lost-for", type=real(0.0, what="seconds", finite=False), default=0.0, metavar="S")
+    p.add_argument(
+        "--since-kickoff",
+        type=real(0.0, what="seconds", finite=False),
+        default=math.inf,
+        metavar="S",
+    )
+    p.add_argument(
+        "--ball-lost-for", type=real(0.0, what="seconds", finite=False), default=0.0, metavar="S"
+    )
     p.add_argument("--game-time", type=real(0.0, what="seconds"), default=0.0, metavar="S")
     p.add_argument("--json", action="store_true", help="print the targets as a JSON list")
     return p

@@ -40,7 +40,11 @@ def build_small_playbook() -> Playbook:
         ),
         "DEFENDER": Role(
             "DEFENDER",
-            (SubRoleChoice("DEFEND"), SubRoleChoice("LEFT_DEEP_BACK"), SubRoleChoice("RIGHT_DEEP_BACK")),
+            (
+                SubRoleChoice("DEFEND"),
+                SubRoleChoice("LEFT_DEEP_BACK"),
+                SubRoleChoice("RIGHT_DEEP_BACK"),
+            ),
         ),
         "ATTACKER": Role(
             "ATTACKER",

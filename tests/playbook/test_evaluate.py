@@ -65,9 +65,7 @@ def test_roles_by_players_and_strategy_by_players(small_playbook):
     one_box = evaluate(small_playbook, Situation(-2.8, 0.0, field_players=1))
     # one field player: strategy sSolo, which only knows Normal
     assert (one_box.strategy, one_box.formation) == ("sSolo", "Normal")
-    forced = evaluate(
-        small_playbook, Situation(-2.8, 0.0, field_players=1), strategy="sWin"
-    )
+    forced = evaluate(small_playbook, Situation(-2.8, 0.0, field_players=1), strategy="sWin")
     assert roles(forced)[:1] == [("DEFENDER", "LEFT_DEEP_BACK")]
 
 

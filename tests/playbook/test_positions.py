@@ -29,7 +29,14 @@ def test_samples_reproduce_each_sample_and_blend_between():
 
 
 def test_samples_mirror_y_adds_reflections():
-    s = Samples((Sample((1.0, 1.0), (0.0, 1.5)), Sample((0.0, 0.0), (-1.0, 0.0)), Sample((2.0, 0.0), (0.5, 0.0))), mirror_y=True)
+    s = Samples(
+        (
+            Sample((1.0, 1.0), (0.0, 1.5)),
+            Sample((0.0, 0.0), (-1.0, 0.0)),
+            Sample((2.0, 0.0), (0.5, 0.0)),
+        ),
+        mirror_y=True,
+    )
     assert len(s.effective) == 4  # the two on y = 0 mirror onto themselves
     assert s.position((1.0, -1.0), CTX) == pytest.approx((0.0, -1.5))
 

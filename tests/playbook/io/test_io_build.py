@@ -205,6 +205,9 @@ def test_a_position_from_plain_data_is_read_by_the_file_reader():
     off = read_position({"type": "ball_offset", "offset": [-0.5, 0], "max": [0, 3]}, SPL)
     assert off == BallOffset((-0.5, 0.0), (-SPL.bounds.x_max, -SPL.bounds.y_max), (0.0, 3.0))
     assert read_position({"type": "point", "at": [99, 0]}, SPL) is None  # off the field
-    assert read_position({"type": "ball_offset", "offset": [0, 0], "min": [1, 1], "max": [0, 0]}, SPL) is None
+    assert (
+        read_position({"type": "ball_offset", "offset": [0, 0], "min": [1, 1], "max": [0, 0]}, SPL)
+        is None
+    )
     assert read_position({"type": "mirror", "of": "X"}, SPL) is None  # needs the playbook
     assert read_position({"type": "warp"}, SPL) is None
