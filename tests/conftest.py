@@ -11,3 +11,9 @@ settings.register_profile("dev", derandomize=False, deadline=None)
 settings.load_profile(
     os.environ.get("HYPOTHESIS_PROFILE") or ("ci" if os.environ.get("CI") == "true" else "dev")
 )
+
+
+def pytest_ignore_collect(collection_path, config):
+    """conftest.py files are plugins (pytest loads each for its folder), never doctest modules:
+    collected as modules, two of them would both be named ``conftest`` and clash."""
+    return True if collection_path.name == "conftest.py" else None

@@ -8,7 +8,7 @@ Set PLAYBOOK_CHROMIUM to use another Chromium binary; without one the browser te
 from __future__ import annotations
 
 import shutil
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -18,8 +18,7 @@ from browser_kit import (
     CHROMIUM_ARGS,
     VIEWPORT,
     WAIT_MS,
-    dismiss_notifications,
-    wait_for,
+    open_tab,
 )
 
 from web.commands.edit import default_playbook
@@ -56,33 +55,6 @@ def _serve(path: Path):
     a = EditorApp(str(path), host="127.0.0.1", port=0)
     assert a.server.get_host() == "127.0.0.1"
     return a
-
-
-def open_tab(browser, app, before_load: Callable[[object], None] | None = None):
-    """Opens the editor in a new tab and waits until it is drawn and its camera fitted."""
-    before = set(app.server.get_clients())
-    page = browser.new_page()
-    if before_load is not None:
-        before_load(page)
-    # The page's console says when viser changes the drawing's resolution (below).
-    page.console_lines = []  # type: ignore[attr-defined]
-    page.on("console", lambda message: page.console_lines.append(message.text))
-    # fixedDpr: viser lowers the canvas resolution while frames are slow (software WebGL on a
-    # loaded machine), and after such a change the tab drew the field scaled up and shifted,
-    # with presses mapped to the wrong places; the tests hold the resolution fixed.
-    page.goto(f"{app.url}&fixedDpr=1", timeout=WAIT_MS)
-    page.get_by_role("button", name="Preview", exact=True).wait_for(timeout=WAIT_MS)
-    new = wait_for(lambda: set(app.server.get_clients()) - before, what="the tab to connect")
-    client_id = min(new)
-    wait_for(lambda: client_id in app.field._fitted, what="the camera to be fitted")
-    # The software-WebGL notice comes once the renderer has started; close it.
-    try:
-        page.locator("#webgl-software-rendering").wait_for(timeout=3000)
-    except Exception:
-        pass
-    dismiss_notifications(page)
-    page.client_id = client_id  # type: ignore[attr-defined]
-    return page
 
 
 BROWSER_RERUNS = 1

@@ -20,6 +20,7 @@ import pytest
 from browser_kit import (
     WAIT_MS,
     drawn,
+    open_tab,
     pick_option,
     scene_has,
     screenshot,
@@ -27,7 +28,6 @@ from browser_kit import (
     tap,
     wait_for,
 )
-from conftest import open_tab
 from PIL import Image
 
 from playbook.cli import main as playbook

@@ -8,8 +8,7 @@ import http.server
 import threading
 
 import pytest
-from browser_kit import WAIT_MS
-from conftest import open_tab
+from browser_kit import WAIT_MS, open_tab
 
 pytestmark = pytest.mark.browser
 

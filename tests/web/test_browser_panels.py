@@ -321,7 +321,7 @@ def test_formation_slots_assign_hold_and_players(app, page):
 
 
 def test_heading_flags_and_a_helios_import_put_into_a_role(browser, fresh_app):
-    from conftest import open_tab
+    from browser_kit import open_tab
 
     app = fresh_app
     page = open_tab(browser, app)

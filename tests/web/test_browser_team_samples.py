@@ -16,8 +16,7 @@ import shutil
 from pathlib import Path
 
 import pytest
-from browser_kit import WAIT_MS, pick_option, scene_has, screenshot, synced, tap, wait_for
-from conftest import open_tab
+from browser_kit import WAIT_MS, open_tab, pick_option, scene_has, screenshot, synced, tap, wait_for
 from test_browser import _upload, mouse_drag, reach_px, row, show_editor, show_tab, to_screen
 from test_browser_panels import choose, exact_row, type_in
 
