@@ -11,6 +11,7 @@ from coordination.fast.plan import CompiledPlaybook
 from coordination.sim import scenario as scenarios
 from coordination.sim.controller import BrainController
 from coordination.sim.match import Match, team_brain_config
+from coordination.sim.reference import reference_path
 from coordination.sim.skills import SIM_SKILLS
 
 ROOT = Path(__file__).resolve().parents[3]
@@ -49,7 +50,10 @@ def test_a_match_on_the_compiled_plan_is_the_same_match(path):
     sc = scenarios.load(path).with_minutes(SECONDS / 60.0)
     controllers = _compiled_controllers(sc)
     assert controllers
-    compiled, reference = _frames(sc, controllers), _frames(sc)
+    # Both on the reference path, so that the plan is the one difference: left to itself the
+    # match would give its robots the compiled brain, which asks the compiled plan too.
+    with reference_path():
+        compiled, reference = _frames(sc, controllers), _frames(sc)
     assert len(compiled) == len(reference) > 0
     for frame, (a, b) in enumerate(zip(compiled, reference, strict=True)):
         assert a == b, f"{path.stem}, frame {frame}"
