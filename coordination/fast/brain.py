@@ -49,7 +49,6 @@ from coordination.fast.brain_rules import (
     fuse,
     in_rect,
     incumbent_claim,
-    is_lined_up,
     keep_alive_s,
     keeper,
     least,
@@ -60,6 +59,7 @@ from coordination.fast.brain_rules import (
     travel_s,
     zone_owner,
 )
+from coordination.fast.chase_time import is_lined_up
 from coordination.fast.deciders import takeover_held
 from coordination.fast.mathops import hypot
 from coordination.fast.runtime import push_out_of_rect

@@ -62,17 +62,6 @@ def chase_time(x: float, y: float, theta: float, bx: float, by: float, gx: float
 
 
 @jit
-def is_lined_up(rx: float, ry: float, bx: float, by: float, gx: float, gy: float,
-                tolerance: float) -> bool:  # fmt: skip
-    """``coordination.chase_time.is_lined_up``."""
-    if hypot(rx - bx, ry - by) == 0.0 or hypot(bx - gx, by - gy) == 0.0:
-        return False
-    to_ball = math.atan2(by - ry, bx - rx)
-    to_goal = math.atan2(gy - by, gx - bx)
-    return abs(wrap_angle(to_ball - to_goal)) <= tolerance
-
-
-@jit
 def predicted_pose(x: float, y: float, th: float, has_target: bool, tx: float, ty: float,
                    speed: float, fallen: bool, age: float) -> tuple[float, float, float]:  # fmt: skip
     """``coordination.teammates.predicted_pose``."""

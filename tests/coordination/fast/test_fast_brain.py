@@ -172,6 +172,7 @@ def test_hypot_is_cpythons_bit_for_bit():
 def test_chase_time_and_lined_up_as_the_reference():
     from coordination.chase_time import ChaseTimeParams, RobotConfig, chase_time, is_lined_up
     from coordination.fast import brain_rules as r
+    from coordination.fast.chase_time import is_lined_up as fast_is_lined_up
 
     rng = np.random.default_rng(6)
     cfg, par = RobotConfig(), ChaseTimeParams()
@@ -186,7 +187,7 @@ def test_chase_time_and_lined_up_as_the_reference():
                            par.alignment_tolerance_rad, 2.0, 3)  # fmt: skip
         assert got == want
         tol = par.alignment_tolerance_rad
-        assert r.is_lined_up(x, y, bx, by, 4.5, 0.0, tol) == is_lined_up(
+        assert fast_is_lined_up(x, y, bx, by, 4.5, 0.0, tol) == is_lined_up(
             (x, y), (bx, by), (4.5, 0.0), tol
         )
 
