@@ -1,13 +1,22 @@
 """What the compiled team brain costs: its cold compile, and one robot's frame
 (``FastBrainController.step`` against ``BrainController`` over ``PlaybookBrain``).
 
-    python benchmarks/fast_brain.py [--scenario PATH] [--seconds S]
+    python benchmarks/fast_brain.py [--scenario PATH] [--seconds S] [--kernels]
 
 The cold compile is measured in a fresh process with an empty numba cache (``NUMBA_CACHE_DIR``
 a new temporary directory): the CPU seconds of the first frame of a match minus those of the
 second. The per-frame cost: a match played on the reference path with every playbook robot's
 controller shadowed by a compiled brain stepped on the same inputs; each side's CPU time over
 all its steps, per step (the compiled side is warm: its code came from the cache).
+
+``--kernels`` instead plays the match on the fast path (a team of compiled brains stepped in
+one ``step_team`` call per frame) twice: once timing each ``step_team`` call from Python
+(``perf_counter``, so with numba's dispatch of its arguments), and once with
+``step_team`` replaced by a copy of it that reads the CPU's cycle counter between the parts
+of each robot's ``step`` (hearing, deciding up to the playbook's question, the ball skills,
+the playbook's answer, the rest of the decision, the send policy, the message), and prints
+each part's share per call. Both copies do the same work, so the two matches are the same
+match.
 """
 
 from __future__ import annotations
@@ -91,11 +100,162 @@ def per_step(scenario: str, seconds: float) -> tuple[float, float, int]:
     return spent[0] / n, spent[1] / n, n
 
 
+def _cycle_kernels():  # type: ignore[no-untyped-def]
+    """The instrumented ``step_team`` (compiled here, not in ``coordination``: it measures)."""
+    from llvmlite import ir
+    from numba import types
+    from numba.extending import intrinsic
+
+    from coordination.fast import brain as fb
+    from coordination.fast import jit
+    from coordination.sim.fast import brains
+    from coordination.sim.fast.skills import approach, ready_to_kick, search_turn
+
+    @intrinsic
+    def cycles(typingctx):  # type: ignore[no-untyped-def]
+        def codegen(context, builder, signature, args):  # type: ignore[no-untyped-def]
+            fnty = ir.FunctionType(ir.IntType(64), [])
+            fn = builder.module.declare_intrinsic("llvm.readcyclecounter", [], fnty)
+            return builder.call(fn, [])
+
+        return types.int64(), codegen
+
+    @jit
+    def now_cycles():  # type: ignore[no-untyped-def]
+        return cycles()
+
+    @jit
+    def step(cfg, sf, si, hf, hi, pm, mates, inp, active, rows, n_rows, ti, tf, codes, plan_i,
+             plan_f, roles, targets, gt, skill, ws, out, may_send, said, acc):  # fmt: skip
+        c0 = cycles()
+        if n_rows:
+            fb.hear(cfg, sf, si, hf, hi, rows, n_rows, inp[fb.X_NOW])
+        c1 = cycles()
+        fb.decide_pre(cfg, sf, si, hf, hi, pm, mates, inp, active)
+        c2 = cycles()
+        x, y, th = inp[fb.X_X], inp[fb.X_Y], inp[fb.X_TH]
+        bx, by, gx = sf[fb.F_BALL_X], sf[fb.F_BALL_Y], cfg[fb.C_HL]
+        skill[fb.K_AX], skill[fb.K_AY], skill[fb.K_AH] = approach(x, y, th, bx, by, gx, 0.0)
+        skill[fb.K_KICK] = ready_to_kick(x, y, th, bx, by, gx, 0.0)
+        skill[fb.K_SX], skill[fb.K_SY], skill[fb.K_SH] = search_turn(x, y, th)
+        c3 = cycles()
+        brains._plan(cfg, sf, si, inp, ti, tf, codes, plan_i, plan_f, roles, targets, gt)
+        c4 = cycles()
+        fb.decide_post(cfg, sf, si, hf, hi, pm, mates, inp, active, ti, tf, codes, plan_i,
+                       plan_f, roles, targets, gt, skill, ws, out)  # fmt: skip
+        c5 = cycles()
+        talk = may_send and fb.should_send(cfg, sf, si, hf, hi, inp, active, mates)
+        c6 = cycles()
+        if talk:
+            fb.message(cfg, sf, si, inp, said)
+            fb.sent(cfg, sf, si, said, inp[fb.X_NOW])
+        c7 = cycles()
+        acc[0] += c1 - c0
+        acc[1] += c2 - c1
+        acc[2] += c3 - c2
+        acc[3] += c4 - c3
+        acc[4] += c5 - c4
+        acc[5] += c6 - c5
+        acc[6] += c7 - c6
+        return talk
+
+    @jit
+    def step_team(cfg, sf, si, hf, hi, pm, mates, inp, active, rows, row_at, order, ti, tf,
+                  codes, plan_i, plan_f, roles, targets, gt, skill, ws, out, due, left,
+                  talking, said, sends, acc):  # fmt: skip
+        c0 = cycles()
+        for j in range(order.size):
+            r = order[j]
+            a, b = row_at[j], row_at[j + 1]
+            may = talking and due[r] and left > 0
+            c1 = cycles()
+            sent = step(cfg[r], sf[r], si[r], hf[r], hi[r], pm[r], mates[r], inp[r], active,
+                        rows[a:b], b - a, ti, tf, codes, plan_i, plan_f, roles, targets, gt,
+                        skill, ws, out[r], may, said[r], acc)  # fmt: skip
+            took = cycles() - c1
+            acc[8] += took
+            acc[10 + min(j, 7)] += took
+            sends[r] = sent
+            if sent:
+                left -= 1
+        acc[7] += cycles() - c0
+        acc[9] += order.size
+        return left
+
+    return now_cycles, step_team
+
+
+KERNEL_PARTS = ("hear", "decide_pre", "skills", "_plan", "decide_post", "should_send",
+                "message+sent")  # fmt: skip
+
+
+def _fast_match(scenario: str, seconds: float) -> None:
+    from coordination.sim.match import Match
+    from coordination.sim.scenario import load
+
+    match = Match(load(scenario).with_minutes(seconds / 60.0))
+    match.reset()
+    while not match.step():
+        pass
+
+
+def kernels(scenario: str, seconds: float) -> None:
+    """Print where a ``step_team`` call's time goes (see the module docstring)."""
+    import numpy as np
+
+    from coordination.sim.fast import brains
+
+    now_cycles, timed = _cycle_kernels()
+    original = brains.step_team
+    spent = [0.0, 0]
+
+    def wall(*args):  # type: ignore[no-untyped-def]
+        t = time.perf_counter()
+        got = original(*args)
+        spent[0] += time.perf_counter() - t
+        spent[1] += 1
+        return got
+
+    acc = np.zeros(18, dtype=np.int64)
+
+    def counted(*args):  # type: ignore[no-untyped-def]
+        return timed(*args, acc)
+
+    try:
+        brains.step_team = counted
+        _fast_match(scenario, 1.0)  # warm both copies
+        acc[:] = 0
+        _fast_match(scenario, seconds)
+        brains.step_team = wall
+        _fast_match(scenario, seconds)
+    finally:
+        brains.step_team = original
+    t0, c0 = time.perf_counter(), now_cycles()
+    while time.perf_counter() - t0 < 0.2:
+        pass
+    per_us = (now_cycles() - c0) / ((time.perf_counter() - t0) * 1e6)
+    calls, robots = spent[1], int(acc[9])
+    print(f"step_team over {calls} calls ({robots / calls:.2f} robots a call), "
+          f"cycle counter {per_us:.0f} per us")  # fmt: skip
+    print(f"  per call, from Python (perf_counter): {spent[0] / calls * 1e6:7.2f} us")
+    print(f"  per call, inside the kernel:          {acc[7] / calls / per_us:7.2f} us")
+    print(f"  per robot, its step (with the call):  {acc[8] / robots / per_us:7.2f} us")
+    print("  per robot by its place in the call:  "
+          + ", ".join(f"{acc[10 + j] / calls / per_us:.2f}" for j in range(round(robots / calls)))
+          + " us")  # fmt: skip
+    for k, name in enumerate(KERNEL_PARTS):
+        print(f"    {name:<14} {acc[k] / robots / per_us:7.2f} us a robot")
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--scenario", default=str(FIVE))
     p.add_argument("--seconds", type=float, default=120.0)
+    p.add_argument("--kernels", action="store_true", help="where a step_team call's time goes")
     args = p.parse_args(argv)
+    if args.kernels:
+        kernels(args.scenario, args.seconds)
+        return 0
     print(
         f"cold compile (fresh process, empty numba cache): {cold_compile(args.scenario):.1f} s CPU"
     )
