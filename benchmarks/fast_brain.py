@@ -11,12 +11,13 @@ all its steps, per step (the compiled side is warm: its code came from the cache
 
 ``--kernels`` instead plays the match on the fast path (a team of compiled brains stepped in
 one ``step_team`` call per frame) twice: once timing each ``step_team`` call from Python
-(``perf_counter``, so with numba's dispatch of its arguments), and once with
+(CPU time, so with numba's dispatch of its arguments), and once with
 ``step_team`` replaced by a copy of it that reads the CPU's cycle counter between the parts
-of each robot's ``step`` (hearing, deciding up to the playbook's question, the ball skills,
-the playbook's answer, the rest of the decision, the send policy, the message), and prints
-each part's share per call. Both copies do the same work, so the two matches are the same
-match.
+of each robot's ``step`` (hearing, deciding up to the playbook's question, the playbook's
+answer, the rest of the decision, the ball skills and the end of it, the send policy, the
+message), and prints each part's share per call. Both copies do the same work, so the two
+matches are the same match. The cycle counter runs on while the process waits for a core:
+on a busy machine the first figure (CPU time) is the one to trust, and the parts' shares.
 """
 
 from __future__ import annotations
@@ -109,7 +110,6 @@ def _cycle_kernels():  # type: ignore[no-untyped-def]
     from coordination.fast import brain as fb
     from coordination.fast import jit
     from coordination.sim.fast import brains
-    from coordination.sim.fast.skills import approach, ready_to_kick, search_turn
 
     @intrinsic
     def cycles(typingctx):  # type: ignore[no-untyped-def]
@@ -131,18 +131,16 @@ def _cycle_kernels():  # type: ignore[no-untyped-def]
         if n_rows:
             fb.hear(cfg, sf, si, hf, hi, rows, n_rows, inp[fb.X_NOW])
         c1 = cycles()
-        fb.decide_pre(cfg, sf, si, hf, hi, pm, mates, inp, active)
+        fb.decide_pre(cfg, sf, si, hf, hi, pm, mates, inp, active, ws)
         c2 = cycles()
-        x, y, th = inp[fb.X_X], inp[fb.X_Y], inp[fb.X_TH]
-        bx, by, gx = sf[fb.F_BALL_X], sf[fb.F_BALL_Y], cfg[fb.C_HL]
-        skill[fb.K_AX], skill[fb.K_AY], skill[fb.K_AH] = approach(x, y, th, bx, by, gx, 0.0)
-        skill[fb.K_KICK] = ready_to_kick(x, y, th, bx, by, gx, 0.0)
-        skill[fb.K_SX], skill[fb.K_SY], skill[fb.K_SH] = search_turn(x, y, th)
-        c3 = cycles()
         brains._plan(cfg, sf, si, inp, ti, tf, codes, plan_i, plan_f, roles, targets, gt)
-        c4 = cycles()
+        c3 = cycles()
         fb.decide_post(cfg, sf, si, hf, hi, pm, mates, inp, active, ti, tf, codes, plan_i,
-                       plan_f, roles, targets, gt, skill, ws, out)  # fmt: skip
+                       plan_f, roles, targets, gt, ws, out)  # fmt: skip
+        c4 = cycles()
+        if fb.chases(inp, out):
+            brains._skills(cfg, sf, inp, skill)
+        fb.decide_end(cfg, sf, si, inp, skill, out)
         c5 = cycles()
         talk = may_send and fb.should_send(cfg, sf, si, hf, hi, inp, active, mates)
         c6 = cycles()
@@ -185,7 +183,7 @@ def _cycle_kernels():  # type: ignore[no-untyped-def]
     return now_cycles, step_team
 
 
-KERNEL_PARTS = ("hear", "decide_pre", "skills", "_plan", "decide_post", "should_send",
+KERNEL_PARTS = ("hear", "decide_pre", "_plan", "decide_post", "skills+end", "should_send",
                 "message+sent")  # fmt: skip
 
 
@@ -210,9 +208,9 @@ def kernels(scenario: str, seconds: float) -> None:
     spent = [0.0, 0]
 
     def wall(*args):  # type: ignore[no-untyped-def]
-        t = time.perf_counter()
+        t = time.process_time()
         got = original(*args)
-        spent[0] += time.perf_counter() - t
+        spent[0] += time.process_time() - t
         spent[1] += 1
         return got
 
@@ -237,14 +235,15 @@ def kernels(scenario: str, seconds: float) -> None:
     calls, robots = spent[1], int(acc[9])
     print(f"step_team over {calls} calls ({robots / calls:.2f} robots a call), "
           f"cycle counter {per_us:.0f} per us")  # fmt: skip
-    print(f"  per call, from Python (perf_counter): {spent[0] / calls * 1e6:7.2f} us")
+    print(f"  per call, from Python (CPU time):     {spent[0] / calls * 1e6:7.2f} us")
     print(f"  per call, inside the kernel:          {acc[7] / calls / per_us:7.2f} us")
     print(f"  per robot, its step (with the call):  {acc[8] / robots / per_us:7.2f} us")
     print("  per robot by its place in the call:  "
           + ", ".join(f"{acc[10 + j] / calls / per_us:.2f}" for j in range(round(robots / calls)))
           + " us")  # fmt: skip
     for k, name in enumerate(KERNEL_PARTS):
-        print(f"    {name:<14} {acc[k] / robots / per_us:7.2f} us a robot")
+        print(f"    {name:<14} {acc[k] / robots / per_us:7.2f} us a robot "
+              f"({100 * acc[k] / acc[7]:4.1f} % of the kernel)")  # fmt: skip
 
 
 def main(argv: list[str] | None = None) -> int:

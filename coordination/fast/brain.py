@@ -114,7 +114,8 @@ N_CONFIG = C_BACKUP + 2 * 8  # backup positions of players 0..7 (x, y)
 # Two sets of player numbers as four 64-bit words of bits each: the share-out's pool, and
 # every teammate ever heard (so that a frame reads the table's rows of those alone).
 I_HEARD = I_POOL + 4
-N_SI = I_HEARD + 4
+I_POOL_NOW = I_HEARD + 4  # scratch: the share-out's pool of this frame
+N_SI = I_POOL_NOW + 4
 # hf / hi: the last message of each teammate, row = player number.
 (H_AT, H_CALLED_AT, H_PX, H_PY, H_PT, H_BRX, H_BRY, H_BAGE, H_CT, H_DOG, H_TX, H_TY, H_SPEED,
  H_BX, H_BY) = range(15)  # fmt: skip
@@ -143,7 +144,20 @@ K_AX, K_AY, K_AH, K_KICK, K_SX, K_SY, K_SH = range(7)
 N_OUT = 13
 # ws rows: the scratch of one decision (candidates of the deciders, assignment rows).
 W_NUM, W_CT, W_CALL, W_BONUS, W_SIGMA, W_AGE, W_DIST, W_VAL, W_X, W_Y, W_STAY = range(11)
-N_WS = 11
+# W_SEL: which teammates take part in the share-out (1.0 / 0.0, by their place in ``mates``).
+W_SEL = 11
+# The rows from W_PRED on hold the team's predictions, shared by the brains of one bank (one
+# brain config): a block of N_PK numbers per player number m (row W_PRED + m // 16, columns
+# from N_PK * (m % 16)), the inputs ``_predict`` read (the key: W_PK_*) and what it made of
+# them (W_PV_*). The robots of a team mostly heard the same last message of a teammate, so a
+# teammate is predicted once a frame for the team, not once per robot; a block whose key
+# differs in any input (another message, another ball, another frame) is predicted afresh,
+# so the numbers are the same.
+W_PRED = 12
+(W_PK_FLAGS, W_PK_NOW, W_PK_AT, W_PK_PX, W_PK_PY, W_PK_PT, W_PK_TX, W_PK_TY, W_PK_SPEED,
+ W_PK_CT, W_PK_AX, W_PK_AY, W_PV_X, W_PV_Y, W_PV_CT, W_PV_DOG) = range(16)  # fmt: skip
+N_PK = 16
+N_WS = W_PRED + MAX_PLAYERS // 16  # (MAX_PLAYERS + 1) columns each: 16 blocks a row
 
 
 def new_state(window: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -378,11 +392,12 @@ def should_send(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
 @jit
 def decide_pre(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
                hi: np.ndarray, pm: np.ndarray, mates: np.ndarray, inp: np.ndarray,
-               active: np.ndarray) -> None:  # fmt: skip
+               active: np.ndarray, ws: np.ndarray) -> None:  # fmt: skip
     """``PlaybookBrain.decide`` up to the ``Situation``: the claim's bookkeeping, the teammates
     that count (``mates``, ``si[I_N_MATES]``), the ball believed (``F_BALL_X``, ``F_BALL_Y``,
-    ``F_LOST_FOR``, ``I_FRAMES``, ``I_KNOWN``), each teammate predicted (``pm``), the own chase
-    time and lined-up flag, and the situation's team counts."""
+    ``F_LOST_FOR``, ``I_FRAMES``, ``I_KNOWN``), each teammate predicted (``pm``; ``ws``: the
+    scratch, with the team's predictions ``W_PK_*``), the own chase time and lined-up flag,
+    and the situation's team counts."""
     now = inp[X_NOW]
     was = _calls(cfg, si)
     si[I_CLAIM] = 0
@@ -401,8 +416,7 @@ def decide_pre(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
     _belief(cfg, sf, si, hf, hi, mates, n, inp)
     known = si[I_KNOWN] != 0
     bx, by = sf[F_BALL_X], sf[F_BALL_Y]
-    for i in range(n):
-        _predict(cfg, hf[mates[i]], hi[mates[i]], pm[mates[i]], now, known, bx, by)
+    _predict(cfg, hf, hi, pm, mates, n, now, known, bx, by, ws)
     x, y, th = inp[X_X], inp[X_Y], inp[X_TH]
     gx = cfg[C_HL]
     si[I_LINED_UP] = known and is_lined_up(x, y, bx, by, gx, 0.0, cfg[C_ALIGN_TOL])
@@ -467,42 +481,86 @@ def _belief(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi:
 
 
 @jit
-def _predict(cfg: np.ndarray, h: np.ndarray, j: np.ndarray, p: np.ndarray, now: float,
-             known: bool, bx: float, by: float) -> None:  # fmt: skip
-    """One teammate as this robot reads it: ``Heard``'s fields as the message said them, or
-    (``predict_mates``) ``Predicted``'s at ``now`` against the ball (``known``: there is one)."""
+def _predict(cfg: np.ndarray, hf: np.ndarray, hi: np.ndarray, pm: np.ndarray,
+             mates: np.ndarray, n: int, now: float, known: bool, bx: float, by: float,
+             ws: np.ndarray) -> None:  # fmt: skip
+    """Teammates ``mates[:n]`` as this robot reads them (``pm``): ``Heard``'s fields as the
+    message said them, or (``predict_mates``) ``Predicted``'s at ``now`` against the ball
+    (``known``: there is one), the pose and chase time from the team's block in ``ws`` when
+    its key is these inputs. One call for all (no row views): a numba function pays two
+    reference counts per array it is passed."""
     if cfg[C_PREDICT] == 0.0:
-        p[P_X], p[P_Y] = h[H_PX], h[H_PY]
-        p[P_CT] = h[H_CT]
-        p[P_BDIST] = hypot(h[H_BRX], h[H_BRY]) if j[J_SEEN] != 0 else INF
-        p[P_SIGMA] = 0.0
-        p[P_BONUS] = 0.0
-        p[P_AGE] = claim_age(h[H_AT], h[H_CALLED_AT])
-        p[P_DOG] = h[H_DOG]
+        for i in range(n):
+            m = mates[i]
+            pm[m, P_X], pm[m, P_Y] = hf[m, H_PX], hf[m, H_PY]
+            pm[m, P_CT] = hf[m, H_CT]
+            pm[m, P_BDIST] = hypot(hf[m, H_BRX], hf[m, H_BRY]) if hi[m, J_SEEN] != 0 else INF
+            pm[m, P_SIGMA] = 0.0
+            pm[m, P_BONUS] = 0.0
+            pm[m, P_AGE] = claim_age(hf[m, H_AT], hf[m, H_CALLED_AT])
+            pm[m, P_DOG] = hf[m, H_DOG]
         return
-    age = pmax(0.0, now - h[H_AT])
-    fallen = j[J_FALLEN] != 0
-    x, y, th = predicted_pose(h[H_PX], h[H_PY], h[H_PT], j[J_HAS_TARGET] != 0, h[H_TX],
-                              h[H_TY], h[H_SPEED], fallen, age)  # fmt: skip
-    p[P_X], p[P_Y] = x, y
+    hl = cfg[C_HL]
+    sp, tu, gu, tol = cfg[C_SPEED], cfg[C_TURN], cfg[C_GET_UP], cfg[C_ALIGN_TOL]
+    for i in range(n):
+        m = mates[i]
+        age = pmax(0.0, now - hf[m, H_AT])
+        fallen = hi[m, J_FALLEN] != 0
+        has_target = hi[m, J_HAS_TARGET] != 0
+        walks = known and math.isfinite(hf[m, H_CT])
+        ax, ay = 0.0, 0.0
+        if walks:
+            ax, ay = (hf[m, H_BX], hf[m, H_BY]) if hi[m, J_SEEN] != 0 else (bx, by)
+        flags = 8 + fallen + 2 * has_target + 4 * walks  # 8: never a zeroed block
+        r, c = W_PRED + (m >> 4), N_PK * (m & 15)  # player m's block
+        if not (
+            ws[r, c + W_PK_FLAGS] == flags and ws[r, c + W_PK_NOW] == now
+            and ws[r, c + W_PK_AT] == hf[m, H_AT] and ws[r, c + W_PK_PX] == hf[m, H_PX]
+            and ws[r, c + W_PK_PY] == hf[m, H_PY] and ws[r, c + W_PK_PT] == hf[m, H_PT]
+            and ws[r, c + W_PK_TX] == hf[m, H_TX] and ws[r, c + W_PK_TY] == hf[m, H_TY]
+            and ws[r, c + W_PK_SPEED] == hf[m, H_SPEED] and ws[r, c + W_PK_CT] == hf[m, H_CT]
+            and ws[r, c + W_PK_AX] == ax and ws[r, c + W_PK_AY] == ay
+        ):  # fmt: skip
+            x, y, ct, dog = _predict_pose(
+                hf[m, H_PX], hf[m, H_PY], hf[m, H_PT], has_target, hf[m, H_TX], hf[m, H_TY],
+                hf[m, H_SPEED], fallen, walks, age, ax, ay, hf[m, H_CT], hl, sp, tu, gu, tol,
+            )  # fmt: skip
+            ws[r, c + W_PV_X], ws[r, c + W_PV_Y] = x, y
+            ws[r, c + W_PV_CT], ws[r, c + W_PV_DOG] = ct, dog
+            ws[r, c + W_PK_FLAGS], ws[r, c + W_PK_NOW] = flags, now
+            ws[r, c + W_PK_AT], ws[r, c + W_PK_PX] = hf[m, H_AT], hf[m, H_PX]
+            ws[r, c + W_PK_PY], ws[r, c + W_PK_PT] = hf[m, H_PY], hf[m, H_PT]
+            ws[r, c + W_PK_TX], ws[r, c + W_PK_TY] = hf[m, H_TX], hf[m, H_TY]
+            ws[r, c + W_PK_SPEED], ws[r, c + W_PK_CT] = hf[m, H_SPEED], hf[m, H_CT]
+            ws[r, c + W_PK_AX], ws[r, c + W_PK_AY] = ax, ay
+        x, y = ws[r, c + W_PV_X], ws[r, c + W_PV_Y]
+        pm[m, P_X], pm[m, P_Y] = x, y
+        pm[m, P_CT] = ws[r, c + W_PV_CT]
+        pm[m, P_BDIST] = hypot(bx - x, by - y) if known else INF
+        pm[m, P_SIGMA] = cfg[C_SIG0] + cfg[C_SIG_GROWTH] * age
+        pm[m, P_BONUS] = cfg[C_LINED_BONUS] if hi[m, J_LINED] != 0 else 0.0
+        pm[m, P_AGE] = claim_age(now, hf[m, H_CALLED_AT])
+        pm[m, P_DOG] = ws[r, c + W_PV_DOG]
+
+
+@jit
+def _predict_pose(px: float, py: float, pt: float, has_target: bool, tx: float, ty: float,
+                  speed: float, fallen: bool, walks: bool, age: float, ax: float, ay: float,
+                  hct: float, hl: float, sp: float, tu: float, gu: float,
+                  tol: float) -> tuple[float, float, float, float]:  # fmt: skip
+    """``Predicted``'s pose, chase time (``walks``: toward the ball ``ax, ay``; ``hct`` the
+    message's) and distance to the own goal (field half length ``hl``)."""
+    x, y, th = predicted_pose(px, py, pt, has_target, tx, ty, speed, fallen, age)
     ct = INF
-    if known and math.isfinite(h[H_CT]):
-        ax, ay = (h[H_BX], h[H_BY]) if j[J_SEEN] != 0 else (bx, by)
-        gx = cfg[C_HL]
-        sp, tu, gu, tol = cfg[C_SPEED], cfg[C_TURN], cfg[C_GET_UP], cfg[C_ALIGN_TOL]
-        walked = travel_s(x, y, th, ax, ay, gx, 0.0, sp, tu, gu, tol) - travel_s(
-            h[H_PX], h[H_PY], h[H_PT], ax, ay, gx, 0.0, sp, tu, gu, tol
+    if walks:
+        walked = travel_s(x, y, th, ax, ay, hl, 0.0, sp, tu, gu, tol) - travel_s(
+            px, py, pt, ax, ay, hl, 0.0, sp, tu, gu, tol
         )
-        ct = h[H_CT] + walked
+        ct = hct + walked
         if fallen:
             ct -= pmin(age, gu)
         ct = pmax(0.0, ct)
-    p[P_CT] = ct
-    p[P_BDIST] = hypot(bx - x, by - y) if known else INF
-    p[P_SIGMA] = cfg[C_SIG0] + cfg[C_SIG_GROWTH] * age
-    p[P_BONUS] = cfg[C_LINED_BONUS] if j[J_LINED] != 0 else 0.0
-    p[P_AGE] = claim_age(now, h[H_CALLED_AT])
-    p[P_DOG] = hypot(x - -cfg[C_HL], y - 0.0)
+    return (x, y, ct, hypot(x - -hl, y - 0.0))
 
 
 @jit
@@ -531,12 +589,12 @@ def decide_post(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
                 hi: np.ndarray, pm: np.ndarray, mates: np.ndarray, inp: np.ndarray,
                 active: np.ndarray, ti: np.ndarray, tf: np.ndarray, codes: np.ndarray,
                 plan_i: np.ndarray, plan_f: np.ndarray, roles: np.ndarray,
-                targets: np.ndarray, gt: np.ndarray, skill: np.ndarray, ws: np.ndarray,
+                targets: np.ndarray, gt: np.ndarray, ws: np.ndarray,
                 out: np.ndarray) -> None:  # fmt: skip
-    """The rest of ``PlaybookBrain.decide`` (``_ready``, ``_play`` or ``_stand``, then the
-    bookkeeping) into ``out`` (``O_*``)."""
+    """The rest of ``PlaybookBrain.decide`` into ``out`` (``O_*``): ``_ready``, ``_play`` up
+    to the ball skills, or ``_stand``; ``decide_end`` finishes it (``chases``: whether it
+    needs the skills' answers first)."""
     state = int(inp[X_STATE])
-    playing = state == S_PLAYING
     out[O_FORM] = plan_i[Q_NAME]
     out[O_BX], out[O_BY] = sf[F_BALL_X], sf[F_BALL_Y]
     out[O_LOST], out[O_CT] = sf[F_LOST_FOR], sf[F_CHASE_TIME]
@@ -561,13 +619,30 @@ def decide_post(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
             ws,
             out,
         )
-    elif playing:
+    elif state == S_PLAYING:
         _play(cfg, sf, si, hf, hi, pm, mates, inp, active, ti, tf, codes, plan_i, plan_f, roles,
-              targets, gt, skill, ws, out)  # fmt: skip
+              targets, gt, ws, out)  # fmt: skip
     else:
         out[O_TX], out[O_TY], out[O_TH] = inp[X_X], inp[X_Y], inp[X_TH]
         out[O_ROLE] = si[I_ROLE]
         out[O_SUB] = si[I_LAST_SUB] if si[I_HAS_LAST] != 0 else N_EMPTY
+
+
+@jit
+def chases(inp: np.ndarray, out: np.ndarray) -> bool:
+    """Whether the decision ``decide_post`` left in ``out`` plays the ball, so that
+    ``decide_end`` reads the ball skills' answers (``skill``: ``K_*``)."""
+    return int(inp[X_STATE]) == S_PLAYING and out[O_CHASING] != 0.0
+
+
+@jit
+def decide_end(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, inp: np.ndarray,
+               skill: np.ndarray, out: np.ndarray) -> None:  # fmt: skip
+    """The end of ``PlaybookBrain.decide`` after ``decide_post``: ``_play``'s ball skills
+    (``skill``, read when ``chases``) and kick-off circle, then the bookkeeping."""
+    playing = int(inp[X_STATE]) == S_PLAYING
+    if playing:
+        _play_end(cfg, sf, inp, skill, out)
     si[I_WAS_PLAYING] = playing
     si[I_ROLE] = int(out[O_ROLE])
     si[I_CHASING] = out[O_CHASING] != 0.0
@@ -604,7 +679,8 @@ def _ready(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hi: np.ndarray, pm: 
         t = gt
     else:
         n = si[I_N_MATES]
-        sel = np.ones(n, dtype=np.bool_)
+        sel = ws[W_SEL]
+        sel[:n] = 1.0
         lazy = (ti, tf, codes, plan_f)
         index = _share_out(cfg, sf, si, hi, pm, mates, sel, n, 0, plan_i, targets, inp, ws, lazy)
         t = _target(ti, tf, codes, plan_i, plan_f, targets, index)
@@ -645,8 +721,8 @@ def _play(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: n
           pm: np.ndarray, mates: np.ndarray, inp: np.ndarray, active: np.ndarray,
           ti: np.ndarray, tf: np.ndarray, codes: np.ndarray, plan_i: np.ndarray,
           plan_f: np.ndarray, roles: np.ndarray, targets: np.ndarray, gt: np.ndarray,
-          skill: np.ndarray, ws: np.ndarray, out: np.ndarray) -> None:  # fmt: skip
-    """``PlaybookBrain._play``."""
+          ws: np.ndarray, out: np.ndarray) -> None:  # fmt: skip
+    """``PlaybookBrain._play`` up to the ball skills (``_play_end``)."""
     now = inp[X_NOW]
     if si[I_WAS_PLAYING] == 0:
         hold = plan_f[QF_HOLD]
@@ -679,6 +755,13 @@ def _play(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: n
             out[O_CHASING] = 0.0
             out[O_TX], out[O_TY] = _outside_box(cfg, inp[X_X], inp[X_Y])
             out[O_TH] = inp[X_TH]
+
+
+@jit
+def _play_end(cfg: np.ndarray, sf: np.ndarray, inp: np.ndarray, skill: np.ndarray,
+              out: np.ndarray) -> None:  # fmt: skip
+    """The rest of ``PlaybookBrain._play``: the chaser's ball skills, the kick-off circle."""
+    bx, by = sf[F_BALL_X], sf[F_BALL_Y]
     if out[O_CHASING] != 0.0:
         out[O_TX], out[O_TY], out[O_TH] = skill[K_AX], skill[K_AY], skill[K_AH]
         out[O_KICK] = skill[K_KICK]
@@ -918,7 +1001,8 @@ def _field_slot(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
         return held
     n_slots = plan_i[Q_N]
     nm = si[I_N_MATES]
-    sel = np.ones(nm, dtype=np.bool_)
+    sel = ws[W_SEL]
+    sel[:nm] = 1.0
     if plan_i[Q_CHASE] == 0:
         return _share_out(cfg, sf, si, hi, pm, mates, sel, nm, 0, plan_i, targets, inp, ws, lazy)
     goalie = int(cfg[C_GOALIE])
@@ -984,7 +1068,8 @@ def _share_out(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hi: np.ndarray,
     number = int(cfg[C_NUMBER])
     goalie = int(cfg[C_GOALIE])
     now = inp[X_NOW]
-    words = np.zeros(4, dtype=np.int64)
+    words = si[I_POOL_NOW : I_POOL_NOW + 4]
+    words[:] = 0
     words[number >> 6] |= np.int64(1) << (number & 63)
     count = 1
     for i in range(nm):

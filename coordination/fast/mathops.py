@@ -62,6 +62,26 @@ if JIT_ENABLED:
 
         return sig, codegen
 
+    @intrinsic
+    def _bits(typingctx, x):  # type: ignore[no-untyped-def]
+        """The IEEE 754 bits of float ``x`` as an int64."""
+        sig = types.int64(types.float64)
+
+        def codegen(context, builder, signature, args):  # type: ignore[no-untyped-def]
+            return builder.bitcast(args[0], ir.IntType(64))
+
+        return sig, codegen
+
+    @intrinsic
+    def _float(typingctx, i):  # type: ignore[no-untyped-def]
+        """The float whose IEEE 754 bits are int64 ``i``."""
+        sig = types.float64(types.int64)
+
+        def codegen(context, builder, signature, args):  # type: ignore[no-untyped-def]
+            return builder.bitcast(args[0], ir.DoubleType())
+
+        return sig, codegen
+
     @jit
     def pypow(x: float, y: float) -> float:
         """``x ** y`` on floats (finite results; CPython raises where this gives inf/NaN)."""
@@ -77,6 +97,12 @@ if JIT_ENABLED:
     @jit
     def _norm2(a: float, b: float, top: float) -> float:
         """CPython 3.11's ``vector_norm`` of two absolute values, ``top`` the larger."""
+        e = (_bits(top) >> 52) & 0x7FF
+        if 1 <= e <= 2044:
+            # top normal, below 2 ** 1022: ldexp(1.0, -frexp(top)[1]) is 2 ** (1022 - e),
+            # made from its bits (the same number; frexp and ldexp are calls into libm), and
+            # dividing by it is multiplying by 2 ** (e - 1022): one rounding of the same value.
+            return _scaled_norm2(a, b, _float((2045 - e) << 52)) * _float((e + 1) << 52)
         _, top_e = math.frexp(top)
         if top_e < -1023:
             # ldexp(1.0, -top_e) would overflow: CPython 3.11 divides by the largest instead.
@@ -89,6 +115,12 @@ if JIT_ENABLED:
                 frac += (old - csum) + x
             return top * math.sqrt(csum - 1.0 + frac)
         scale = math.ldexp(1.0, -top_e)
+        return _scaled_norm2(a, b, scale) / scale
+
+    @jit
+    def _scaled_norm2(a: float, b: float, scale: float) -> float:
+        """``vector_norm``'s corrected square root of the sum of the squares of ``a`` and ``b``
+        times ``scale`` (a power of two), still scaled."""
         csum, frac1, frac2 = 1.0, 0.0, 0.0
         for v in (a, b):
             x = v * scale
@@ -99,7 +131,7 @@ if JIT_ENABLED:
         csum, frac1, frac2 = _add(csum, frac1, frac2, hi, _fma(-h, h, -hi))
         x = csum - 1.0 + (frac1 + frac2)
         h += x / (2.0 * h)
-        return h / scale
+        return h
 
     @jit
     def hypot(x: float, y: float) -> float:

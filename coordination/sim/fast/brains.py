@@ -91,14 +91,8 @@ def message_row(msg: TeamMessage | None) -> tuple[float, ...]:
 
 
 @jit
-def _pre(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: np.ndarray,
-         pm: np.ndarray, mates: np.ndarray, inp: np.ndarray, active: np.ndarray,
-         rows: np.ndarray, n_rows: int, skill: np.ndarray) -> None:  # fmt: skip
-    """Hear this frame's messages, decide up to the playbook's question, and work out the ball
-    skills' answers for the ball believed."""
-    if n_rows:
-        fb.hear(cfg, sf, si, hf, hi, rows, n_rows, inp[fb.X_NOW])
-    fb.decide_pre(cfg, sf, si, hf, hi, pm, mates, inp, active)
+def _skills(cfg: np.ndarray, sf: np.ndarray, inp: np.ndarray, skill: np.ndarray) -> None:
+    """The ball skills' answers for the ball believed (asked only by a robot that chases)."""
     x, y, th = inp[fb.X_X], inp[fb.X_Y], inp[fb.X_TH]
     bx, by, gx = sf[fb.F_BALL_X], sf[fb.F_BALL_Y], cfg[fb.C_HL]
     skill[fb.K_AX], skill[fb.K_AY], skill[fb.K_AH] = approach(x, y, th, bx, by, gx, 0.0)
@@ -136,11 +130,14 @@ def _plan(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, inp: np.ndarray, ti: 
     plan_f[fb.QF_HOLD] = plan.formation_hold(ti, tf, f)
     plan_f[fb.QF_BX], plan_f[fb.QF_BY], plan_f[fb.QF_SINCE] = bx, by, since
     plan_f[fb.QF_LOST], plan_f[fb.QF_NOW] = lost, now
-    role, sub, x, y, h = plan.goalie_target(ti, tf, f, bx, by, state, fp, ga, since, lost, now)
-    plan_i[fb.Q_HAS_GOALIE] = role >= 0
-    if role >= 0:
-        gt[fb.T_ROLE], gt[fb.T_SUB] = codes[orl + role], codes[osb + sub]
-        gt[fb.T_X], gt[fb.T_Y], gt[fb.T_H] = x, y, h
+    plan_i[fb.Q_HAS_GOALIE] = 0  # the goalie's target is read by the goalie alone
+    if cfg[fb.C_IS_GOALIE] != 0.0:
+        role, sub, x, y, h = plan.goalie_target(ti, tf, f, bx, by, state, fp, ga, since, lost,
+                                                now)  # fmt: skip
+        plan_i[fb.Q_HAS_GOALIE] = role >= 0
+        if role >= 0:
+            gt[fb.T_ROLE], gt[fb.T_SUB] = codes[orl + role], codes[osb + sub]
+            gt[fb.T_X], gt[fb.T_Y], gt[fb.T_H] = x, y, h
     for i in range(n):
         roles[i] = codes[orl + plan.slot_role(ti, tf, f, fp, i)]
         targets[i, fb.T_ROLE] = -1.0  # worked out when read (coordination.fast.brain._target)
@@ -156,10 +153,17 @@ def step(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: np
     """One robot's frame, as ``BrainController.step``: hear, decide (the Decision into
     ``out``), and (``may_send``) ask the send policy; when it says so the message is written
     into ``said`` and counted sent. Returns whether it sends."""
-    _pre(cfg, sf, si, hf, hi, pm, mates, inp, active, rows, n_rows, skill)
+    # Each level of calls costs two reference counts per array passed: the parts are called
+    # from here, not through helpers.
+    if n_rows:
+        fb.hear(cfg, sf, si, hf, hi, rows, n_rows, inp[fb.X_NOW])
+    fb.decide_pre(cfg, sf, si, hf, hi, pm, mates, inp, active, ws)
     _plan(cfg, sf, si, inp, ti, tf, codes, plan_i, plan_f, roles, targets, gt)
     fb.decide_post(cfg, sf, si, hf, hi, pm, mates, inp, active, ti, tf, codes, plan_i, plan_f,
-                   roles, targets, gt, skill, ws, out)  # fmt: skip
+                   roles, targets, gt, ws, out)  # fmt: skip
+    if fb.chases(inp, out):
+        _skills(cfg, sf, inp, skill)
+    fb.decide_end(cfg, sf, si, inp, skill, out)
     if may_send and fb.should_send(cfg, sf, si, hf, hi, inp, active, mates):
         fb.message(cfg, sf, si, inp, said)
         fb.sent(cfg, sf, si, said, inp[fb.X_NOW])

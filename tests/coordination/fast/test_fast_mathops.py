@@ -26,6 +26,17 @@ def test_hypot_is_cpythons_on_field_sized_and_extreme_values():
         check(lambda: math.dist((a, 1.5), (b, -2.0)), lambda: dist2(a, 1.5, b, -2.0), (a, b))
 
 
+def test_hypot_is_cpythons_at_every_binary_exponent():
+    # The scale is made from the larger value's exponent bits: every exponent, its
+    # neighbours, with a smaller and an equal partner.
+    tops = [2.0**k for k in range(-1074, 1024)]
+    tops += [math.nextafter(t, math.inf) for t in tops] + [math.nextafter(t, 0.0) for t in tops]
+    for t in tops:
+        for b in (0.0, t, t * 0.75, math.nextafter(t, 0.0), t * 2.0**-30):
+            check(lambda: math.hypot(t, b), lambda: hypot(t, b), (t, b))
+            check(lambda: math.hypot(b, -t), lambda: hypot(b, -t), (b, t))
+
+
 def test_wrap_angle_min_max_are_pythons():
     rng = np.random.default_rng(17)
     values = list(rng.normal(0.0, 20.0, 5000)) + EDGES + [-math.pi, 3 * math.pi, -3 * math.pi]
