@@ -108,7 +108,7 @@ def _cycle_kernels():  # type: ignore[no-untyped-def]
     from numba.extending import intrinsic
 
     from coordination.fast import brain as fb
-    from coordination.fast import jit
+    from coordination.fast import jit, plan
     from coordination.sim.fast import brains
 
     @intrinsic
@@ -125,6 +125,42 @@ def _cycle_kernels():  # type: ignore[no-untyped-def]
         return cycles()
 
     @jit
+    def _plan(cfg, sf, si, inp, ti, tf, codes, plan_i, plan_f, roles, targets, gt):  # type: ignore[no-untyped-def]
+        state = int(inp[fb.X_STATE])
+        playing = state == fb.S_PLAYING
+        fp, ga = si[fb.I_FIELD_PLAYERS], si[fb.I_GOALIE_ACTIVE] != 0
+        now, since = inp[fb.X_NOW], inp[fb.X_SINCE_KO]
+        bx, by, lost = (sf[fb.F_BALL_X], sf[fb.F_BALL_Y], sf[fb.F_LOST_FOR]) if playing else (
+            0.0, 0.0, 0.0)  # fmt: skip
+        of, orl, osb = codes[0], codes[1], codes[2]
+        f = plan.plan_formation(ti, tf, bx, by, state, fp, ga, since, lost, now, -1)
+        plan_i[fb.Q_CHOSEN] = codes[of + f]
+        if playing:
+            forced = fb.debounce(cfg, sf, si, codes[of + f], now)
+            if forced >= 0:
+                for k in range(orl - of):
+                    if codes[of + k] == forced:
+                        f = k
+        n = plan.slot_count(ti, tf, f, fp)
+        plan_i[fb.Q_NAME], plan_i[fb.Q_N] = codes[of + f], n
+        plan_i[fb.Q_CHASE] = plan.formation_chase_time(ti, tf, f)
+        plan_i[fb.Q_F], plan_i[fb.Q_STATE], plan_i[fb.Q_FP], plan_i[fb.Q_GA] = f, state, fp, ga
+        plan_f[fb.QF_HOLD] = plan.formation_hold(ti, tf, f)
+        plan_f[fb.QF_BX], plan_f[fb.QF_BY], plan_f[fb.QF_SINCE] = bx, by, since
+        plan_f[fb.QF_LOST], plan_f[fb.QF_NOW] = lost, now
+        plan_i[fb.Q_HAS_GOALIE] = 0  # the goalie's target is read by the goalie alone
+        if cfg[fb.C_IS_GOALIE] != 0.0:
+            role, sub, x, y, h = plan.goalie_target(ti, tf, f, bx, by, state, fp, ga, since, lost,
+                                                    now)  # fmt: skip
+            plan_i[fb.Q_HAS_GOALIE] = role >= 0
+            if role >= 0:
+                gt[fb.T_ROLE], gt[fb.T_SUB] = codes[orl + role], codes[osb + sub]
+                gt[fb.T_X], gt[fb.T_Y], gt[fb.T_H] = x, y, h
+        for i in range(n):
+            roles[i] = codes[orl + plan.slot_role(ti, tf, f, fp, i)]
+            targets[i, fb.T_ROLE] = -1.0  # worked out when read (coordination.fast.brain._target)
+
+    @jit
     def step(cfg, sf, si, hf, hi, pm, mates, inp, active, rows, n_rows, ti, tf, codes, plan_i,
              plan_f, roles, targets, gt, skill, ws, out, may_send, said, acc):  # fmt: skip
         c0 = cycles()
@@ -133,7 +169,7 @@ def _cycle_kernels():  # type: ignore[no-untyped-def]
         c1 = cycles()
         fb.decide_pre(cfg, sf, si, hf, hi, pm, mates, inp, active, ws)
         c2 = cycles()
-        brains._plan(cfg, sf, si, inp, ti, tf, codes, plan_i, plan_f, roles, targets, gt)
+        _plan(cfg, sf, si, inp, ti, tf, codes, plan_i, plan_f, roles, targets, gt)
         c3 = cycles()
         fb.decide_post(cfg, sf, si, hf, hi, pm, mates, inp, active, ti, tf, codes, plan_i,
                        plan_f, roles, targets, gt, ws, out)  # fmt: skip

@@ -55,3 +55,19 @@ def jit(fn: F) -> F:
     numba.config.CACHE_DIR = cache_dir()
     install()  # the cache keyed on the kernel's imports too (coordination.fast.cache)
     return numba.njit(cache=True, nogil=True)(fn)  # type: ignore[return-value]
+
+
+def jit_inline(fn: F) -> F:
+    """``jit`` with numba's own inlining (``inline="always"``), for small helpers called
+    from large kernels: numba leaves two reference counts per array argument in every
+    compiled function that still calls another one after LLVM's inlining (each an atomic
+    operation), so a helper LLVM would not inline is inlined before."""
+    if not JIT_ENABLED:
+        return fn
+    import numba
+
+    from coordination.fast.cache import install
+
+    numba.config.CACHE_DIR = cache_dir()
+    install()
+    return numba.njit(cache=True, nogil=True, inline="always")(fn)  # type: ignore[return-value]

@@ -25,7 +25,7 @@ from collections.abc import Iterable
 
 import numpy as np
 
-from coordination.fast import jit, plan
+from coordination.fast import jit, jit_inline, plan
 from coordination.fast.brain_rules import (
     EVEN,
     FORECAST,
@@ -429,12 +429,23 @@ def decide_pre(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
     else:
         sf[F_CHASE_TIME] = INF
     goalie = int(cfg[C_GOALIE])
-    players = 0
-    for m in range(1, MAX_PLAYERS):
-        if active[m] and m != goalie:
-            players += 1
+    players = _count_active(active) - active[0]  # the player numbers 1.. on the field
+    if 0 < goalie < MAX_PLAYERS and active[goalie]:
+        players -= 1
     si[I_FIELD_PLAYERS] = max(players, 1)
     si[I_GOALIE_ACTIVE] = goalie >= 0 and active[goalie]
+
+
+@jit
+def _count_active(active: np.ndarray) -> int:
+    """How many of ``active`` (MAX_PLAYERS bools, one byte each) are set: its bytes summed
+    eight at a time (each 0 or 1, so no sum leaves its byte, then its half-word)."""
+    total = 0
+    for w in active.view(np.int64):
+        w = (w & 0x00FF00FF00FF00FF) + ((w >> 8) & 0x00FF00FF00FF00FF)
+        w = (w & 0x0000FFFF0000FFFF) + ((w >> 16) & 0x0000FFFF0000FFFF)
+        total += (w & 0xFFFFFFFF) + (w >> 32)
+    return total
 
 
 @jit
@@ -543,7 +554,7 @@ def _predict(cfg: np.ndarray, hf: np.ndarray, hi: np.ndarray, pm: np.ndarray,
         pm[m, P_DOG] = ws[r, c + W_PV_DOG]
 
 
-@jit
+@jit_inline  # its one caller then calls no other function
 def _predict_pose(px: float, py: float, pt: float, has_target: bool, tx: float, ty: float,
                   speed: float, fallen: bool, walks: bool, age: float, ax: float, ay: float,
                   hct: float, hl: float, sp: float, tu: float, gu: float,
@@ -600,32 +611,48 @@ def decide_post(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
     out[O_LOST], out[O_CT] = sf[F_LOST_FOR], sf[F_CHASE_TIME]
     out[O_CHASING] = out[O_KICK] = out[O_BACKUP] = 0.0
     if state == S_READY:
-        _ready(
-            cfg,
-            sf,
-            si,
-            hi,
-            pm,
-            mates,
-            inp,
-            ti,
-            tf,
-            codes,
-            plan_i,
-            plan_f,
-            roles,
-            targets,
-            gt,
-            ws,
-            out,
-        )
-    elif state == S_PLAYING:
-        _play(cfg, sf, si, hf, hi, pm, mates, inp, active, ti, tf, codes, plan_i, plan_f, roles,
-              targets, gt, ws, out)  # fmt: skip
-    else:
+        _ready(cfg, sf, si, hi, pm, mates, inp, ti, tf, codes, plan_i, plan_f, roles, targets,
+               gt, ws, out)  # fmt: skip
+        return
+    if state != S_PLAYING:  # _stand
         out[O_TX], out[O_TY], out[O_TH] = inp[X_X], inp[X_Y], inp[X_TH]
         out[O_ROLE] = si[I_ROLE]
         out[O_SUB] = si[I_LAST_SUB] if si[I_HAS_LAST] != 0 else N_EMPTY
+        return
+    # ``_play`` (in this function: every level of calls costs two reference counts per array
+    # passed), up to the ball skills (``decide_end`` does the rest).
+    now = inp[X_NOW]
+    if si[I_WAS_PLAYING] == 0:
+        hold = plan_f[QF_HOLD]
+        si[I_HOLD_HAS] = hold > 0
+        si[I_HOLD_HOLDING] = 1
+        sf[F_HOLD_START], sf[F_HOLD_TIME] = now, hold
+        si[I_HOLD_ROLE] = si[I_ROLE]
+        si[I_HOLD_RANK] = si[I_SETUP_RANK]
+        si[I_HOLD_FORM] = plan_i[Q_NAME]
+    if si[I_HOLD_HAS] != 0 and si[I_HOLD_HOLDING] != 0:
+        if inp[X_UNEXPECTED] != 0.0 or now - sf[F_HOLD_START] >= sf[F_HOLD_TIME]:
+            si[I_HOLD_HOLDING] = 0
+    bx, by = sf[F_BALL_X], sf[F_BALL_Y]
+    number = int(cfg[C_NUMBER])
+    alone = True
+    for m in range(1, MAX_PLAYERS):
+        if active[m] and m != number:
+            alone = False
+            break
+    silent = pmax(0.0, now - sf[F_LAST_HEARD]) >= cfg[C_COMM_TIMEOUT]
+    if cfg[C_IS_GOALIE] != 0.0:
+        _as_goalie(cfg, si, hi, mates, plan_i, gt, bx, by, out)
+    elif silent and not alone:
+        out[O_BACKUP] = 1.0
+        _as_backup(cfg, sf, si, active, bx, by, out)
+    else:
+        lazy = (ti, tf, codes, plan_f)
+        _in_slot(cfg, sf, si, hf, hi, pm, mates, inp, plan_i, roles, targets, ws, out, lazy)
+        if out[O_CHASING] != 0.0 and _goalie_calls(cfg, si, hi, mates, bx, by):
+            out[O_CHASING] = 0.0
+            out[O_TX], out[O_TY] = _outside_box(cfg, inp[X_X], inp[X_Y])
+            out[O_TH] = inp[X_TH]
 
 
 @jit
@@ -641,8 +668,18 @@ def decide_end(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, inp: np.ndarray,
     """The end of ``PlaybookBrain.decide`` after ``decide_post``: ``_play``'s ball skills
     (``skill``, read when ``chases``) and kick-off circle, then the bookkeeping."""
     playing = int(inp[X_STATE]) == S_PLAYING
-    if playing:
-        _play_end(cfg, sf, inp, skill, out)
+    if playing:  # the rest of _play: the chaser's ball skills, the kick-off circle
+        bx, by = sf[F_BALL_X], sf[F_BALL_Y]
+        if out[O_CHASING] != 0.0:
+            out[O_TX], out[O_TY], out[O_TH] = skill[K_AX], skill[K_AY], skill[K_AH]
+            out[O_KICK] = skill[K_KICK]
+            if cfg[C_IS_GOALIE] == 0.0:
+                out[O_TX], out[O_TY] = _outside_box(cfg, out[O_TX], out[O_TY])
+            if sf[F_LOST_FOR] > cfg[C_SEARCH_AFTER]:
+                out[O_TX], out[O_TY], out[O_TH] = skill[K_SX], skill[K_SY], skill[K_SH]
+        if inp[X_KO_OURS] == 0.0 and inp[X_SINCE_KO] < cfg[C_KO_CIRCLE] and hypot(bx, by) < 0.2:
+            out[O_TX], out[O_TY] = outside_circle(out[O_TX], out[O_TY], cfg[C_CIRCLE_D] / 2.0 + 0.1)
+            out[O_KICK] = 0.0
     si[I_WAS_PLAYING] = playing
     si[I_ROLE] = int(out[O_ROLE])
     si[I_CHASING] = out[O_CHASING] != 0.0
@@ -652,7 +689,7 @@ def decide_end(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, inp: np.ndarray,
     sf[F_LAST_TX], sf[F_LAST_TY] = out[O_TX], out[O_TY]
 
 
-@jit
+@jit_inline
 def _target(ti: np.ndarray, tf: np.ndarray, codes: np.ndarray, plan_i: np.ndarray,
             plan_f: np.ndarray, targets: np.ndarray, i: int) -> np.ndarray:  # fmt: skip
     """Field slot ``i``'s target row, worked out when first read (``LazyPlan.target``: a
@@ -714,64 +751,6 @@ def _in_box(cfg: np.ndarray, x: float, y: float, margin: float) -> bool:
 def _may_chase(cfg: np.ndarray, x: float, y: float) -> bool:
     """``coordination.situational.field_player_may_chase``."""
     return not _in_box(cfg, x, y, -FIELD_PLAYER_BOX_MARGIN_M)
-
-
-@jit
-def _play(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: np.ndarray,
-          pm: np.ndarray, mates: np.ndarray, inp: np.ndarray, active: np.ndarray,
-          ti: np.ndarray, tf: np.ndarray, codes: np.ndarray, plan_i: np.ndarray,
-          plan_f: np.ndarray, roles: np.ndarray, targets: np.ndarray, gt: np.ndarray,
-          ws: np.ndarray, out: np.ndarray) -> None:  # fmt: skip
-    """``PlaybookBrain._play`` up to the ball skills (``_play_end``)."""
-    now = inp[X_NOW]
-    if si[I_WAS_PLAYING] == 0:
-        hold = plan_f[QF_HOLD]
-        si[I_HOLD_HAS] = hold > 0
-        si[I_HOLD_HOLDING] = 1
-        sf[F_HOLD_START], sf[F_HOLD_TIME] = now, hold
-        si[I_HOLD_ROLE] = si[I_ROLE]
-        si[I_HOLD_RANK] = si[I_SETUP_RANK]
-        si[I_HOLD_FORM] = plan_i[Q_NAME]
-    if si[I_HOLD_HAS] != 0 and si[I_HOLD_HOLDING] != 0:
-        if inp[X_UNEXPECTED] != 0.0 or now - sf[F_HOLD_START] >= sf[F_HOLD_TIME]:
-            si[I_HOLD_HOLDING] = 0
-    bx, by = sf[F_BALL_X], sf[F_BALL_Y]
-    number = int(cfg[C_NUMBER])
-    alone = True
-    for m in range(1, MAX_PLAYERS):
-        if active[m] and m != number:
-            alone = False
-            break
-    silent = pmax(0.0, now - sf[F_LAST_HEARD]) >= cfg[C_COMM_TIMEOUT]
-    if cfg[C_IS_GOALIE] != 0.0:
-        _as_goalie(cfg, si, hi, mates, plan_i, gt, bx, by, out)
-    elif silent and not alone:
-        out[O_BACKUP] = 1.0
-        _as_backup(cfg, sf, si, active, bx, by, out)
-    else:
-        lazy = (ti, tf, codes, plan_f)
-        _in_slot(cfg, sf, si, hf, hi, pm, mates, inp, plan_i, roles, targets, ws, out, lazy)
-        if out[O_CHASING] != 0.0 and _goalie_calls(cfg, si, hi, mates, bx, by):
-            out[O_CHASING] = 0.0
-            out[O_TX], out[O_TY] = _outside_box(cfg, inp[X_X], inp[X_Y])
-            out[O_TH] = inp[X_TH]
-
-
-@jit
-def _play_end(cfg: np.ndarray, sf: np.ndarray, inp: np.ndarray, skill: np.ndarray,
-              out: np.ndarray) -> None:  # fmt: skip
-    """The rest of ``PlaybookBrain._play``: the chaser's ball skills, the kick-off circle."""
-    bx, by = sf[F_BALL_X], sf[F_BALL_Y]
-    if out[O_CHASING] != 0.0:
-        out[O_TX], out[O_TY], out[O_TH] = skill[K_AX], skill[K_AY], skill[K_AH]
-        out[O_KICK] = skill[K_KICK]
-        if cfg[C_IS_GOALIE] == 0.0:
-            out[O_TX], out[O_TY] = _outside_box(cfg, out[O_TX], out[O_TY])
-        if sf[F_LOST_FOR] > cfg[C_SEARCH_AFTER]:
-            out[O_TX], out[O_TY], out[O_TH] = skill[K_SX], skill[K_SY], skill[K_SH]
-    if inp[X_KO_OURS] == 0.0 and inp[X_SINCE_KO] < cfg[C_KO_CIRCLE] and hypot(bx, by) < 0.2:
-        out[O_TX], out[O_TY] = outside_circle(out[O_TX], out[O_TY], cfg[C_CIRCLE_D] / 2.0 + 0.1)
-        out[O_KICK] = 0.0
 
 
 @jit
@@ -856,7 +835,7 @@ def _goalie_calls(cfg: np.ndarray, si: np.ndarray, hi: np.ndarray, mates: np.nda
     return False
 
 
-@jit
+@jit_inline
 def _in_slot(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: np.ndarray,
              pm: np.ndarray, mates: np.ndarray, inp: np.ndarray, plan_i: np.ndarray,
              roles: np.ndarray, targets: np.ndarray, ws: np.ndarray, out: np.ndarray,
@@ -932,7 +911,7 @@ def _held_slot(si: np.ndarray, plan_i: np.ndarray, roles: np.ndarray) -> int:
     return first
 
 
-@jit
+@jit_inline
 def _chaser(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hi: np.ndarray, pm: np.ndarray,
             mates: np.ndarray, inp: np.ndarray, ws: np.ndarray) -> bool:  # fmt: skip
     """``PlaybookBrain._field_slot``'s CHASER question: the decider, its persistence, or (a
@@ -946,10 +925,9 @@ def _chaser(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hi: np.ndarray, pm:
         m = mates[i]
         if m == goalie:
             continue
-        p = pm[m]
-        ws[W_NUM, n], ws[W_CT, n], ws[W_CALL, n] = m, p[P_CT], hi[m, J_CALLING]
-        ws[W_BONUS, n], ws[W_SIGMA, n], ws[W_AGE, n] = p[P_BONUS], p[P_SIGMA], p[P_AGE]
-        ws[W_DIST, n] = p[P_BDIST]
+        ws[W_NUM, n], ws[W_CT, n], ws[W_CALL, n] = m, pm[m, P_CT], hi[m, J_CALLING]
+        ws[W_BONUS, n], ws[W_SIGMA, n], ws[W_AGE, n] = pm[m, P_BONUS], pm[m, P_SIGMA], pm[m, P_AGE]
+        ws[W_DIST, n] = pm[m, P_BDIST]
         called = called or hi[m, J_CALLING] != 0
         n += 1
     ct = sf[F_CHASE_TIME]

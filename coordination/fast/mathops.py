@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import math
 
-from coordination.fast import JIT_ENABLED, jit
+from coordination.fast import JIT_ENABLED, jit, jit_inline
 from coordination.fast.runtime import wrap_angle
 
 __all__ = ["dist2", "hypot", "pymax", "pymin", "pypow", "wrap_angle"]
@@ -94,7 +94,7 @@ if JIT_ENABLED:
         s = csum + hi
         return s, frac1 + lo, frac2 + (hi - (s - csum))
 
-    @jit
+    @jit_inline
     def _norm2(a: float, b: float, top: float) -> float:
         """CPython 3.11's ``vector_norm`` of two absolute values, ``top`` the larger."""
         e = (_bits(top) >> 52) & 0x7FF

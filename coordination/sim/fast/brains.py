@@ -21,7 +21,7 @@ import numpy as np
 
 from coordination.brain import Decision, GameInfo
 from coordination.brain.config import BrainConfig
-from coordination.fast import JIT_ENABLED, jit, plan
+from coordination.fast import JIT_ENABLED, jit, jit_inline, plan
 from coordination.fast import brain as fb
 from coordination.messages import TeamMessage, encode
 from coordination.roles import DEFENDER as DEFENDER_ROLE
@@ -100,14 +100,25 @@ def _skills(cfg: np.ndarray, sf: np.ndarray, inp: np.ndarray, skill: np.ndarray)
     skill[fb.K_SX], skill[fb.K_SY], skill[fb.K_SH] = search_turn(x, y, th)
 
 
-@jit
-def _plan(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, inp: np.ndarray, ti: np.ndarray,
-          tf: np.ndarray, codes: np.ndarray, plan_i: np.ndarray, plan_f: np.ndarray,
-          roles: np.ndarray, targets: np.ndarray, gt: np.ndarray) -> None:  # fmt: skip
-    """The playbook's answer (``coordination.fast.plan``) to the frame's ``Situation`` as
-    ``PlaybookBrain.decide`` asks it (the formation debounced in PLAYING), into the plan
-    arrays, names as ``Names`` codes (``codes``: the playbook's formation, role and sub-role
-    codes to them, from offsets ``codes[0..2]``)."""
+@jit_inline  # into step_team's loop (FastBrainController calls it from Python)
+def step(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: np.ndarray,
+         pm: np.ndarray, mates: np.ndarray, inp: np.ndarray, active: np.ndarray,
+         rows: np.ndarray, n_rows: int, ti: np.ndarray, tf: np.ndarray, codes: np.ndarray,
+         plan_i: np.ndarray, plan_f: np.ndarray, roles: np.ndarray, targets: np.ndarray,
+         gt: np.ndarray, skill: np.ndarray, ws: np.ndarray, out: np.ndarray, may_send: bool,
+         said: np.ndarray) -> bool:  # fmt: skip
+    """One robot's frame, as ``BrainController.step``: hear, decide (the Decision into
+    ``out``), and (``may_send``) ask the send policy; when it says so the message is written
+    into ``said`` and counted sent. Returns whether it sends. (A numba function pays two
+    reference counts per array it is passed: the parts are called from here, not through
+    helpers of their own.)"""
+    if n_rows:
+        fb.hear(cfg, sf, si, hf, hi, rows, n_rows, inp[fb.X_NOW])
+    fb.decide_pre(cfg, sf, si, hf, hi, pm, mates, inp, active, ws)
+    # The playbook's answer (coordination.fast.plan) to the frame's Situation as
+    # PlaybookBrain.decide asks it (the formation debounced in PLAYING), into the plan arrays,
+    # names as Names codes (codes: the playbook's formation, role and sub-role codes to them,
+    # from offsets codes[0..2]).
     state = int(inp[fb.X_STATE])
     playing = state == fb.S_PLAYING
     fp, ga = si[fb.I_FIELD_PLAYERS], si[fb.I_GOALIE_ACTIVE] != 0
@@ -141,24 +152,6 @@ def _plan(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, inp: np.ndarray, ti: 
     for i in range(n):
         roles[i] = codes[orl + plan.slot_role(ti, tf, f, fp, i)]
         targets[i, fb.T_ROLE] = -1.0  # worked out when read (coordination.fast.brain._target)
-
-
-@jit
-def step(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: np.ndarray,
-         pm: np.ndarray, mates: np.ndarray, inp: np.ndarray, active: np.ndarray,
-         rows: np.ndarray, n_rows: int, ti: np.ndarray, tf: np.ndarray, codes: np.ndarray,
-         plan_i: np.ndarray, plan_f: np.ndarray, roles: np.ndarray, targets: np.ndarray,
-         gt: np.ndarray, skill: np.ndarray, ws: np.ndarray, out: np.ndarray, may_send: bool,
-         said: np.ndarray) -> bool:  # fmt: skip
-    """One robot's frame, as ``BrainController.step``: hear, decide (the Decision into
-    ``out``), and (``may_send``) ask the send policy; when it says so the message is written
-    into ``said`` and counted sent. Returns whether it sends."""
-    # Each level of calls costs two reference counts per array passed: the parts are called
-    # from here, not through helpers.
-    if n_rows:
-        fb.hear(cfg, sf, si, hf, hi, rows, n_rows, inp[fb.X_NOW])
-    fb.decide_pre(cfg, sf, si, hf, hi, pm, mates, inp, active, ws)
-    _plan(cfg, sf, si, inp, ti, tf, codes, plan_i, plan_f, roles, targets, gt)
     fb.decide_post(cfg, sf, si, hf, hi, pm, mates, inp, active, ti, tf, codes, plan_i, plan_f,
                    roles, targets, gt, ws, out)  # fmt: skip
     if fb.chases(inp, out):
