@@ -8,14 +8,23 @@ message heard from each teammate, ``hf`` / ``hi`` (one row per player number, ``
 sub-roles, formation names) are int codes; the names are in a Python table
 (``coordination.sim.fast.brains.Names``), which fixes the codes ``N_*`` below.
 
-The functions follow the reference's methods one for one (``hear``, ``decide_pre`` = the first
-half of ``decide`` up to the playbook's question, ``debounce`` = ``_debounced``,
-``decide_post`` = ``_ready`` / ``_play`` / ``_stand``, ``should_send``, ``message``, ``sent``)
-with the same arithmetic in the same order, so a decision is the reference's to the last
-bit. A teammate is predicted whole each frame (the lazy ``Predicted`` computes the same
-numbers). The playbook's answer reaches ``decide_post`` as arrays (``Q_*``, ``T_*``), and the
-ball skills' answers (approach, ready to kick, search turn: the body's, not the brain's) as
-``skill``: both are pure functions of what ``decide_pre`` leaves in the state.
+The functions follow the reference's methods (``hear``, ``decide_pre`` = the first half of
+``decide`` up to the playbook's question, ``debounce`` = ``_debounced``, ``decide_post`` =
+``_ready`` / ``_play`` up to the ball skills / ``_stand``, ``decide_end`` = the rest of
+``_play`` and the bookkeeping, ``should_send``, ``message``, ``sent``) with the same
+arithmetic in the same order, so a decision is the reference's to the last bit. A teammate is
+predicted once a frame for the whole team (``W_PRED``: the robots of one bank share it when
+they heard the same message; the lazy ``Predicted`` computes the same numbers). The
+playbook's answer reaches ``decide_post`` as arrays (``Q_*``, ``T_*``), and the ball skills'
+answers (approach, ready to kick, search turn: the body's, not the brain's) reach
+``decide_end`` as ``skill``, asked only when ``chases``: both are pure functions of what
+``decide_pre`` leaves in the state.
+
+Speed (issue #16): a compiled function that calls another one pays two atomic reference
+counts for every array it holds (numba prunes them only in functions that call none), which
+was most of a decision's time; so the levels of calls are few (one ``_predict`` for all
+teammates, ``_play`` inside ``decide_post``, helpers inlined with ``jit_inline``) and rows
+are indexed in place rather than taken as views.
 """
 
 from __future__ import annotations
@@ -513,6 +522,7 @@ def _predict(cfg: np.ndarray, hf: np.ndarray, hi: np.ndarray, pm: np.ndarray,
         return
     hl = cfg[C_HL]
     sp, tu, gu, tol = cfg[C_SPEED], cfg[C_TURN], cfg[C_GET_UP], cfg[C_ALIGN_TOL]
+    nearest = int(cfg[C_DECIDER]) == NEAREST
     for i in range(n):
         m = mates[i]
         age = pmax(0.0, now - hf[m, H_AT])
@@ -547,7 +557,8 @@ def _predict(cfg: np.ndarray, hf: np.ndarray, hi: np.ndarray, pm: np.ndarray,
         x, y = ws[r, c + W_PV_X], ws[r, c + W_PV_Y]
         pm[m, P_X], pm[m, P_Y] = x, y
         pm[m, P_CT] = ws[r, c + W_PV_CT]
-        pm[m, P_BDIST] = hypot(bx - x, by - y) if known else INF
+        if nearest:  # the only decider that reads it
+            pm[m, P_BDIST] = hypot(bx - x, by - y) if known else INF
         pm[m, P_SIGMA] = cfg[C_SIG0] + cfg[C_SIG_GROWTH] * age
         pm[m, P_BONUS] = cfg[C_LINED_BONUS] if hi[m, J_LINED] != 0 else 0.0
         pm[m, P_AGE] = claim_age(now, hf[m, H_CALLED_AT])

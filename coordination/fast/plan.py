@@ -710,7 +710,11 @@ def _target(ti, tf, role, sub, bx, by, game_time, on_ball):
     elif hk == HEAD_FACE_OPPONENT_GOAL:
         h = _heading_to(x, y, half_length, 0.0, 0.0)
     else:
-        h = _heading_to(x, y, bx, by, _heading_to(x, y, half_length, 0.0, 0.0))
+        # The fallback (toward their goal) worked out only when it is the answer: the target
+        # on the ball (a NaN from NaN inputs stays the answer, as atan2's).
+        h = _heading_to(x, y, bx, by, math.nan)
+        if math.isnan(h) and abs(bx - x) < 1e-9 and abs(by - y) < 1e-9:
+            h = _heading_to(x, y, half_length, 0.0, 0.0)
     return (role, sub, x, y, h)
 
 
