@@ -107,8 +107,8 @@ def _cycle_kernels():  # type: ignore[no-untyped-def]
     from numba import types
     from numba.extending import intrinsic
 
+    from coordination.fast import borrowed, jit, plan
     from coordination.fast import brain as fb
-    from coordination.fast import jit, plan
     from coordination.sim.fast import brains
 
     @intrinsic
@@ -124,7 +124,7 @@ def _cycle_kernels():  # type: ignore[no-untyped-def]
     def now_cycles():  # type: ignore[no-untyped-def]
         return cycles()
 
-    @jit
+    @jit  # the part of brains.step that asks the playbook, a function here to time it
     def _plan(cfg, sf, si, inp, ti, tf, codes, plan_i, plan_f, roles, targets, gt):  # type: ignore[no-untyped-def]
         state = int(inp[fb.X_STATE])
         playing = state == fb.S_PLAYING
@@ -160,9 +160,15 @@ def _cycle_kernels():  # type: ignore[no-untyped-def]
             roles[i] = codes[orl + plan.slot_role(ti, tf, f, fp, i)]
             targets[i, fb.T_ROLE] = -1.0  # worked out when read (coordination.fast.brain._target)
 
-    @jit
+    @jit  # brains.step's body, its parts timed (brains.step is inlined into step_team)
     def step(cfg, sf, si, hf, hi, pm, mates, inp, active, rows, n_rows, ti, tf, codes, plan_i,
              plan_f, roles, targets, gt, skill, ws, out, may_send, said, acc):  # fmt: skip
+        cfg, sf, si, hf, hi = borrowed(cfg), borrowed(sf), borrowed(si), borrowed(hf), borrowed(hi)
+        pm, mates, inp, active = borrowed(pm), borrowed(mates), borrowed(inp), borrowed(active)
+        rows, ti, tf, codes = borrowed(rows), borrowed(ti), borrowed(tf), borrowed(codes)
+        plan_i, plan_f, roles = borrowed(plan_i), borrowed(plan_f), borrowed(roles)
+        targets, gt, skill, ws = borrowed(targets), borrowed(gt), borrowed(skill), borrowed(ws)
+        out, said = borrowed(out), borrowed(said)
         c0 = cycles()
         if n_rows:
             fb.hear(cfg, sf, si, hf, hi, rows, n_rows, inp[fb.X_NOW])

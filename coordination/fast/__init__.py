@@ -71,3 +71,33 @@ def jit_inline(fn: F) -> F:
     numba.config.CACHE_DIR = cache_dir()
     install()
     return numba.njit(cache=True, nogil=True, inline="always")(fn)  # type: ignore[return-value]
+
+
+if JIT_ENABLED:
+    from numba import types as _types
+    from numba.core import cgutils as _cgutils
+    from numba.extending import intrinsic as _intrinsic
+
+    @_intrinsic
+    def borrowed(typingctx, a):  # type: ignore[no-untyped-def]
+        """Array ``a`` without its memory's owner (numba's meminfo): the same data, shape and
+        strides, but every reference count numba makes of it (two per array a compiled
+        function holds, each an atomic operation on the owner) is then a no-op. Only for an
+        array that outlives every use of the result (a kernel's argument, within the call)."""
+        if not isinstance(a, _types.Array):
+            return None
+
+        def codegen(context, builder, signature, args):  # type: ignore[no-untyped-def]
+            src = context.make_array(a)(context, builder, value=args[0])
+            dst = context.make_array(a)(context, builder)
+            for name in ("nitems", "itemsize", "data", "shape", "strides", "parent"):
+                setattr(dst, name, getattr(src, name))
+            dst.meminfo = _cgutils.get_null_value(dst.meminfo.type)
+            return dst._getvalue()
+
+        return a(a), codegen
+
+else:
+
+    def borrowed(a):  # type: ignore[no-untyped-def]
+        return a

@@ -21,7 +21,7 @@ import numpy as np
 
 from coordination.brain import Decision, GameInfo
 from coordination.brain.config import BrainConfig
-from coordination.fast import JIT_ENABLED, jit, jit_inline, plan
+from coordination.fast import JIT_ENABLED, borrowed, jit, jit_inline, plan
 from coordination.fast import brain as fb
 from coordination.messages import TeamMessage, encode
 from coordination.roles import DEFENDER as DEFENDER_ROLE
@@ -111,7 +111,13 @@ def step(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: np
     ``out``), and (``may_send``) ask the send policy; when it says so the message is written
     into ``said`` and counted sent. Returns whether it sends. (A numba function pays two
     reference counts per array it is passed: the parts are called from here, not through
-    helpers of their own.)"""
+    helpers of their own, on the arrays ``borrowed``, whose counts are no-ops.)"""
+    cfg, sf, si, hf, hi = borrowed(cfg), borrowed(sf), borrowed(si), borrowed(hf), borrowed(hi)
+    pm, mates, inp, active = borrowed(pm), borrowed(mates), borrowed(inp), borrowed(active)
+    rows, ti, tf, codes = borrowed(rows), borrowed(ti), borrowed(tf), borrowed(codes)
+    plan_i, plan_f, roles = borrowed(plan_i), borrowed(plan_f), borrowed(roles)
+    targets, gt, skill, ws = borrowed(targets), borrowed(gt), borrowed(skill), borrowed(ws)
+    out, said = borrowed(out), borrowed(said)
     if n_rows:
         fb.hear(cfg, sf, si, hf, hi, rows, n_rows, inp[fb.X_NOW])
     fb.decide_pre(cfg, sf, si, hf, hi, pm, mates, inp, active, ws)
@@ -181,9 +187,11 @@ def step_team(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
         r = order[j]
         a, b = row_at[j], row_at[j + 1]
         may = talking and due[r] and left > 0
-        sent = step(cfg[r], sf[r], si[r], hf[r], hi[r], pm[r], mates[r], inp[r], active,
-                    rows[a:b], b - a, ti, tf, codes, plan_i, plan_f, roles, targets, gt, skill,
-                    ws, out[r], may, said[r])  # fmt: skip
+        # The rows taken of arrays borrowed (see step): views without reference counts.
+        sent = step(borrowed(cfg)[r], borrowed(sf)[r], borrowed(si)[r], borrowed(hf)[r],
+                    borrowed(hi)[r], borrowed(pm)[r], borrowed(mates)[r], borrowed(inp)[r],
+                    active, borrowed(rows)[a:b], b - a, ti, tf, codes, plan_i, plan_f, roles,
+                    targets, gt, skill, ws, borrowed(out)[r], may, borrowed(said)[r])  # fmt: skip
         sends[r] = sent
         if sent:
             left -= 1
