@@ -107,7 +107,7 @@ def _cycle_kernels():  # type: ignore[no-untyped-def]
     from numba import types
     from numba.extending import intrinsic
 
-    from coordination.fast import borrowed, jit, plan
+    from coordination.fast import borrowed, jit
     from coordination.fast import brain as fb
     from coordination.sim.fast import brains
 
@@ -124,58 +124,16 @@ def _cycle_kernels():  # type: ignore[no-untyped-def]
     def now_cycles():  # type: ignore[no-untyped-def]
         return cycles()
 
-    @jit  # the part of brains.step that asks the playbook, a function here to time it
-    def _plan(cfg, sf, si, inp, ti, tf, codes, plan_i, plan_f, roles, targets, gt):  # type: ignore[no-untyped-def]
-        state = int(inp[fb.X_STATE])
-        playing = state == fb.S_PLAYING
-        fp, ga = si[fb.I_FIELD_PLAYERS], si[fb.I_GOALIE_ACTIVE] != 0
-        now, since = inp[fb.X_NOW], inp[fb.X_SINCE_KO]
-        bx, by, lost = (sf[fb.F_BALL_X], sf[fb.F_BALL_Y], sf[fb.F_LOST_FOR]) if playing else (
-            0.0, 0.0, 0.0)  # fmt: skip
-        of, orl, osb = codes[0], codes[1], codes[2]
-        f = plan.plan_formation(ti, tf, bx, by, state, fp, ga, since, lost, now, -1)
-        plan_i[fb.Q_CHOSEN] = codes[of + f]
-        if playing:
-            forced = fb.debounce(cfg, sf, si, codes[of + f], now)
-            if forced >= 0:
-                for k in range(orl - of):
-                    if codes[of + k] == forced:
-                        f = k
-        n = plan.slot_count(ti, tf, f, fp)
-        plan_i[fb.Q_NAME], plan_i[fb.Q_N] = codes[of + f], n
-        plan_i[fb.Q_CHASE] = plan.formation_chase_time(ti, tf, f)
-        plan_i[fb.Q_F], plan_i[fb.Q_STATE], plan_i[fb.Q_FP], plan_i[fb.Q_GA] = f, state, fp, ga
-        plan_f[fb.QF_HOLD] = plan.formation_hold(ti, tf, f)
-        plan_f[fb.QF_BX], plan_f[fb.QF_BY], plan_f[fb.QF_SINCE] = bx, by, since
-        plan_f[fb.QF_LOST], plan_f[fb.QF_NOW] = lost, now
-        plan_i[fb.Q_HAS_GOALIE] = 0  # the goalie's target is read by the goalie alone
-        if cfg[fb.C_IS_GOALIE] != 0.0:
-            role, sub, x, y, h = plan.goalie_target(ti, tf, f, bx, by, state, fp, ga, since, lost,
-                                                    now)  # fmt: skip
-            plan_i[fb.Q_HAS_GOALIE] = role >= 0
-            if role >= 0:
-                gt[fb.T_ROLE], gt[fb.T_SUB] = codes[orl + role], codes[osb + sub]
-                gt[fb.T_X], gt[fb.T_Y], gt[fb.T_H] = x, y, h
-        for i in range(n):
-            roles[i] = codes[orl + plan.slot_role(ti, tf, f, fp, i)]
-            targets[i, fb.T_ROLE] = -1.0  # worked out when read (coordination.fast.brain._target)
-
     @jit  # brains.step's body, its parts timed (brains.step is inlined into step_team)
     def step(cfg, sf, si, hf, hi, pm, mates, inp, active, rows, n_rows, ti, tf, codes, plan_i,
              plan_f, roles, targets, gt, skill, ws, out, may_send, said, acc):  # fmt: skip
-        cfg, sf, si, hf, hi = borrowed(cfg), borrowed(sf), borrowed(si), borrowed(hf), borrowed(hi)
-        pm, mates, inp, active = borrowed(pm), borrowed(mates), borrowed(inp), borrowed(active)
-        rows, ti, tf, codes = borrowed(rows), borrowed(ti), borrowed(tf), borrowed(codes)
-        plan_i, plan_f, roles = borrowed(plan_i), borrowed(plan_f), borrowed(roles)
-        targets, gt, skill, ws = borrowed(targets), borrowed(gt), borrowed(skill), borrowed(ws)
-        out, said = borrowed(out), borrowed(said)
         c0 = cycles()
         if n_rows:
             fb.hear(cfg, sf, si, hf, hi, rows, n_rows, inp[fb.X_NOW])
         c1 = cycles()
         fb.decide_pre(cfg, sf, si, hf, hi, pm, mates, inp, active, ws)
         c2 = cycles()
-        _plan(cfg, sf, si, inp, ti, tf, codes, plan_i, plan_f, roles, targets, gt)
+        brains._plan(cfg, sf, si, inp, ti, tf, codes, plan_i, plan_f, roles, targets, gt)
         c3 = cycles()
         fb.decide_post(cfg, sf, si, hf, hi, pm, mates, inp, active, ti, tf, codes, plan_i,
                        plan_f, roles, targets, gt, ws, out)  # fmt: skip
@@ -209,9 +167,15 @@ def _cycle_kernels():  # type: ignore[no-untyped-def]
             a, b = row_at[j], row_at[j + 1]
             may = talking and due[r] and left > 0
             c1 = cycles()
-            sent = step(cfg[r], sf[r], si[r], hf[r], hi[r], pm[r], mates[r], inp[r], active,
-                        rows[a:b], b - a, ti, tf, codes, plan_i, plan_f, roles, targets, gt,
-                        skill, ws, out[r], may, said[r], acc)  # fmt: skip
+            # Every array borrowed, as brains.step borrows them.
+            sent = step(
+                borrowed(cfg)[r], borrowed(sf)[r], borrowed(si)[r], borrowed(hf)[r],
+                borrowed(hi)[r], borrowed(pm)[r], borrowed(mates)[r], borrowed(inp)[r],
+                borrowed(active), borrowed(rows)[a:b], b - a, borrowed(ti), borrowed(tf),
+                borrowed(codes), borrowed(plan_i), borrowed(plan_f), borrowed(roles),
+                borrowed(targets), borrowed(gt), borrowed(skill), borrowed(ws), borrowed(out)[r],
+                may, borrowed(said)[r], acc,
+            )  # fmt: skip
             took = cycles() - c1
             acc[8] += took
             acc[10 + min(j, 7)] += took

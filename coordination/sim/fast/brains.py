@@ -100,31 +100,14 @@ def _skills(cfg: np.ndarray, sf: np.ndarray, inp: np.ndarray, skill: np.ndarray)
     skill[fb.K_SX], skill[fb.K_SY], skill[fb.K_SH] = search_turn(x, y, th)
 
 
-@jit_inline  # into step_team's loop (FastBrainController calls it from Python)
-def step(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: np.ndarray,
-         pm: np.ndarray, mates: np.ndarray, inp: np.ndarray, active: np.ndarray,
-         rows: np.ndarray, n_rows: int, ti: np.ndarray, tf: np.ndarray, codes: np.ndarray,
-         plan_i: np.ndarray, plan_f: np.ndarray, roles: np.ndarray, targets: np.ndarray,
-         gt: np.ndarray, skill: np.ndarray, ws: np.ndarray, out: np.ndarray, may_send: bool,
-         said: np.ndarray) -> bool:  # fmt: skip
-    """One robot's frame, as ``BrainController.step``: hear, decide (the Decision into
-    ``out``), and (``may_send``) ask the send policy; when it says so the message is written
-    into ``said`` and counted sent. Returns whether it sends. (A numba function pays two
-    reference counts per array it is passed: the parts are called from here, not through
-    helpers of their own, on the arrays ``borrowed``, whose counts are no-ops.)"""
-    cfg, sf, si, hf, hi = borrowed(cfg), borrowed(sf), borrowed(si), borrowed(hf), borrowed(hi)
-    pm, mates, inp, active = borrowed(pm), borrowed(mates), borrowed(inp), borrowed(active)
-    rows, ti, tf, codes = borrowed(rows), borrowed(ti), borrowed(tf), borrowed(codes)
-    plan_i, plan_f, roles = borrowed(plan_i), borrowed(plan_f), borrowed(roles)
-    targets, gt, skill, ws = borrowed(targets), borrowed(gt), borrowed(skill), borrowed(ws)
-    out, said = borrowed(out), borrowed(said)
-    if n_rows:
-        fb.hear(cfg, sf, si, hf, hi, rows, n_rows, inp[fb.X_NOW])
-    fb.decide_pre(cfg, sf, si, hf, hi, pm, mates, inp, active, ws)
-    # The playbook's answer (coordination.fast.plan) to the frame's Situation as
-    # PlaybookBrain.decide asks it (the formation debounced in PLAYING), into the plan arrays,
-    # names as Names codes (codes: the playbook's formation, role and sub-role codes to them,
-    # from offsets codes[0..2]).
+@jit_inline
+def _plan(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, inp: np.ndarray, ti: np.ndarray,
+          tf: np.ndarray, codes: np.ndarray, plan_i: np.ndarray, plan_f: np.ndarray,
+          roles: np.ndarray, targets: np.ndarray, gt: np.ndarray) -> None:  # fmt: skip
+    """The playbook's answer (``coordination.fast.plan``) to the frame's ``Situation`` as
+    ``PlaybookBrain.decide`` asks it (the formation debounced in PLAYING), into the plan
+    arrays, names as ``Names`` codes (``codes``: the playbook's formation, role and sub-role
+    codes to them, from offsets ``codes[0..2]``)."""
     state = int(inp[fb.X_STATE])
     playing = state == fb.S_PLAYING
     fp, ga = si[fb.I_FIELD_PLAYERS], si[fb.I_GOALIE_ACTIVE] != 0
@@ -158,6 +141,30 @@ def step(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: np
     for i in range(n):
         roles[i] = codes[orl + plan.slot_role(ti, tf, f, fp, i)]
         targets[i, fb.T_ROLE] = -1.0  # worked out when read (coordination.fast.brain._target)
+
+
+@jit_inline  # into step_team's loop (FastBrainController calls it from Python)
+def step(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray, hi: np.ndarray,
+         pm: np.ndarray, mates: np.ndarray, inp: np.ndarray, active: np.ndarray,
+         rows: np.ndarray, n_rows: int, ti: np.ndarray, tf: np.ndarray, codes: np.ndarray,
+         plan_i: np.ndarray, plan_f: np.ndarray, roles: np.ndarray, targets: np.ndarray,
+         gt: np.ndarray, skill: np.ndarray, ws: np.ndarray, out: np.ndarray, may_send: bool,
+         said: np.ndarray) -> bool:  # fmt: skip
+    """One robot's frame, as ``BrainController.step``: hear, decide (the Decision into
+    ``out``), and (``may_send``) ask the send policy; when it says so the message is written
+    into ``said`` and counted sent. Returns whether it sends. (A numba function pays two
+    reference counts per array it is passed: the parts are called from here, not through
+    helpers of their own, on the arrays ``borrowed``, whose counts are no-ops.)"""
+    cfg, sf, si, hf, hi = borrowed(cfg), borrowed(sf), borrowed(si), borrowed(hf), borrowed(hi)
+    pm, mates, inp, active = borrowed(pm), borrowed(mates), borrowed(inp), borrowed(active)
+    rows, ti, tf, codes = borrowed(rows), borrowed(ti), borrowed(tf), borrowed(codes)
+    plan_i, plan_f, roles = borrowed(plan_i), borrowed(plan_f), borrowed(roles)
+    targets, gt, skill, ws = borrowed(targets), borrowed(gt), borrowed(skill), borrowed(ws)
+    out, said = borrowed(out), borrowed(said)
+    if n_rows:
+        fb.hear(cfg, sf, si, hf, hi, rows, n_rows, inp[fb.X_NOW])
+    fb.decide_pre(cfg, sf, si, hf, hi, pm, mates, inp, active, ws)
+    _plan(cfg, sf, si, inp, ti, tf, codes, plan_i, plan_f, roles, targets, gt)
     fb.decide_post(cfg, sf, si, hf, hi, pm, mates, inp, active, ti, tf, codes, plan_i, plan_f,
                    roles, targets, gt, ws, out)  # fmt: skip
     if fb.chases(inp, out):
