@@ -10,8 +10,8 @@ controller shadowed by a compiled brain stepped on the same inputs; each side's 
 all its steps, per step (the compiled side is warm: its code came from the cache).
 
 ``--kernels`` instead plays the match on the fast path (a team of compiled brains stepped in
-one ``step_team`` call per frame) twice: once timing each ``step_team`` call from Python
-(CPU time, so with numba's dispatch of its arguments), and once with
+one ``step_team`` call per frame): three times timing each ``step_team`` call from Python
+(CPU time, so with numba's dispatch of its arguments; the fastest match counts), and once with
 ``step_team`` replaced by a copy of it that reads the CPU's cycle counter between the parts
 of each robot's ``step`` (hearing, deciding up to the playbook's question, the playbook's
 answer, the rest of the decision, the ball skills and the end of it, the send policy, the
@@ -231,7 +231,11 @@ def kernels(scenario: str, seconds: float) -> None:
         acc[:] = 0
         _fast_match(scenario, seconds)
         brains.step_team = wall
-        _fast_match(scenario, seconds)
+        best = float("inf")
+        for _ in range(3):  # the fastest of three (a busy machine slows some)
+            spent[:] = [0.0, 0]
+            _fast_match(scenario, seconds)
+            best = min(best, spent[0] / spent[1])
     finally:
         brains.step_team = original
     t0, c0 = time.perf_counter(), now_cycles()
@@ -241,7 +245,7 @@ def kernels(scenario: str, seconds: float) -> None:
     calls, robots = spent[1], int(acc[9])
     print(f"step_team over {calls} calls ({robots / calls:.2f} robots a call), "
           f"cycle counter {per_us:.0f} per us")  # fmt: skip
-    print(f"  per call, from Python (CPU time):     {spent[0] / calls * 1e6:7.2f} us")
+    print(f"  per call, from Python (CPU time):     {best * 1e6:7.2f} us (fastest of 3 matches)")
     print(f"  per call, inside the kernel:          {acc[7] / calls / per_us:7.2f} us")
     print(f"  per robot, its step (with the call):  {acc[8] / robots / per_us:7.2f} us")
     print("  per robot by its place in the call:  "
