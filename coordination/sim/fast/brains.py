@@ -21,12 +21,13 @@ import numpy as np
 
 from coordination.brain import Decision, GameInfo
 from coordination.brain.config import BrainConfig
-from coordination.fast import JIT_ENABLED, jit, plan
+from coordination.fast import JIT_ENABLED, codec, jit, plan
 from coordination.fast import brain as fb
-from coordination.messages import TeamMessage, encode
+from coordination.messages import PACKET_BYTES, TeamMessage, encode, role_code
 from coordination.roles import DEFENDER as DEFENDER_ROLE
 from coordination.sim.controller import Controller, Inputs, Output, TeamDecoder
 from coordination.sim.fast.skills import approach, ready_to_kick, search_turn
+from coordination.sim.fast.world import STILL, TARGET
 from playbook.model import Playbook
 
 ENABLED = JIT_ENABLED
@@ -193,6 +194,126 @@ def step_team(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
     return left
 
 
+# A team call's ints (``TeamBank.io``): the bank rows stepped, where each one's packets
+# start, the robots they are, the decoder's reasons, the robots that send and that kick.
+IO_ORDER, IO_ROW_AT, IO_WHO, IO_TALLY, IO_SENT, IO_KICKS = 0, 8, 17, 25, 31, 39
+N_IO = IO_KICKS + 8
+# Its floats (``TeamBank.fl``): the frame's ``GameInfo`` (as ``inp[X_NOW:]``), the budget
+# left, whether the team talks, the team.
+FL_GAME, FL_LEFT, FL_TALKING, FL_TEAM = 0, fb.N_INPUT - fb.X_NOW, fb.N_INPUT - fb.X_NOW + 1, \
+    fb.N_INPUT - fb.X_NOW + 2  # fmt: skip
+N_FL = FL_TEAM + 1
+# What ``Match.decisions[i]`` is (``Decisions.kinds``): a Decision stored, the bank's out row, None.
+K_STORED, K_BANK, K_NONE = 0, 1, 2
+# A decision's codes for the metrics (``Decisions.codes``).
+D_ROLE, D_FORM, D_CHASING, D_BACKUP = range(4)
+
+
+@jit
+def _hear_all(members: np.ndarray, pk: np.ndarray, buf: np.ndarray, team: int,
+              urows: np.ndarray, tally: np.ndarray) -> int:  # fmt: skip
+    """Decode the frame's distinct packets (``pk``: their count, the receptions' count, each
+    one's length, then (robot, packet) per reception; ``buf``: them end to end) into
+    ``urows``, their reasons counted in ``tally``. Returns how many were refused."""
+    tally[:] = 0
+    a = 0
+    for k in range(pk[0]):
+        b = a + pk[2 + k]
+        tally[codec.decode(buf, a, b, team, urows[k])] += 1
+        a = b
+    return pk[0] - tally[codec.R_OK]
+
+
+@jit
+def _gather(members: np.ndarray, io: np.ndarray, fl: np.ndarray, pk: np.ndarray,
+            urows: np.ndarray, rows: np.ndarray, inp: np.ndarray, due: np.ndarray,
+            views: np.ndarray, frames: np.ndarray, fallen: np.ndarray, on: np.ndarray,
+            mode: np.ndarray, kinds: np.ndarray, net_due: np.ndarray) -> int:  # fmt: skip
+    """The team's robots on the field (``members``: robot, bank row, network slot, in robot
+    order) into ``io``'s order, their inputs into ``inp``, their packets' rows into ``rows``;
+    those off the field stand still with no decision. Returns how many are on."""
+    n_on = n_rows = 0
+    talking = fl[FL_TALKING] != 0.0
+    n_pairs = pk[1]
+    pairs = pk[2 + pk[0] :]
+    io[IO_ROW_AT] = 0
+    for j in range(members.shape[0]):
+        i, r = members[j, 0], members[j, 1]
+        if on[i] == 0:
+            mode[i] = STILL
+            kinds[i] = K_NONE
+            continue
+        io[IO_ORDER + n_on], io[IO_WHO + n_on] = r, i
+        x = inp[r]
+        for k in range(6):
+            x[k] = views[i, k]
+        x[fb.X_FRAMES], x[fb.X_FALLEN] = frames[i], fallen[i]
+        for k in range(fb.N_INPUT - fb.X_NOW):
+            x[fb.X_NOW + k] = fl[FL_GAME + k]
+        due[r] = talking and net_due[members[j, 2]]
+        for p in range(n_pairs):
+            if pairs[2 * p] == i:
+                rows[n_rows] = urows[pairs[2 * p + 1]]
+                n_rows += 1
+        n_on += 1
+        io[IO_ROW_AT + n_on] = n_rows
+    return n_on
+
+
+@jit
+def _scatter(n_on: int, io: np.ndarray, out: np.ndarray, sends: np.ndarray, said: np.ndarray,
+             wire_roles: np.ndarray, wire: np.ndarray, mode: np.ndarray, asked: np.ndarray,
+             kinds: np.ndarray, dec: np.ndarray) -> tuple[int, int]:  # fmt: skip
+    """What ``FastFrame._act`` does with each stepped robot's Output: its walk target, its
+    decision (read from ``out`` when asked), its kick and its packet, encoded into ``wire``
+    (``io[IO_SENT + k]``: who sent packet k, ``-1 - robot`` where the reference raises).
+    Returns (packets, kicks)."""
+    n_sent = n_kick = 0
+    for j in range(n_on):
+        r, i = io[IO_ORDER + j], io[IO_WHO + j]
+        o = out[r]
+        mode[i] = TARGET
+        asked[i, 0], asked[i, 1], asked[i, 2] = o[fb.O_TX], o[fb.O_TY], o[fb.O_TH]
+        kinds[i] = K_BANK
+        dec[i, D_ROLE], dec[i, D_FORM] = o[fb.O_ROLE], o[fb.O_FORM]
+        dec[i, D_CHASING], dec[i, D_BACKUP] = o[fb.O_CHASING], o[fb.O_BACKUP]
+        if o[fb.O_KICK] != 0.0:
+            io[IO_KICKS + n_kick] = i
+            n_kick += 1
+        if sends[r]:
+            ok = codec.encode(said[r], wire_roles, wire[n_sent])
+            io[IO_SENT + n_sent] = i if ok else -1 - i
+            n_sent += 1
+    return n_sent, n_kick
+
+
+@jit
+def team_frame(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
+               hi: np.ndarray, pm: np.ndarray, mates: np.ndarray, inp: np.ndarray,
+               active: np.ndarray, ti: np.ndarray, tf: np.ndarray, codes: np.ndarray,
+               plan_i: np.ndarray, plan_f: np.ndarray, roles: np.ndarray, targets: np.ndarray,
+               gt: np.ndarray, skill: np.ndarray, ws: np.ndarray, out: np.ndarray,
+               due: np.ndarray, said: np.ndarray, sends: np.ndarray, members: np.ndarray,
+               io: np.ndarray, fl: np.ndarray, pk: np.ndarray, buf: np.ndarray,
+               urows: np.ndarray, rows: np.ndarray, wire_roles: np.ndarray, wire: np.ndarray,
+               views: np.ndarray, frames: np.ndarray, fallen: np.ndarray, on: np.ndarray,
+               mode: np.ndarray, asked: np.ndarray, kinds: np.ndarray, dec: np.ndarray,
+               net_due: np.ndarray) -> tuple[float, int, int, int]:  # fmt: skip
+    """One team's frame of ``FastFrame._decide`` in one call: its packets decoded
+    (``_hear_all``), its robots' inputs gathered (``_gather``), ``step_team``, and their
+    outputs acted on (``_scatter``). Returns (budget left, packets, kicks, packets refused)."""
+    bad = _hear_all(members, pk, buf, int(fl[FL_TEAM]), urows, io[IO_TALLY : IO_TALLY + 6])
+    n_on = _gather(members, io, fl, pk, urows, rows, inp, due, views, frames, fallen, on, mode,
+                   kinds, net_due)  # fmt: skip
+    left = step_team(cfg, sf, si, hf, hi, pm, mates, inp, active, rows,
+                     io[IO_ROW_AT : IO_ROW_AT + n_on + 1], io[IO_ORDER : IO_ORDER + n_on], ti,
+                     tf, codes, plan_i, plan_f, roles, targets, gt, skill, ws, out, due,
+                     fl[FL_LEFT], fl[FL_TALKING] != 0.0, said, sends)  # fmt: skip
+    n_sent, n_kick = _scatter(n_on, io, out, sends, said, wire_roles, wire, mode, asked, kinds,
+                              dec)  # fmt: skip
+    return left, n_sent, n_kick, bad
+
+
 _COMPILED: dict[int, tuple[weakref.ref, plan.PlanTables, np.ndarray, int]] = {}
 
 
@@ -225,10 +346,30 @@ def compiled(pb: Playbook) -> tuple[plan.PlanTables, np.ndarray, int] | None:
 TEAM_SLOTS = 8  # row = player number: a compiled brain has backup positions for 1..7 only
 
 
+def _split(*args):  # type: ignore[no-untyped-def]
+    """``team_frame`` as four calls from Python, so that ``step_team`` can be timed alone
+    (``benchmarks/sim_realtime.py --phases``; ``TeamBank.split``)."""
+    (cfg, sf, si, hf, hi, pm, mates, inp, active, ti, tf, codes, plan_i, plan_f, roles, targets,
+     gt, skill, ws, out, due, said, sends, members, io, fl, pk, buf, urows, rows, wire_roles,
+     wire, views, frames, fallen, on, mode, asked, kinds, dec, net_due) = args  # fmt: skip
+    bad = _hear_all(members, pk, buf, int(fl[FL_TEAM]), urows, io[IO_TALLY : IO_TALLY + 6])
+    n_on = _gather(members, io, fl, pk, urows, rows, inp, due, views, frames, fallen, on, mode,
+                   kinds, net_due)  # fmt: skip
+    left = step_team(cfg, sf, si, hf, hi, pm, mates, inp, active, rows,
+                     io[IO_ROW_AT : IO_ROW_AT + n_on + 1], io[IO_ORDER : IO_ORDER + n_on], ti,
+                     tf, codes, plan_i, plan_f, roles, targets, gt, skill, ws, out, due,
+                     float(fl[FL_LEFT]), bool(fl[FL_TALKING] != 0.0), said, sends)  # fmt: skip
+    n_sent, n_kick = _scatter(n_on, io, out, sends, said, wire_roles, wire, mode, asked, kinds,
+                              dec)  # fmt: skip
+    return left, n_sent, n_kick, bad
+
+
 class TeamBank:
     """The compiled brains of one team in one match, their arrays stacked with one row per
     player number (``FastBrainController`` works on its row), so that ``decide`` can step
     several of them in one compiled call; with one playbook and one brain config."""
+
+    split = False  # ``decide`` as four compiled calls (to time ``step_team`` alone)
 
     def __init__(self, decoder: TeamDecoder, playbook: Playbook, config: BrainConfig) -> None:
         got = compiled(playbook)
@@ -261,6 +402,20 @@ class TeamBank:
         self.taken: set[int] = set()
         self._game: GameInfo | None = None
         self._game_row = np.zeros(fb.N_INPUT - fb.X_NOW)
+        # The team call's own (``decide``): see ``team_frame``.
+        self.team = decoder.team
+        self._counts = decoder.decoder._counts  # the team decoder's: it counts what it decodes
+        self.io = np.zeros(N_IO, dtype=np.int64)
+        self.fl = np.zeros(N_FL)
+        self.wire = np.zeros((n, PACKET_BYTES), dtype=np.uint8)
+        self._rows = np.zeros((16, fb.N_ROW))
+        self._urows = np.zeros((16, fb.N_ROW))
+        self._no_pk = np.zeros(2, dtype=np.int64)
+        self._no_buf = np.zeros(0, dtype=np.uint8)
+        self._no_due = np.zeros(n, dtype=np.bool_)
+        self._n_names = -1
+        self._wire_roles = np.zeros(0, dtype=np.int64)
+        self.members = np.zeros((0, 3), dtype=np.int64)
 
     def take(self, team: int, number: int) -> int:
         """Robot ``number``'s row, set up as ``PlaybookBrain.__init__`` does."""
@@ -288,43 +443,88 @@ class TeamBank:
             self.active_mask[:] = False
             self.active_mask[[n for n in active if 0 <= n < fb.MAX_PLAYERS]] = True
 
-    def decide(self, slots: Sequence[int], views: Sequence[Sequence[float]],
-               frames: Sequence[int], fallen: Sequence[bool], game: GameInfo,
-               inbox: Sequence[Sequence[bytes]], due: Sequence[bool], left: float,
-               talking: bool) -> tuple[list[Output], float]:  # fmt: skip
-        """Every robot of ``slots`` (its row: its player number) steps as its
-        ``FastBrainController.step`` would, in that order, in one compiled call: robot
-        ``slots[k]`` perceives ``views[k]`` (x, y, heading, ball x, ball y, ball age; team
-        frame), ``frames[k]`` and ``fallen[k]``, hears ``inbox[k]`` and may send when
-        ``talking`` and ``due[k]`` while the team's budget has some of ``left``. Returns the
-        Outputs in that order and what is left of the budget."""
-        now = game.now
+    def attach(self, members: Sequence[tuple[int, int, int]], views: np.ndarray,
+               frames: np.ndarray, fallen: np.ndarray, on: np.ndarray, mode: np.ndarray,
+               asked: np.ndarray, decisions: Decisions) -> None:  # fmt: skip
+        """Bind a fast frame's arrays (``coordination.sim.fast.frame.FastFrame``): the team's
+        robots (robot index, bank row, network slot; in robot order), their views (x, y,
+        heading, ball x, ball y, ball age; team frame), ball frames, fallen and on-field
+        flags, walk modes and targets, and the match's decisions."""
+        self.members = np.array(members, dtype=np.int64).reshape(-1, 3)
+        self._robots = [int(i) for i, _, _ in members]
+        self._row_of = {int(i): int(r) for i, r, _ in members}
+        self._arrays = (views, frames, fallen, on, mode, asked, decisions.kinds, decisions.codes)
+        for i, r, _ in members:
+            decisions.bank(int(i), self.out, int(r))
+
+    def decide(self, game: GameInfo, inbox: dict[int, list[bytes]], on_field: Sequence[bool],
+               net_due: np.ndarray | None, left: float,
+               talking: bool) -> tuple[float, list[tuple[int, bytes]], list[int]]:  # fmt: skip
+        """The attached team's robots on the field step as their ``FastBrainController.step``
+        would, in robot order, in one compiled call (``team_frame``): each hears its packets of
+        ``inbox`` (robot -> payloads) and may send when ``talking``, its slot of ``net_due``
+        is due and the budget has some of ``left``; their walk targets, decisions and kicks
+        go into the attached arrays. Returns the budget left, the packets sent (robot,
+        bytes) and the robots that kick, in robot order."""
         self.set_active(game.active)
-        order = np.asarray(slots, dtype=np.int64)
-        flat: list[tuple[float, ...]] = []
-        at = [0]
-        row = self.rows.row
-        for packets in inbox:
-            flat += [row(b, now) for b in packets]
-            at.append(len(flat))
-        rows = np.array(flat) if flat else np.zeros((1, fb.N_ROW))
-        inp = self.inp
-        inp[order, :6] = views
-        inp[order, 6] = frames
-        inp[order, 7] = fallen
-        inp[order, 8:] = (
-            now, fb.STATE_CODES[game.state], game.since_kickoff, game.kickoff_ours,
-            game.unexpected, game.budget_left, game.seconds_left, len(game.active),
+        fl = self.fl
+        fl[:] = (
+            game.now, fb.STATE_CODES[game.state], game.since_kickoff, game.kickoff_ours,
+            game.unexpected, game.budget_left, game.seconds_left, len(game.active), left,
+            talking, self.team,
         )  # fmt: skip
-        self.due[order] = due
+        pk, buf, n_uniq = self._packets(inbox, on_field)
+        if len(NAMES.names) != self._n_names:
+            self._wire_roles = np.array([role_code(n) for n in NAMES.names], dtype=np.int64)
+            self._n_names = len(NAMES.names)
         t = self.tables
-        left = step_team(self.cfg, self.sf, self.si, self.hf, self.hi, self.pm, self.mates, inp,
-                         self.active_mask, rows, np.array(at, dtype=np.int64), order, t.ints,
-                         t.floats, self.codes, self.plan_i, self.plan_f, self.roles,
-                         self.targets, self.gt, self.skill, self.ws, self.out, self.due,
-                         float(left), talking, self.said, self.sends)  # fmt: skip
-        outs, said, sends = self.out.tolist(), self.said.tolist(), self.sends.tolist()
-        return [_output(outs[r], said[r] if sends[r] else None) for r in slots], left
+        args = (self.cfg, self.sf, self.si, self.hf, self.hi, self.pm, self.mates, self.inp,
+                self.active_mask, t.ints, t.floats, self.codes, self.plan_i, self.plan_f,
+                self.roles, self.targets, self.gt, self.skill, self.ws, self.out, self.due,
+                self.said, self.sends, self.members, self.io, fl, pk, buf, self._urows,
+                self._rows, self._wire_roles, self.wire, *self._arrays,
+                self._no_due if net_due is None else net_due)  # fmt: skip
+        left, n_sent, n_kick, bad = (_split if self.split else team_frame)(*args)
+        if n_uniq:
+            counts = self._counts
+            counts["ok"] += n_uniq - bad
+            if bad:
+                tally = self.io[IO_TALLY : IO_TALLY + len(codec.REASONS)].tolist()
+                for k, reason in enumerate(codec.REASONS[1:], 1):
+                    counts[reason] += tally[k]
+        sent: list[tuple[int, bytes]] = []
+        if n_sent:
+            wire = self.wire
+            for k, i in enumerate(self.io[IO_SENT : IO_SENT + n_sent].tolist()):
+                if i < 0:  # the reference's own error
+                    encode(said_message(self.said[self._row_of[-1 - i]].tolist()))
+                    raise AssertionError("codec.encode refused what encode takes")
+                sent.append((i, wire[k].tobytes()))
+        kicks = self.io[IO_KICKS : IO_KICKS + n_kick].tolist() if n_kick else []
+        return left, sent, kicks
+
+    def _packets(self, inbox: dict[int, list[bytes]],
+                 on_field: Sequence[bool]) -> tuple[np.ndarray, np.ndarray, int]:  # fmt: skip
+        """The packets the team's robots on the field hear, as ``_hear_all`` reads them, and
+        how many distinct ones (each decoded once a frame, as ``TeamDecoder`` does)."""
+        uniq: dict[bytes, int] = {}
+        pairs: list[int] = []
+        for i in self._robots:
+            got = inbox.get(i)
+            if got and on_field[i]:
+                for p in got:
+                    k = uniq.get(p)
+                    if k is None:
+                        k = uniq[p] = len(uniq)
+                    pairs += (i, k)
+        if not uniq:
+            return self._no_pk, self._no_buf, 0
+        n = len(pairs) // 2
+        if n > len(self._rows):
+            self._rows = np.zeros((2 * n, fb.N_ROW))
+            self._urows = np.zeros((2 * n, fb.N_ROW))
+        pk = np.array([len(uniq), n, *map(len, uniq), *pairs], dtype=np.int64)
+        return pk, np.frombuffer(b"".join(uniq), dtype=np.uint8), len(uniq)
 
 
 _BANKS: weakref.WeakKeyDictionary[TeamDecoder, list[TeamBank]] = weakref.WeakKeyDictionary()
@@ -392,11 +592,68 @@ class FastBrainController:
 def _output(o: list[float], said: list[float] | None) -> Output:
     """The ``Output`` of a decision row (``coordination.fast.brain.O_*``) and the message row
     sent, if any."""
-    names = NAMES.names
-    d = Decision((o[0], o[1], o[2]), names[int(o[3])], names[int(o[4])], names[int(o[5])],
-                 o[6] != 0.0, o[7] != 0.0, o[8] != 0.0, (o[9], o[10]), o[11], o[12])  # fmt: skip
+    d = _decision(o)
     packet = encode(said_message(said)) if said is not None else None
     return Output(target=d.target, kick=d.kick, message=packet, decision=d)
+
+
+def _decision(o: list[float]) -> Decision:
+    """The ``Decision`` of a decision row (``coordination.fast.brain.O_*``)."""
+    names = NAMES.names
+    return Decision((o[0], o[1], o[2]), names[int(o[3])], names[int(o[4])], names[int(o[5])],
+                    o[6] != 0.0, o[7] != 0.0, o[8] != 0.0, (o[9], o[10]), o[11],
+                    o[12])  # fmt: skip
+
+
+def decision_codes(d: Decision) -> tuple[int, int, bool, bool]:
+    """What the metrics count of ``d`` (``D_*``): its role and formation as ``NAMES``
+    codes, whether it chases and whether it is in the fail-safe."""
+    return NAMES.code(d.role), NAMES.code(d.formation), d.chasing, d.backup
+
+
+class Decisions(Sequence):
+    """``Match.decisions`` on the fast path: robot i's ``Decision`` or None. A robot of a
+    ``TeamBank`` has its decision in the bank's ``out`` row, made into a ``Decision`` only
+    when read (``kinds[i]`` says which: ``K_BANK``); any other is stored as it is given.
+    ``codes`` holds what the metrics count of every robot's decision (``D_*``)."""
+
+    def __init__(self, n: int) -> None:
+        self.kinds = np.full(n, K_NONE, dtype=np.int64)
+        self.codes = np.zeros((n, 4))
+        self._stored: list[Decision | None] = [None] * n
+        self._banked: list[tuple[np.ndarray, int] | None] = [None] * n
+
+    def bank(self, i: int, out: np.ndarray, row: int) -> None:
+        """Robot ``i``'s decisions come from ``out[row]`` while ``kinds[i]`` is K_BANK."""
+        self._banked[i] = (out, row)
+
+    def __len__(self) -> int:
+        return len(self._stored)
+
+    def __getitem__(self, i):  # type: ignore[no-untyped-def, override]
+        if isinstance(i, slice):
+            return [self[k] for k in range(*i.indices(len(self)))]
+        kind = self.kinds[i]
+        if kind == K_BANK:
+            out, row = self._banked[i]  # type: ignore[misc]
+            return _decision(out[row].tolist())
+        return self._stored[i] if kind == K_STORED else None
+
+    def __setitem__(self, i: int, d: Decision | None) -> None:
+        self._stored[i] = d
+        if d is None:
+            self.kinds[i] = K_NONE
+        else:
+            self.kinds[i] = K_STORED
+            self.codes[i] = decision_codes(d)
+
+    def __iter__(self):  # type: ignore[no-untyped-def]
+        return (self[i] for i in range(len(self)))
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Sequence) and list(self) == list(other)
+
+    __hash__ = None  # type: ignore[assignment]
 
 
 def said_message(r: Sequence[float]) -> TeamMessage:

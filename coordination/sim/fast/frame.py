@@ -24,6 +24,7 @@ import pymunk.batch as batch
 from coordination.brain import Perceived
 from coordination.sim.controller import Inputs
 from coordination.sim.fast import arrays as fa
+from coordination.sim.fast.brains import Decisions
 from coordination.sim.fast.network import FastNetwork
 from coordination.sim.fast.perception import FastBallTracker, pack_perception, pack_tracker
 from coordination.sim.fast.referee import pack_referee, quiet_inputs
@@ -37,12 +38,13 @@ _TALKING_STATES = frozenset(("READY", "SET", "PLAYING"))  # as Match's
 class _Frame:
     """What one frame's robots share while they decide."""
 
-    def __init__(self, now: float, talking: bool, frames: list, fallen: list, inbox: dict):
+    def __init__(self, now: float, talking: bool, frames: list, fallen: list, inbox: dict,
+                 kicks: list[int]) -> None:  # fmt: skip
         self.now, self.talking, self.frames, self.fallen, self.inbox = (
             now, talking, frames, fallen, inbox)  # fmt: skip
         self.due: list[list[bool] | None] = [None, None]
         self.left = [0.0, 0.0]
-        self.kicks: list[int] = []
+        self.kicks = kicks
 
 
 class FastFrame:
@@ -89,6 +91,7 @@ class FastFrame:
         ]
         self.ws = WorldState(b["poses"], b["velocities"], b["ball"], b["ball_velocity"])
         self._on_key: tuple[bool, ...] | None = None
+        self._attach()
 
     def _bank_of(self, rows: list[int]):  # type: ignore[no-untyped-def]
         """The one ``TeamBank`` every controller of ``rows`` belongs to, or None."""
@@ -201,28 +204,30 @@ class FastFrame:
         games = m._games(now, state_now, unexpected)
         talking = state_now in _TALKING_STATES
         on_field = m.world.on_field
-        frame = _Frame(now, talking, self.b["frames"].tolist(), self.fallen.tolist(), inbox)
-        for team, net in enumerate(m.networks):
-            frame.due[team] = None if net is None or not talking else net.due_now(now).tolist()
-            frame.left[team] = 0.0 if net is None else net.budget_left
-        decisions, mode = m.decisions, self.b["mode"]
+        kicks: list[int] = []
+        frame = None
         for team, rows in enumerate(self.team_rows):
+            bank, net = self.banks[team], m.networks[team]
+            if bank is not None:
+                kicks += self._bank(team, bank, net, games[team], inbox, on_field, now, talking)
+                continue
             on = []
             for i in rows:
                 if on_field[i]:
                     on.append(i)
                 else:
-                    decisions[i] = None
-                    mode[i] = STILL
+                    m.decisions[i] = None
+                    self.b["mode"][i] = STILL
             if not on:
                 continue
-            bank = self.banks[team]
-            if bank is None:
-                self._each(team, on, games[team], frame)
-            else:
-                self._bank(team, bank, on, games[team], frame)
+            if frame is None:
+                frame = _Frame(now, talking, self.b["frames"].tolist(), self.fallen.tolist(),
+                               inbox, kicks)  # fmt: skip
+            frame.due[team] = None if net is None or not talking else net.due_now(now).tolist()
+            frame.left[team] = 0.0 if net is None else net.budget_left
+            self._each(team, on, games[team], frame)
         kicked = False
-        for i in frame.kicks:
+        for i in kicks:
             if m.world.kick(i):
                 m.kicks += 1
                 kicked = True
@@ -240,21 +245,31 @@ class FastFrame:
             out = controllers[i].step(Inputs(p, tuple(frame.inbox.get(i, ())), game, may_send))
             self._act(i, team, out, may_send, frame)
 
-    def _bank(self, team: int, bank, on: list[int], game, frame: _Frame) -> None:
-        """The robots ``on`` of ``team``, all compiled brains of ``bank``, in one call (it
-        answers what each controller's ``step`` would, in robot order)."""
-        m = self.m
-        controllers, views, slots = m.controllers, self.views, self.slots
-        due = frame.due[team]
-        outs, _ = bank.decide(
-            [controllers[i].slot for i in on], [views[i] for i in on],
-            [frame.frames[i] for i in on], [frame.fallen[i] for i in on], game,
-            [tuple(frame.inbox.get(i, ())) for i in on],
-            [False] * len(on) if due is None else [due[slots[i]] for i in on],
-            frame.left[team], frame.talking,
-        )  # fmt: skip
-        for i, out in zip(on, outs, strict=True):
-            self._act(i, team, out, out.message is not None, frame)
+    def _bank(self, team: int, bank, net, game, inbox, on_field, now, talking) -> list[int]:
+        """The robots of ``team`` on the field, all compiled brains of ``bank``, in one call
+        that also does what ``_act`` does but the sending (it answers what each controller's
+        ``step`` would, in robot order); returns the robots that kick."""
+        due = net.due_now(now) if talking and net is not None else None
+        left = 0.0 if net is None else net.budget_left
+        _, sent, kicks = bank.decide(game, inbox, on_field, due, left, talking)
+        if sent:
+            m, numbers = self.m, self.numbers
+            for i, payload in sent:
+                number = numbers[i]
+                net.transmit(number, now, payload)
+                m._sent.append((team, number))
+        return kicks
+
+    def _attach(self) -> None:
+        """``Match.decisions`` made only when read for banked robots, and each bank bound
+        to the blocks it reads and writes."""
+        m, b = self.m, self.b
+        m.decisions = self.decisions = Decisions(m.n)
+        for bank, rows in zip(self.banks, self.team_rows, strict=True):
+            if bank is not None:
+                members = [(i, m.controllers[i].slot, self.slots[i] or 0) for i in rows]
+                bank.attach(members, b["views"], b["frames"], self.fallen, b["on"], b["mode"],
+                            b["asked"], self.decisions)  # fmt: skip
 
     def _act(self, i: int, team: int, out, may_send: bool, frame: _Frame) -> None:
         """Robot ``i``'s output: its decision, its walk target, its kick, its packet."""
