@@ -294,11 +294,11 @@ def team_frame(cfg: np.ndarray, sf: np.ndarray, si: np.ndarray, hf: np.ndarray,
                plan_i: np.ndarray, plan_f: np.ndarray, roles: np.ndarray, targets: np.ndarray,
                gt: np.ndarray, skill: np.ndarray, ws: np.ndarray, out: np.ndarray,
                due: np.ndarray, said: np.ndarray, sends: np.ndarray, members: np.ndarray,
-               io: np.ndarray, fl: np.ndarray, pk: np.ndarray, buf: np.ndarray,
-               urows: np.ndarray, rows: np.ndarray, wire_roles: np.ndarray, wire: np.ndarray,
-               views: np.ndarray, frames: np.ndarray, fallen: np.ndarray, on: np.ndarray,
-               mode: np.ndarray, asked: np.ndarray, kinds: np.ndarray, dec: np.ndarray,
-               net_due: np.ndarray) -> tuple[float, int, int, int]:  # fmt: skip
+               io: np.ndarray, fl: np.ndarray, urows: np.ndarray, rows: np.ndarray,
+               wire_roles: np.ndarray, wire: np.ndarray, views: np.ndarray,
+               frames: np.ndarray, fallen: np.ndarray, on: np.ndarray, mode: np.ndarray,
+               asked: np.ndarray, kinds: np.ndarray, dec: np.ndarray, pk: np.ndarray,
+               buf: np.ndarray, net_due: np.ndarray) -> tuple[float, int, int, int]:  # fmt: skip
     """One team's frame of ``FastFrame._decide`` in one call: its packets decoded
     (``_hear_all``), its robots' inputs gathered (``_gather``), ``step_team``, and their
     outputs acted on (``_scatter``). Returns (budget left, packets, kicks, packets refused)."""
@@ -350,8 +350,8 @@ def _split(*args):  # type: ignore[no-untyped-def]
     """``team_frame`` as four calls from Python, so that ``step_team`` can be timed alone
     (``benchmarks/sim_realtime.py --phases``; ``TeamBank.split``)."""
     (cfg, sf, si, hf, hi, pm, mates, inp, active, ti, tf, codes, plan_i, plan_f, roles, targets,
-     gt, skill, ws, out, due, said, sends, members, io, fl, pk, buf, urows, rows, wire_roles,
-     wire, views, frames, fallen, on, mode, asked, kinds, dec, net_due) = args  # fmt: skip
+     gt, skill, ws, out, due, said, sends, members, io, fl, urows, rows, wire_roles, wire,
+     views, frames, fallen, on, mode, asked, kinds, dec, pk, buf, net_due) = args  # fmt: skip
     bad = _hear_all(members, pk, buf, int(fl[FL_TEAM]), urows, io[IO_TALLY : IO_TALLY + 6])
     n_on = _gather(members, io, fl, pk, urows, rows, inp, due, views, frames, fallen, on, mode,
                    kinds, net_due)  # fmt: skip
@@ -416,6 +416,7 @@ class TeamBank:
         self._n_names = -1
         self._wire_roles = np.zeros(0, dtype=np.int64)
         self.members = np.zeros((0, 3), dtype=np.int64)
+        self._fixed = None
 
     def take(self, team: int, number: int) -> int:
         """Robot ``number``'s row, set up as ``PlaybookBrain.__init__`` does."""
@@ -454,6 +455,7 @@ class TeamBank:
         self._robots = [int(i) for i, _, _ in members]
         self._row_of = {int(i): int(r) for i, r, _ in members}
         self._arrays = (views, frames, fallen, on, mode, asked, decisions.kinds, decisions.codes)
+        self._fixed: tuple | None = None  # team_frame's arguments but the frame's packets
         for i, r, _ in members:
             decisions.bank(int(i), self.out, int(r))
 
@@ -477,14 +479,22 @@ class TeamBank:
         if len(NAMES.names) != self._n_names:
             self._wire_roles = np.array([role_code(n) for n in NAMES.names], dtype=np.int64)
             self._n_names = len(NAMES.names)
-        t = self.tables
-        args = (self.cfg, self.sf, self.si, self.hf, self.hi, self.pm, self.mates, self.inp,
+            self._fixed = None
+        fixed = self._fixed
+        if fixed is None:
+            t = self.tables
+            fixed = self._fixed = (
+                self.cfg, self.sf, self.si, self.hf, self.hi, self.pm, self.mates, self.inp,
                 self.active_mask, t.ints, t.floats, self.codes, self.plan_i, self.plan_f,
                 self.roles, self.targets, self.gt, self.skill, self.ws, self.out, self.due,
-                self.said, self.sends, self.members, self.io, fl, pk, buf, self._urows,
-                self._rows, self._wire_roles, self.wire, *self._arrays,
-                self._no_due if net_due is None else net_due)  # fmt: skip
-        left, n_sent, n_kick, bad = (_split if self.split else team_frame)(*args)
+                self.said, self.sends, self.members, self.io, fl, self._urows, self._rows,
+                self._wire_roles, self.wire, *self._arrays,
+            )  # fmt: skip
+        due = self._no_due if net_due is None else net_due
+        if self.split:
+            left, n_sent, n_kick, bad = _split(*fixed, pk, buf, due)
+        else:
+            left, n_sent, n_kick, bad = team_frame(*fixed, pk, buf, due)
         if n_uniq:
             counts = self._counts
             counts["ok"] += n_uniq - bad
@@ -523,6 +533,7 @@ class TeamBank:
         if n > len(self._rows):
             self._rows = np.zeros((2 * n, fb.N_ROW))
             self._urows = np.zeros((2 * n, fb.N_ROW))
+            self._fixed = None
         pk = np.array([len(uniq), n, *map(len, uniq), *pairs], dtype=np.int64)
         return pk, np.frombuffer(b"".join(uniq), dtype=np.uint8), len(uniq)
 
