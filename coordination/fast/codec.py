@@ -2,8 +2,8 @@
 (``coordination.fast.brain.M_*``), so that a team's packets are decoded and encoded without
 making a ``TeamMessage`` each.
 
-Kernels (bytes as uint8 arrays; the floats' bits worked out by hand, exactly as ``struct``'s
-``<f`` packs and unpacks them, round to nearest even):
+Kernels (packets in as ``bytes``, out into uint8 arrays; the floats' bits worked out by hand,
+exactly as ``struct``'s ``<f`` packs and unpacks them, round to nearest even):
 
 - ``decode(buf, a, b, team, row) -> reason``: ``Decoder.decode(buf[a:b], team=team)``: the
   reason it counts (``R_*``, in ``coordination.messages._REASONS`` order) and the message
@@ -269,9 +269,7 @@ def decode_packet(decoder: Decoder, data: object, team: int) -> tuple[float, ...
         decoder.decode(data, team=team)  # type: ignore[arg-type]
         return (0.0,) * N_ROW
     size = data.nbytes if isinstance(data, memoryview) else len(data)
-    buf = np.zeros(0, dtype=np.uint8)
-    if size <= MAX_PACKET_BYTES:  # as the reference: nothing oversized is copied
-        buf = np.frombuffer(bytes(data), dtype=np.uint8)
+    buf = bytes(data) if size <= MAX_PACKET_BYTES else b""  # as the reference: no copy
     row = np.zeros(N_ROW)
     reason = decode(buf, 0, size, team, row)
     decoder._counts[REASONS[reason]] += 1

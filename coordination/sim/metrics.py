@@ -58,8 +58,8 @@ class MetricsConfig:
 
 
 @jit
-def _count(dt: float, known_s: float, reach: float, kinds: np.ndarray, codes: np.ndarray,
-           ball_age: np.ndarray, true_xy: np.ndarray, backup_xy: np.ndarray,
+def _count(dt: float, kinds: np.ndarray, codes: np.ndarray, ball_age: np.ndarray,
+           true_xy: np.ndarray, known_s: float, reach: float, backup_xy: np.ndarray,
            teams: np.ndarray, numbers: np.ndarray, present: np.ndarray, last: np.ndarray,
            ints: np.ndarray, floats: np.ndarray, pairs: np.ndarray, forms: np.ndarray,
            formed: np.ndarray, reached: np.ndarray) -> None:  # fmt: skip
@@ -140,23 +140,28 @@ class Metrics:
         """Count one playing frame. ``decisions[i]`` is None for a robot off the field;
         ``backup_xy[i]`` is robot i's backup position in the world frame (None: none)."""
         self.playing_seconds += dt
-        if not isinstance(decisions, Decisions):
+        if type(decisions) is not Decisions:
             listed = self._list
             for i, d in enumerate(decisions):
                 listed[i] = d
             decisions = listed
+        if backup_xy is not self._backup_of or len(NAMES.names) > self._pairs.shape[1]:
+            self._refresh(backup_xy)
+        _count(dt, decisions.kinds, decisions.codes, np.asarray(ball_age, dtype=np.float64),
+               np.asarray(true_xy, dtype=np.float64), *self._state)  # fmt: skip
+
+    def _refresh(self, backup_xy: Sequence[tuple[float, float] | None]) -> None:
+        """The backup positions as an array (NaN: none), room for every name code, and
+        ``_count``'s arguments from them."""
         if len(NAMES.names) > self._pairs.shape[1]:
             self._grow(2 * len(NAMES.names))
-        if backup_xy is not self._backup_of:
-            self._backup_of = backup_xy
-            for i, spot in enumerate(backup_xy):
-                self._backup_xy[i] = (math.nan, math.nan) if spot is None else spot
+        self._backup_of = backup_xy
+        for i, spot in enumerate(backup_xy):
+            self._backup_xy[i] = (math.nan, math.nan) if spot is None else spot
         c = self.config
-        _count(dt, c.ball_known_s, c.backup_reach_m, decisions.kinds, decisions.codes,
-               np.asarray(ball_age, dtype=np.float64), np.asarray(true_xy, dtype=np.float64),
-               self._backup_xy, self._teams, self._numbers, self._present, self._last,
-               self._ints, self._floats, self._pairs, self._forms, self._formed,
-               self._reached)  # fmt: skip
+        self._state = (c.ball_known_s, c.backup_reach_m, self._backup_xy, self._teams,
+                       self._numbers, self._present, self._last, self._ints, self._floats,
+                       self._pairs, self._forms, self._formed, self._reached)  # fmt: skip
 
     def not_playing(self) -> None:
         """A frame outside PLAYING: role changes across it are not switches in play."""

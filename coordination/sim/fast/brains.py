@@ -213,7 +213,7 @@ D_ROLE, D_FORM, D_CHASING, D_BACKUP = range(4)
 def _hear_all(members: np.ndarray, pk: np.ndarray, buf: np.ndarray, team: int,
               urows: np.ndarray, tally: np.ndarray) -> int:  # fmt: skip
     """Decode the frame's distinct packets (``pk``: their count, the receptions' count, each
-    one's length, then (robot, packet) per reception; ``buf``: them end to end) into
+    one's length, then (robot, packet) per reception; ``buf``: them end to end, bytes) into
     ``urows``, their reasons counted in ``tally``. Returns how many were refused."""
     tally[:] = 0
     a = 0
@@ -411,7 +411,7 @@ class TeamBank:
         self._rows = np.zeros((16, fb.N_ROW))
         self._urows = np.zeros((16, fb.N_ROW))
         self._no_pk = np.zeros(2, dtype=np.int64)
-        self._no_buf = np.zeros(0, dtype=np.uint8)
+        self._no_buf = b""
         self._no_due = np.zeros(n, dtype=np.bool_)
         self._n_names = -1
         self._wire_roles = np.zeros(0, dtype=np.int64)
@@ -514,7 +514,7 @@ class TeamBank:
         return left, sent, kicks
 
     def _packets(self, inbox: dict[int, list[bytes]],
-                 on_field: Sequence[bool]) -> tuple[np.ndarray, np.ndarray, int]:  # fmt: skip
+                 on_field: Sequence[bool]) -> tuple[np.ndarray, bytes, int]:  # fmt: skip
         """The packets the team's robots on the field hear, as ``_hear_all`` reads them, and
         how many distinct ones (each decoded once a frame, as ``TeamDecoder`` does)."""
         uniq: dict[bytes, int] = {}
@@ -535,7 +535,7 @@ class TeamBank:
             self._urows = np.zeros((2 * n, fb.N_ROW))
             self._fixed = None
         pk = np.array([len(uniq), n, *map(len, uniq), *pairs], dtype=np.int64)
-        return pk, np.frombuffer(b"".join(uniq), dtype=np.uint8), len(uniq)
+        return pk, b"".join(uniq), len(uniq)
 
 
 _BANKS: weakref.WeakKeyDictionary[TeamDecoder, list[TeamBank]] = weakref.WeakKeyDictionary()

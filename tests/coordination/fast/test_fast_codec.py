@@ -141,7 +141,7 @@ def test_the_counts_add_up_in_one_decoder():
 
 def test_decode_all_reads_packets_end_to_end():
     packets = [_fields(), _fields(team=0), _fields(player=4)[:20], _fields(player=5)]
-    buf = np.frombuffer(b"".join(packets), dtype=np.uint8)
+    buf = b"".join(packets)
     ends = np.cumsum([len(p) for p in packets]).astype(np.int64)
     rows = np.zeros((len(packets), fb.N_ROW))
     tally = np.zeros(len(codec.REASONS), dtype=np.int64)
@@ -218,7 +218,7 @@ def test_float32_bits_as_struct():
     for b in [*bits.tolist(), *edge]:
         data = struct.pack("<I", b)
         (want,) = struct.unpack("<f", data)
-        got = codec._float32(np.frombuffer(data, dtype=np.uint8), 0)
+        got = codec._float32(data, 0)
         assert same(got, want), hex(b)
         if not math.isnan(want):
             assert codec._float32_bits(want) == b
