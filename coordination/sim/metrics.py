@@ -20,6 +20,11 @@ themselves (never from what the simulator knows):
 - backup_reached: the player numbers that, while in the fail-safe, stood within
   ``backup_reach_m`` of their backup position (true position).
 - formation_seconds: robot-seconds per formation the robots chose.
+
+The counting is one compiled function (``_count``, the same source uncompiled without the JIT)
+over the decisions as name codes (``coordination.sim.fast.brains.Decisions``; a list of
+``Decision`` is turned into one), so that the fast path counts without making a ``Decision``;
+names are looked up in ``NAMES`` for the summary only.
 """
 
 from __future__ import annotations

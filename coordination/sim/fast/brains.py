@@ -3,10 +3,18 @@ does for one robot what ``BrainController`` over ``PlaybookBrain`` does, with th
 in arrays and its work in compiled code (``coordination.fast.brain``), and gives the same
 decisions and the same packets.
 
-Packets stay bytes on the wire: they are decoded by the team's shared ``TeamDecoder`` (so the
-decoder counts what it counted) and each decoded message becomes one row of numbers, once per
-frame for the whole team (``TeamRows``). What the robot sends is made into a ``TeamMessage``
-and encoded by ``coordination.messages.encode``, so the bytes are the reference's.
+A team whose robots are all compiled brains plays a frame in one compiled call
+(``TeamBank.decide`` over ``team_frame``): the packets its robots hear decoded by the compiled
+codec (``coordination.fast.codec``: the rows ``message_row`` makes of what the team's
+``TeamDecoder`` decodes, counted in its decoder), the inputs gathered from the fast frame's
+arrays, ``step_team``, and the outputs acted on in the arrays (walk targets, kicks, the
+packets sent encoded to the bytes ``coordination.messages.encode`` makes). ``Decisions`` is
+``Match.decisions`` then: a bank robot's ``Decision`` is made from its out row only when read,
+and the metrics count the name codes.
+
+A robot stepped alone (``FastBrainController.step``, the generic ``Controller`` path) decodes
+through the team's ``TeamDecoder`` (``TeamRows``) and encodes a ``TeamMessage`` by
+``coordination.messages.encode``: the same bytes.
 
 ``ENABLED`` switches the path on for ``Match`` (only with the JIT on: uncompiled, it is slower
 than the reference); ``coordination.sim.reference.reference_path`` turns it off.

@@ -4,9 +4,10 @@ quiet check, perception, ball filters and the robots' views; ``finish``: walk an
 around the robots' controllers, the velocities written back in one batch, the same pymunk
 calls in the same order as the reference, and the random numbers drawn by the reference's
 generator calls in its order. A team of compiled brains (``coordination.sim.fast.brains``)
-decides in one call. What stays Python: any other controller (a robot's brain is whatever
-the match hosts), the packets' bytes, the referee on the frames where it acts, the metrics'
-role and formation names, and pymunk itself.
+decides in one call that also decodes its packets, encodes what it sends and writes its walk
+targets and decisions into arrays (``Match.decisions`` is a ``Decisions`` over them). What
+stays Python: any other controller (a robot's brain is whatever the match hosts), the
+packets' bytes on the network, the referee on the frames where it acts, and pymunk itself.
 
 A match reset while ``coordination.sim.fast.ENABLED`` holds (the default) plays on this
 path; the reference path (``coordination.sim.reference.reference_path``) plays ``Match``'s
