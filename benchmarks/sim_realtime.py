@@ -3,7 +3,7 @@ core, reported as wall seconds and real-time factor (simulated seconds per wall 
 
     python benchmarks/sim_realtime.py [--scenario PATH] [--minutes M] [--seed S] [--repeat R]
                                       [--profile N] [--phases] [--reference-phases]
-                                      [--bank-split] [--no-reference] [--no-cold]
+                                      [--no-reference] [--no-cold]
 
 The match is ``scenarios/five-a-side.yaml`` (SPL field, the spl7 playbook on both sides, five
 robots each, 6 messages a second per robot with 10 % loss, decisions at 30 Hz, physics at
@@ -24,10 +24,6 @@ and the cold cost is measured beside them by playing a 20 s match in a fresh pro
 empty numba cache (``NUMBA_CACHE_DIR`` a new directory), then again with that cache, once
 with every kernel and once with the simulator's alone (the compiled brain off; ``--no-cold``
 skips both). ``--reference-phases`` times the phases on the reference path too.
-``--bank-split`` times the phases with each team's compiled call (``TeamBank.decide``'s
-``team_frame``) made as its four parts from Python (``TeamBank.split``), so that the compiled
-brain's own ``step_team`` is timed apart from the packets and the outputs around it (each part
-then pays its own dispatch).
 Last, the peak resident memory of the process.
 """
 
@@ -56,9 +52,6 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument(
         "--reference-phases", action="store_true", help="time each phase on the reference path too"
     )
-    p.add_argument(
-        "--bank-split", action="store_true", help="time step_team apart from the team call"
-    )
     p.add_argument("--no-reference", action="store_true", help="skip the reference run")
     p.add_argument("--no-cold", action="store_true", help="skip the cold-compile measurement")
     args = p.parse_args(argv)
@@ -79,14 +72,6 @@ def main(argv: list[str] | None = None) -> int:
     print(f"goals {report['goals']}, chasers home {report['chasers']['home']}")
     if args.phases:
         _phases(sc)
-    if args.bank_split:
-        from coordination.sim.fast.brains import TeamBank
-
-        TeamBank.split = True
-        try:
-            _phases(sc, BANK_SPLIT_PHASES)
-        finally:
-            TeamBank.split = False
     if args.reference_phases:
         from coordination.sim.reference import reference_path
 
@@ -216,21 +201,6 @@ PHASES = (
     ("metrics", "coordination.sim.metrics", "Metrics", "frame"),
 )  # fmt: skip
 
-# The team call's parts (``TeamBank.split``): module functions (class None).
-BRAINS = "coordination.sim.fast.brains"
-BANK_SPLIT_PHASES = (
-    ("robots (controllers, sending)", FAST, "FastFrame", "_decide"),
-    ("  team of compiled brains, one call", BRAINS, "TeamBank", "decide"),
-    ("    packets as Python gives them", BRAINS, "TeamBank", "_packets"),
-    ("    compiled: decode the packets", BRAINS, None, "_hear_all"),
-    ("    compiled: gather the inputs", BRAINS, None, "_gather"),
-    ("    compiled: step_team (the brains)", BRAINS, None, "step_team"),
-    ("    compiled: act, encode the packets", BRAINS, None, "_scatter"),
-    ("  sending (FastNetwork.transmit)", "coordination.sim.fast.network", "FastNetwork",
-     "transmit"),
-    ("metrics", "coordination.sim.metrics", "Metrics", "frame"),
-)  # fmt: skip
-
 
 def _phases(sc, phases=PHASES) -> None:
     """Play the match once with a CPU timer around every phase; print their shares."""
@@ -243,8 +213,7 @@ def _phases(sc, phases=PHASES) -> None:
     clock = time.process_time
     saved = []
     for label, module, cls_name, name in phases:
-        mod = importlib.import_module(module)
-        cls = mod if cls_name is None else getattr(mod, cls_name)
+        cls = getattr(importlib.import_module(module), cls_name)
         fn = cls.__dict__[name]
         saved.append((cls, name, fn))
 

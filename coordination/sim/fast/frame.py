@@ -90,9 +90,9 @@ class FastFrame:
             None if net is None else net.slot[s.number]
             for s, net in ((s, match.networks[s.team]) for s in match.robots)
         ]
+        self._attach()
         self.ws = WorldState(b["poses"], b["velocities"], b["ball"], b["ball_velocity"])
         self._on_key: tuple[bool, ...] | None = None
-        self._attach()
 
     def _bank_of(self, rows: list[int]):  # type: ignore[no-untyped-def]
         """The one ``TeamBank`` every controller of ``rows`` belongs to, or None."""
