@@ -5,7 +5,7 @@ of the fast frame (``FastFrame._decide``) against the compiled brains' own ``ste
 
 Plays the match (``scenarios/five-a-side.yaml``, 10 minutes) twice with CPU timers around the
 phases of the robots' frame (as ``sim_realtime.py --phases`` does; the timers add their own
-cost). First as it runs: the
+cost), after a short match untimed (the compiled code loads from the cache on first use). First as it runs: the
 robots phase, the team call (``TeamBank.decide``) and within it the one compiled call
 (``team_frame``: decode, gather, ``step_team``, act and encode), the game information, the
 network's due slots and sends, the metrics. Then with the team call made as its four compiled
@@ -91,6 +91,7 @@ def main(argv: list[str] | None = None) -> int:
     from coordination.sim.fast.brains import TeamBank
 
     sc = scenario.load(args.scenario).with_minutes(args.minutes)
+    _timed(sc.with_minutes(0.5), ())  # the compiled code loaded from the cache, untimed
     one, frames = _timed(sc, ONE_CALL)
     TeamBank.split = True
     try:
