@@ -354,22 +354,9 @@ def compiled(pb: Playbook) -> tuple[plan.PlanTables, np.ndarray, int] | None:
 TEAM_SLOTS = 8  # row = player number: a compiled brain has backup positions for 1..7 only
 
 
-def _split(*args):  # type: ignore[no-untyped-def]
-    """``team_frame`` as four calls from Python, so that ``step_team`` can be timed alone
-    (``benchmarks/sim_realtime.py --phases``; ``TeamBank.split``)."""
-    (cfg, sf, si, hf, hi, pm, mates, inp, active, ti, tf, codes, plan_i, plan_f, roles, targets,
-     gt, skill, ws, out, due, said, sends, members, io, fl, urows, rows, wire_roles, wire,
-     views, frames, fallen, on, mode, asked, kinds, dec, pk, buf, net_due) = args  # fmt: skip
-    bad = _hear_all(members, pk, buf, int(fl[FL_TEAM]), urows, io[IO_TALLY : IO_TALLY + 6])
-    n_on = _gather(members, io, fl, pk, urows, rows, inp, due, views, frames, fallen, on, mode,
-                   kinds, net_due)  # fmt: skip
-    left = step_team(cfg, sf, si, hf, hi, pm, mates, inp, active, rows,
-                     io[IO_ROW_AT : IO_ROW_AT + n_on + 1], io[IO_ORDER : IO_ORDER + n_on], ti,
-                     tf, codes, plan_i, plan_f, roles, targets, gt, skill, ws, out, due,
-                     float(fl[FL_LEFT]), bool(fl[FL_TALKING] != 0.0), said, sends)  # fmt: skip
-    n_sent, n_kick = _scatter(n_on, io, out, sends, said, wire_roles, wire, mode, asked, kinds,
-                              dec)  # fmt: skip
-    return left, n_sent, n_kick, bad
+# ``team_frame``'s own body run by Python: its four parts each a compiled call, so that
+# ``step_team`` can be timed alone (``benchmarks/bank_io.py``; ``TeamBank.split``).
+_split = getattr(team_frame, "py_func", team_frame)
 
 
 class TeamBank:
