@@ -11,7 +11,8 @@ robots phase, the team call (``TeamBank.decide``) and within it the one compiled
 network's due slots and sends, the metrics. Then with the team call made as its four compiled
 parts from Python (``TeamBank.split``), so that ``step_team`` is timed alone (with its own
 dispatch, which the one call does not pay). Prints each phase, then the robots phase less
-``step_team``, per frame: what the Python around the brains costs.
+``step_team``, per frame, each timed in a run of its own (no other timer's cost in it): what
+the Python around the brains costs.
 """
 
 from __future__ import annotations
@@ -92,10 +93,12 @@ def main(argv: list[str] | None = None) -> int:
 
     sc = scenario.load(args.scenario).with_minutes(args.minutes)
     _timed(sc.with_minutes(0.5), ())  # the compiled code loaded from the cache, untimed
-    one, frames = _timed(sc, ONE_CALL)
+    robots_only, frames = _timed(sc, ONE_CALL[:1])
+    one, _ = _timed(sc, ONE_CALL)
     TeamBank.split = True
     try:
         split, _ = _timed(sc, SPLIT)
+        brains_only, _ = _timed(sc, SPLIT[4:5])
     finally:
         TeamBank.split = False
     for title, phases, spent in (("one compiled call", ONE_CALL, one),
@@ -103,10 +106,10 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{title} ({frames} frames), us per frame:")
         for label, *_ in phases:
             print(f"  {label:40s} {1e6 * spent.get(label, 0.0) / frames:7.1f}")
-    robots = one[ONE_CALL[0][0]]
-    brains = split["    compiled: step_team (the brains)"]
+    robots, brains = robots_only[ONE_CALL[0][0]], brains_only[SPLIT[4][0]]
     print(f"robots phase less step_team: {1e6 * (robots - brains) / frames:.1f} us per frame "
-          f"(robots {1e6 * robots / frames:.1f}, step_team {1e6 * brains / frames:.1f})")  # fmt: skip
+          f"(robots {1e6 * robots / frames:.1f} timed alone, step_team "
+          f"{1e6 * brains / frames:.1f} timed alone in the split call, with its dispatch)")  # fmt: skip
     return 0
 
 
