@@ -31,7 +31,7 @@ NET = "coordination.sim.fast.network"
 # (label, module, class or None for a module function, name), as sim_realtime's phases.
 ONE_CALL = (
     ("robots (FastFrame._decide)", FAST, "FastFrame", "_decide"),
-    ("  game information (Match._games)", "coordination.sim.match", "Match", "_games"),
+    ("  game information (Match._game_fields)", "coordination.sim.match", "Match", "_game_fields"),
     ("  team call (TeamBank.decide)", BRAINS, "TeamBank", "decide"),
     ("    packets as Python gives them", BRAINS, "TeamBank", "_packets"),
     ("    compiled: team_frame", BRAINS, None, "team_frame"),

@@ -347,6 +347,11 @@ class Match:
         return inbox
 
     def _games(self, now: float, state: str, unexpected: bool) -> list[GameInfo]:
+        return [GameInfo(*g) for g in self._game_fields(now, state, unexpected)]
+
+    def _game_fields(self, now: float, state: str, unexpected: bool) -> list[tuple]:
+        """Each team's ``GameInfo`` as the tuple of its fields (a team of compiled brains
+        reads them so, without a ``GameInfo`` made)."""
         on_field = self.world.on_field
         on_key = tuple(on_field)
         if on_key != self._on_key:  # who is on the field changes only now and then
@@ -356,10 +361,9 @@ class Match:
         since = self.referee.since_kickoff(now)
         kickoff = self.referee.kickoff_team
         return [
-            GameInfo(now, state, since, kickoff == t, active[t], unexpected,
-                     *self._budget_info(t, now))
+            (now, state, since, kickoff == t, active[t], unexpected, *self._budget_info(t, now))
             for t in (0, 1)
-        ]  # fmt: skip
+        ]
 
     def _budget_info(self, team: int, now: float) -> tuple[float, float]:
         """(messages the team may still send, game seconds left): what the game controller

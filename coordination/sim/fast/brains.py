@@ -454,22 +454,20 @@ class TeamBank:
         for i, r, _ in members:
             decisions.bank(int(i), self.out, int(r))
 
-    def decide(self, game: GameInfo, inbox: dict[int, list[bytes]], on_field: Sequence[bool],
+    def decide(self, game: tuple, inbox: dict[int, list[bytes]], on_field: Sequence[bool],
                net_due: np.ndarray | None, left: float,
                talking: bool) -> tuple[float, list[tuple[int, bytes]], list[int]]:  # fmt: skip
         """The attached team's robots on the field step as their ``FastBrainController.step``
         would, in robot order, in one compiled call (``team_frame``): each hears its packets of
         ``inbox`` (robot -> payloads) and may send when ``talking``, its slot of ``net_due``
         is due and the budget has some of ``left``; their walk targets, decisions and kicks
-        go into the attached arrays. Returns the budget left, the packets sent (robot,
-        bytes) and the robots that kick, in robot order."""
-        self.set_active(game.active)
-        fl = self.fl
-        fl[:] = (
-            game.now, fb.STATE_CODES[game.state], game.since_kickoff, game.kickoff_ours,
-            game.unexpected, game.budget_left, game.seconds_left, len(game.active), left,
-            talking, self.team,
-        )  # fmt: skip
+        go into the attached arrays. ``game``: the fields of the frame's ``GameInfo``, in its
+        order. Returns the budget left, the packets sent (robot, bytes) and the robots that
+        kick, in robot order."""
+        now, state, since, ours, active, unexpected, budget, seconds = game
+        self.set_active(active)
+        self.fl[:] = (now, fb.STATE_CODES[state], since, ours, unexpected, budget, seconds,
+                      len(active), left, talking, self.team)  # fmt: skip
         pk, buf, n_uniq = self._packets(inbox, on_field)
         if len(NAMES.names) != self._n_names:
             self._wire_roles = np.array([role_code(n) for n in NAMES.names], dtype=np.int64)
@@ -482,7 +480,7 @@ class TeamBank:
                 self.cfg, self.sf, self.si, self.hf, self.hi, self.pm, self.mates, self.inp,
                 self.active_mask, t.ints, t.floats, self.codes, self.plan_i, self.plan_f,
                 self.roles, self.targets, self.gt, self.skill, self.ws, self.out, self.due,
-                self.said, self.sends, self.members, self.io, fl, self._urows, self._rows,
+                self.said, self.sends, self.members, self.io, self.fl, self._urows, self._rows,
                 self._wire_roles, self.wire, *self._arrays,
             )  # fmt: skip
         due = self._no_due if net_due is None else net_due

@@ -22,7 +22,7 @@ import time
 import numpy as np
 import pymunk.batch as batch
 
-from coordination.brain import Perceived
+from coordination.brain import GameInfo, Perceived
 from coordination.sim.controller import Inputs
 from coordination.sim.fast import arrays as fa
 from coordination.sim.fast.brains import Decisions
@@ -202,7 +202,7 @@ class FastFrame:
         are all compiled brains of one bank (``coordination.sim.fast.brains.TeamBank``)
         decides in one call. Returns whether a kick happened."""
         m = self.m
-        games = m._games(now, state_now, unexpected)
+        games = m._game_fields(now, state_now, unexpected)
         talking = state_now in _TALKING_STATES
         on_field = m.world.on_field
         kicks: list[int] = []
@@ -226,7 +226,7 @@ class FastFrame:
                                inbox, kicks)  # fmt: skip
             frame.due[team] = None if net is None or not talking else net.due_now(now).tolist()
             frame.left[team] = 0.0 if net is None else net.budget_left
-            self._each(team, on, games[team], frame)
+            self._each(team, on, GameInfo(*games[team]), frame)
         kicked = False
         for i in kicks:
             if m.world.kick(i):
@@ -249,7 +249,8 @@ class FastFrame:
     def _bank(self, team: int, bank, net, game, inbox, on_field, now, talking) -> list[int]:
         """The robots of ``team`` on the field, all compiled brains of ``bank``, in one call
         that also does what ``_act`` does but the sending (it answers what each controller's
-        ``step`` would, in robot order); returns the robots that kick."""
+        ``step`` would, in robot order); ``game``: the team's ``GameInfo`` fields. Returns
+        the robots that kick."""
         due = net.due_now(now) if talking and net is not None else None
         left = 0.0 if net is None else net.budget_left
         _, sent, kicks = bank.decide(game, inbox, on_field, due, left, talking)

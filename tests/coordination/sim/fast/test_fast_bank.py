@@ -46,7 +46,10 @@ def _bank_check(bank, arrays, n: int, got: list) -> int:
         frames[i], fallen[i], on[i] = p.ball_frames, p.fallen, 1
         inbox[i] = list(inputs.heard)
         due[i] = inputs.may_send
-    left, sent, kicks = bank.decide(got[0][1].game, inbox, on.tolist(), due, 1000.0, True)
+    g = got[0][1].game
+    fields = (g.now, g.state, g.since_kickoff, g.kickoff_ours, g.active, g.unexpected,
+              g.budget_left, g.seconds_left)  # fmt: skip
+    left, sent, kicks = bank.decide(fields, inbox, on.tolist(), due, 1000.0, True)
     outs = {i: out for i, _, out in got}
     for i in range(n):
         if i in outs:
