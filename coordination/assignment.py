@@ -29,7 +29,6 @@ import math
 from collections.abc import Mapping, Sequence
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
 Point = tuple[float, float]
 
@@ -73,6 +72,10 @@ def _cost_matrix_nm(
 def _least_total(costs: np.ndarray) -> int:
     if costs.size == 0:
         return 0
+    # Imported here: scipy.optimize takes about 0.4 s to import, which every process that
+    # imports the brain paid (each sweep worker) though the compiled brain never calls it.
+    from scipy.optimize import linear_sum_assignment
+
     rows, cols = linear_sum_assignment(costs.astype(np.float64))
     # Integers below 2**53 survive float arithmetic exactly, so the solver's optimum is exact;
     # the total is summed in Python ints all the same.

@@ -12,9 +12,9 @@ them afresh. Kernels of other packages keep numba's own key.
 
 from __future__ import annotations
 
-import ast
 import functools
 import hashlib
+import re
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -33,15 +33,39 @@ def _module_file(name: str) -> Path | None:
     return None
 
 
+# An import statement at the start of a line (in a function too): ``from M import a, (b as
+# c, ...)`` or ``import M as x, N``. Read by a pattern, not by parsing: parsing the closures'
+# files took about 0.25 s in every process that loads kernels (each sweep worker). A line in
+# a docstring that reads like an import only adds a file to the key, never loses one;
+# ``tests/coordination/fast/test_fast_cache.py`` holds the pattern to the parser on every file.
+_IMPORT = re.compile(
+    r"^[ \t]*(?:from[ \t]+([\w.]+)[ \t]+import[ \t]+(\([^)]*\)|[^\n]*)|import[ \t]+([^\n]*))",
+    re.MULTILINE,
+)
+
+
+def _names(text: str) -> list[str]:
+    """The module names of ``a as b, c`` (one import's list, comments and parentheses gone)."""
+    out = []
+    for part in re.sub(r"#[^\n]*", "", text).strip("() \t\n").split(","):
+        words = part.split()
+        if words:
+            out.append(words[0])
+    return out
+
+
 @functools.cache
 def _imports(path: Path) -> tuple[Path, ...]:
     """The project modules ``path`` imports (anywhere in it)."""
     names: list[str] = []
-    for node in ast.walk(ast.parse(path.read_bytes())):
-        if isinstance(node, ast.Import):
-            names += [a.name for a in node.names]
-        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
-            names += [node.module, *(f"{node.module}.{a.name}" for a in node.names)]
+    # Joined continuation lines, and one statement a line.
+    text = path.read_text(encoding="utf-8").replace("\\\n", " ").replace(";", "\n")
+    for m in _IMPORT.finditer(text):
+        module, what, plain = m.groups()
+        if module is not None:
+            names += [module, *(f"{module}.{a}" for a in _names(what))]
+        else:
+            names += _names(plain)
     found = {_module_file(n) for n in names} - {None}
     return tuple(sorted(found))  # type: ignore[arg-type]
 

@@ -16,6 +16,7 @@ from __future__ import annotations
 import functools
 import os
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -178,6 +179,30 @@ def simulate(scenario, seed: int) -> dict:
     with Match(scenario) as match:
         match.reset(seed)
         return match.run()
+
+
+# Frames a worker plays of each scenario to warm up: past the first send slots (frame 30 at
+# 30 Hz), so that the kernels every frame uses are loaded from numba's cache.
+WARM_FRAMES = 40
+
+
+def warm(scenario_paths: Sequence[str]) -> None:
+    """Make this process ready to play points of these scenarios: the simulator imported,
+    each scenario read (kept, as ``compute`` reads it) and its compiled kernels loaded from
+    the disk cache by playing its first frames. A worker runs it as it starts, while the
+    parent is still expanding the sweep. Best effort: a scenario that cannot be read or
+    played is left for its points to report."""
+    from coordination.sim.match import Match
+
+    for path in scenario_paths:
+        try:
+            match = Match(_scenario(path))
+            match.reset()
+            for _ in range(WARM_FRAMES):
+                if match.step():
+                    break
+        except Exception:  # noqa: BLE001 - reported by the points themselves, located
+            continue
 
 
 def compute(point: Point) -> Outcome:

@@ -66,6 +66,10 @@ class Backend(Protocol):
         self, fn: Callable[[T], Any], items: Sequence[T], *, key: Callable[[T], str], retries: int
     ) -> Iterator[Done[T]]: ...
     def close(self) -> None: ...
+    def prepare(self, warm: Callable[..., None], *args: Any) -> None:
+        """Get the workers ready while the caller does other work: each runs ``warm(*args)``
+        once before its first item (best effort; a backend may do nothing)."""
+        ...
 
 
 def _error(exc: BaseException) -> str:
@@ -80,16 +84,35 @@ def all_cores() -> int:
         return os.cpu_count() or 1
 
 
+def _noop() -> None:
+    """A task that only makes the pool start a worker process."""
+
+
+def _warm_worker(warm: Callable[..., None], args: tuple) -> None:
+    """A worker's initializer. An error would break the whole pool, so it is dropped: the
+    points that meet the same problem report it themselves."""
+    try:
+        warm(*args)
+    except Exception:  # noqa: BLE001 - see above
+        pass
+
+
 class LocalPool:
     """A pool of ``workers`` processes on this machine (default: all cores). Processes are
     spawned, not forked, so a worker starts from a clean interpreter as a Dask worker does,
-    whatever threads the parent runs (a progress bar, say)."""
+    whatever threads the parent runs (a progress bar, say).
+
+    A worker's start-up (its interpreter, the imports, loading the compiled kernels) costs
+    about a second, more than a short match: ``prepare`` starts every worker at once, each
+    warming up while the parent still expands and checks the sweep, and the workers then
+    serve every item of every ``run`` until ``close`` (or a worker death) ends the pool."""
 
     def __init__(self, workers: int | None = None) -> None:
         if workers is not None and workers < 1:
             raise ValueError(f"workers must be >= 1, got {workers}")
         self._workers = workers or all_cores()
         self._pool: ProcessPoolExecutor | None = None
+        self._warm: tuple[Callable[..., None], tuple] | None = None
 
     @property
     def workers(self) -> int:
@@ -102,8 +125,20 @@ class LocalPool:
     def _fresh_pool(self) -> ProcessPoolExecutor:
         if self._pool is None:
             ctx = multiprocessing.get_context("spawn")
-            self._pool = ProcessPoolExecutor(self._workers, mp_context=ctx)
+            init = {} if self._warm is None else {"initializer": _warm_worker,
+                                                  "initargs": self._warm}  # fmt: skip
+            self._pool = ProcessPoolExecutor(self._workers, mp_context=ctx, **init)
         return self._pool
+
+    def prepare(self, warm: Callable[..., None], *args: Any) -> None:
+        """Start every worker now, each running ``warm(*args)`` first (and so will any
+        worker of a pool started afresh after a death). A pool already running is kept."""
+        self._warm = (warm, args)
+        if self._pool is not None:
+            return
+        pool = self._fresh_pool()
+        for _ in range(self._workers):  # each submit starts one more process, up to workers
+            pool.submit(_noop)
 
     def _drop_pool(self) -> None:
         if self._pool is not None:
@@ -292,6 +327,10 @@ class DaskBackend:
     def workers(self) -> int:
         info = self._client.scheduler_info()
         return sum(w.get("nthreads", 1) for w in info.get("workers", {}).values()) or 1
+
+    def prepare(self, warm: Callable[..., None], *args: Any) -> None:
+        """Nothing: Dask workers outlive a task, so each pays its start-up once anyway, and a
+        remote cluster's workers may be busy with another client's work."""
 
     @property
     def address(self) -> str:

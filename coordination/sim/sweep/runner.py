@@ -10,7 +10,7 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
-from coordination.sim.sweep.adapter import InvalidPoint, Outcome, compute, configure
+from coordination.sim.sweep.adapter import InvalidPoint, Outcome, compute, configure, warm
 from coordination.sim.sweep.backends import DEFAULT_RETRIES, Backend
 from coordination.sim.sweep.points import Point, Skipped, expand
 from coordination.sim.sweep.spec import SweepSpec
@@ -63,7 +63,11 @@ def run_sweep(
     compute_fn: Callable[[Point], Outcome] = compute,
 ) -> SweepRun:
     """Run every point of ``spec`` not yet in ``out/results.csv``. Safe to interrupt: what
-    finished is on disk, and the next run picks up from there."""
+    finished is on disk, and the next run picks up from there. With the default
+    ``compute_fn`` the backend's workers warm up on the sweep's scenarios first, while the
+    points are expanded and checked here."""
+    if compute_fn is compute:
+        backend.prepare(warm, tuple(dict.fromkeys(ref.path for ref in spec.scenarios)))
     points, skipped = expand(spec)
     points, invalid = check_points(points)
     skipped += invalid

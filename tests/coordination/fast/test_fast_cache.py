@@ -1,6 +1,7 @@
 """``coordination.fast.cache``: a cached kernel is keyed on its file and every project module
 it imports, so an edit to a callee's or a constant's file compiles it afresh."""
 
+import ast
 import importlib.util
 import sys
 
@@ -8,7 +9,7 @@ import pytest
 
 from coordination.fast import JIT_ENABLED
 from coordination.fast import teammates as f_mates
-from coordination.fast.cache import ROOT, _imports, closure_stamp
+from coordination.fast.cache import PACKAGES, ROOT, _imports, _module_file, closure_stamp
 
 
 def _closure(rel: str) -> set[str]:
@@ -47,3 +48,39 @@ def test_project_kernels_get_the_closure_key_and_others_numbas(tmp_path):
         assert type(module.f._cache._impl.locator).__module__ == "numba.core.caching"
     finally:
         del sys.modules["elsewhere"]
+
+
+def _parsed_imports(path) -> set:
+    """What the parser says ``path`` imports (the project's modules): the pattern's oracle."""
+    names: list[str] = []
+    for node in ast.walk(ast.parse(path.read_bytes())):
+        if isinstance(node, ast.Import):
+            names += [a.name for a in node.names]
+        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            names += [node.module, *(f"{node.module}.{a.name}" for a in node.names)]
+    return {_module_file(n) for n in names} - {None}
+
+
+def test_the_import_pattern_finds_every_import_the_parser_finds():
+    files = [p for pkg in PACKAGES for p in sorted((ROOT / pkg).rglob("*.py"))]
+    assert len(files) > 100
+    for path in files:
+        missed = _parsed_imports(path) - set(_imports(path))
+        assert not missed, f"{path}: the pattern misses {sorted(map(str, missed))}"
+
+
+def test_the_import_pattern_reads_every_form(tmp_path):
+    src = tmp_path / "m.py"
+    src.write_text(
+        "import coordination.roles as r, playbook.field\n"
+        "from coordination import (\n    messages,  # a comment\n    brain as b,\n)\n"
+        "def f():\n    from playbook.runtime import wrap_angle; import coordination.params\n"
+        "x = 1  # import coordination.teammates is a comment, not an import\n"
+        "from . import situational\n"
+    )
+    got = {p.relative_to(ROOT).as_posix() for p in _imports(src)}
+    assert got == {
+        "coordination/roles.py", "playbook/field.py", "coordination/__init__.py",
+        "coordination/messages.py", "coordination/brain/__init__.py", "playbook/runtime.py",
+        "coordination/params.py",
+    }  # fmt: skip

@@ -19,12 +19,13 @@ import pytest
 
 from coordination.commands.sweep import EXIT_FAILED_POINTS
 from coordination.commands.sweep import main as sweep_main
+from coordination.sim.sweep import adapter
 from coordination.sim.sweep.adapter import CRASH_DIR_ENV, HOLD_FILE
 from coordination.sim.sweep.backends import DaskBackend, LocalPool
 from coordination.sim.sweep.points import expand
 from coordination.sim.sweep.runner import run_sweep
 from coordination.sim.sweep.spec import load
-from coordination.sim.sweep.store import FAILURES, RESULTS, read_rows
+from coordination.sim.sweep.store import FAILURES, RESULTS, read_rows, row_for
 
 DATA = Path(__file__).parent / "data"
 ROOT = Path(__file__).resolve().parents[4]
@@ -105,6 +106,35 @@ def test_local_pool_computes_every_point_despite_a_dying_worker(reference):
     dropped = {r["loss"]: r["messages_dropped"] for r in run.rows}
     assert dropped[0.0] == 0 and dropped[0.6] > 0
     assert (out / FAILURES).read_text().count("\n") == 1  # the header only
+
+
+def test_warm_workers_give_the_rows_of_points_played_one_by_one(reference):
+    """The pool's workers warmed up on the scenario and played several points each; played
+    here one at a time, each from a freshly read scenario, every row is the same."""
+    spec, points, out, _ = reference
+    one_by_one = []
+    for p in points:
+        adapter._scenario.cache_clear()
+        one_by_one.append(row_for(p, adapter.compute(p)))
+    rows, _ = read_rows(out / RESULTS)
+    assert [{**r, "wall_seconds": ""} for r in rows] == [
+        {**r, "wall_seconds": ""} for r in one_by_one
+    ]
+
+
+def test_warm_reads_the_scenarios_and_leaves_a_bad_one_to_its_points(tmp_path):
+    adapter._scenario.cache_clear()
+    adapter.warm([str(tmp_path / "missing.yaml"), str(DATA / "tiny.yaml")])
+    assert adapter._scenario.cache_info().currsize == 1  # the tiny scenario, kept
+
+
+def test_prepare_runs_the_warm_up_before_the_items_and_survives_its_failure(tmp_path):
+    made = tmp_path / "made"
+    with LocalPool(2) as pool:
+        # The first worker makes the folder, the second's os.mkdir fails: dropped, not fatal.
+        pool.prepare(os.mkdir, str(made))
+        done = list(pool.run(os.path.isdir, [str(made)] * 4, key=str, retries=0))
+    assert [d.value for d in done] == [True] * 4 and all(d.ok for d in done)
 
 
 def without(out: Path, work: Path, *drop: str) -> None:
