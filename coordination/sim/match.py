@@ -41,6 +41,7 @@ from coordination.sim.controller import (
     TeamDecoder,
 )
 from coordination.sim.fast.brains import fast_brain
+from coordination.sim.fast.opponents import fast_simple
 from coordination.sim.metrics import TEAM_NAMES, Metrics
 from coordination.sim.network import Network
 from coordination.sim.opponents import SimpleBrain
@@ -206,7 +207,8 @@ class Match:
                 out.append(fast if brain is None else BrainController(brain, decoders[s.team]))
             else:
                 simple = SimpleBrain(s.team, s.number, sc.field, len(team.players))
-                out.append(BrainController(simple, decoders[s.team]))
+                fast_opp = fast_simple(simple, decoders[s.team])  # None off the fast path
+                out.append(fast_opp or BrainController(simple, decoders[s.team]))
         return out
 
     def _backup_spot(self, s: RobotSpec) -> tuple[float, float] | None:
