@@ -115,7 +115,9 @@ class FastSimpleController:
             target = p.pose
         d = Decision(target, self._role, "", "simple", chasing, kick, False, p.ball, p.ball_age)
         self.brain.last = d
-        return Output(target=target, kick=kick, message=None, decision=d)
+        # Output(target=, velocity=, kick=, message=, decision=), by position: a third of
+        # the cost of the keywords, once per robot per frame.
+        return Output(target, None, kick, None, d)
 
 
 def fast_simple(brain: SimpleBrain, decoder: TeamDecoder) -> Controller | None:
