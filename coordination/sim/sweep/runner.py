@@ -65,17 +65,17 @@ def run_sweep(
     """Run every point of ``spec`` not yet in ``out/results.csv``. Safe to interrupt: what
     finished is on disk, and the next run picks up from there. With the default
     ``compute_fn`` the backend's workers warm up on the sweep's scenarios first, while the
-    points are expanded and checked here."""
-    if compute_fn is compute:
-        backend.prepare(warm, tuple(dict.fromkeys(ref.path for ref in spec.scenarios)))
+    points are checked here (not when every point is done already)."""
     points, skipped = expand(spec)
-    points, invalid = check_points(points)
-    skipped += invalid
-    order = {p.point_id: i for i, p in enumerate(points)}
     failures: list[Failure] = []
     minutes = wall = 0.0
     with ResultsFile.open(out, fresh=fresh) as store:
         done = store.done()
+        if compute_fn is compute and any(p.point_id not in done for p in points):
+            backend.prepare(warm, tuple(dict.fromkeys(ref.path for ref in spec.scenarios)))
+        points, invalid = check_points(points)
+        skipped += invalid
+        order = {p.point_id: i for i, p in enumerate(points)}
         todo = [p for p in points if p.point_id not in done]
         reused = len(points) - len(todo)
         computed = 0

@@ -137,6 +137,40 @@ def test_prepare_runs_the_warm_up_before_the_items_and_survives_its_failure(tmp_
     assert [d.value for d in done] == [True] * 4 and all(d.ok for d in done)
 
 
+class _InProcess:
+    """A backend that runs each item here and notes every ``prepare``."""
+
+    description = "in process"
+    workers = 1
+
+    def __init__(self) -> None:
+        self.prepared: list[tuple] = []
+
+    def prepare(self, warm, *args) -> None:
+        self.prepared.append(args)
+
+    def run(self, fn, items, *, key, retries):
+        from coordination.sim.sweep.backends import Done
+
+        for item in items:
+            yield Done(item, fn(item), None, 1)
+
+    def close(self) -> None:
+        pass
+
+
+def test_workers_warm_up_only_when_a_point_is_left_to_play(reference, tmp_path):
+    spec, points, out, _ = reference
+    done = tmp_path / "done"
+    shutil.copytree(out, done)
+    backend = _InProcess()
+    assert run_sweep(spec, backend, done).computed == 0 and backend.prepared == []
+    without(out, tmp_path / "one", points[0].point_id)
+    assert run_sweep(spec, backend, tmp_path / "one").computed == 1
+    assert backend.prepared == [((str(DATA / "tiny.yaml"),),)]
+    assert results_without_timing(tmp_path / "one") == results_without_timing(out)
+
+
 def without(out: Path, work: Path, *drop: str) -> None:
     """``work/results.csv``: the rows of ``out`` but those of the ``drop`` ids."""
     work.mkdir()
