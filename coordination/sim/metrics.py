@@ -152,7 +152,8 @@ class Metrics:
             decisions = listed
         if backup_xy is not self._backup_of or len(NAMES.names) > self._pairs.shape[1]:
             self._refresh(backup_xy)
-        _count(dt, decisions.kinds, decisions.codes, np.asarray(ball_age, dtype=np.float64),
+        kinds, codes = decisions.counted()
+        _count(dt, kinds, codes, np.asarray(ball_age, dtype=np.float64),
                np.asarray(true_xy, dtype=np.float64), *self._state)  # fmt: skip
 
     def _refresh(self, backup_xy: Sequence[tuple[float, float] | None]) -> None:

@@ -619,13 +619,14 @@ class Decisions(Sequence):
     """``Match.decisions`` on the fast path: robot i's ``Decision`` or None. A robot of a
     ``TeamBank`` has its decision in the bank's ``out`` row, made into a ``Decision`` only
     when read (``kinds[i]`` says which: ``K_BANK``); any other is stored as it is given.
-    ``codes`` holds what the metrics count of every robot's decision (``D_*``)."""
+    ``codes`` holds what the metrics count of every robot's decision (``D_*``; ``counted``)."""
 
     def __init__(self, n: int) -> None:
         self.kinds = np.full(n, K_NONE, dtype=np.int64)
         self.codes = np.zeros((n, 4))
         self._stored: list[Decision | None] = [None] * n
         self._banked: list[tuple[np.ndarray, int] | None] = [None] * n
+        self._stale: list[int] = []
 
     def bank(self, i: int, out: np.ndarray, row: int) -> None:
         """Robot ``i``'s decisions come from ``out[row]`` while ``kinds[i]`` is K_BANK."""
@@ -649,7 +650,17 @@ class Decisions(Sequence):
             self.kinds[i] = K_NONE
         else:
             self.kinds[i] = K_STORED
-            self.codes[i] = decision_codes(d)
+            self._stale.append(i)  # its codes are worked out when counted
+
+    def counted(self) -> tuple[np.ndarray, np.ndarray]:
+        """``kinds`` and ``codes``, the codes of the decisions stored since the last call
+        worked out now."""
+        for i in self._stale:
+            d = self._stored[i]
+            if self.kinds[i] == K_STORED and d is not None:
+                self.codes[i] = decision_codes(d)
+        self._stale.clear()
+        return self.kinds, self.codes
 
     def __iter__(self):  # type: ignore[no-untyped-def]
         return (self[i] for i in range(len(self)))

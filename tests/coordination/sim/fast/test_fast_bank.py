@@ -131,6 +131,8 @@ def test_decisions_are_made_when_read_and_stored_otherwise():
     assert d[2].role == "CHASER" and d[2].formation == "Normal" and d[2].chasing
     assert d[2].target == (1.0, -2.0, 0.5) and d[2].chase_time == math.inf
     assert d == [mine, None, d[2]] and d[:2] == [mine, None]
-    assert tuple(d.codes[0].tolist()) == (NAMES.code("GOALIE"), NAMES.code("Normal"), 0.0, 1.0)
+    kinds, codes = d.counted()
+    assert tuple(codes[0].tolist()) == (NAMES.code("GOALIE"), NAMES.code("Normal"), 0.0, 1.0)
+    assert kinds.tolist() == [0, 2, 1]  # K_STORED, K_NONE, K_BANK
     d[0] = None
     assert d[0] is None
