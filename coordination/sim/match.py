@@ -41,6 +41,7 @@ from coordination.sim.controller import (
     TeamDecoder,
 )
 from coordination.sim.fast.brains import fast_brain
+from coordination.sim.fast.opponents import fast_simple
 from coordination.sim.metrics import TEAM_NAMES, Metrics
 from coordination.sim.network import Network
 from coordination.sim.opponents import SimpleBrain
@@ -206,7 +207,8 @@ class Match:
                 out.append(fast if brain is None else BrainController(brain, decoders[s.team]))
             else:
                 simple = SimpleBrain(s.team, s.number, sc.field, len(team.players))
-                out.append(BrainController(simple, decoders[s.team]))
+                fast_opp = fast_simple(simple, decoders[s.team])  # None off the fast path
+                out.append(fast_opp or BrainController(simple, decoders[s.team]))
         return out
 
     def _backup_spot(self, s: RobotSpec) -> tuple[float, float] | None:
@@ -347,6 +349,11 @@ class Match:
         return inbox
 
     def _games(self, now: float, state: str, unexpected: bool) -> list[GameInfo]:
+        return [GameInfo(*g) for g in self._game_fields(now, state, unexpected)]
+
+    def _game_fields(self, now: float, state: str, unexpected: bool) -> list[tuple]:
+        """Each team's ``GameInfo`` as the tuple of its fields (a team of compiled brains
+        reads them so, without a ``GameInfo`` made)."""
         on_field = self.world.on_field
         on_key = tuple(on_field)
         if on_key != self._on_key:  # who is on the field changes only now and then
@@ -356,10 +363,9 @@ class Match:
         since = self.referee.since_kickoff(now)
         kickoff = self.referee.kickoff_team
         return [
-            GameInfo(now, state, since, kickoff == t, active[t], unexpected,
-                     *self._budget_info(t, now))
+            (now, state, since, kickoff == t, active[t], unexpected, *self._budget_info(t, now))
             for t in (0, 1)
-        ]  # fmt: skip
+        ]
 
     def _budget_info(self, team: int, now: float) -> tuple[float, float]:
         """(messages the team may still send, game seconds left): what the game controller
