@@ -9,8 +9,9 @@ second. The per-frame cost: a match played on the reference path with every play
 controller shadowed by a compiled brain stepped on the same inputs; each side's CPU time over
 all its steps, per step (the compiled side is warm: its code came from the cache).
 
-``--kernels`` instead plays the match on the fast path (a team of compiled brains stepped in
-one ``step_team`` call per frame): three times timing each ``step_team`` call from Python
+``--kernels`` instead plays the match on the fast path, each team's frame made as its
+compiled parts called from Python (``TeamBank.split``, so that ``step_team`` is called from
+Python, one call per team and frame): three times timing each ``step_team`` call from Python
 (CPU time, so with numba's dispatch of its arguments; the fastest match counts), and once with
 ``step_team`` replaced by a copy of it that reads the CPU's cycle counter between the parts
 of each robot's ``step`` (hearing, deciding up to the playbook's question, the playbook's
@@ -225,7 +226,9 @@ def kernels(scenario: str, seconds: float) -> None:
     def counted(*args):  # type: ignore[no-untyped-def]
         return timed(*args, acc)
 
+    split = brains.TeamBank.split
     try:
+        brains.TeamBank.split = True  # step_team called from Python, where it is replaced
         brains.step_team = counted
         _fast_match(scenario, 1.0)  # warm both copies
         acc[:] = 0
@@ -238,6 +241,7 @@ def kernels(scenario: str, seconds: float) -> None:
             best = min(best, spent[0] / spent[1])
     finally:
         brains.step_team = original
+        brains.TeamBank.split = split
     t0, c0 = time.perf_counter(), now_cycles()
     while time.perf_counter() - t0 < 0.2:
         pass
