@@ -3,7 +3,7 @@ core, reported as wall seconds and real-time factor (simulated seconds per wall 
 
     python benchmarks/sim_realtime.py [--scenario PATH] [--minutes M] [--seed S] [--repeat R]
                                       [--profile N] [--phases] [--reference-phases]
-                                      [--no-reference] [--no-cold]
+                                      [--no-reference] [--no-cold] [--constant-controllers]
 
 The match is ``scenarios/five-a-side.yaml`` (SPL field, the spl7 playbook on both sides, five
 robots each, 6 messages a second per robot with 10 % loss, decisions at 30 Hz, physics at
@@ -24,7 +24,12 @@ and the cold cost is measured beside them by playing a 20 s match in a fresh pro
 empty numba cache (``NUMBA_CACHE_DIR`` a new directory), then again with that cache, once
 with every kernel and once with the simulator's alone (the compiled brain off; ``--no-cold``
 skips both). ``--reference-phases`` times the phases on the reference path too.
-Last, the peak resident memory of the process.
+``--constant-controllers`` plays the same match once more (fastest of ``--repeat``) with every
+robot's controller answering a fixed output (``_Constant``: a fixed walk target, a fixed packet
+whenever its network may send, a fixed decision), and prints the CPU per frame, the part of
+it spent in the fast frame's controller loop (``FastFrame._each``: the robots' inputs, the
+controllers and acting on their outputs), the rest (the simulator's own share of a frame) and
+that match's phases. Last, the peak resident memory of the process.
 """
 
 from __future__ import annotations
@@ -54,6 +59,10 @@ def main(argv: list[str] | None = None) -> int:
     )
     p.add_argument("--no-reference", action="store_true", help="skip the reference run")
     p.add_argument("--no-cold", action="store_true", help="skip the cold-compile measurement")
+    p.add_argument(
+        "--constant-controllers", action="store_true",
+        help="time the simulator's own share of a frame, every controller answering a constant",
+    )  # fmt: skip
     args = p.parse_args(argv)
 
     from coordination.sim import scenario
@@ -72,6 +81,8 @@ def main(argv: list[str] | None = None) -> int:
     print(f"goals {report['goals']}, chasers home {report['chasers']['home']}")
     if args.phases:
         _phases(sc)
+    if args.constant_controllers:
+        _constant(sc, args.repeat)
     if args.reference_phases:
         from coordination.sim.reference import reference_path
 
@@ -202,7 +213,7 @@ PHASES = (
 )  # fmt: skip
 
 
-def _phases(sc, phases=PHASES) -> None:
+def _phases(sc, phases=PHASES, controllers=None) -> None:
     """Play the match once with a CPU timer around every phase; print their shares."""
     import importlib
 
@@ -227,7 +238,7 @@ def _phases(sc, phases=PHASES) -> None:
 
         setattr(cls, name, timed)
     try:
-        match = Match(sc)
+        match = Match(sc, controllers=controllers)
         match.reset()
         t0 = clock()
         match.run()
@@ -240,6 +251,67 @@ def _phases(sc, phases=PHASES) -> None:
         each = 1e6 * spent[label] / max(1, calls[label])
         print(f"  {label:38s} {spent[label]:7.2f} s {100 * spent[label] / total:5.1f} %  "
               f"{calls[label]:8d} calls, {each:6.1f} us each")  # fmt: skip
+
+
+class _Constant:
+    """A controller answering the same every frame: walk to a spot of its own (team frame),
+    a fixed packet whenever its network may send, a fixed decision (so the metrics count)."""
+
+    def __init__(self, team: int, number: int) -> None:
+        from coordination.brain import Decision
+        from coordination.sim.controller import Output
+
+        target = (-3.0 + 0.8 * number, 1.5 * (number % 3 - 1), 0.0)
+        d = Decision(target, "Defender", "Left", "Kickoff", False, False, False, (0.0, 0.0), 0.0)
+        packet = bytes([team, number]) * 20
+        self._quiet = Output(target=target, decision=d)
+        self._sending = Output(target=target, message=packet, decision=d)
+
+    def step(self, inputs):  # type: ignore[no-untyped-def]
+        return self._sending if inputs.may_send else self._quiet
+
+
+CONSTANT_PHASES = tuple(p for p in PHASES if p[1] != "coordination.sim.fast.brains") + (
+    ("  controllers' loop, acting", FAST, "FastFrame", "_each"),
+)
+
+
+def _constant(sc, repeat: int) -> None:
+    """The match with every controller a ``_Constant``: CPU per frame, the controllers' loop
+    within it (wall clock around ``FastFrame._each``, near CPU on a quiet machine), the
+    simulator's share (the rest), then the phases."""
+    from coordination.sim.fast.frame import FastFrame
+    from coordination.sim.match import Match
+
+    controllers = {(t, n): _Constant for t, team in enumerate(sc.teams) for n in team.players}
+    each = FastFrame.__dict__["_each"]
+    clock = time.perf_counter
+    best = None
+    for _ in range(max(1, repeat)):
+        spent = [0.0]
+
+        def timed(*a, _spent=spent):
+            t0 = clock()
+            each(*a)
+            _spent[0] += clock() - t0
+
+        FastFrame._each = timed
+        try:
+            match = Match(sc, controllers=controllers)
+            match.reset()
+            cpu0 = time.process_time()
+            match.run()
+            cpu = time.process_time() - cpu0
+        finally:
+            FastFrame._each = each
+        if best is None or cpu < best[0]:
+            best = (cpu, spent[0], match.frame)
+    cpu, loop, frames = best
+    per, in_loop = 1e6 * cpu / frames, 1e6 * loop / frames
+    print(f"constant controllers: {cpu:.2f} s CPU, {frames} frames, {per:.1f} us a frame; "
+          f"the controllers' loop {in_loop:.1f} us, the simulator's share "
+          f"{per - in_loop:.1f} us a frame ({(cpu - loop):.2f} s a match)")  # fmt: skip
+    _phases(sc, CONSTANT_PHASES, controllers)
 
 
 if __name__ == "__main__":
