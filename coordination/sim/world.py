@@ -114,6 +114,7 @@ class World:
         space = pymunk.Space()
         space.iterations = config.solver_iterations
         self.space = space
+        self.step_space = space.step  # the fast frame puts the same step without set-up here
         self._add_statics()
         self.ball_body = self._add_ball()
         self.robot_bodies: list[pymunk.Body] = []
@@ -280,7 +281,7 @@ class World:
         batch.set_space_bodies(self.space, _DRIVE_FIELDS, self._drive_buf)
 
     def step(self, dt: float) -> None:
-        self.space.step(dt)
+        self.step_space(dt)
         self.time += dt
         if self._pending_falls:
             for i in dict.fromkeys(self._pending_falls):  # once each, in order

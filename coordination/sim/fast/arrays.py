@@ -46,10 +46,13 @@ HEAD = 1  # I[0]: robots; then the offsets of the blocks, then I's own blocks
  B_BODIES, B_TEAMS, B_ON, B_FRAMES, B_MODE) = range(len(_BLOCKS))  # fmt: skip
 
 
-class Blocks:
-    """``P``, ``F`` and ``I`` for ``n`` robots, and a view of every block by name."""
+class Blocks(dict):
+    """``P``, ``F`` and ``I`` for ``n`` robots, and a view of every block by name (a dict:
+    the frame looks blocks up some twenty times a frame, and a dict's own lookup is a
+    fraction of a method call's cost)."""
 
     def __init__(self, n: int) -> None:
+        super().__init__()
         sizes = {"n": n, "b": n + 1, 1: 1}
         at = {"P": 0, "F": 0, "I": HEAD + len(_BLOCKS)}
         offsets = []
@@ -62,16 +65,12 @@ class Blocks:
         self.I[0] = n
         self.I[HEAD : HEAD + len(_BLOCKS)] = offsets
         whole = {"P": self.P, "F": self.F, "I": self.I}
-        self.views: dict[str, np.ndarray] = {}
         for (name, array, rows, cols), start_at in zip(_BLOCKS, offsets, strict=True):
             k = sizes[rows]
             if array == "F":
-                self.views[name] = self.F[start_at : start_at + k, :cols]
+                self[name] = self.F[start_at : start_at + k, :cols]
             else:
-                self.views[name] = whole[array][start_at : start_at + k * cols]
-
-    def __getitem__(self, name: str) -> np.ndarray:
-        return self.views[name]
+                self[name] = whole[array][start_at : start_at + k * cols]
 
 
 @jit

@@ -19,7 +19,6 @@ from __future__ import annotations
 import time
 
 import numpy as np
-import pymunk.batch as batch
 
 from coordination.brain import Perceived
 from coordination.sim.controller import Inputs
@@ -28,8 +27,8 @@ from coordination.sim.fast.network import FastNetwork
 from coordination.sim.fast.perception import FastBallTracker, pack_perception, pack_tracker
 from coordination.sim.fast.referee import pack_referee, quiet_inputs
 from coordination.sim.fast.walk import pack_walk
-from coordination.sim.fast.world import STILL, TARGET, VELOCITY
-from coordination.sim.world import _DRIVE_FIELDS, _STATE_FIELDS, WorldState
+from coordination.sim.fast.world import STILL, TARGET, VELOCITY, Bodies
+from coordination.sim.world import WorldState
 
 _TALKING_STATES = frozenset(("READY", "SET", "PLAYING"))  # as Match's
 
@@ -89,6 +88,17 @@ class FastFrame:
         ]
         self.ws = WorldState(b["poses"], b["velocities"], b["ball"], b["ball_velocity"])
         self._on_key: tuple[bool, ...] | None = None
+        self.bodies = Bodies(w)
+        w.step_space = self.bodies.step
+        self._normal, self._uniform = np.zeros((n, 3)), np.zeros((n, 3))  # drawn into
+        self.s[fa.S_DT] = match.decision_dt
+        self._quiet: tuple | None = None
+        self._views = b["views"]
+        # Per team network: the robots' indices by receiver slot (for delivery).
+        self._receivers = [
+            None if net is None else [match._index[(t, p)] for p in net._players]
+            for t, net in enumerate(match.networks)
+        ]
 
     def _bank_of(self, rows: list[int]):  # type: ignore[no-untyped-def]
         """The one ``TeamBank`` every controller of ``rows`` belongs to, or None."""
@@ -121,11 +131,7 @@ class FastFrame:
         return m._end_frame(state_now, self.ages, self.ws.poses, self.ws, t0)
 
     def _records(self) -> np.ndarray:
-        w = self.m.world
-        buf = w._read_buf
-        buf.clear()
-        batch.get_space_bodies(w.space, _STATE_FIELDS, buf)
-        return np.frombuffer(buf.float_buf(), dtype=np.float64)
+        return self.bodies.read()
 
     def _read(self) -> WorldState:
         """``World.state``, into the blocks."""
@@ -148,13 +154,19 @@ class FastFrame:
             m._judge(now)
             return None
         s = self.s
-        s[fa.S_NOW], s[fa.S_DT], s[fa.S_WORLD_TIME] = now, m.decision_dt, m.world.time
-        s[fa.S_CODE : fa.S_ILL1 + 1] = quiet_inputs(m.referee)
+        s[fa.S_NOW] = now
+        s[fa.S_WORLD_TIME] = m.world.time
+        q = quiet_inputs(m.referee)
+        if q != self._quiet:  # the referee's state changes only now and then
+            self._quiet = q
+            s[fa.S_CODE : fa.S_ILL1 + 1] = q
         self._sync_on()
+        # The reference's normal(0, 1, (n, 3)) then random((n, 3)), drawn into arrays kept
+        # for it (``observe`` reads standard normals as normal(0, 1) to the bit).
         rng = m.perception._rng
-        n = m.n
-        normal = rng.normal(0.0, 1.0, (n, 3))
-        uniform = rng.random((n, 3))
+        normal, uniform = self._normal, self._uniform
+        rng.standard_normal(out=normal)
+        rng.random(out=uniform)
         placing = m._placements and m._placements[0].at_s <= now
         rec = self._records()
         unexpected = False
@@ -169,8 +181,8 @@ class FastFrame:
             b["ball"][:] = ws.ball
             b["ball_velocity"][:] = ws.ball_velocity
             fa.start(self.P, self.F, self.I, self.fallen, rec, normal, uniform, False)
-        self.views = self.b["views"].tolist()
-        self.ages = [v[5] for v in self.views]
+        self.views = views = self._views.tolist()
+        self.ages = [v[5] for v in views]
         return unexpected
 
     def _deliver(self, now: float) -> dict[int, list[bytes]]:
@@ -180,15 +192,12 @@ class FastFrame:
         inbox: dict[int, list[bytes]] = {}
         m._delivered = delivered = []
         m._sent = []
-        index = m._index
         for t, net in enumerate(m.networks):
             if net is None:
                 continue
             if self.timelines[t]:
                 m._timeline(t, net, now)
-            for receiver, sender, payload, _ in net.arrivals(now):
-                inbox.setdefault(index[(t, receiver)], []).append(payload)
-                delivered.append((t, sender, receiver))
+            net.deliver_into(now, t, self._receivers[t], inbox, delivered)
         return inbox
 
     def _decide(self, now, state_now, unexpected, inbox) -> bool:
@@ -284,4 +293,4 @@ class FastFrame:
             bv = w.ball_body.velocity
             self.s[fa.S_BVX], self.s[fa.S_BVY] = bv.x, bv.y
         fa.finish(self.P, self.F, self.I, self.drive_rows, w._drive, kicked)
-        batch.set_space_bodies(w.space, _DRIVE_FIELDS, w._drive_buf)
+        self.bodies.write()

@@ -176,6 +176,7 @@ class FastNetwork(Network):
         self._next_payload = 0
         self._oldest_payload = 0
         self._due = np.zeros(k, dtype=np.bool_)
+        self._oldest_queued = -1.0
 
     def set_deaf(self, player: int, deaf: bool) -> None:
         super().set_deaf(player, deaf)
@@ -244,22 +245,61 @@ class FastNetwork(Network):
 
     def arrivals(self, now: float) -> list[tuple[int, int, bytes, float]]:
         """``deliver`` as (receiver, sender, payload, sent time) tuples."""
-        if not self._q_size:
+        got = self._deliver_now(now)
+        if got <= 0:
+            if got == 0:
+                self._forget_payloads()
             return []
-        self._q_size, got, deaf, oldest = deliver(now, self._q, self._q_size, self._deafened,
-                                                  *self._deaf_w, self._arrived)  # fmt: skip
-        self._deaf += deaf
-        self._delivered += got
         players, payloads = self._players, self._payloads
         out = [
             (players[int(r)], players[int(s)], payloads[int(p)], t)
             for r, s, p, t in self._arrived[:got, Q_RECEIVER : Q_SENT + 1].tolist()
         ]
+        self._forget_payloads()
+        return out
+
+    def deliver_into(self, now: float, team: int, rows: list[int], inbox: dict,
+                     delivered: list) -> None:  # fmt: skip
+        """``deliver`` for the fast frame: each payload appended to ``inbox[rows[slot]]``
+        (``rows``: the robots' indices by receiver slot), (``team``, sender, receiver) to
+        ``delivered``, in delivery order."""
+        got = self._deliver_now(now)
+        if got <= 0:
+            if got == 0:
+                self._forget_payloads()
+            return
+        players, payloads = self._players, self._payloads
+        for r, s, p in self._arrived[:got, Q_RECEIVER : Q_PAYLOAD + 1].tolist():
+            r = int(r)
+            row = rows[r]
+            payload = payloads[int(p)]
+            box = inbox.get(row)
+            if box is None:
+                inbox[row] = [payload]
+            else:
+                box.append(payload)
+            delivered.append((team, players[int(s)], players[r]))
+        self._forget_payloads()
+
+    def _deliver_now(self, now: float) -> int:
+        """The ``deliver`` kernel: how many packets ``_arrived`` holds now (-1: the queue
+        was empty, the kernel not called)."""
+        if not self._q_size:
+            return -1
+        self._q_size, got, deaf, oldest = deliver(now, self._q, self._q_size, self._deafened,
+                                                  *self._deaf_w, self._arrived)  # fmt: skip
+        self._deaf += deaf
+        self._delivered += got
+        self._oldest_queued = oldest
+        return got
+
+    def _forget_payloads(self) -> None:
+        """Drop the payloads no queued packet refers to any more."""
+        oldest, payloads = self._oldest_queued, self._payloads
         stop = self._next_payload if oldest < 0.0 else int(oldest)
         for pid in range(self._oldest_payload, stop):
             payloads.pop(pid, None)
         self._oldest_payload = stop
-        return out
 
     def deliver(self, now: float) -> list[Delivery]:
         return [Delivery(*a) for a in self.arrivals(now)]

@@ -74,15 +74,17 @@ def visible(poses, can_see, on_field, bx, by, p, ok, ranges, bearings):
 def observe(pose_error, normal, uniform, poses, can_see, on_field, bx, by, p, dt, estimate,
             seen, rel):  # fmt: skip
     """``Perception.observe``: steps ``pose_error`` in place by the drawn ``normal`` (the
-    reference's ``normal(0, 1, (n, 3))``), with ``uniform`` its ``random((n, 3))``; writes
-    ``estimate`` (pose_estimate), ``seen`` (ball_seen) and ``rel`` (ball_relative)."""
+    reference's ``normal(0, 1, (n, 3))``, or ``standard_normal`` of the same shape: numpy's
+    ``normal`` is ``loc + scale * z`` over the same draws ``z``, so ``0.0 + z`` here is its
+    value to the bit, the sign of a zero included), with ``uniform`` its ``random((n, 3))``;
+    writes ``estimate`` (pose_estimate), ``seen`` (ball_seen) and ``rel`` (ball_relative)."""
     n = poses.shape[0]
     keep = math.exp(-dt / p[P_TAU])
     root = math.sqrt(1.0 - keep * keep)
     for j in range(3):
         spread = p[P_SIGMA_X + j] * root
         for i in range(n):
-            pose_error[i, j] = pose_error[i, j] * keep + normal[i, j] * spread
+            pose_error[i, j] = pose_error[i, j] * keep + (0.0 + normal[i, j]) * spread
     ok = np.empty(n, dtype=np.bool_)
     ranges = np.empty(n)
     bearings = np.empty(n)

@@ -1,15 +1,19 @@
 """Compiled copies of ``coordination.sim.world``'s per-frame reading and driving: every body's
 state out of one pymunk batch record, and the walk commands of all robots turned into body
-velocities (``World.drive`` with ``Match._walk`` before it) in one call."""
+velocities (``World.drive`` with ``Match._walk`` before it) in one call. ``Bodies`` makes the
+same pymunk calls as ``pymunk.batch`` and ``pymunk.Space.step`` without their per-call
+Python set-up."""
 
 from __future__ import annotations
 
 import math
 
 import numpy as np
+from pymunk._chipmunk_cffi import ffi, lib
 
 from coordination.fast import jit
 from coordination.sim.fast.walk import limit_command, walk_command
+from coordination.sim.world import _DRIVE_FIELDS, _STATE_FIELDS
 
 STILL, TARGET, VELOCITY = 0, 1, 2  # what a robot's controller asked for (``drive``'s modes)
 
@@ -83,3 +87,90 @@ def drive(mode, asked, estimate, teams, command, fallen_until, busy_until, on_fi
         r = drive_rows[k]
         for f in range(3):
             out[k, f] = values[r, f] if r >= 0 else 0.0
+
+
+class Bodies:
+    """``world``'s batch read (``World.state``'s ``get_space_bodies`` into its read buffer),
+    batch write (``World.drive``'s ``set_space_bodies`` from its drive buffer) and physics
+    step (``pymunk.Space.step``), each the very C calls ``pymunk.batch`` and ``Space.step``
+    make, with what they build per call (the batch descriptor, the iterator's address, a
+    numpy view of the records) made once. The records' view is made again whenever pymunk
+    moves or resizes its array (it never does while the space keeps its bodies)."""
+
+    def __init__(self, world) -> None:  # type: ignore[no-untyped-def]
+        self.space = world.space
+        self._cp_space = world.space._space
+        self._each = lib.cpSpaceEachBody
+        self._cp_step = lib.cpHastySpaceStep if world.space.threaded else lib.cpSpaceStep
+        self._get = ffi.addressof(lib, "pmSpaceBodyGetIteratorFuncBatched")
+        self._set = ffi.addressof(lib, "pmSpaceBodySetIteratorFuncBatched")
+        read, drive = world._read_buf, world._drive_buf
+        self._read_data = _batch_data(_STATE_FIELDS, read)
+        self._read_floats, self._read_ints = read._float_arr, read._int_arr
+        self._drive_data = _batch_data(_DRIVE_FIELDS, drive)
+        self._drive_floats = drive._float_arr
+        self._drive_count = drive._float_arr.num
+        self._at = None
+        self._count = -1
+        self._records = np.zeros(0)
+
+    def read(self) -> np.ndarray:
+        """Every body's batch record (angle, x, y, vx, vy), as ``World.state`` reads them;
+        valid until the next ``read``."""
+        floats = self._read_floats
+        floats.num = 0  # Buffer.clear
+        self._read_ints.num = 0
+        self._each(self._cp_space, self._get, self._read_data)
+        if floats.arr != self._at or floats.num != self._count:
+            self._at, self._count = floats.arr, floats.num
+            size = ffi.sizeof("cpFloat") * floats.num
+            self._records = np.frombuffer(ffi.buffer(floats.arr, size), dtype=np.float64)
+        return self._records
+
+    def write(self) -> None:
+        """The drive buffer's records to the bodies (``set_space_bodies``)."""
+        floats = self._drive_floats
+        floats.num = 0  # the setter walks the array from its start
+        self._each(self._cp_space, self._set, self._drive_data)
+        floats.num = self._drive_count
+
+    def step(self, dt: float) -> None:
+        """``Space.step(dt)``: its checks of new bodies, the locked solver step, then what
+        the collision callbacks left to add, remove or call (pymunk's own code for those:
+        the world's callbacks leave nothing)."""
+        space = self.space
+        if space._bodies_to_check:
+            space.step(dt)
+            return
+        try:
+            space._locked = True
+            self._cp_step(self._cp_space, dt)
+            space._removed_shapes.clear()
+        finally:
+            space._locked = False
+        if space._add_later or space._remove_later or space._post_step_callbacks:
+            _after_step(space)
+
+
+def _batch_data(fields, buffer):  # type: ignore[no-untyped-def]
+    """The descriptor ``pymunk.batch`` makes on every call."""
+    data = ffi.new("pmBatchedData *")
+    data.fields = fields.value
+    data.floatArray = buffer._float_arr
+    data.intArray = buffer._int_arr
+    return data
+
+
+def _after_step(space) -> None:  # type: ignore[no-untyped-def]
+    """The rest of ``pymunk.Space.step`` after the solver, as it does it."""
+    space.add(*space._add_later)
+    space._add_later.clear()
+    removed = set()
+    while space._remove_later:
+        to_remove, _ = space._remove_later.popitem()
+        if to_remove not in removed:
+            removed.add(to_remove)
+            space._remove(to_remove)
+    for key in space._post_step_callbacks:
+        space._post_step_callbacks[key](space)
+    space._post_step_callbacks.clear()
