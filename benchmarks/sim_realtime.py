@@ -276,43 +276,57 @@ CONSTANT_PHASES = tuple(p for p in PHASES if p[1] != "coordination.sim.fast.brai
 )
 
 
+def _cpu_timed(fn, spent: list):  # type: ignore[no-untyped-def]
+    """``fn`` with a CPU timer: ``spent[0]`` sums its seconds, ``spent[1]`` counts calls."""
+    clock = time.process_time
+
+    def timed(*a):  # type: ignore[no-untyped-def]
+        t0 = clock()
+        fn(*a)
+        spent[0] += clock() - t0
+        spent[1] += 1
+
+    return timed
+
+
 def _constant(sc, repeat: int) -> None:
     """The match with every controller a ``_Constant``: CPU per frame, the controllers' loop
-    within it (wall clock around ``FastFrame._each``, near CPU on a quiet machine), the
-    simulator's share (the rest), then the phases."""
+    within it (a CPU timer around ``FastFrame._each``; the timer's own cost, measured around
+    a no-op as many times, taken out of both figures), the simulator's share (the rest),
+    then the phases."""
     from coordination.sim.fast.frame import FastFrame
     from coordination.sim.match import Match
 
     controllers = {(t, n): _Constant for t, team in enumerate(sc.teams) for n in team.players}
     each = FastFrame.__dict__["_each"]
-    clock = time.perf_counter
+    clock = time.process_time
     best = None
     for _ in range(max(1, repeat)):
-        spent = [0.0]
-
-        def timed(*a, _spent=spent):
-            t0 = clock()
-            each(*a)
-            _spent[0] += clock() - t0
-
-        FastFrame._each = timed
+        spent = [0.0, 0]
+        FastFrame._each = _cpu_timed(each, spent)
         try:
             match = Match(sc, controllers=controllers)
             match.reset()
-            cpu0 = time.process_time()
+            cpu0 = clock()
             match.run()
-            cpu = time.process_time() - cpu0
+            cpu = clock() - cpu0
         finally:
             FastFrame._each = each
+        idle = [0.0, 0]
+        noop = _cpu_timed(lambda *a: None, idle)
+        t0 = clock()
+        for _ in range(spent[1]):
+            noop(None, None, None, None, None)
+        timers = clock() - t0  # what the timers added to the match
+        cpu, loop = cpu - timers, spent[0] - idle[0]
         if best is None or cpu < best[0]:
-            best = (cpu, spent[0], match.frame)
+            best = (cpu, loop, match.frame)
     cpu, loop, frames = best
     per, in_loop = 1e6 * cpu / frames, 1e6 * loop / frames
-    print(f"constant controllers: {cpu:.2f} s CPU, {frames} frames, {per:.1f} us a frame; "
-          f"the controllers' loop {in_loop:.1f} us, the simulator's share "
-          f"{per - in_loop:.1f} us a frame ({(cpu - loop):.2f} s a match)")  # fmt: skip
+    print(f"constant controllers: {cpu:.2f} s CPU (timer cost taken out), {frames} frames, "
+          f"{per:.1f} us a frame; the controllers' loop {in_loop:.1f} us, the simulator's "
+          f"share {per - in_loop:.1f} us a frame ({(cpu - loop):.2f} s a match)")  # fmt: skip
     _phases(sc, CONSTANT_PHASES, controllers)
-
 
 if __name__ == "__main__":
     sys.exit(main())

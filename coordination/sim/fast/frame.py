@@ -96,7 +96,7 @@ class FastFrame:
         self._views = b["views"]
         # Per team network: the robots' indices by receiver slot (for delivery).
         self._receivers = [
-            None if net is None else [match._index[(t, p)] for p in net._players]
+            None if net is None else {k: match._index[(t, p)] for k, p in enumerate(net._players)}
             for t, net in enumerate(match.networks)
         ]
 
@@ -156,11 +156,11 @@ class FastFrame:
         s = self.s
         s[fa.S_NOW] = now
         s[fa.S_WORLD_TIME] = m.world.time
-        q = quiet_inputs(m.referee)
-        if q != self._quiet:  # the referee's state changes only now and then
-            self._quiet = q
-            s[fa.S_CODE : fa.S_ILL1 + 1] = q
-        self._sync_on()
+        if self._quiet is None:  # the referee's state changes only in its update
+            self._quiet = quiet_inputs(m.referee)
+            s[fa.S_CODE : fa.S_ILL1 + 1] = self._quiet
+        if self._on_key is None:  # who is on the field changes only when the referee acts
+            self._sync_on()
         # The reference's normal(0, 1, (n, 3)) then random((n, 3)), drawn into arrays kept
         # for it (``observe`` reads standard normals as normal(0, 1) to the bit).
         rng = m.perception._rng
@@ -172,6 +172,7 @@ class FastFrame:
         unexpected = False
         if placing or not fa.start(self.P, self.F, self.I, self.fallen, rec, normal, uniform, True):
             ws, unexpected = m._judge(now)
+            self._quiet = None  # the referee has looked (and may have changed its state)
             if ws is None:
                 return None
             self._sync_on()

@@ -177,6 +177,12 @@ class FastNetwork(Network):
         self._oldest_payload = 0
         self._due = np.zeros(k, dtype=np.bool_)
         self._oldest_queued = -1.0
+        self._draws = np.zeros((k - 1, 4))
+        self._no_draws = np.zeros((0, 4))
+        self._numbers = dict(enumerate(players))  # by slot
+        # may_send's arguments after ``now`` (arrays changed in place only, never replaced)
+        self._due_args = (self._first, self._anchors, self._sent_yet, self._period, self._muted,
+                          *self._mute_w, self._due)  # fmt: skip
 
     def set_deaf(self, player: int, deaf: bool) -> None:
         super().set_deaf(player, deaf)
@@ -196,8 +202,7 @@ class FastNetwork(Network):
     def due_now(self, now: float) -> np.ndarray:
         """By slot: may send at ``now`` as far as mute and rate go (``should_send`` without
         the budget, which the caller checks against ``budget_left``)."""
-        may_send(now, self._first, self._anchors, self._sent_yet, self._period, self._muted,
-                 *self._mute_w, self._due)  # fmt: skip
+        may_send(now, *self._due_args)
         return self._due
 
     @property
@@ -222,12 +227,14 @@ class FastNetwork(Network):
         """``send`` once ``should_send`` said yes (the fast frame has asked already)."""
         self._sent += 1
         k = len(self._players)
-        broken = self.in_breakdown(now)
+        broken = self._forced_breakdown or (bool(self._config.breakdowns)
+                                            and self.in_breakdown(now))  # fmt: skip
         if broken:
             self._broken_down += k - 1
-            draws = np.zeros((0, 4))
+            draws = self._no_draws
         else:
-            draws = self._rng.random((k - 1, 4))
+            draws = self._draws
+            self._rng.random(out=draws)  # random((k - 1, 4)), into the kept array
         if self._q_size + k > len(self._q):
             self._q = np.concatenate([self._q, np.zeros_like(self._q)])
             self._arrived = np.zeros_like(self._q)
@@ -258,27 +265,26 @@ class FastNetwork(Network):
         self._forget_payloads()
         return out
 
-    def deliver_into(self, now: float, team: int, rows: list[int], inbox: dict,
+    def deliver_into(self, now: float, team: int, rows: dict[int, int], inbox: dict,
                      delivered: list) -> None:  # fmt: skip
         """``deliver`` for the fast frame: each payload appended to ``inbox[rows[slot]]``
         (``rows``: the robots' indices by receiver slot), (``team``, sender, receiver) to
-        ``delivered``, in delivery order."""
+        ``delivered``, in delivery order. (The slots and payload ids come out of the queue
+        as floats; a dict finds an integer key by the equal float.)"""
         got = self._deliver_now(now)
         if got <= 0:
             if got == 0:
                 self._forget_payloads()
             return
-        players, payloads = self._players, self._payloads
+        numbers, payloads = self._numbers, self._payloads
         for r, s, p in self._arrived[:got, Q_RECEIVER : Q_PAYLOAD + 1].tolist():
-            r = int(r)
             row = rows[r]
-            payload = payloads[int(p)]
             box = inbox.get(row)
             if box is None:
-                inbox[row] = [payload]
+                inbox[row] = [payloads[p]]
             else:
-                box.append(payload)
-            delivered.append((team, players[int(s)], players[r]))
+                box.append(payloads[p])
+            delivered.append((team, numbers[s], numbers[r]))
         self._forget_payloads()
 
     def _deliver_now(self, now: float) -> int:
