@@ -328,5 +328,6 @@ def _constant(sc, repeat: int) -> None:
           f"share {per - in_loop:.1f} us a frame ({(cpu - loop):.2f} s a match)")  # fmt: skip
     _phases(sc, CONSTANT_PHASES, controllers)
 
+
 if __name__ == "__main__":
     sys.exit(main())
