@@ -72,6 +72,37 @@ def test_the_fast_network_is_the_reference_call_for_call(name):
         assert len(fast._payloads) <= fast.stats.in_flight  # payloads kept only in flight
 
 
+@pytest.mark.parametrize("name", list(CONFIGS))
+def test_delivery_into_the_inbox_is_the_reference_delivery(name):
+    """``deliver_into`` (the fast frame's delivery) hands every robot row what the reference
+    ``deliver`` delivers, in its order, and lists (team, sender, receiver) alike."""
+    config = CONFIGS[name]
+    rows = {p: 10 + k for k, p in enumerate(PLAYERS)}  # robot indices by player
+    for seed in range(3):
+        ref = Network(config, np.random.default_rng(seed), PLAYERS, 6.0)
+        fast = FastNetwork.of(Network(config, np.random.default_rng(seed), PLAYERS, 6.0))
+        by_slot = {fast.slot[p]: r for p, r in rows.items()}
+        traffic = np.random.default_rng(200 + seed)
+        for step in range(180):
+            now = step / 30.0
+            _knobs(step, ref, fast)
+            for p in PLAYERS:
+                if traffic.random() < 0.6:
+                    payload = bytes([p, step % 256])
+                    assert fast.send(p, now, payload) == ref.send(p, now, payload)
+            want: dict[int, list[bytes]] = {}
+            want_delivered = []
+            for d in ref.deliver(now):
+                want.setdefault(rows[d.receiver], []).append(d.payload)
+                want_delivered.append((1, d.sender, d.receiver))
+            inbox: dict[int, list[bytes]] = {}
+            delivered: list = []
+            fast.deliver_into(now, 1, by_slot, inbox, delivered)
+            assert inbox == want and delivered == want_delivered, step
+            assert fast.stats == ref.stats
+        assert len(fast._payloads) <= fast.stats.in_flight
+
+
 def test_transmit_is_send_after_the_check_and_counts_the_budget():
     config = NetworkConfig(budget=3, send_rate_hz=30.0)
     fast = FastNetwork.of(Network(config, np.random.default_rng(1), (1, 2), 60.0))

@@ -21,12 +21,14 @@ from coordination.sim.perception import visible as ref_visible
 
 
 def _observe(config, poses, can_see, on_field, ball, dt, error, rng_state):
-    """The compiled observe on one recorded call, drawing as the reference does."""
+    """The compiled observe on one recorded call, drawing as the fast frame does (standard
+    normals, then uniforms, into kept arrays)."""
     rng = np.random.default_rng()
     rng.bit_generator.state = rng_state
     n = len(poses)
-    normal = rng.normal(0.0, 1.0, (n, 3))
-    uniform = rng.random((n, 3))
+    normal, uniform = np.zeros((n, 3)), np.zeros((n, 3))
+    rng.standard_normal(out=normal)
+    rng.random(out=uniform)
     est, seen, rel = np.empty((n, 3)), np.empty(n, dtype=np.bool_), np.empty((n, 2))
     observe(error, normal, uniform, np.array(poses, dtype=np.float64).reshape(n, 3),
             np.array(can_see, dtype=np.bool_), np.array(on_field, dtype=np.bool_), ball[0],
@@ -102,3 +104,30 @@ def test_the_fast_tracker_reads_as_the_reference_and_forgets_alike():
     r.forget(1)
     assert (t.velocity, t.last_seen, t.frames_seen) == (r.velocity, r.last_seen, r.frames_seen)
     assert pack_tracker(TrackerConfig(), (5.2, 3.7))[-2:].tolist() == [5.2, 3.7]
+
+
+def test_the_fast_frame_draws_are_the_reference_draws():
+    """numpy's normal(0, 1, shape) is 0.0 + 1.0 * z over the very draws z that
+    standard_normal(out=) makes, and random(out=) is random(shape): the same numbers and
+    the generator left in the same state."""
+    ref, fast = np.random.default_rng(11), np.random.default_rng(11)
+    normal, uniform = np.zeros((10, 3)), np.zeros((10, 3))
+    for _ in range(3000):
+        a, b = ref.normal(0.0, 1.0, (10, 3)), ref.random((10, 3))
+        fast.standard_normal(out=normal)
+        fast.random(out=uniform)
+        assert np.array_equal(a, 0.0 + normal) and np.array_equal(b, uniform)
+    assert ref.bit_generator.state == fast.bit_generator.state
+
+
+def test_observe_reads_a_standard_normal_as_normal_0_1_to_the_sign_of_zero():
+    """A draw of -0.0 is +0.0 from numpy's normal(0, 1) (0.0 + -0.0): the pose error too."""
+    c = PerceptionConfig()
+    n = 2
+    error = np.zeros((n, 3))
+    normal = np.full((n, 3), -0.0)
+    est, seen, rel = np.empty((n, 3)), np.empty(n, dtype=np.bool_), np.empty((n, 2))
+    observe(error, normal, np.zeros((n, 3)), np.zeros((n, 3)), np.zeros(n, dtype=np.bool_),
+            np.ones(n, dtype=np.bool_), 1.0, 0.0, pack_perception(c), 1.0 / 30.0, est, seen,
+            rel)  # fmt: skip
+    assert all(math.copysign(1.0, e) == 1.0 for e in error.ravel().tolist())

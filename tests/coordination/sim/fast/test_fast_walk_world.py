@@ -128,3 +128,52 @@ def test_state_is_world_state_bit_for_bit(world):
         for a, b in zip(got, (ref.poses, ref.velocities, ref.ball, ref.ball_velocity),
                         strict=True):  # fmt: skip
             assert np.array_equal(a, b)
+
+
+def _twin_worlds():
+    from coordination.sim.world import RobotSpec, World
+    from playbook.field import SPL
+
+    specs = [RobotSpec(t, k) for t in (0, 1) for k in (1, 2, 3)]
+    out = []
+    for _ in range(2):
+        w = World(SPL, specs, np.random.default_rng(3))
+        rng = np.random.default_rng(4)
+        for i in range(len(specs)):  # crowded: robots meet, some fall
+            w.place_robot(i, *rng.uniform(-0.6, 0.6, 2).tolist(), float(rng.uniform(-7.0, 7.0)))
+        w.place_ball(0.1, 0.0)
+        out.append(w)
+    return out
+
+
+def test_bodies_read_write_and_step_are_pymunks_own():
+    """``Bodies`` (the fast frame's batch read, batch write and space step) against
+    ``pymunk.batch`` and ``Space.step`` on a twin world: the same records, the same bodies
+    after every step (collisions and falls included), bit for bit."""
+    import pymunk.batch as batch
+
+    from coordination.sim.fast.world import Bodies
+    from coordination.sim.world import _DRIVE_FIELDS, _STATE_FIELDS
+
+    ref, fast = _twin_worlds()
+    bodies = Bodies(fast)
+    fast.step_space = bodies.step
+    rng = np.random.default_rng(5)
+    for _ in range(240):
+        drive = rng.normal(0.0, 0.8, ref._drive.shape)
+        drive[[k for k, r in enumerate(ref._drive_rows) if r < 0]] = 0.0
+        ref._drive[:] = drive
+        fast._drive[:] = drive
+        batch.set_space_bodies(ref.space, _DRIVE_FIELDS, ref._drive_buf)
+        bodies.write()
+        for _ in range(2):
+            ref.step(1.0 / 60.0)
+            fast.step(1.0 / 60.0)
+        buf = ref._read_buf
+        buf.clear()
+        batch.get_space_bodies(ref.space, _STATE_FIELDS, buf)
+        want = np.frombuffer(buf.float_buf(), dtype=np.float64).copy()
+        got = bodies.read()
+        assert got.tobytes() == want.tobytes()
+        assert fast.fallen_until == ref.fallen_until and fast.falls == ref.falls
+    assert ref.falls > 0  # the crowd did collide hard
