@@ -94,6 +94,7 @@ class FastFrame:
         self.s[fa.S_DT] = match.decision_dt
         self._quiet: tuple | None = None
         self._views = b["views"]
+        self._listed: list[list[float]] | None = None
         # Per team network: the robots' indices by receiver slot (for delivery).
         self._receivers = [
             None if net is None else {k: match._index[(t, p)] for k, p in enumerate(net._players)}
@@ -182,9 +183,19 @@ class FastFrame:
             b["ball"][:] = ws.ball
             b["ball_velocity"][:] = ws.ball_velocity
             fa.start(self.P, self.F, self.I, self.fallen, rec, normal, uniform, False)
-        self.views = views = self._views.tolist()
-        self.ages = [v[5] for v in views]
+        self._listed = None
+        self.ages = self._views[:, 5].tolist()
         return unexpected
+
+    @property
+    def views(self) -> list[list[float]]:
+        """This frame's views (``b["views"]``: x, y, heading, ball x, ball y in each robot's
+        team frame, then the ball's age) as lists, made when first asked (a team of
+        compiled brains reads the block itself)."""
+        listed = self._listed
+        if listed is None:
+            listed = self._listed = self._views.tolist()
+        return listed
 
     def _deliver(self, now: float) -> dict[int, list[bytes]]:
         """``Match._deliver`` on ``FastNetwork.arrivals`` (a team without scheduled loss
