@@ -3,7 +3,7 @@ core, reported as wall seconds and real-time factor (simulated seconds per wall 
 
     python benchmarks/sim_realtime.py [--scenario PATH] [--minutes M] [--seed S] [--repeat R]
                                       [--profile N] [--phases] [--reference-phases]
-                                      [--no-reference] [--no-cold] [--constant-controllers]
+                                      [--no-reference] [--no-cold]
 
 The match is ``scenarios/five-a-side.yaml`` (SPL field, the spl7 playbook on both sides, five
 robots each, 6 messages a second per robot with 10 % loss, decisions at 30 Hz, physics at
@@ -15,6 +15,13 @@ of a frame (referee, perception, network, each robot's controller and within it 
 decision and send policy, walk, physics, metrics) and prints each phase's share; the timers
 add their own cost, spread over the phases.
 
+``--constant-controllers`` plays the same match once more (fastest of ``--repeat``) with every
+robot's controller answering a fixed output (``_Constant``: a fixed walk target, a fixed packet
+whenever its network may send, a fixed decision), and prints the CPU per frame, the part of
+it spent in the fast frame's controller loop (``FastFrame._each``: the robots' inputs, the
+controllers and acting on their outputs), the rest (the simulator's own share of a frame) and
+that match's phases.
+
 The same match is then played once more on the reference path
 (``coordination.sim.reference.reference_path``: every speed-up off, e.g. every teammate
 predicted whole by ``coordination.teammates.predict`` every frame), in the same process, and
@@ -24,12 +31,7 @@ and the cold cost is measured beside them by playing a 20 s match in a fresh pro
 empty numba cache (``NUMBA_CACHE_DIR`` a new directory), then again with that cache, once
 with every kernel and once with the simulator's alone (the compiled brain off; ``--no-cold``
 skips both). ``--reference-phases`` times the phases on the reference path too.
-``--constant-controllers`` plays the same match once more (fastest of ``--repeat``) with every
-robot's controller answering a fixed output (``_Constant``: a fixed walk target, a fixed packet
-whenever its network may send, a fixed decision), and prints the CPU per frame, the part of
-it spent in the fast frame's controller loop (``FastFrame._each``: the robots' inputs, the
-controllers and acting on their outputs), the rest (the simulator's own share of a frame) and
-that match's phases. Last, the peak resident memory of the process.
+Last, the peak resident memory of the process.
 """
 
 from __future__ import annotations
@@ -81,13 +83,13 @@ def main(argv: list[str] | None = None) -> int:
     print(f"goals {report['goals']}, chasers home {report['chasers']['home']}")
     if args.phases:
         _phases(sc)
-    if args.constant_controllers:
-        _constant(sc, args.repeat)
     if args.reference_phases:
         from coordination.sim.reference import reference_path
 
         with reference_path():
             _phases(sc, REFERENCE_PHASES)
+    if args.constant_controllers:
+        _constant(sc, args.repeat)
     if not args.no_cold:
         for what, label in (("all", "every kernel"), ("simulator", "the simulator's alone")):
             cold, cached = _cold(args.scenario, what)

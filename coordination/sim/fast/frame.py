@@ -74,6 +74,18 @@ class FastFrame:
         match.tracker = FastBallTracker(n, old._bounds, old.config)
         match.tracker.use(b["ball_xy"], b["velocity_xy"], b["seen_at"], b["frames"])
         self.drive_rows = np.asarray(w._drive_rows, dtype=np.int64)
+        self.bodies = Bodies(w)
+        w.step_space = self.bodies.step
+        self._normal, self._uniform = np.zeros((n, 3)), np.zeros((n, 3))  # drawn into
+        self.s[fa.S_DT] = match.decision_dt
+        self._quiet: tuple | None = None
+        self._views = b["views"]
+        self._listed: list[list[float]] | None = None
+        # Per team network: the robots' indices by receiver slot (for delivery).
+        self._receivers = [
+            None if net is None else {k: match._index[(t, p)] for k, p in enumerate(net._players)}
+            for t, net in enumerate(match.networks)
+        ]
         b["records"][:] = w._records
         b["bodies"][:] = w._bodies
         b["teams"][:] = [s.team for s in match.robots]
@@ -88,18 +100,6 @@ class FastFrame:
         ]
         self.ws = WorldState(b["poses"], b["velocities"], b["ball"], b["ball_velocity"])
         self._on_key: tuple[bool, ...] | None = None
-        self.bodies = Bodies(w)
-        w.step_space = self.bodies.step
-        self._normal, self._uniform = np.zeros((n, 3)), np.zeros((n, 3))  # drawn into
-        self.s[fa.S_DT] = match.decision_dt
-        self._quiet: tuple | None = None
-        self._views = b["views"]
-        self._listed: list[list[float]] | None = None
-        # Per team network: the robots' indices by receiver slot (for delivery).
-        self._receivers = [
-            None if net is None else {k: match._index[(t, p)] for k, p in enumerate(net._players)}
-            for t, net in enumerate(match.networks)
-        ]
 
     def _bank_of(self, rows: list[int]):  # type: ignore[no-untyped-def]
         """The one ``TeamBank`` every controller of ``rows`` belongs to, or None."""
