@@ -135,9 +135,11 @@ class Bodies:
         floats.num = self._drive_count
 
     def step(self, dt: float) -> None:
-        """``Space.step(dt)``: its checks of new bodies, the locked solver step, then what
-        the collision callbacks left to add, remove or call (pymunk's own code for those:
-        the world's callbacks leave nothing)."""
+        """``Space.step(dt)``: pymunk's own step while bodies wait for its checks, else
+        the locked solver step as it makes it. The world's collision callbacks only note
+        what they saw (falls are decided after the step), so nothing is left to add,
+        remove or call after it; were that to change, the step says so rather than go on
+        without it."""
         space = self.space
         if space._bodies_to_check:
             space.step(dt)
@@ -149,7 +151,11 @@ class Bodies:
         finally:
             space._locked = False
         if space._add_later or space._remove_later or space._post_step_callbacks:
-            _after_step(space)
+            raise RuntimeError(
+                "work was left for after a physics step (a post-step callback, a body or "
+                "shape to add or remove): the fast frame's step "
+                "(coordination.sim.fast.world.Bodies.step) does not carry that out"
+            )
 
 
 def _batch_data(fields, buffer):  # type: ignore[no-untyped-def]
@@ -159,18 +165,3 @@ def _batch_data(fields, buffer):  # type: ignore[no-untyped-def]
     data.floatArray = buffer._float_arr
     data.intArray = buffer._int_arr
     return data
-
-
-def _after_step(space) -> None:  # type: ignore[no-untyped-def]
-    """The rest of ``pymunk.Space.step`` after the solver, as it does it."""
-    space.add(*space._add_later)
-    space._add_later.clear()
-    removed = set()
-    while space._remove_later:
-        to_remove, _ = space._remove_later.popitem()
-        if to_remove not in removed:
-            removed.add(to_remove)
-            space._remove(to_remove)
-    for key in space._post_step_callbacks:
-        space._post_step_callbacks[key](space)
-    space._post_step_callbacks.clear()

@@ -177,3 +177,16 @@ def test_bodies_read_write_and_step_are_pymunks_own():
         assert got.tobytes() == want.tobytes()
         assert fast.fallen_until == ref.fallen_until and fast.falls == ref.falls
     assert ref.falls > 0  # the crowd did collide hard
+
+
+def test_the_fast_step_refuses_work_left_for_after_the_step():
+    """pymunk runs post-step callbacks after its solver; the fast step has none to run
+    (the world's callbacks leave none) and says so rather than skip one."""
+    from coordination.sim.fast.world import Bodies
+
+    world, _ = _twin_worlds()
+    bodies = Bodies(world)
+    bodies.step(1.0 / 60.0)
+    world.space.add_post_step_callback(lambda space, key: None, "left")
+    with pytest.raises(RuntimeError, match="left for after a physics step"):
+        bodies.step(1.0 / 60.0)
