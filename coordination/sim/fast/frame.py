@@ -198,7 +198,7 @@ class FastFrame:
         return listed
 
     def _deliver(self, now: float) -> dict[int, list[bytes]]:
-        """``Match._deliver`` on ``FastNetwork.arrivals`` (a team without scheduled loss
+        """``Match._deliver`` on ``FastNetwork.deliver_into`` (a team without scheduled loss
         changes has no timeline to look at)."""
         m = self.m
         inbox: dict[int, list[bytes]] = {}
