@@ -354,16 +354,14 @@ class Match:
         if on_key != self._on_key:  # who is on the field changes only now and then
             self._on_key = on_key
             self._active_pair = (self._active_now(0, on_field), self._active_now(1, on_field))
-        home, away = self._active_pair
-        ref = self.referee
-        since = ref.since_kickoff(now)
-        kickoff = ref.kickoff_team
-        budget0, left0 = self._budget_info(0, now)
-        budget1, left1 = self._budget_info(1, now)
+        active = self._active_pair
+        since = self.referee.since_kickoff(now)
+        kickoff = self.referee.kickoff_team
         return [
-            GameInfo(now, state, since, kickoff == 0, home, unexpected, budget0, left0),
-            GameInfo(now, state, since, kickoff == 1, away, unexpected, budget1, left1),
-        ]
+            GameInfo(now, state, since, kickoff == t, active[t], unexpected,
+                     *self._budget_info(t, now))
+            for t in (0, 1)
+        ]  # fmt: skip
 
     def _budget_info(self, team: int, now: float) -> tuple[float, float]:
         """(messages the team may still send, game seconds left): what the game controller
