@@ -15,6 +15,13 @@ of a frame (referee, perception, network, each robot's controller and within it 
 decision and send policy, walk, physics, metrics) and prints each phase's share; the timers
 add their own cost, spread over the phases.
 
+``--constant-controllers`` plays the same match once more (fastest of ``--repeat``) with every
+robot's controller answering a fixed output (``_Constant``: a fixed walk target, a fixed packet
+whenever its network may send, a fixed decision), and prints the CPU per frame, the part of
+it spent in the fast frame's controller loop (``FastFrame._each``: the robots' inputs, the
+controllers and acting on their outputs), the rest (the simulator's own share of a frame) and
+that match's phases.
+
 The same match is then played once more on the reference path
 (``coordination.sim.reference.reference_path``: every speed-up off, e.g. every teammate
 predicted whole by ``coordination.teammates.predict`` every frame), in the same process, and
@@ -54,6 +61,10 @@ def main(argv: list[str] | None = None) -> int:
     )
     p.add_argument("--no-reference", action="store_true", help="skip the reference run")
     p.add_argument("--no-cold", action="store_true", help="skip the cold-compile measurement")
+    p.add_argument(
+        "--constant-controllers", action="store_true",
+        help="time the simulator's own share of a frame, every controller answering a constant",
+    )  # fmt: skip
     args = p.parse_args(argv)
 
     from coordination.sim import scenario
@@ -77,6 +88,8 @@ def main(argv: list[str] | None = None) -> int:
 
         with reference_path():
             _phases(sc, REFERENCE_PHASES)
+    if args.constant_controllers:
+        _constant(sc, args.repeat)
     if not args.no_cold:
         for what, label in (("all", "every kernel"), ("simulator", "the simulator's alone")):
             cold, cached = _cold(args.scenario, what)
@@ -202,7 +215,7 @@ PHASES = (
 )  # fmt: skip
 
 
-def _phases(sc, phases=PHASES) -> None:
+def _phases(sc, phases=PHASES, controllers=None) -> None:
     """Play the match once with a CPU timer around every phase; print their shares."""
     import importlib
 
@@ -227,7 +240,7 @@ def _phases(sc, phases=PHASES) -> None:
 
         setattr(cls, name, timed)
     try:
-        match = Match(sc)
+        match = Match(sc, controllers=controllers)
         match.reset()
         t0 = clock()
         match.run()
@@ -240,6 +253,82 @@ def _phases(sc, phases=PHASES) -> None:
         each = 1e6 * spent[label] / max(1, calls[label])
         print(f"  {label:38s} {spent[label]:7.2f} s {100 * spent[label] / total:5.1f} %  "
               f"{calls[label]:8d} calls, {each:6.1f} us each")  # fmt: skip
+
+
+class _Constant:
+    """A controller answering the same every frame: walk to a spot of its own (team frame),
+    a fixed packet whenever its network may send, a fixed decision (so the metrics count)."""
+
+    def __init__(self, team: int, number: int) -> None:
+        from coordination.brain import Decision
+        from coordination.sim.controller import Output
+
+        target = (-3.0 + 0.8 * number, 1.5 * (number % 3 - 1), 0.0)
+        d = Decision(target, "Defender", "Left", "Kickoff", False, False, False, (0.0, 0.0), 0.0)
+        packet = bytes([team, number]) * 20
+        self._quiet = Output(target=target, decision=d)
+        self._sending = Output(target=target, message=packet, decision=d)
+
+    def step(self, inputs):  # type: ignore[no-untyped-def]
+        return self._sending if inputs.may_send else self._quiet
+
+
+CONSTANT_PHASES = tuple(p for p in PHASES if p[1] != "coordination.sim.fast.brains") + (
+    ("  controllers' loop, acting", FAST, "FastFrame", "_each"),
+)
+
+
+def _cpu_timed(fn, spent: list):  # type: ignore[no-untyped-def]
+    """``fn`` with a CPU timer: ``spent[0]`` sums its seconds, ``spent[1]`` counts calls."""
+    clock = time.process_time
+
+    def timed(*a):  # type: ignore[no-untyped-def]
+        t0 = clock()
+        fn(*a)
+        spent[0] += clock() - t0
+        spent[1] += 1
+
+    return timed
+
+
+def _constant(sc, repeat: int) -> None:
+    """The match with every controller a ``_Constant``: CPU per frame, the controllers' loop
+    within it (a CPU timer around ``FastFrame._each``; the timer's own cost, measured around
+    a no-op as many times, taken out of both figures), the simulator's share (the rest),
+    then the phases."""
+    from coordination.sim.fast.frame import FastFrame
+    from coordination.sim.match import Match
+
+    controllers = {(t, n): _Constant for t, team in enumerate(sc.teams) for n in team.players}
+    each = FastFrame.__dict__["_each"]
+    clock = time.process_time
+    best = None
+    for _ in range(max(1, repeat)):
+        spent = [0.0, 0]
+        FastFrame._each = _cpu_timed(each, spent)
+        try:
+            match = Match(sc, controllers=controllers)
+            match.reset()
+            cpu0 = clock()
+            match.run()
+            cpu = clock() - cpu0
+        finally:
+            FastFrame._each = each
+        idle = [0.0, 0]
+        noop = _cpu_timed(lambda *a: None, idle)
+        t0 = clock()
+        for _ in range(spent[1]):
+            noop(None, None, None, None, None)
+        timers = clock() - t0  # what the timers added to the match
+        cpu, loop = cpu - timers, spent[0] - idle[0]
+        if best is None or cpu < best[0]:
+            best = (cpu, loop, match.frame)
+    cpu, loop, frames = best
+    per, in_loop = 1e6 * cpu / frames, 1e6 * loop / frames
+    print(f"constant controllers: {cpu:.2f} s CPU (timer cost taken out), {frames} frames, "
+          f"{per:.1f} us a frame; the controllers' loop {in_loop:.1f} us, the simulator's "
+          f"share {per - in_loop:.1f} us a frame ({(cpu - loop):.2f} s a match)")  # fmt: skip
+    _phases(sc, CONSTANT_PHASES, controllers)
 
 
 if __name__ == "__main__":

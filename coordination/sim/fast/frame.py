@@ -20,7 +20,6 @@ from __future__ import annotations
 import time
 
 import numpy as np
-import pymunk.batch as batch
 
 from coordination.brain import GameInfo, Perceived
 from coordination.sim.controller import Inputs
@@ -30,8 +29,8 @@ from coordination.sim.fast.network import FastNetwork
 from coordination.sim.fast.perception import FastBallTracker, pack_perception, pack_tracker
 from coordination.sim.fast.referee import pack_referee, quiet_inputs
 from coordination.sim.fast.walk import pack_walk
-from coordination.sim.fast.world import STILL, TARGET, VELOCITY
-from coordination.sim.world import _DRIVE_FIELDS, _STATE_FIELDS, WorldState
+from coordination.sim.fast.world import STILL, TARGET, VELOCITY, Bodies
+from coordination.sim.world import WorldState
 
 _TALKING_STATES = frozenset(("READY", "SET", "PLAYING"))  # as Match's
 
@@ -78,6 +77,18 @@ class FastFrame:
         match.tracker = FastBallTracker(n, old._bounds, old.config)
         match.tracker.use(b["ball_xy"], b["velocity_xy"], b["seen_at"], b["frames"])
         self.drive_rows = np.asarray(w._drive_rows, dtype=np.int64)
+        self.bodies = Bodies(w)
+        w.step_space = self.bodies.step
+        self._normal, self._uniform = np.zeros((n, 3)), np.zeros((n, 3))  # drawn into
+        self.s[fa.S_DT] = match.decision_dt
+        self._quiet: tuple | None = None
+        self._views = b["views"]
+        self._listed: list[list[float]] | None = None
+        # Per team network: the robots' indices by receiver slot (for delivery).
+        self._receivers = [
+            None if net is None else {k: match._index[(t, p)] for k, p in enumerate(net._players)}
+            for t, net in enumerate(match.networks)
+        ]
         b["records"][:] = w._records
         b["bodies"][:] = w._bodies
         b["teams"][:] = [s.team for s in match.robots]
@@ -125,11 +136,7 @@ class FastFrame:
         return m._end_frame(state_now, self.ages, self.ws.poses, self.ws, t0)
 
     def _records(self) -> np.ndarray:
-        w = self.m.world
-        buf = w._read_buf
-        buf.clear()
-        batch.get_space_bodies(w.space, _STATE_FIELDS, buf)
-        return np.frombuffer(buf.float_buf(), dtype=np.float64)
+        return self.bodies.read()
 
     def _read(self) -> WorldState:
         """``World.state``, into the blocks."""
@@ -152,18 +159,25 @@ class FastFrame:
             m._judge(now)
             return None
         s = self.s
-        s[fa.S_NOW], s[fa.S_DT], s[fa.S_WORLD_TIME] = now, m.decision_dt, m.world.time
-        s[fa.S_CODE : fa.S_ILL1 + 1] = quiet_inputs(m.referee)
-        self._sync_on()
+        s[fa.S_NOW] = now
+        s[fa.S_WORLD_TIME] = m.world.time
+        if self._quiet is None:  # the referee's state changes only in its update
+            self._quiet = quiet_inputs(m.referee)
+            s[fa.S_CODE : fa.S_ILL1 + 1] = self._quiet
+        if self._on_key is None:  # who is on the field changes only when the referee acts
+            self._sync_on()
+        # The reference's normal(0, 1, (n, 3)) then random((n, 3)), drawn into arrays kept
+        # for it (``observe`` reads standard normals as normal(0, 1) to the bit).
         rng = m.perception._rng
-        n = m.n
-        normal = rng.normal(0.0, 1.0, (n, 3))
-        uniform = rng.random((n, 3))
+        normal, uniform = self._normal, self._uniform
+        rng.standard_normal(out=normal)
+        rng.random(out=uniform)
         placing = m._placements and m._placements[0].at_s <= now
         rec = self._records()
         unexpected = False
         if placing or not fa.start(self.P, self.F, self.I, self.fallen, rec, normal, uniform, True):
             ws, unexpected = m._judge(now)
+            self._quiet = None  # the referee has looked (and may have changed its state)
             if ws is None:
                 return None
             self._sync_on()
@@ -173,26 +187,33 @@ class FastFrame:
             b["ball"][:] = ws.ball
             b["ball_velocity"][:] = ws.ball_velocity
             fa.start(self.P, self.F, self.I, self.fallen, rec, normal, uniform, False)
-        self.views = self.b["views"].tolist()
-        self.ages = [v[5] for v in self.views]
+        self._listed = None
+        self.ages = self._views[:, 5].tolist()
         return unexpected
 
+    @property
+    def views(self) -> list[list[float]]:
+        """This frame's views (``b["views"]``: x, y, heading, ball x, ball y in each robot's
+        team frame, then the ball's age) as lists, made when first asked (a team of
+        compiled brains reads the block itself)."""
+        listed = self._listed
+        if listed is None:
+            listed = self._listed = self._views.tolist()
+        return listed
+
     def _deliver(self, now: float) -> dict[int, list[bytes]]:
-        """``Match._deliver`` on ``FastNetwork.arrivals`` (a team without scheduled loss
+        """``Match._deliver`` on ``FastNetwork.deliver_into`` (a team without scheduled loss
         changes has no timeline to look at)."""
         m = self.m
         inbox: dict[int, list[bytes]] = {}
         m._delivered = delivered = []
         m._sent = []
-        index = m._index
         for t, net in enumerate(m.networks):
             if net is None:
                 continue
             if self.timelines[t]:
                 m._timeline(t, net, now)
-            for receiver, sender, payload, _ in net.arrivals(now):
-                inbox.setdefault(index[(t, receiver)], []).append(payload)
-                delivered.append((t, sender, receiver))
+            net.deliver_into(now, t, self._receivers[t], inbox, delivered)
         return inbox
 
     def _decide(self, now, state_now, unexpected, inbox) -> bool:
@@ -301,4 +322,4 @@ class FastFrame:
             bv = w.ball_body.velocity
             self.s[fa.S_BVX], self.s[fa.S_BVY] = bv.x, bv.y
         fa.finish(self.P, self.F, self.I, self.drive_rows, w._drive, kicked)
-        batch.set_space_bodies(w.space, _DRIVE_FIELDS, w._drive_buf)
+        self.bodies.write()

@@ -176,6 +176,13 @@ class FastNetwork(Network):
         self._next_payload = 0
         self._oldest_payload = 0
         self._due = np.zeros(k, dtype=np.bool_)
+        self._oldest_queued = -1.0
+        self._draws = np.zeros((k - 1, 4))
+        self._no_draws = np.zeros((0, 4))
+        self._numbers = dict(enumerate(players))  # by slot
+        # may_send's arguments after ``now`` (arrays changed in place only, never replaced)
+        self._due_args = (self._first, self._anchors, self._sent_yet, self._period, self._muted,
+                          *self._mute_w, self._due)  # fmt: skip
 
     def set_deaf(self, player: int, deaf: bool) -> None:
         super().set_deaf(player, deaf)
@@ -195,8 +202,7 @@ class FastNetwork(Network):
     def due_now(self, now: float) -> np.ndarray:
         """By slot: may send at ``now`` as far as mute and rate go (``should_send`` without
         the budget, which the caller checks against ``budget_left``)."""
-        may_send(now, self._first, self._anchors, self._sent_yet, self._period, self._muted,
-                 *self._mute_w, self._due)  # fmt: skip
+        may_send(now, *self._due_args)
         return self._due
 
     @property
@@ -221,12 +227,14 @@ class FastNetwork(Network):
         """``send`` once ``should_send`` said yes (the fast frame has asked already)."""
         self._sent += 1
         k = len(self._players)
-        broken = self.in_breakdown(now)
+        broken = self._forced_breakdown or (bool(self._config.breakdowns)
+                                            and self.in_breakdown(now))  # fmt: skip
         if broken:
             self._broken_down += k - 1
-            draws = np.zeros((0, 4))
+            draws = self._no_draws
         else:
-            draws = self._rng.random((k - 1, 4))
+            draws = self._draws
+            self._rng.random(out=draws)  # random((k - 1, 4)), into the kept array
         if self._q_size + k > len(self._q):
             self._q = np.concatenate([self._q, np.zeros_like(self._q)])
             self._arrived = np.zeros_like(self._q)
@@ -244,22 +252,60 @@ class FastNetwork(Network):
 
     def arrivals(self, now: float) -> list[tuple[int, int, bytes, float]]:
         """``deliver`` as (receiver, sender, payload, sent time) tuples."""
-        if not self._q_size:
+        got = self._deliver_now(now)
+        if got <= 0:
+            if got == 0:
+                self._forget_payloads()
             return []
-        self._q_size, got, deaf, oldest = deliver(now, self._q, self._q_size, self._deafened,
-                                                  *self._deaf_w, self._arrived)  # fmt: skip
-        self._deaf += deaf
-        self._delivered += got
         players, payloads = self._players, self._payloads
         out = [
             (players[int(r)], players[int(s)], payloads[int(p)], t)
             for r, s, p, t in self._arrived[:got, Q_RECEIVER : Q_SENT + 1].tolist()
         ]
+        self._forget_payloads()
+        return out
+
+    def deliver_into(self, now: float, team: int, rows: dict[int, int], inbox: dict,
+                     delivered: list) -> None:  # fmt: skip
+        """``deliver`` for the fast frame: each payload appended to ``inbox[rows[slot]]``
+        (``rows``: the robots' indices by receiver slot), (``team``, sender, receiver) to
+        ``delivered``, in delivery order. (The slots and payload ids come out of the queue
+        as floats; a dict finds an integer key by the equal float.)"""
+        got = self._deliver_now(now)
+        if got <= 0:
+            if got == 0:
+                self._forget_payloads()
+            return
+        numbers, payloads = self._numbers, self._payloads
+        for r, s, p in self._arrived[:got, Q_RECEIVER : Q_PAYLOAD + 1].tolist():
+            row = rows[r]
+            box = inbox.get(row)
+            if box is None:
+                inbox[row] = [payloads[p]]
+            else:
+                box.append(payloads[p])
+            delivered.append((team, numbers[s], numbers[r]))
+        self._forget_payloads()
+
+    def _deliver_now(self, now: float) -> int:
+        """The ``deliver`` kernel: how many packets ``_arrived`` holds now (-1: the queue
+        was empty, the kernel not called)."""
+        if not self._q_size:
+            return -1
+        self._q_size, got, deaf, oldest = deliver(now, self._q, self._q_size, self._deafened,
+                                                  *self._deaf_w, self._arrived)  # fmt: skip
+        self._deaf += deaf
+        self._delivered += got
+        self._oldest_queued = oldest
+        return got
+
+    def _forget_payloads(self) -> None:
+        """Drop the payloads no queued packet refers to any more."""
+        oldest, payloads = self._oldest_queued, self._payloads
         stop = self._next_payload if oldest < 0.0 else int(oldest)
         for pid in range(self._oldest_payload, stop):
             payloads.pop(pid, None)
         self._oldest_payload = stop
-        return out
 
     def deliver(self, now: float) -> list[Delivery]:
         return [Delivery(*a) for a in self.arrivals(now)]
