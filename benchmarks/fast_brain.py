@@ -102,15 +102,11 @@ def per_step(scenario: str, seconds: float) -> tuple[float, float, int]:
     return spent[0] / n, spent[1] / n, n
 
 
-def _cycle_kernels():  # type: ignore[no-untyped-def]
-    """The instrumented ``step_team`` (compiled here, not in ``coordination``: it measures)."""
+def _cycle_counter():  # type: ignore[no-untyped-def]
+    """The CPU's cycle counter in compiled code (LLVM's readcyclecounter)."""
     from llvmlite import ir
     from numba import types
     from numba.extending import intrinsic
-
-    from coordination.fast import borrowed, jit
-    from coordination.fast import brain as fb
-    from coordination.sim.fast import brains
 
     @intrinsic
     def cycles(typingctx):  # type: ignore[no-untyped-def]
@@ -120,6 +116,17 @@ def _cycle_kernels():  # type: ignore[no-untyped-def]
             return builder.call(fn, [])
 
         return types.int64(), codegen
+
+    return cycles
+
+
+def _cycle_kernels():  # type: ignore[no-untyped-def]
+    """The instrumented ``step_team`` (compiled here, not in ``coordination``: it measures)."""
+    from coordination.fast import borrowed, jit
+    from coordination.fast import brain as fb
+    from coordination.sim.fast import brains
+
+    cycles = _cycle_counter()
 
     @jit
     def now_cycles():  # type: ignore[no-untyped-def]
