@@ -1,6 +1,7 @@
 """The compiled all-chase opponent (``coordination.sim.fast.opponents``) against the reference
 ``BrainController`` over ``SimpleBrain``: the same outputs to the bit, on random inputs of
-every state and on every frame of every shipped scenario with a simple team."""
+every state and on every frame of every shipped scenario with a simple team; a team of them
+decided in one compiled call (``SimpleBank``) against the same team stepped robot by robot."""
 
 from __future__ import annotations
 
@@ -12,7 +13,7 @@ import pytest
 
 from coordination.brain import GameInfo, Perceived
 from coordination.sim.controller import BrainController, Inputs, TeamDecoder
-from coordination.sim.fast.opponents import FastSimpleController
+from coordination.sim.fast.opponents import FastSimpleController, SimpleBank
 from coordination.sim.opponents import SimpleBrain
 from coordination.sim.scenario import load
 from playbook.field import FIELDS, FieldGeometry
@@ -89,14 +90,16 @@ def test_random_inputs_give_the_references_outputs(field):
 
 @pytest.mark.parametrize("name", SIMPLE_SCENARIOS)
 def test_every_frame_of_a_shipped_scenario_gives_the_references_outputs(name, monkeypatch):
-    """The match (fast path) plays the compiled opponent; each of its steps is replayed
-    through the reference controller of the same robot."""
+    """The match (fast path) plays the compiled opponent robot by robot (no bank: each
+    ``step`` called); each of its steps is replayed through the reference controller of
+    the same robot."""
     import coordination.sim.fast as sim_fast
     from coordination.sim.match import Match
 
     monkeypatch.setattr(sim_fast, "ENABLED", True)  # with NBPLAYBOOK_NO_JIT=1 too (as Python)
 
     sc = load(ROOT / "scenarios" / f"{name}.yaml").with_minutes(SECONDS / 60.0)
+    _one_by_one(monkeypatch)
     match = Match(sc)
     match.reset()
     steps = 0
@@ -118,3 +121,65 @@ def test_every_frame_of_a_shipped_scenario_gives_the_references_outputs(name, mo
     assert refs, f"{name}: no compiled opponent on the fast path"
     match.run()
     assert steps > len(refs) * SECONDS * sc.match.decision_hz * 0.5
+
+
+def _one_by_one(monkeypatch) -> None:
+    """``FastFrame`` steps each simple opponent's controller, as a team without a bank."""
+    from coordination.sim.fast.frame import FastFrame
+
+    bank_of = FastFrame._bank_of
+
+    def no_simple_bank(self, rows):
+        got = bank_of(self, rows)
+        return None if isinstance(got, SimpleBank) else got
+
+    monkeypatch.setattr(FastFrame, "_bank_of", no_simple_bank)
+
+
+def _played(name: str):
+    """Every frame of ``name`` on the fast path (decisions, poses, ball, the metrics' chaser
+    counts, each simple team's decoder counts), its simple teams decided by their bank
+    (``banked``) or robot by robot; and how many frames a bank decided."""
+    from coordination.sim.match import Match
+
+    sc = load(ROOT / "scenarios" / f"{name}.yaml").with_minutes(SECONDS / 60.0)
+    calls = 0
+    decide = SimpleBank.decide
+
+    def counted(*args):
+        nonlocal calls
+        calls += 1
+        return decide(*args)
+
+    match = Match(sc)
+    match.reset()
+    simple = [c for c in match.controllers if isinstance(c, FastSimpleController)]
+    assert simple and all(isinstance(c.bank, SimpleBank) for c in simple)
+    decoders = [c._decoder for c in simple]
+    for c in simple:
+        c.bank.decide = counted.__get__(c.bank)
+    frames = []
+    while not match.step():
+        snap = match.snapshot()
+        frames.append((tuple(match.decisions), [r.pose for r in snap.robots], snap.ball,
+                       match.kicks, [dict(d.decoder._counts) for d in decoders]))  # fmt: skip
+    report = match.report()
+    del report["wall_seconds"], report["realtime_factor"]
+    return frames, report, calls
+
+
+@pytest.mark.parametrize("name", SIMPLE_SCENARIOS)
+def test_a_simple_team_in_one_call_plays_the_frames_of_its_robots_stepped_one_by_one(
+    name, monkeypatch
+):
+    import coordination.sim.fast as sim_fast
+
+    monkeypatch.setattr(sim_fast, "ENABLED", True)  # with NBPLAYBOOK_NO_JIT=1 too (as Python)
+    banked, report, calls = _played(name)
+    _one_by_one(monkeypatch)
+    alone, report_alone, calls_alone = _played(name)
+    assert calls >= len(banked) > 0 and calls_alone == 0
+    assert len(banked) == len(alone)
+    for k, (a, b) in enumerate(zip(banked, alone, strict=True)):
+        assert repr(a) == repr(b), f"{name}: frame {k} differs"
+    assert report == report_alone
