@@ -256,14 +256,16 @@ class SimpleBank:
         return left, [], self.kicks[:n_kick].tolist() if n_kick else []
 
 
-_BANKS: weakref.WeakKeyDictionary[TeamDecoder, SimpleBank] = weakref.WeakKeyDictionary()
+# By the decoder's id, kept while the bank lives: its controllers hold the decoder (so the
+# id is not reused), and a bank held by its key would outlive its match.
+_BANKS: weakref.WeakValueDictionary[int, SimpleBank] = weakref.WeakValueDictionary()
 
 
 def simple_bank(decoder: TeamDecoder) -> SimpleBank:
     """The ``SimpleBank`` of ``decoder``'s team."""
-    got = _BANKS.get(decoder)
+    got = _BANKS.get(id(decoder))
     if got is None:
-        got = _BANKS[decoder] = SimpleBank(decoder)
+        got = _BANKS[id(decoder)] = SimpleBank(decoder)
     return got
 
 

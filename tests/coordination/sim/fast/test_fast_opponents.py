@@ -183,3 +183,21 @@ def test_a_simple_team_in_one_call_plays_the_frames_of_its_robots_stepped_one_by
     for k, (a, b) in enumerate(zip(banked, alone, strict=True)):
         assert repr(a) == repr(b), f"{name}: frame {k} differs"
     assert report == report_alone
+
+
+def test_a_simple_team_bank_does_not_outlive_its_match():
+    import gc
+    import weakref
+
+    from coordination.sim.match import Match
+
+    match = Match(load(ROOT / "scenarios" / "loss-30.yaml").with_minutes(0.05))
+    match.reset()
+    match.run()
+    (bank,) = {
+        id(c.bank): c.bank for c in match.controllers if isinstance(c, FastSimpleController)
+    }.values()
+    gone = weakref.ref(bank)
+    del match, bank
+    gc.collect()
+    assert gone() is None
