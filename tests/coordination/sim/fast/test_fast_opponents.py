@@ -5,13 +5,14 @@ decided in one compiled call (``SimpleBank``) against the same team stepped robo
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from coordination.brain import GameInfo, Perceived
+from coordination.brain import Decision, GameInfo, Perceived
 from coordination.sim.controller import BrainController, Inputs, TeamDecoder
 from coordination.sim.fast.opponents import FastSimpleController, SimpleBank
 from coordination.sim.opponents import SimpleBrain
@@ -27,9 +28,14 @@ STATES = ("INITIAL", "READY", "SET", "PLAYING", "FINISHED")
 
 
 def _py(v):
-    """numpy's scalars as Python's (``NBPLAYBOOK_NO_JIT=1`` runs the kernel on numpy)."""
-    if isinstance(v, tuple):
+    """numpy's scalars as Python's (``NBPLAYBOOK_NO_JIT=1`` runs the kernel on numpy), in
+    tuples, lists, dicts and decisions."""
+    if isinstance(v, tuple | list):
         return tuple(map(_py, v))
+    if isinstance(v, dict):
+        return tuple((k, _py(x)) for k, x in v.items())
+    if isinstance(v, Decision):
+        return _py(dataclasses.astuple(v))
     return v.item() if isinstance(v, np.generic) else v
 
 
@@ -181,15 +187,18 @@ def test_a_simple_team_in_one_call_plays_the_frames_of_its_robots_stepped_one_by
     assert calls >= len(banked) > 0 and calls_alone == 0
     assert len(banked) == len(alone)
     for k, (a, b) in enumerate(zip(banked, alone, strict=True)):
-        assert repr(a) == repr(b), f"{name}: frame {k} differs"
+        assert same(a, b), f"{name}: frame {k} differs"
     assert report == report_alone
 
 
-def test_a_simple_team_bank_does_not_outlive_its_match():
+def test_a_simple_team_bank_does_not_outlive_its_match(monkeypatch):
     import gc
     import weakref
 
+    import coordination.sim.fast as sim_fast
     from coordination.sim.match import Match
+
+    monkeypatch.setattr(sim_fast, "ENABLED", True)
 
     match = Match(load(ROOT / "scenarios" / "loss-30.yaml").with_minutes(0.05))
     match.reset()
