@@ -106,7 +106,9 @@ class FastFrame:
         self._on_key: tuple[bool, ...] | None = None
 
     def _bank_of(self, rows: list[int]):  # type: ignore[no-untyped-def]
-        """The one ``TeamBank`` every controller of ``rows`` belongs to, or None."""
+        """The one bank every controller of ``rows`` belongs to (a ``TeamBank`` of compiled
+        brains, a ``coordination.sim.fast.opponents.SimpleBank`` of simple opponents), or
+        None."""
         banks = {id(b): b for b in (getattr(self.m.controllers[i], "bank", None) for i in rows)}
         if len(banks) != 1:
             return None
@@ -220,7 +222,8 @@ class FastFrame:
         """``Match._decide`` up to the walk: every robot's controller in robot order, the
         sends in the same order; the walk targets go to the blocks, the kicks after the loop
         (in robot order: nothing in the loop reads what a kick changes). A team whose robots
-        are all compiled brains of one bank (``coordination.sim.fast.brains.TeamBank``)
+        are all compiled brains of one bank (``coordination.sim.fast.brains.TeamBank``) or
+        all compiled simple opponents (``coordination.sim.fast.opponents.SimpleBank``)
         decides in one call. Returns whether a kick happened."""
         m = self.m
         games = m._game_fields(now, state_now, unexpected)

@@ -8,7 +8,11 @@ same order, through the compiled copies of the skills and the situational rules)
 reads the brain's own ``ready_target`` and every other state keeps the pose, as the reference
 does. ``fast_simple`` hands ``Match`` the controller when the fast path is on
 (``coordination.sim.fast.ENABLED``; ``coordination.sim.reference.reference_path`` turns it
-off). Held to the reference by tests/coordination/sim/fast/test_fast_opponents.py.
+off). A team of them decides in one compiled call (``SimpleBank.decide`` over
+``team_frame``, as ``coordination.sim.fast.brains.TeamBank`` does for compiled brains): the
+views read from the fast frame's arrays, the walk targets, kicks and the ``Decision`` rows
+(``Decisions``) written there. Held to the reference, and the team call to the robots
+stepped one by one, by tests/coordination/sim/fast/test_fast_opponents.py.
 """
 
 from __future__ import annotations
