@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import shutil
 from collections.abc import Callable
 from functools import cache
 from pathlib import Path
@@ -42,6 +43,21 @@ def cache_dir() -> str:
     another module's constant) would keep running the old code after that file changed."""
     base = os.environ.get("NUMBA_CACHE_DIR") or str(Path(__file__).parent / "__pycache__")
     return os.path.join(base, f"numba-{source_digest()}")
+
+
+def prune_caches(base: str | None = None) -> list[str]:
+    """Delete the machine code cached for sources that are gone: every ``numba-<digest>``
+    directory beside ``cache_dir()`` but its own (each edit under ``coordination`` leaves one
+    of some 14 MB behind). Returns the paths deleted."""
+    here = cache_dir()
+    base = base if base is not None else os.path.dirname(here)
+    keep = os.path.basename(here)
+    gone = []
+    for entry in sorted(Path(base).glob("numba-*")):
+        if entry.is_dir() and entry.name != keep and len(entry.name) == len(keep):
+            shutil.rmtree(entry, ignore_errors=True)
+            gone.append(str(entry))
+    return gone
 
 
 def jit(fn: F) -> F:

@@ -4,7 +4,8 @@ numba compiles a kernel at its first call and caches the machine code on disk
 (``coordination.fast.cache_dir``). Cold, that takes tens of seconds of CPU, which the first
 match a user plays (the editor's live view, ``playbook simulate``) would otherwise spend
 frozen. ``scripts/setup.sh`` runs this, so a fresh clone compiles while it installs; with
-the cache already on disk it takes about a second.
+the cache already on disk it takes about a second. It then deletes the caches of older
+sources (``coordination.fast.prune_caches``).
 """
 
 from __future__ import annotations
@@ -36,13 +37,16 @@ def main(argv: list[str] | None = None) -> int:
     root = Path(__file__).resolve().parents[3]
     p.add_argument("--scenarios", type=Path, default=root / "scenarios")
     args = p.parse_args(argv)
-    from coordination.fast import JIT_ENABLED, cache_dir
+    from coordination.fast import JIT_ENABLED, cache_dir, prune_caches
 
     if not JIT_ENABLED:
         print("fast path: NBPLAYBOOK_NO_JIT=1, nothing to compile")
         return 0
     cpu = warm(args.scenarios)
     print(f"fast path compiled and cached in {cache_dir()} ({cpu:.1f} s CPU)")
+    gone = prune_caches()
+    if gone:
+        print(f"deleted {len(gone)} cache folder(s) of older sources")
     return 0
 
 

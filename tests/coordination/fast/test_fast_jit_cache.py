@@ -37,6 +37,20 @@ def test_the_cache_is_in_the_digests_directory():
     assert os.path.basename(fast.cache_dir()) == f"numba-{fast.source_digest()}"
 
 
+def test_older_sources_caches_are_deleted_and_nothing_else(tmp_path):
+    keep = os.path.basename(fast.cache_dir())
+    old = ["numba-0123456789abcdef", "numba-fedcba9876543210"]
+    others = ["numba-short", "notnumba-0123456789abcdef", keep]
+    for name in old + others:
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "k.nbi").write_bytes(b"x")
+    (tmp_path / "numba-aaaaaaaaaaaaaaaa").write_text("a file, not a cache folder")
+    gone = fast.prune_caches(str(tmp_path))
+    assert sorted(os.path.basename(g) for g in gone) == old
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted([*others, "numba-aaaaaaaaaaaaaaaa"])
+    assert fast.prune_caches(str(tmp_path)) == []
+
+
 @pytest.mark.skipif(not fast.JIT_ENABLED, reason="the JIT is off")
 def test_jit_caches_there():
     import numba
