@@ -90,6 +90,9 @@ class TeamDecoder:
         self.decoder = Decoder()
         self._now = -1.0
         self._seen: dict[bytes, TeamMessage | None] = {}
+        # What the team's compiled controllers share (coordination.sim.fast: their banks, the
+        # rows of decoded packets), held here so that it lives and dies with the match.
+        self.shared: dict[str, object] = {}
 
     def decode(self, payload: bytes, now: float) -> TeamMessage | None:
         if now != self._now:

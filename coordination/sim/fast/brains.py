@@ -73,14 +73,13 @@ class TeamRows:
         return got
 
 
-_TEAM_ROWS: weakref.WeakKeyDictionary[TeamDecoder, TeamRows] = weakref.WeakKeyDictionary()
-
-
 def team_rows(decoder: TeamDecoder) -> TeamRows:
-    got = _TEAM_ROWS.get(decoder)
+    """The team's ``TeamRows``, kept on its decoder (``TeamDecoder.shared``): a registry
+    keyed on the decoder whose values hold it would keep every match's banks alive."""
+    got = decoder.shared.get("rows")
     if got is None:
-        got = _TEAM_ROWS[decoder] = TeamRows(decoder)
-    return got
+        got = decoder.shared["rows"] = TeamRows(decoder)
+    return got  # type: ignore[return-value]
 
 
 _INVALID = (0.0,) * fb.N_ROW
@@ -543,13 +542,11 @@ class TeamBank:
         return pk, b"".join(uniq), len(uniq)
 
 
-_BANKS: weakref.WeakKeyDictionary[TeamDecoder, list[TeamBank]] = weakref.WeakKeyDictionary()
-
-
 def team_bank(decoder: TeamDecoder, playbook: Playbook, config: BrainConfig,
               number: int) -> TeamBank:  # fmt: skip
-    """The bank of ``decoder``'s team with a free row for ``number``."""
-    banks = _BANKS.setdefault(decoder, [])
+    """The bank of ``decoder``'s team with a free row for ``number`` (kept on the decoder,
+    as ``team_rows``)."""
+    banks: list[TeamBank] = decoder.shared.setdefault("banks", [])  # type: ignore[assignment]
     for bank in banks:
         if bank.playbook is playbook and bank.config == config and number not in bank.taken:
             return bank

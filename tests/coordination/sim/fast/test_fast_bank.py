@@ -106,9 +106,7 @@ def test_a_team_stepped_in_one_compiled_call_as_the_reference(name):
 
 
 def _bank_of(decoder):
-    from coordination.sim.fast.brains import _BANKS
-
-    (bank,) = _BANKS[decoder]
+    (bank,) = decoder.shared["banks"]
     return bank
 
 
@@ -136,3 +134,26 @@ def test_decisions_are_made_when_read_and_stored_otherwise():
     assert kinds.tolist() == [0, 2, 1]  # K_STORED, K_NONE, K_BANK
     d[0] = None
     assert d[0] is None
+
+
+@pytest.mark.skipif(not __import__("coordination.fast").fast.JIT_ENABLED, reason="JIT off")
+def test_a_team_bank_does_not_outlive_its_match():
+    """A sweep worker plays match after match: each match's banks (half a megabyte of
+    arrays each) must go with it, not stay in a registry keyed on their own decoder."""
+    import gc
+    import weakref
+
+    from coordination.sim.fast.brains import FastBrainController, TeamRows
+    from coordination.sim.match import Match
+
+    match = Match(_scenario("five-a-side").with_minutes(0.05))
+    match.reset()
+    match.run()
+    banks = {id(c.bank): c.bank for c in match.controllers if isinstance(c, FastBrainController)}
+    assert len(banks) == 2
+    gone = [weakref.ref(b) for b in banks.values()]
+    gone += [weakref.ref(b.rows) for b in banks.values()]
+    assert all(isinstance(r(), TeamRows) for r in gone[2:])
+    del match, banks
+    gc.collect()
+    assert [r() for r in gone] == [None] * 4
