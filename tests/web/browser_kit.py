@@ -174,6 +174,24 @@ def tap(page, locator) -> None:
     page.mouse.click(*centre)
 
 
+def open_folder(page, title: str, inside: str, tries: int = 3) -> None:
+    """Opens folder ``title`` until the text ``inside`` it (a row's label, a button's, a
+    folder's title) shows. A tap can land before the folder listens (the panel is still
+    being built on a busy machine) and do nothing, so it is tapped again (at most ``tries``
+    times) when the text has not shown a while after."""
+    shown = page.get_by_text(inside, exact=True).first
+    for _ in range(tries):
+        if shown.is_visible():
+            return
+        tap(page, page.get_by_text(title, exact=True).first)
+        try:
+            shown.wait_for(timeout=WAIT_MS / tries)
+            return
+        except Exception:  # not shown yet: look again, tap again if still closed
+            continue
+    shown.wait_for(timeout=WAIT_MS)
+
+
 def pick_option(page, box, option: str) -> None:
     """Picks ``option`` of a dropdown (viser's searchable select) whose input is ``box``. The
     option's text is typed as the search first: the dropdown lists only options matching

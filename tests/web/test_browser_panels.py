@@ -13,7 +13,16 @@ import re
 from pathlib import Path
 
 import pytest
-from browser_kit import WAIT_MS, pick_option, scene_has, screenshot, synced, tap, wait_for
+from browser_kit import (
+    WAIT_MS,
+    open_folder,
+    pick_option,
+    scene_has,
+    screenshot,
+    synced,
+    tap,
+    wait_for,
+)
 from PIL import Image
 from test_browser import _upload, mouse_drag, reach_px, select, show_editor, show_tab, to_screen
 
@@ -31,15 +40,6 @@ def exact_row(page, label: str):
     """The panel row whose label is exactly ``label``."""
     exact = page.locator("label", has_text=re.compile(rf"^\s*{re.escape(label)}\s*$"))
     return page.locator(".mantine-Flex-root").filter(has=exact).last
-
-
-def open_folder(page, title: str, inside: str) -> None:
-    """Opens folder ``title`` unless the text ``inside`` it (a row's label, a folder's
-    title) already shows."""
-    shown = page.get_by_text(inside, exact=True).first
-    if not shown.is_visible():
-        tap(page, page.get_by_text(title, exact=True).first)
-    shown.wait_for(timeout=WAIT_MS)
 
 
 def button(page, name: str):

@@ -16,7 +16,17 @@ import shutil
 from pathlib import Path
 
 import pytest
-from browser_kit import WAIT_MS, open_tab, pick_option, scene_has, screenshot, synced, tap, wait_for
+from browser_kit import (
+    WAIT_MS,
+    open_folder,
+    open_tab,
+    pick_option,
+    scene_has,
+    screenshot,
+    synced,
+    tap,
+    wait_for,
+)
 from test_browser import _upload, mouse_drag, reach_px, row, show_editor, show_tab, to_screen
 from test_browser_panels import choose, exact_row, type_in
 
@@ -74,7 +84,7 @@ def test_drag_the_robots_and_record_a_team_sample(team_app, team_page):
     app, page = team_app, team_page
     show_editor(app, page)
     show_tab(page, "Edit")
-    tap(page, page.get_by_text("Team samples", exact=True))
+    open_folder(page, "Team samples", "Record team sample")
     record = page.get_by_role("button", name="Record team sample")
     record.wait_for(timeout=WAIT_MS)
 
@@ -211,7 +221,7 @@ def test_start_team_samples_from_the_preview(browser, tmp_path):
     app, page = edit_me_editor(browser, tmp_path)
     try:
         show_tab(page, "Edit")
-        tap(page, page.get_by_text("Team samples", exact=True))
+        open_folder(page, "Team samples", "Start team samples from the preview")
         start = page.get_by_role("button", name="Start team samples from the preview")
         tap(page, start)
         wait_for(lambda: app.state.playbook.formations["Normal"].samples, what="the first sample")
