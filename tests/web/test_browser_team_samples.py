@@ -27,7 +27,16 @@ from browser_kit import (
     tap,
     wait_for,
 )
-from test_browser import _upload, mouse_drag, reach_px, row, show_editor, show_tab, to_screen
+from test_browser import (
+    _upload,
+    canvas_box,
+    mouse_drag,
+    reach_px,
+    row,
+    show_editor,
+    show_tab,
+    to_screen,
+)
 from test_browser_panels import choose, exact_row, type_in
 
 from playbook.io import load
@@ -71,9 +80,19 @@ def near(a, b, tol=0.03):
     return math.dist(a, b) < tol
 
 
+def _in_canvas(page, xy: tuple[float, float]) -> bool:
+    box = canvas_box(page)
+    return (
+        box["x"] < xy[0] < box["x"] + box["width"] and box["y"] < xy[1] < box["y"] + box["height"]
+    )
+
+
 def drag_to(app, page, node, goal, arrived, z=0.07, radius=0.1):
     start = (float(node.position[0]), float(node.position[1]))
     scene_has(page, node, start)  # the node is drawn before the mouse goes for it
+    # The camera the server knows of is the page's only once the page has reported it: until
+    # then a node may project outside the canvas (seen once: 97 px above it).
+    wait_for(lambda: _in_canvas(page, to_screen(app, page, start, z)), what="the camera's view")
     a, b = to_screen(app, page, start, z), to_screen(app, page, goal, z)
     mouse_drag(page, a, b, arrived, app.dragger, reach_px(app, page, radius, z))
     wait_for(arrived, what=f"the drag to {goal}")
